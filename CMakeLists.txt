@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(cartpole VERSION 0.1.0 DESCRIPTION "Physics-engine-in-the-loop cart-pole simulator" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CARTPOLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
+option(CARTPOLE_BUILD_TESTS "Build the test suite" ON)
+option(CARTPOLE_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings apply to our targets only (not to the dependencies' headers, which are SYSTEM).
+add_library(cartpole_warnings INTERFACE)
+target_compile_options(cartpole_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+if(CARTPOLE_WARNINGS_AS_ERRORS)
+  target_compile_options(cartpole_warnings INTERFACE -Werror)
+endif()
+
+# --- Dependencies (all from Debian 12; scripts/setup.sh installs them) ---
+find_package(PkgConfig REQUIRED)
+# The double-precision Bullet. find_package(Bullet) would silently give the float build.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+add_subdirectory(controllers)
+add_subdirectory(src)
+
+if(CARTPOLE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(CARTPOLE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,8 @@
+add_library(cartpole_model
+  cart_pole_geometry.cc
+  model_description.cc
+)
+add_library(cartpole::model ALIAS cartpole_model)
+target_link_libraries(cartpole_model
+  PUBLIC cartpole::core Eigen3::Eigen
+  PRIVATE cartpole_warnings urdfdom::urdfdom_model tinyxml2::tinyxml2)

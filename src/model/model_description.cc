@@ -1,0 +1,12 @@
+#include "src/model/model_description.h"
+
+namespace cartpole {
+
+int ModelDescription::find_link(const std::string& link_name) const {
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == link_name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace cartpole

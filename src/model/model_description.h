@@ -1,0 +1,103 @@
+// The immutable description of a cart-pole model, built from a URDF by load_model() after
+// validation. Poses use Drake's monogram style: X_PC is the pose of frame C in frame P.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cartpole {
+
+struct Pose {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // m
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Isometry3d isometry() const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = rotation;
+    X.translation() = translation;
+    return X;
+  }
+};
+
+// Mass properties of a link, in the link frame.
+struct Inertial {
+  double mass = 0.0;                                        // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();            // m, COM in the link frame
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();    // kg·m², about the COM, link-frame axes
+};
+
+struct Material {
+  std::string name;
+  Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};
+};
+
+struct Geometry {
+  enum class Type { box, cylinder, sphere, mesh };
+  Type type = Type::box;
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  // m, full extents
+  double radius = 0.0;                                 // m (cylinder, sphere)
+  double length = 0.0;                                 // m (cylinder, along its local z)
+  std::string mesh_filename;                           // mesh only, as written in the URDF
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+};
+
+struct Visual {
+  Pose origin;  // X_LV: visual frame in the link frame
+  Geometry geometry;
+  Material material;
+};
+
+struct Link {
+  std::string name;
+  std::optional<Inertial> inertial;  // absent on massless links (only allowed on the fixed base)
+  std::vector<Visual> visuals;
+  int source_line = 0;  // line of <link> in the URDF, 0 if unknown
+};
+
+enum class JointType { fixed, prismatic, revolute, continuous };
+
+struct JointLimits {
+  double lower = 0.0;     // m or rad
+  double upper = 0.0;     // m or rad
+  double effort = 0.0;    // N or N·m (URDF <limit effort>)
+  double velocity = 0.0;  // m/s or rad/s (URDF <limit velocity>)
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::fixed;
+  int parent = -1;  // index into ModelDescription::links
+  int child = -1;   // index into ModelDescription::links
+  Pose origin;      // X_PJ: joint frame (= child link frame at q = 0) in the parent link frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // unit, in the joint frame
+  std::optional<JointLimits> limits;  // position limits are enforced for prismatic/revolute
+  double damping = 0.0;   // URDF <dynamics damping>; recorded, must be 0 (the plants model none)
+  double friction = 0.0;  // URDF <dynamics friction>; recorded, must be 0
+  int source_line = 0;
+};
+
+// A cart-pole: a fixed base (one link or a chain of links joined by fixed joints), a cart on a
+// prismatic joint, and a pole on a revolute or continuous joint attached to the cart.
+struct ModelDescription {
+  std::string source_path;  // the URDF file it was loaded from
+  std::string name;         // <robot name>
+  std::vector<Link> links;
+  std::vector<Joint> joints;
+
+  int base_link = -1;   // the root link (fixed to the world)
+  int cart_link = -1;
+  int pole_link = -1;
+  int cart_joint = -1;  // prismatic
+  int pole_joint = -1;  // revolute or continuous
+
+  const Link& base() const { return links.at(static_cast<size_t>(base_link)); }
+  const Link& cart() const { return links.at(static_cast<size_t>(cart_link)); }
+  const Link& pole() const { return links.at(static_cast<size_t>(pole_link)); }
+  const Joint& cart_joint_description() const { return joints.at(static_cast<size_t>(cart_joint)); }
+  const Joint& pole_joint_description() const { return joints.at(static_cast<size_t>(pole_joint)); }
+  // Index of the link with this name, or -1.
+  int find_link(const std::string& link_name) const;
+};
+
+}  // namespace cartpole
