@@ -1,2 +1,12 @@
+# The subcommands, one *_command.cc each, in a library so tests can call them in-process.
+add_library(cartpole_commands
+  check_model_command.cc
+  run_command.cc
+)
+add_library(cartpole::commands ALIAS cartpole_commands)
+target_link_libraries(cartpole_commands
+  PUBLIC cartpole::model cartpole::run CLI11::CLI11
+  PRIVATE cartpole_warnings)
+
 add_executable(cartpole main.cc)
-target_link_libraries(cartpole PRIVATE cartpole::plant cartpole::model CLI11::CLI11 cartpole_warnings)
+target_link_libraries(cartpole PRIVATE cartpole::commands cartpole::plant cartpole_warnings)

@@ -1,12 +1,22 @@
-// The cartpole command-line tool.
+// The cartpole command-line tool. Each subcommand lives in its own *_command.cc and registers
+// itself here; bad user input surfaces as cartpole::Error: "error: <message>", exit code 1.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "src/app/check_model_command.h"
+#include "src/app/run_command.h"
 #include "src/core/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
+  cartpole::add_check_model_command(app);
+  cartpole::add_run_command(app);
+  try {
+    CLI11_PARSE(app, argc, argv);  // parse errors keep CLI11's exit codes
+  } catch (const cartpole::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }

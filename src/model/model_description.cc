@@ -2,6 +2,16 @@
 
 namespace cartpole {
 
+const char* to_string(JointType type) {
+  switch (type) {
+    case JointType::fixed: return "fixed";
+    case JointType::prismatic: return "prismatic";
+    case JointType::revolute: return "revolute";
+    case JointType::continuous: return "continuous";
+  }
+  return "?";
+}
+
 int ModelDescription::find_link(const std::string& link_name) const {
   for (size_t i = 0; i < links.size(); ++i) {
     if (links[i].name == link_name) return static_cast<int>(i);

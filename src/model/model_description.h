@@ -56,6 +56,8 @@ struct Link {
 };
 
 enum class JointType { fixed, prismatic, revolute, continuous };
+// The URDF spelling: "fixed", "prismatic", "revolute", "continuous".
+const char* to_string(JointType type);
 
 struct JointLimits {
   double lower = 0.0;     // m or rad
@@ -71,6 +73,7 @@ struct Joint {
   int child = -1;   // index into ModelDescription::links
   Pose origin;      // X_PJ: joint frame (= child link frame at q = 0) in the parent link frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // unit, in the joint frame
+  Eigen::Vector3d axis_in_file = Eigen::Vector3d::UnitX();  // <axis xyz> as written (not normalized)
   std::optional<JointLimits> limits;  // position limits are enforced for prismatic/revolute
   double damping = 0.0;   // URDF <dynamics damping>; recorded, must be 0 (the plants model none)
   double friction = 0.0;  // URDF <dynamics friction>; recorded, must be 0

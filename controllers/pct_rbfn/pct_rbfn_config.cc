@@ -1,0 +1,185 @@
+#include "controllers/pct_rbfn/pct_rbfn_config.h"
+
+#include <cmath>
+#include <limits>
+
+namespace cartpole {
+namespace {
+
+constexpr RobustTerm kRobustTerms[] = {RobustTerm::tanh, RobustTerm::sign, RobustTerm::sat,
+                                       RobustTerm::paper_printed};
+constexpr RbfInput kRbfInputs[] = {RbfInput::zeta1, RbfInput::theta, RbfInput::theta_dot};
+
+// The unit of a centre coordinate along each RBF input.
+std::string rbf_input_unit(RbfInput input) {
+  switch (input) {
+    case RbfInput::zeta1: return "rad s";
+    case RbfInput::theta: return "rad";
+    case RbfInput::theta_dot: return "rad/s";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string to_string(RobustTerm term) {
+  switch (term) {
+    case RobustTerm::tanh: return "tanh";
+    case RobustTerm::sign: return "sign";
+    case RobustTerm::sat: return "sat";
+    case RobustTerm::paper_printed: return "paper_printed";
+  }
+  return "?";
+}
+
+RobustTerm robust_term_from_string(std::string_view field, std::string_view name) {
+  for (RobustTerm term : kRobustTerms) {
+    if (to_string(term) == name) return term;
+  }
+  throw_field_error(field, "expected one of tanh, sign, sat, paper_printed, got '" +
+                               std::string(name) + "'");
+}
+
+std::string to_string(RbfInput input) {
+  switch (input) {
+    case RbfInput::zeta1: return "zeta1";
+    case RbfInput::theta: return "theta";
+    case RbfInput::theta_dot: return "theta_dot";
+  }
+  return "?";
+}
+
+RbfInput rbf_input_from_string(std::string_view field, std::string_view name) {
+  for (RbfInput input : kRbfInputs) {
+    if (to_string(input) == name) return input;
+  }
+  throw_field_error(field, "expected RBF inputs among zeta1, theta, theta_dot, got '" +
+                               std::string(name) + "'");
+}
+
+std::vector<std::vector<double>> diagonal_centres(int n, int inputs, double lo, double hi) {
+  std::vector<std::vector<double>> centres;
+  for (int j = 0; j < n; ++j) {
+    const double c = n == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * j / (n - 1);
+    centres.emplace_back(static_cast<std::size_t>(inputs), c);
+  }
+  return centres;
+}
+
+PctRbfnConfig PctRbfnConfig::paper_literal() {
+  PctRbfnConfig config;
+  config.robust_term = RobustTerm::paper_printed;
+  config.ghat_clamp = false;
+  config.ghat_projection = false;
+  return config;
+}
+
+void PctRbfnConfig::validate() const {
+  require_positive("dt", dt, "s");
+  // Adaptation rates and cascade gains: the passivity argument of Section 3 needs them > 0.
+  require_positive("r1", r1, "1");
+  require_positive("r2", r2, "1");
+  require_positive("r3", r3, "1");
+  require_positive("k1", k1, "1/s");
+  require_positive("k2", k2, "1/s");
+  require_positive("k3", k3, "1/s");
+
+  if (rbf_inputs.empty()) throw_field_error("rbf_inputs", "must name at least one input (got none)");
+  for (std::size_t i = 0; i < rbf_inputs.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (rbf_inputs[i] == rbf_inputs[k]) {
+        throw_field_error("rbf_inputs", "lists '" + to_string(rbf_inputs[i]) + "' twice");
+      }
+    }
+  }
+  if (rbf_nodes < 1) {
+    throw_field_error("rbf_nodes", "must be >= 1 (got " + std::to_string(rbf_nodes) + ")");
+  }
+  if (rbf_centres.size() != static_cast<std::size_t>(rbf_nodes)) {
+    throw_field_error("rbf_centres", "expected rbf_nodes = " + std::to_string(rbf_nodes) +
+                                         " rows, got " + std::to_string(rbf_centres.size()));
+  }
+  for (std::size_t j = 0; j < rbf_centres.size(); ++j) {
+    if (rbf_centres[j].size() != rbf_inputs.size()) {
+      throw_field_error("rbf_centres",
+                        "row " + std::to_string(j) + " has " + std::to_string(rbf_centres[j].size()) +
+                            " entries, expected one per RBF input (" +
+                            std::to_string(rbf_inputs.size()) + ")");
+    }
+    for (std::size_t i = 0; i < rbf_centres[j].size(); ++i) {
+      if (!std::isfinite(rbf_centres[j][i])) {
+        throw_field_error("rbf_centres", "row " + std::to_string(j) + " entry " + std::to_string(i) +
+                                             " must be finite [" + rbf_input_unit(rbf_inputs[i]) +
+                                             "] (got " + format_real(rbf_centres[j][i]) + ")");
+      }
+    }
+  }
+  require_positive("rbf_width", rbf_width, "same units as the RBF inputs");
+
+  require_finite("initial_p_weight", initial_p_weight, "rad/s^2");
+  require_finite("initial_t_weight", initial_t_weight, "N^-1 rad/s^2");
+  // With the guards on, g_hat(0) = initial_t_weight * sum_j h_j(z) must have the sign of the
+  // true g > 0 (controller.md); without them the controller reports a wrong-sign divisor itself.
+  if ((ghat_clamp || ghat_projection) && !(initial_t_weight > 0.0)) {
+    throw_field_error("initial_t_weight",
+                      "must be > 0 so that g_hat(0) has the sign of g (got " +
+                          format_real(initial_t_weight) + ")");
+  }
+  require_non_negative("initial_eta_hat", initial_eta_hat, "rad/s^2");
+  require_positive("epsilon", epsilon, "rad/s");
+  require_positive("ghat_min", ghat_min, "N^-1 rad/s^2");
+}
+
+const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {
+  using C = PctRbfnConfig;
+  static const std::vector<ConfigField<C>> fields = {
+      real_field<C>("dt", "s", "control period; forward-Euler step of zeta1 and the adaptive laws", &C::dt),
+      real_field<C>("r1", "1", "adaptation rate r1 of P_hat, eq. (23)", &C::r1),
+      real_field<C>("r2", "1", "adaptation rate r2 of T_hat, eq. (23)", &C::r2),
+      real_field<C>("r3", "1", "adaptation rate r3 of eta_hat, eq. (23) corrected", &C::r3),
+      real_field<C>("k1", "1/s", "cascade gain k1, eq. (10)", &C::k1),
+      real_field<C>("k2", "1/s", "cascade gain k2, eq. (13)", &C::k2),
+      real_field<C>("k3", "1/s", "cascade gain k3, eqs. (16), (29)", &C::k3),
+      {"rbf_inputs", "", "RBFN inputs z, comma-separated among zeta1, theta, theta_dot",
+       [](C& c, std::string_view text) {
+         c.rbf_inputs.clear();
+         for (const std::string& name : parse_name_list_field("rbf_inputs", text)) {
+           c.rbf_inputs.push_back(rbf_input_from_string("rbf_inputs", name));
+         }
+       },
+       [](const C& c) {
+         std::vector<std::string> names;
+         for (RbfInput input : c.rbf_inputs) names.push_back(to_string(input));
+         return format_name_list(names);
+       }},
+      {"rbf_nodes", "1", "number of RBFN nodes (rows of rbf_centres)",
+       [](C& c, std::string_view text) {
+         const std::int64_t n = parse_integer_field("rbf_nodes", text);
+         if (n < 1 || n > std::numeric_limits<int>::max()) {
+           throw_field_error("rbf_nodes", "must be a positive integer (got " + std::string(text) + ")");
+         }
+         c.rbf_nodes = static_cast<int>(n);
+       },
+       [](const C& c) { return std::to_string(c.rbf_nodes); }},
+      {"rbf_centres", "units of the RBF inputs",
+       "RBFN centres c_j, eq. (1): one row per node, one entry per input ('-1, -1; 0, 0; ...')",
+       [](C& c, std::string_view text) { c.rbf_centres = parse_matrix_field("rbf_centres", text); },
+       [](const C& c) { return format_matrix(c.rbf_centres); }},
+      real_field<C>("rbf_width", "units of the RBF inputs", "Gaussian width b, eq. (1)", &C::rbf_width),
+      real_field<C>("initial_p_weight", "rad/s^2", "P_hat_j(0) for every node", &C::initial_p_weight),
+      real_field<C>("initial_t_weight", "N^-1 rad/s^2", "T_hat_j(0) for every node", &C::initial_t_weight),
+      real_field<C>("initial_eta_hat", "rad/s^2", "eta_hat(0)", &C::initial_eta_hat),
+      {"robust_term", "", "robust term u_r of eq. (26): tanh, sign, sat or paper_printed",
+       [](C& c, std::string_view text) { c.robust_term = robust_term_from_string("robust_term", text); },
+       [](const C& c) { return to_string(c.robust_term); }},
+      real_field<C>("epsilon", "rad/s", "boundary layer of the tanh and sat robust terms", &C::epsilon),
+      real_field<C>("ghat_min", "N^-1 rad/s^2", "lower bound of g used by the clamp and the projection",
+                    &C::ghat_min),
+      bool_field<C>("ghat_clamp", "divide by max(g_hat, ghat_min) in eq. (29)", &C::ghat_clamp),
+      bool_field<C>("ghat_projection", "project each T_hat update so g_hat stays >= ghat_min",
+                    &C::ghat_projection),
+  };
+  return fields;
+}
+
+}  // namespace cartpole

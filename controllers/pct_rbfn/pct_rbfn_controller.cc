@@ -1,0 +1,143 @@
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cartpole {
+namespace {
+
+const PctRbfnConfig& validated(const PctRbfnConfig& config) {
+  config.validate();
+  return config;
+}
+
+Eigen::MatrixXd centre_matrix(const PctRbfnConfig& config) {
+  Eigen::MatrixXd centres(config.rbf_nodes, static_cast<Eigen::Index>(config.rbf_inputs.size()));
+  for (int j = 0; j < config.rbf_nodes; ++j) {
+    for (std::size_t i = 0; i < config.rbf_inputs.size(); ++i) {
+      centres(j, static_cast<Eigen::Index>(i)) = config.rbf_centres[static_cast<std::size_t>(j)][i];
+    }
+  }
+  return centres;
+}
+
+std::string number(double value) { return format_real(value); }
+
+}  // namespace
+
+PctRbfnController::PctRbfnController(const PctRbfnConfig& config)
+    : config_(validated(config)), network_(centre_matrix(config_), config_.rbf_width) {
+  reset();
+}
+
+void PctRbfnController::reset() {
+  zeta1_ = 0.0;
+  p_hat_ = Eigen::VectorXd::Constant(network_.node_count(), config_.initial_p_weight);
+  t_hat_ = Eigen::VectorXd::Constant(network_.node_count(), config_.initial_t_weight);
+  eta_hat_ = config_.initial_eta_hat;
+  last_ = PctRbfnSignals{};
+}
+
+double PctRbfnController::robust_term(double sigma3) const {
+  switch (config_.robust_term) {
+    case RobustTerm::tanh: return eta_hat_ * std::tanh(sigma3 / config_.epsilon);
+    case RobustTerm::sign: return eta_hat_ * static_cast<double>((sigma3 > 0.0) - (sigma3 < 0.0));
+    case RobustTerm::sat: return eta_hat_ * std::clamp(sigma3 / config_.epsilon, -1.0, 1.0);
+    case RobustTerm::paper_printed: return std::abs(sigma3) * eta_hat_;  // (26) as printed
+  }
+  return 0.0;
+}
+
+double PctRbfnController::eta_hat_rate(double sigma3) const {
+  // (23): the proof needs r3 |sigma3|; the printed law r3 sigma3 goes with the printed (26).
+  return config_.robust_term == RobustTerm::paper_printed ? config_.r3 * sigma3
+                                                          : config_.r3 * std::abs(sigma3);
+}
+
+void PctRbfnController::fault(const SensedState& sensed, const std::string& what) const {
+  throw ControllerFault("pct_rbfn at t = " + number(sensed.t) + " s: " + what);
+}
+
+double PctRbfnController::update(const SensedState& sensed) {
+  if (!std::isfinite(sensed.theta)) fault(sensed, "sensed theta is not finite (" + number(sensed.theta) + ")");
+  if (!std::isfinite(sensed.theta_dot)) {
+    fault(sensed, "sensed theta_dot is not finite (" + number(sensed.theta_dot) + ")");
+  }
+  const PctRbfnConfig& c = config_;
+  PctRbfnSignals s;
+
+  // Errors (9) with zero references.
+  const double nu1 = zeta1_, nu2 = sensed.theta, nu3 = sensed.theta_dot;
+  // Cascade (10), (13), (16).
+  s.zeta1 = zeta1_;
+  s.sigma1 = nu1;
+  s.sigma2 = c.k1 * s.sigma1 + nu2;
+  s.sigma3 = nu3 + c.k1 * nu2 + c.k2 * s.sigma2;
+
+  // RBFN (1) on the selected errors.
+  Eigen::VectorXd z(static_cast<Eigen::Index>(c.rbf_inputs.size()));
+  for (std::size_t i = 0; i < c.rbf_inputs.size(); ++i) {
+    const RbfInput input = c.rbf_inputs[i];
+    z[static_cast<Eigen::Index>(i)] = input == RbfInput::zeta1 ? nu1 : input == RbfInput::theta ? nu2 : nu3;
+  }
+  const Eigen::VectorXd h = network_.activations(z);
+  s.f_hat = p_hat_.dot(h);
+  s.g_hat = t_hat_.dot(h);
+  s.eta_hat = eta_hat_;
+  s.P_norm = p_hat_.norm();
+  s.T_norm = t_hat_.norm();
+  s.u_r = robust_term(s.sigma3);
+
+  // Control (29) with the divisor clamp max(g_hat, ghat_min).
+  if (c.ghat_clamp) {
+    s.clamp_active = s.g_hat < c.ghat_min ? 1.0 : 0.0;
+    s.divisor = std::max(s.g_hat, c.ghat_min);
+  } else {
+    s.divisor = s.g_hat;
+    if (!(s.divisor > 0.0)) {
+      fault(sensed, "g_hat = " + number(s.g_hat) +
+                        " <= 0 with controller.ghat_clamp off: (29) would divide by an estimate of g "
+                        "with the wrong sign (g > 0), and the loop diverges. This is the paper's "
+                        "erratum; enable controller.ghat_clamp and controller.ghat_projection");
+    }
+  }
+  s.u = (-s.f_hat - c.k3 * s.sigma3 - (c.k1 + c.k2) * nu3 - c.k1 * c.k2 * nu2 - s.u_r) / s.divisor;
+  if (!std::isfinite(s.u)) {
+    fault(sensed, "control (29) is not finite (u = " + number(s.u) + ", f_hat = " + number(s.f_hat) +
+                      ", divisor = " + number(s.divisor) + ", sigma3 = " + number(s.sigma3) + ")");
+  }
+  s.force = -s.u;  // the paper's u is -F (controller.md, sign convention)
+
+  // Adaptive laws (23), forward Euler at the control period.
+  p_hat_ += (c.dt * c.r1 * s.sigma3) * h;
+  Eigen::VectorXd delta_t_hat = (c.dt * c.r2 * s.sigma3 * s.u) * h;
+  if (c.ghat_projection) {
+    // Discrete projection: never let this update take g_hat (at the current z) below ghat_min.
+    const double delta_g_hat = delta_t_hat.dot(h);
+    if (delta_g_hat < 0.0 && s.g_hat + delta_g_hat < c.ghat_min) {
+      delta_t_hat *= std::max(0.0, s.g_hat - c.ghat_min) / -delta_g_hat;
+      s.projection_active = 1.0;
+    }
+  }
+  t_hat_ += delta_t_hat;
+  eta_hat_ += c.dt * eta_hat_rate(s.sigma3);
+  zeta1_ += c.dt * nu2;  // zeta1 = integral of theta, the controller's own virtual state
+
+  last_ = s;
+  return s.force;
+}
+
+const std::vector<std::string>& PctRbfnController::channel_names() const {
+  static const std::vector<std::string> names = {
+      "zeta1", "sigma1", "sigma2", "sigma3", "f_hat", "g_hat", "divisor", "u_r", "eta_hat", "u",
+      "force", "clamp_active", "projection_active", "P_norm", "T_norm"};
+  return names;
+}
+
+std::vector<double> PctRbfnController::channel_values() const {
+  const PctRbfnSignals& s = last_;
+  return {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r, s.eta_hat, s.u,
+          s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm};
+}
+
+}  // namespace cartpole

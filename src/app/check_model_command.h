@@ -1,0 +1,21 @@
+// `cartpole check-model FILE [--cart-joint NAME] [--pole-joint NAME]`: loads a URDF through the
+// same loader the simulator uses and prints what the plants will see, so a model can be audited
+// before it is simulated.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <ostream>
+
+#include "src/model/model_description.h"
+
+namespace cartpole {
+
+// Registers the check-model subcommand; its callback throws cartpole::Error on a bad model.
+void add_check_model_command(CLI::App& app);
+
+// The audit text: links (mass, COM, inertia in the link frame, principal moments), joints
+// (type, parent/child, origin, axis, limits), the cart/pole assignment, the world-frame reduction
+// and the sign-convention check.
+void print_model_audit(const ModelDescription& model, std::ostream& out);
+
+}  // namespace cartpole

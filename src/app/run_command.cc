@@ -1,0 +1,72 @@
+#include "src/app/run_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "src/run/scenario_run.h"
+
+namespace cartpole {
+namespace {
+
+std::atomic<bool> g_interrupted{false};  // set by SIGINT; polled by the simulator each step
+
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+void print_summary(const ScenarioRun& run, const std::string& out) {
+  const BalanceMetrics& m = run.metrics;
+  std::printf("scenario   %s (%s, %s)\n", run.scenario.name.c_str(), run.plant_label.c_str(),
+              run.scenario.controller_type.c_str());
+  std::printf("status     %s at t = %.3f s%s%s\n", to_string(run.result.status).c_str(), run.result.t_end,
+              run.result.message.empty() ? "" : ": ", run.result.message.c_str());
+  std::printf("theta      peak %.4g rad, undershoot %.4g rad, rms %.4g rad, iae %.4g rad*s\n",
+              m.theta_peak_abs, m.theta_undershoot, m.theta_rms, m.theta_iae);
+  std::printf("force      max %.4g N, integral F^2 %.4g N^2*s\n", m.force_max_abs, m.force_sq_integral);
+  std::printf("cart       x(end) %.4g m, x_dot(end) %.4g m/s\n", m.cart_x_final, m.cart_x_dot_final);
+  std::printf("speed      %.3g s simulated in %.3g s (%.0fx real time)\n", run.result.t_end, run.wall_time,
+              run.wall_time > 0 ? run.result.t_end / run.wall_time : 0.0);
+  std::printf("outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", out.c_str());
+}
+
+void execute(const RunOptions& options) {
+  Scenario scenario = load_scenario(options.scenario, options.overrides);
+  const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
+  std::function<void(double)> progress;
+  if (show_progress) {
+    progress = [](double fraction) { std::fprintf(stderr, "\r  running... %3.0f%%", 100.0 * fraction); };
+  }
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, on_sigint);
+  ScenarioRun run = run_scenario(std::move(scenario), &g_interrupted, progress);
+  std::signal(SIGINT, previous);
+  if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
+  write_run_outputs(run, options.out);
+  if (!options.quiet) print_summary(run, options.out);
+  if (run.result.status != RunStatus::completed) throw CLI::RuntimeError(3);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its outputs to a directory");
+  run->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
+  run->add_option("--out,-o", options->out, "Output directory (created if missing)")->required();
+  run->add_option("--set", options->overrides, "Override a scenario value: key.path=value (repeatable)");
+  run->add_flag("--quiet,-q", options->quiet, "No progress line and no summary");
+  run->callback([options] { execute(*options); });
+}
+
+}  // namespace cartpole

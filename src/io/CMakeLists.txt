@@ -1,0 +1,14 @@
+# The git revision is read at configure time; "unknown" outside a git checkout.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+  OUTPUT_VARIABLE CARTPOLE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CARTPOLE_GIT_REVISION)
+  set(CARTPOLE_GIT_REVISION "unknown")
+endif()
+configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/generated/src/io/build_info.h @ONLY)
+
+add_library(cartpole_io atomic_file.cc run_report.cc telemetry_csv.cc)
+add_library(cartpole::io ALIAS cartpole_io)
+target_include_directories(cartpole_io PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(cartpole_io
+  PUBLIC cartpole::metrics nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::BULLET cartpole_warnings)

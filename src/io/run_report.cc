@@ -1,0 +1,88 @@
+#include "src/io/run_report.h"
+
+#include <LinearMath/btScalar.h>
+
+#include <fstream>
+#include <string>
+
+#include "src/io/build_info.h"
+
+namespace cartpole {
+namespace {
+
+nlohmann::ordered_json optional_number(const std::optional<double>& value) {
+  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
+
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+nlohmann::ordered_json metrics_json(const RunResult& result, const BalanceMetrics& m) {
+  nlohmann::ordered_json j;
+  j["status"] = to_string(result.status);
+  j["t_end"] = result.t_end;
+  if (!result.message.empty()) j["message"] = result.message;
+  nlohmann::ordered_json& metrics = j["metrics"];
+  metrics["theta_peak_abs"] = m.theta_peak_abs;
+  metrics["theta_undershoot"] = m.theta_undershoot;
+  metrics["theta_rms"] = m.theta_rms;
+  metrics["theta_iae"] = m.theta_iae;
+  metrics["theta_ise"] = m.theta_ise;
+  metrics["theta_itae"] = m.theta_itae;
+  metrics["settling_time"] = optional_number(m.settling_time);
+  metrics["settling_band"] = m.settling_band;
+  metrics["force_max_abs"] = m.force_max_abs;
+  metrics["force_sq_integral"] = m.force_sq_integral;
+  metrics["saturation_time"] = m.saturation_time;
+  metrics["cart_x_final"] = m.cart_x_final;
+  metrics["cart_x_dot_final"] = m.cart_x_dot_final;
+  metrics["cart_x_max_abs"] = m.cart_x_max_abs;
+  nlohmann::ordered_json windows = nlohmann::ordered_json::array();
+  for (const WindowMetrics& w : m.windows) {
+    windows.push_back({{"disturbance", w.disturbance},
+                       {"start", w.start},
+                       {"end", w.end},
+                       {"theta_peak_abs", w.theta_peak_abs},
+                       {"recovery_time", optional_number(w.recovery_time)}});
+  }
+  metrics["windows"] = windows;
+  nlohmann::ordered_json controller = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : m.controller_final) controller[name] = value;
+  j["controller"] = controller;
+  return j;
+}
+
+nlohmann::ordered_json provenance_json(const Provenance& p) {
+  nlohmann::ordered_json j;
+  j["project"] = "cartpole";
+  j["version"] = kProjectVersion;
+  j["git_revision"] = kGitRevision;
+  j["bullet_version"] = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
+  j["bullet_precision"] = sizeof(btScalar) == sizeof(double) ? "double" : "single";
+  j["compiler"] = kCompiler;
+  j["build_type"] = kBuildType;
+  j["cpu"] = cpu_model();
+  j["scenario"] = p.scenario_name;
+  j["scenario_file"] = p.scenario_file;
+  j["plant"] = p.plant;
+  j["seed"] = p.seed;
+  j["sim_time"] = p.sim_time;
+  j["wall_time"] = p.wall_time;
+  j["real_time_factor"] = p.wall_time > 0.0 ? p.sim_time / p.wall_time : 0.0;
+  return j;
+}
+
+std::string json_text(const nlohmann::ordered_json& document) { return document.dump(2) + "\n"; }
+
+}  // namespace cartpole

@@ -1,0 +1,480 @@
+#include "src/plant/bullet_plant.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btEmptyShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "src/core/error.h"
+#include "src/model/cart_pole_geometry.h"
+#include "src/plant/bullet_conversions.h"
+#include "src/plant/featherstone_layout.h"
+
+namespace cartpole {
+
+using bullet::to_bullet;
+using bullet::to_eigen;
+
+namespace {
+
+constexpr int kCartLink = 0;  // multibody link indices
+constexpr int kPoleLink = 1;
+constexpr int kNumLinks = 2;
+
+// Every engine value that changes the physics, in one place. engine_rows() below lists each with
+// Bullet's default, the value used, how it reads back from the live objects, and why.
+namespace setting {
+constexpr double kLinearDamping = 0.0;             // Bullet: 0.04
+constexpr double kAngularDamping = 0.0;            // Bullet: 0.04
+constexpr double kMaxCoordinateVelocity = 1e4;     // m/s or rad/s; Bullet: 100
+constexpr bool kCanSleep = false;
+constexpr bool kHasSelfCollision = false;          // Bullet: true
+constexpr bool kUseGyroTerm = true;                // Bullet: true (kept; it is rigid-body physics)
+constexpr int kColliderActivationState = DISABLE_DEACTIVATION;  // Bullet: ACTIVE_TAG
+constexpr int kColliderFilterGroup = btBroadphaseProxy::DefaultFilter;
+constexpr int kColliderFilterMask = 0;             // Bullet: AllFilter; 0 = never paired, no contacts
+constexpr int kMaxSubSteps = 0;                    // stepSimulation(dt, 0): exactly one step of dt
+constexpr double kLimitMaxImpulse = 1e6;           // N·s or N·m·s per step; Bullet: 100
+}  // namespace setting
+
+std::string format(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+std::string format(bool value) { return value ? "true" : "false"; }
+std::string format(const btVector3& v) {
+  return format(v.x()) + " " + format(v.y()) + " " + format(v.z());
+}
+std::string format_activation_state(int state) {
+  switch (state) {
+    case ACTIVE_TAG: return "ACTIVE_TAG";
+    case ISLAND_SLEEPING: return "ISLAND_SLEEPING";
+    case WANTS_DEACTIVATION: return "WANTS_DEACTIVATION";
+    case DISABLE_DEACTIVATION: return "DISABLE_DEACTIVATION";
+    case DISABLE_SIMULATION: return "DISABLE_SIMULATION";
+    default: return std::to_string(state);
+  }
+}
+
+}  // namespace
+
+void validate(const BulletPlantConfig& config) {
+  if (!std::isfinite(config.dt) || config.dt < 1e-9 || config.dt > 1.0) {
+    throw Error("BulletPlantConfig.dt: expected a finite physics step in [1e-9, 1] s, got " +
+                format(config.dt));
+  }
+  if (!config.gravity_W.allFinite()) {
+    throw Error("BulletPlantConfig.gravity_W: expected finite m/s² components, got " +
+                format(to_bullet(config.gravity_W)));
+  }
+  if (config.integrator != BulletIntegrator::semi_implicit && config.integrator != BulletIntegrator::rk4) {
+    throw Error("BulletPlantConfig.integrator: expected semi_implicit or rk4, got value " +
+                std::to_string(static_cast<int>(config.integrator)));
+  }
+}
+
+std::string to_string(BulletIntegrator integrator) {
+  return integrator == BulletIntegrator::rk4 ? "rk4" : "semi_implicit";
+}
+
+struct BulletPlant::Impl {
+  Impl(const ModelDescription& model_description, const BulletPlantConfig& plant_config);
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  void build_multibody();
+  void apply_engine_settings();
+  struct SettingRow {
+    EngineSetting setting;
+    std::string in_effect;  // read back from the Bullet objects
+  };
+  std::vector<SettingRow> engine_rows() const;
+
+  void write_state(const JointState& q);
+  JointState read_state() const;
+  // -1 for links of the fixed base, throws for an index that is not a link of the model.
+  int multibody_link(int model_link, const char* what) const;
+  Eigen::Isometry3d X_W_link(int multibody_link) const;  // URDF link frame in world
+  void apply_input(const PlantInput& input);
+  void apply_gravity();  // as btMultiBodyDynamicsWorld does inside stepSimulation
+  Eigen::Vector2d articulated_body_accelerations();
+  void update_collider_transforms();
+
+  const ModelDescription& model;
+  BulletPlantConfig config;
+  FeatherstoneLayout layout;
+  std::array<Eigen::Isometry3d, kNumLinks> X_LB;  // Bullet body frame in the URDF link frame
+  std::array<Eigen::Vector3d, kNumLinks> com0_W;  // link COMs at x = theta = 0 (potential zero)
+
+  // Declaration order = reverse destruction order: the world goes before what it points to.
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_configuration;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btEmptyShape> collider_shape;
+  std::unique_ptr<btMultiBody> multibody;
+  std::array<std::unique_ptr<btMultiBodyLinkCollider>, kNumLinks> colliders;
+  std::unique_ptr<btMultiBodyJointLimitConstraint> track_limit;  // null for an unbounded rail
+  std::unique_ptr<btMultiBodyJointLimitConstraint> pole_limit;   // null for a continuous joint
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  btAlignedObjectArray<btQuaternion> scratch_world_to_local;
+  btAlignedObjectArray<btVector3> scratch_local_origin;
+
+  double time = 0.0;
+  int last_substeps = -1;  // what the last stepSimulation call returned; -1 before the first
+};
+
+BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletPlantConfig& plant_config)
+    : model(model_description), config(plant_config) {
+  validate(config);
+  layout = featherstone_layout(model);
+  X_LB = {layout.cart.X_LB, layout.pole.X_LB};
+  build_multibody();
+  apply_engine_settings();
+  for (int link = 0; link < kNumLinks; ++link) {
+    com0_W[static_cast<size_t>(link)] = to_eigen(multibody->localPosToWorld(link, btVector3(0, 0, 0)));
+  }
+}
+
+BulletPlant::Impl::~Impl() {
+  if (track_limit) world->removeMultiBodyConstraint(track_limit.get());
+  if (pole_limit) world->removeMultiBodyConstraint(pole_limit.get());
+  for (auto& collider : colliders) world->removeCollisionObject(collider.get());
+  world->removeMultiBody(multibody.get());
+}
+
+void BulletPlant::Impl::build_multibody() {
+  collision_configuration = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher = std::make_unique<btCollisionDispatcher>(collision_configuration.get());
+  broadphase = std::make_unique<btDbvtBroadphase>();
+  solver = std::make_unique<btMultiBodyConstraintSolver>();
+  world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
+                                                     collision_configuration.get());
+
+  // Fixed base: the model's base link, whose frame is the world frame. Its mass plays no role.
+  multibody = std::make_unique<btMultiBody>(kNumLinks, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true,
+                                            setting::kCanSleep);
+  multibody->setBasePos(btVector3(0, 0, 0));
+  multibody->setWorldToBaseRot(btQuaternion::getIdentity());
+  const FeatherstoneLink& cart = layout.cart;
+  multibody->setupPrismatic(kCartLink, cart.mass, to_bullet(cart.principal_inertia), /*parent=*/-1,
+                            to_bullet(cart.rot_parent_to_this), to_bullet(cart.joint_axis_B),
+                            to_bullet(cart.parent_com_to_pivot), to_bullet(cart.pivot_to_com_B),
+                            /*disableParentCollision=*/true);
+  const FeatherstoneLink& pole = layout.pole;
+  multibody->setupRevolute(kPoleLink, pole.mass, to_bullet(pole.principal_inertia), kCartLink,
+                           to_bullet(pole.rot_parent_to_this), to_bullet(pole.joint_axis_B),
+                           to_bullet(pole.parent_com_to_pivot), to_bullet(pole.pivot_to_com_B),
+                           /*disableParentCollision=*/true);
+  multibody->finalizeMultiDof();
+  world->addMultiBody(multibody.get());
+
+  // Bullet solves a multibody constraint only on links that have colliders (it finds the
+  // constraint's simulation island through them); the colliders have no shape and a filter mask
+  // that never pairs them, so they cannot generate contacts.
+  collider_shape = std::make_unique<btEmptyShape>();
+  for (int link = 0; link < kNumLinks; ++link) {
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), link);
+    collider->setCollisionShape(collider_shape.get());
+    world->addCollisionObject(collider.get(), setting::kColliderFilterGroup, setting::kColliderFilterMask);
+    multibody->getLink(link).m_collider = collider.get();
+    colliders[static_cast<size_t>(link)] = std::move(collider);
+  }
+  update_collider_transforms();
+
+  if (layout.track_limits) {
+    track_limit = std::make_unique<btMultiBodyJointLimitConstraint>(
+        multibody.get(), kCartLink, layout.track_limits->lower, layout.track_limits->upper);
+    world->addMultiBodyConstraint(track_limit.get());
+  }
+  if (layout.pole_limits) {
+    pole_limit = std::make_unique<btMultiBodyJointLimitConstraint>(
+        multibody.get(), kPoleLink, layout.pole_limits->lower, layout.pole_limits->upper);
+    world->addMultiBodyConstraint(pole_limit.get());
+  }
+}
+
+void BulletPlant::Impl::apply_engine_settings() {
+  multibody->setLinearDamping(setting::kLinearDamping);
+  multibody->setAngularDamping(setting::kAngularDamping);
+  multibody->setMaxCoordinateVelocity(setting::kMaxCoordinateVelocity);
+  multibody->setCanSleep(setting::kCanSleep);
+  multibody->setHasSelfCollision(setting::kHasSelfCollision);
+  multibody->setUseGyroTerm(setting::kUseGyroTerm);
+  multibody->useRK4Integration(config.integrator == BulletIntegrator::rk4);
+  for (auto& collider : colliders) collider->forceActivationState(setting::kColliderActivationState);
+  if (track_limit) track_limit->setMaxAppliedImpulse(setting::kLimitMaxImpulse);
+  if (pole_limit) pole_limit->setMaxAppliedImpulse(setting::kLimitMaxImpulse);
+  world->setGravity(to_bullet(config.gravity_W));
+  // stepSimulation(dt, 0) sets this every step; set it now too, so it reads back before a step.
+  world->getSolverInfo().m_timeStep = config.dt;
+}
+
+std::vector<BulletPlant::Impl::SettingRow> BulletPlant::Impl::engine_rows() const {
+  std::string activation, filter_mask;
+  for (const auto& collider : colliders) {
+    const std::string state = format_activation_state(collider->getActivationState());
+    const std::string mask = std::to_string(collider->getBroadphaseHandle()->m_collisionFilterMask);
+    if (activation.empty() || activation == state) activation = state; else activation += " " + state;
+    if (filter_mask.empty() || filter_mask == mask) filter_mask = mask; else filter_mask += " " + mask;
+  }
+  const std::string no_limit = "none (unbounded)";
+  auto bounds = [&](const std::optional<JointRange>& range) {
+    return range ? format(range->lower) + " " + format(range->upper) : no_limit;
+  };
+  auto bounds_in_effect = [&](const std::unique_ptr<btMultiBodyJointLimitConstraint>& limit) {
+    return limit ? format(limit->getLowerBound()) + " " + format(limit->getUpperBound()) : no_limit;
+  };
+  auto impulse = [&](const std::optional<JointRange>& range) {
+    return range ? format(setting::kLimitMaxImpulse) : no_limit;
+  };
+  auto impulse_in_effect = [&](const std::unique_ptr<btMultiBodyJointLimitConstraint>& limit) {
+    return limit ? format(limit->getMaxAppliedImpulse()) : no_limit;
+  };
+  const btMultiBody& mb = *multibody;
+  return {
+      {{"multibody.linear_damping", "0.04", format(setting::kLinearDamping),
+        "Bullet adds -m*k*(1+|v|)*v to every link (91 % of a 5 s free swing's energy); the model has none"},
+       format(mb.getLinearDamping())},
+      {{"multibody.angular_damping", "0.04", format(setting::kAngularDamping),
+        "the same damping on angular velocity"},
+       format(mb.getAngularDamping())},
+      {{"multibody.max_coordinate_velocity", "100", format(setting::kMaxCoordinateVelocity),
+        "every joint velocity is clamped to it (m/s, rad/s); the scenarios reach 52 m/s"},
+       format(mb.getMaxCoordinateVelocity())},
+      {{"multibody.can_sleep", "constructor argument (Bullet's examples pass true)",
+        format(setting::kCanSleep), "a resting pole must not freeze while a force may still act"},
+       format(mb.getCanSleep())},
+      {{"multibody.has_self_collision", "true", format(setting::kHasSelfCollision),
+        "rail, cart and pole overlap by design and must never collide"},
+       format(mb.hasSelfCollision())},
+      {{"multibody.use_gyro_term", "true", format(setting::kUseGyroTerm),
+        "omega x I omega is part of the rigid-body equations: kept, stated explicitly"},
+       format(mb.getUseGyroTerm())},
+      {{"multibody.use_rk4_integration", "false", format(config.integrator == BulletIntegrator::rk4),
+        "BulletPlantConfig.integrator = " + to_string(config.integrator)},
+       format(mb.isUsingRK4Integration())},
+      {{"collider.activation_state", "ACTIVE_TAG (deactivates after 2 s at rest)",
+        format_activation_state(setting::kColliderActivationState),
+        "a sleeping collider makes Bullet skip the whole multibody"},
+       activation},
+      {{"collider.collision_filter_mask", "-1 (AllFilter)", std::to_string(setting::kColliderFilterMask),
+        "colliders exist only so the track-limit constraint is solved; mask 0: no contacts ever"},
+       filter_mask},
+      {{"world.gravity", "0 -10 0", format(to_bullet(config.gravity_W)), "BulletPlantConfig.gravity_W"},
+       format(world->getGravity())},
+      {{"world.step_size", "1/60 s (stepSimulation(dt) steps in fixed 1/60 s substeps)", format(config.dt),
+        "BulletPlantConfig.dt, via stepSimulation(dt, 0)"},
+       format(world->getSolverInfo().m_timeStep)},
+      {{"world.substeps_per_step", "0 or more (a call doing 0 substeps drops the applied forces)",
+        std::to_string(1), "stepSimulation(dt, 0) integrates exactly one step of dt per call"},
+       last_substeps < 0 ? "not stepped yet" : std::to_string(last_substeps)},
+      {{"track_limit.bounds", "none", bounds(layout.track_limits),
+        "the cart joint's URDF limits when inside +-1e5 m (btMultiBodyJointLimitConstraint)"},
+       bounds_in_effect(track_limit)},
+      {{"track_limit.max_applied_impulse", "100", impulse(layout.track_limits),
+        "the end stop must hold the cart whatever its speed (N*s per step)"},
+       impulse_in_effect(track_limit)},
+      {{"pole_limit.bounds", "none", bounds(layout.pole_limits),
+        "a revolute pole joint's URDF limits (continuous: none)"},
+       bounds_in_effect(pole_limit)},
+      {{"pole_limit.max_applied_impulse", "100", impulse(layout.pole_limits),
+        "the stop must hold the pole whatever its speed (N*m*s per step)"},
+       impulse_in_effect(pole_limit)},
+  };
+}
+
+void BulletPlant::Impl::write_state(const JointState& q) {
+  multibody->setJointPos(kCartLink, q.x);
+  multibody->setJointVel(kCartLink, q.x_dot);
+  multibody->setJointPos(kPoleLink, q.theta);
+  multibody->setJointVel(kPoleLink, q.theta_dot);
+}
+
+JointState BulletPlant::Impl::read_state() const {
+  return JointState{multibody->getJointPos(kCartLink), multibody->getJointVel(kCartLink),
+                    multibody->getJointPos(kPoleLink), multibody->getJointVel(kPoleLink)};
+}
+
+int BulletPlant::Impl::multibody_link(int model_link, const char* what) const {
+  if (model_link == model.cart_link) return kCartLink;
+  if (model_link == model.pole_link) return kPoleLink;
+  if (model_link < 0 || static_cast<size_t>(model_link) >= model.links.size()) {
+    throw Error(std::string(what) + ": link index " + std::to_string(model_link) +
+                " is not a link of model '" + model.name + "' (it has " +
+                std::to_string(model.links.size()) + " links)");
+  }
+  return -1;
+}
+
+Eigen::Isometry3d BulletPlant::Impl::X_W_link(int link) const {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = to_eigen(multibody->localFrameToWorld(link, btMatrix3x3::getIdentity()));
+  X_WB.translation() = to_eigen(multibody->localPosToWorld(link, btVector3(0, 0, 0)));
+  return X_WB * X_LB[static_cast<size_t>(link)].inverse();
+}
+
+void BulletPlant::Impl::apply_input(const PlantInput& input) {
+  multibody->addJointTorque(kCartLink, input.cart_force);  // generalized force on the prismatic joint
+  multibody->addJointTorque(kPoleLink, input.pole_joint_torque);
+  for (const PointForce& point_force : input.point_forces) {
+    const int link = multibody_link(point_force.link, "PlantInput.point_forces");
+    if (link < 0) continue;  // on the fixed base: the world takes it
+    const Eigen::Isometry3d X_WL = X_W_link(link);
+    const Eigen::Vector3d f_W =
+        point_force.force_frame == Frame::world ? point_force.force : X_WL.linear() * point_force.force;
+    const Eigen::Vector3d p_W =
+        point_force.point_frame == Frame::world ? point_force.point : X_WL * point_force.point;
+    // Bullet applies link forces at the COM: move the force there and add its moment.
+    const Eigen::Vector3d com_W = to_eigen(multibody->localPosToWorld(link, btVector3(0, 0, 0)));
+    multibody->addLinkForce(link, to_bullet(f_W));
+    multibody->addLinkTorque(link, to_bullet((p_W - com_W).cross(f_W)));
+  }
+  for (const LinkTorque& link_torque : input.link_torques) {
+    const int link = multibody_link(link_torque.link, "PlantInput.link_torques");
+    if (link < 0) continue;
+    const Eigen::Vector3d t_W =
+        link_torque.frame == Frame::world ? link_torque.torque : X_W_link(link).linear() * link_torque.torque;
+    multibody->addLinkTorque(link, to_bullet(t_W));
+  }
+}
+
+void BulletPlant::Impl::apply_gravity() {
+  for (int link = 0; link < kNumLinks; ++link) {
+    multibody->addLinkForce(link, world->getGravity() * multibody->getLinkMass(link));
+  }
+}
+
+Eigen::Vector2d BulletPlant::Impl::articulated_body_accelerations() {
+  // dt = 0: accelerations only, velocities untouched. The joint accelerations land in
+  // scratch_r[numDofs + 6 + dof], where Bullet's own RK4 (btMultiBodyDynamicsWorld) reads them.
+  multibody->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r, scratch_v, scratch_m,
+                                                                  /*isConstraintPass=*/false,
+                                                                  /*jointFeedbackInWorldSpace=*/false,
+                                                                  /*jointFeedbackInJointFrame=*/false);
+  const int joint_accelerations = multibody->getNumDofs() + 6;
+  return {scratch_r[joint_accelerations + kCartLink], scratch_r[joint_accelerations + kPoleLink]};
+}
+
+void BulletPlant::Impl::update_collider_transforms() {
+  scratch_world_to_local.resize(kNumLinks + 1);
+  scratch_local_origin.resize(kNumLinks + 1);
+  multibody->updateCollisionObjectWorldTransforms(scratch_world_to_local, scratch_local_origin);
+}
+
+BulletPlant::BulletPlant(const ModelDescription& model, const BulletPlantConfig& config)
+    : impl_(std::make_unique<Impl>(model, config)) {}
+
+BulletPlant::~BulletPlant() = default;
+
+std::string BulletPlant::name() const { return "bullet"; }
+double BulletPlant::dt() const { return impl_->config.dt; }
+double BulletPlant::time() const { return impl_->time; }
+
+void BulletPlant::set_state(const JointState& state) {
+  impl_->multibody->clearForcesAndTorques();
+  impl_->multibody->clearConstraintForces();
+  impl_->write_state(state);
+  impl_->update_collider_transforms();
+  impl_->time = 0.0;
+}
+
+JointState BulletPlant::state() const { return impl_->read_state(); }
+
+void BulletPlant::step(const PlantInput& input) {
+  impl_->apply_input(input);  // gravity is added by the world inside stepSimulation
+  impl_->last_substeps = impl_->world->stepSimulation(impl_->config.dt, setting::kMaxSubSteps);
+  impl_->time += impl_->config.dt;
+}
+
+Eigen::Vector2d BulletPlant::accelerations(const JointState& state, const PlantInput& input) {
+  const JointState saved = impl_->read_state();
+  impl_->multibody->clearForcesAndTorques();
+  impl_->write_state(state);
+  impl_->apply_gravity();
+  impl_->apply_input(input);
+  const Eigen::Vector2d acceleration = impl_->articulated_body_accelerations();
+  impl_->multibody->clearForcesAndTorques();
+  impl_->write_state(saved);
+  return acceleration;
+}
+
+Eigen::Matrix2d BulletPlant::mass_matrix(const JointState& state) {
+  // At zero velocity, without gravity or other forces, a unit generalized force on joint j gives
+  // the accelerations M⁻¹ e_j exactly: two articulated-body passes give M⁻¹, then invert.
+  const JointState saved = impl_->read_state();
+  JointState at_rest = state;
+  at_rest.x_dot = 0.0;
+  at_rest.theta_dot = 0.0;
+  impl_->write_state(at_rest);
+  Eigen::Matrix2d inverse_mass;
+  for (int joint = 0; joint < kNumLinks; ++joint) {
+    impl_->multibody->clearForcesAndTorques();
+    impl_->multibody->addJointTorque(joint, 1.0);
+    inverse_mass.col(joint) = impl_->articulated_body_accelerations();
+  }
+  impl_->multibody->clearForcesAndTorques();
+  impl_->write_state(saved);
+  const Eigen::Matrix2d mass = inverse_mass.inverse();
+  return 0.5 * (mass + mass.transpose());
+}
+
+Eigen::Isometry3d BulletPlant::link_pose(int link) const {
+  const int multibody_link = impl_->multibody_link(link, "BulletPlant::link_pose");
+  if (multibody_link >= 0) return impl_->X_W_link(multibody_link);
+  return link_pose_in_world(impl_->model, link, impl_->read_state());
+}
+
+double BulletPlant::total_energy() const {
+  const btMultiBody& mb = *impl_->multibody;
+  std::array<btVector3, kNumLinks + 1> omega, velocity;  // base first, in each body (COM) frame
+  mb.compTreeLinkVelocities(omega.data(), velocity.data());
+  const Eigen::Vector3d gravity = to_eigen(impl_->world->getGravity());
+  double energy = 0.0;
+  for (int link = 0; link < kNumLinks; ++link) {
+    const size_t body = static_cast<size_t>(link) + 1;
+    const Eigen::Vector3d w = to_eigen(omega[body]);
+    const Eigen::Vector3d inertia = to_eigen(mb.getLinkInertia(link));
+    const double mass = mb.getLinkMass(link);
+    const Eigen::Vector3d com = to_eigen(mb.localPosToWorld(link, btVector3(0, 0, 0)));
+    energy += 0.5 * mass * to_eigen(velocity[body]).squaredNorm() + 0.5 * w.dot(inertia.cwiseProduct(w)) -
+              mass * gravity.dot(com - impl_->com0_W[static_cast<size_t>(link)]);
+  }
+  return energy;
+}
+
+std::vector<EngineSetting> BulletPlant::engine_settings() const {
+  std::vector<EngineSetting> settings;
+  for (const auto& row : impl_->engine_rows()) settings.push_back(row.setting);
+  return settings;
+}
+
+std::vector<EngineSetting> BulletPlant::engine_settings_in_effect() const {
+  std::vector<EngineSetting> settings;
+  for (const auto& row : impl_->engine_rows()) {
+    settings.push_back(row.setting);
+    settings.back().value = row.in_effect;
+  }
+  return settings;
+}
+
+bool BulletPlant::has_track_limits() const { return impl_->track_limit != nullptr; }
+bool BulletPlant::has_pole_limits() const { return impl_->pole_limit != nullptr; }
+
+}  // namespace cartpole

@@ -1,0 +1,120 @@
+#include "src/run/scenario_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "src/core/error.h"
+#include "src/io/atomic_file.h"
+#include "src/io/run_report.h"
+#include "src/io/telemetry_csv.h"
+#include "src/model/urdf_loader.h"
+#include "src/plant/analytic_plant.h"
+#include "src/plant/bullet_plant.h"
+#include "src/scenario/controller_factory.h"
+#include "src/scenario/did_you_mean.h"
+
+namespace cartpole {
+namespace {
+
+// A cart joint limit at or beyond this is an unbounded rail (models/cartpole.urdf uses ±1e6 m).
+constexpr double kUnboundedRail = 1e5;
+
+std::vector<Disturbance> resolve_disturbances(const std::vector<DisturbanceSpec>& specs,
+                                              const ModelDescription& model) {
+  std::vector<Disturbance> list;
+  std::vector<std::string> link_names;
+  for (const Link& link : model.links) link_names.push_back(link.name);
+  for (const DisturbanceSpec& spec : specs) {
+    Disturbance d = spec.disturbance;
+    if (!spec.link_name.empty()) {
+      d.link = model.find_link(spec.link_name);
+      if (d.link < 0) {
+        std::string known;
+        for (const std::string& n : link_names) known += (known.empty() ? "" : ", ") + n;
+        throw Error(spec.where + ": link '" + spec.link_name + "' is not in " + model.source_path +
+                    did_you_mean(spec.link_name, link_names) + "; links: " + known);
+      }
+    }
+    list.push_back(d);
+  }
+  return list;
+}
+
+}  // namespace
+
+ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
+                         const std::function<void(double)>& progress) {
+  ScenarioRun run;
+  run.model = load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint});
+  const Eigen::Vector3d gravity_W(0.0, 0.0, -scenario.gravity);
+
+  std::unique_ptr<Plant> plant;
+  if (scenario.engine == PlantEngine::bullet) {
+    BulletPlantConfig config;
+    config.dt = scenario.dt;
+    config.gravity_W = gravity_W;
+    config.integrator = scenario.integrator == Integrator::rk4 ? BulletIntegrator::rk4 : BulletIntegrator::semi_implicit;
+    plant = std::make_unique<BulletPlant>(run.model, config);
+    run.plant_label = "bullet (" + to_string(config.integrator) + ")";
+  } else {
+    AnalyticPlantConfig config;
+    config.dt = scenario.dt;
+    config.gravity_W = gravity_W;
+    plant = std::make_unique<AnalyticPlant>(run.model, config);
+    run.plant_label = "analytic (rk4)";
+  }
+
+  std::unique_ptr<Controller> controller = make_controller(scenario, scenario.resolved["controller"]);
+  Sensors sensors(scenario.sensors, scenario.dt, scenario.seed);
+  Actuator actuator(scenario.actuator);
+  Disturbances disturbances(resolve_disturbances(scenario.disturbances, run.model), run.model, gravity_W);
+  for (const Disturbance& d : disturbances.list()) run.disturbance_labels.push_back(d.label);
+
+  SimulationConfig sim;
+  sim.duration = scenario.duration;
+  sim.control_steps = scenario.control_steps;
+  sim.fall_angle = scenario.fall_angle;
+  sim.track_margin = scenario.track_margin;
+  const Joint& cart_joint = run.model.cart_joint_description();
+  if (cart_joint.limits) {
+    if (std::abs(cart_joint.limits->lower) < kUnboundedRail) sim.track_lower = cart_joint.limits->lower;
+    if (std::abs(cart_joint.limits->upper) < kUnboundedRail) sim.track_upper = cart_joint.limits->upper;
+  }
+
+  Simulator simulator(*plant, sensors, controller.get(), actuator, disturbances, sim);
+  const auto start = std::chrono::steady_clock::now();
+  run.result = simulator.run(scenario.initial_state, interrupt, progress);
+  run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.metrics = compute_balance_metrics(run.result.tape, scenario.metrics.settling_band, run.disturbance_labels);
+  run.scenario = std::move(scenario);
+  return run;
+}
+
+void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw Error(directory + ": cannot create the output directory: " + error.message());
+  const std::filesystem::path dir(directory);
+
+  YAML::Emitter resolved;
+  resolved << run.scenario.resolved;
+  write_file_atomically((dir / "scenario.yaml").string(),
+                        "# Fully resolved scenario of this run (every default written out).\n"
+                        "# Re-run it exactly with: cartpole run scenario.yaml\n" +
+                            std::string(resolved.c_str()) + "\n");
+  write_file_atomically((dir / "telemetry.csv").string(),
+                        telemetry_csv(run.result.tape, run.scenario.outputs.telemetry_decimation));
+  write_file_atomically((dir / "metrics.json").string(), json_text(metrics_json(run.result, run.metrics)));
+  Provenance provenance;
+  provenance.scenario_name = run.scenario.name;
+  provenance.scenario_file = run.scenario.file;
+  provenance.plant = run.plant_label;
+  provenance.seed = run.scenario.seed;
+  provenance.sim_time = run.result.t_end;
+  provenance.wall_time = run.wall_time;
+  write_file_atomically((dir / "run.json").string(), json_text(provenance_json(provenance)));
+}
+
+}  // namespace cartpole

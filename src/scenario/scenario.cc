@@ -1,0 +1,331 @@
+#include "src/scenario/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "src/core/error.h"
+#include "src/core/number_format.h"
+#include "src/scenario/yaml_reader.h"
+
+namespace cartpole {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& controller_types() {
+  static const std::vector<std::string> types = {"pct_rbfn", "lqr", "pd", "none"};
+  return types;
+}
+
+namespace {
+
+// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
+std::vector<std::string> split_key_path(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string current;
+  for (char c : key) {
+    if (c == '.' || c == '[') {
+      if (!current.empty()) parts.push_back(current);
+      current = c == '[' ? "[" : "";
+    } else if (c == ']') {
+      parts.push_back(current + "]");
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) parts.push_back(current);
+  return parts;
+}
+
+// Applies one --set override "key.path=value" to the tree; returns the normalized key path.
+std::string apply_override(YAML::Node root, const std::string& file, const std::string& assignment) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw Error(file + ": --set '" + assignment + "': expected key.path=value");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    value = YAML::Node(text);  // not YAML: take it as a plain string
+  }
+  const std::vector<std::string> parts = split_key_path(key);
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node parent = chain.back();
+    const std::string& part = parts[i];
+    if (part.front() == '[') {
+      const size_t index = std::stoul(part.substr(1, part.size() - 2));
+      if (!parent.IsSequence() || index >= parent.size()) {
+        throw Error(file + ": --set " + key + ": there is no entry " + part + " to set");
+      }
+      chain.push_back(parent[index]);
+    } else {
+      if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap()) {
+        throw Error(file + ": --set " + key + ": '" + part + "' is not inside a mapping");
+      }
+      if (!parent[part].IsDefined() || parent[part].IsNull()) parent[part] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(parent[part]);
+    }
+  }
+  YAML::Node parent = chain.back();
+  const std::string& last = parts.back();
+  if (last.front() == '[') {
+    const size_t index = std::stoul(last.substr(1, last.size() - 2));
+    if (!parent.IsSequence() || index >= parent.size()) {
+      throw Error(file + ": --set " + key + ": there is no entry " + last + " to set");
+    }
+    parent[index] = value;
+  } else {
+    parent[last] = value;
+  }
+  std::string normalized;
+  for (const std::string& part : parts) {
+    normalized += (normalized.empty() || part.front() == '[') ? part : "." + part;
+  }
+  return normalized;
+}
+
+SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular) {
+  SensorChannelConfig c;
+  const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
+  c.noise_std = r.number("noise_std", 0.0, Domain::non_negative, unit);
+  c.bias = r.number("bias", 0.0, Domain::any, unit);
+  if (angular && !velocity && r.has("counts_per_revolution")) {
+    const long long counts = r.integer("counts_per_revolution", std::nullopt, 1);
+    c.resolution = 2.0 * M_PI / static_cast<double>(counts);
+  }
+  c.resolution = r.number("resolution", c.resolution, Domain::non_negative, unit + " per count");
+  c.delay = r.number("delay", 0.0, Domain::non_negative, "s");
+  c.rate_hz = r.number("rate_hz", 0.0, Domain::non_negative, "Hz");
+  if (velocity) {
+    c.source = r.choice("source", {"measured", "finite_difference"}, "measured") == "measured"
+                   ? VelocitySource::measured
+                   : VelocitySource::finite_difference;
+    c.filter_time_constant = r.number("filter_time_constant", 0.0, Domain::non_negative, "s");
+  }
+  r.finish();
+  return c;
+}
+
+Frame read_frame(YamlReader& r, const std::string& key, const std::string& default_frame) {
+  return r.choice(key, {"world", "link"}, default_frame) == "world" ? Frame::world : Frame::link;
+}
+
+Schedule read_schedule(YamlReader& r, double duration) {
+  Schedule s;
+  const int given = (r.has("windows") ? 1 : 0) + (r.has("pulse_train") ? 1 : 0) + (r.has("always") ? 1 : 0);
+  if (given != 1) {
+    r.fail("windows", "expected exactly one schedule: windows: [[start, end], ...], pulse_train: {...} "
+                      "or always: true; got " + std::to_string(given));
+  }
+  if (r.has("always")) {
+    s.always = r.boolean("always", std::nullopt);
+    if (!s.always) r.fail("always", "expected true (omit the disturbance to turn it off), got false");
+    return s;
+  }
+  if (r.has("pulse_train")) {
+    YamlReader p = r.mapping("pulse_train");
+    const double start = p.number("start", 0.0, Domain::non_negative, "s");
+    const double period = p.number("period", std::nullopt, Domain::positive, "s");
+    const double width = p.number("width", std::nullopt, Domain::positive, "s");
+    const long long count = p.integer("count", 0, 0);
+    if (width > period) p.fail("width", "pulse width must not exceed the period");
+    p.finish();
+    return Schedule::pulse_train(start, period, width, static_cast<int>(count), duration);
+  }
+  const YAML::Node windows = r.raw("windows");
+  if (!windows.IsSequence()) r.fail("windows", "expected a list of [start, end] pairs, got " + describe_yaml(windows));
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  for (size_t i = 0; i < windows.size(); ++i) {
+    const YAML::Node w = windows[i];
+    const std::string entry = "windows[" + std::to_string(i) + "]";
+    if (!w.IsSequence() || w.size() != 2) {
+      r.fail(entry, "expected [start, end] in seconds, got " + describe_yaml(w));
+    }
+    Schedule::Window window;
+    try {
+      window.start = w[0].as<double>();
+      window.end = w[1].as<double>();
+    } catch (const YAML::Exception&) {
+      r.fail(entry, "expected [start, end] in seconds, got [" + w[0].Scalar() + ", " + w[1].Scalar() + "]");
+    }
+    if (!(window.start >= 0.0) || !(window.end > window.start) || !std::isfinite(window.end)) {
+      r.fail(entry, "expected 0 <= start < end, got [" + w[0].Scalar() + ", " + w[1].Scalar() + "]");
+    }
+    s.windows.push_back(window);
+    YAML::Node out(YAML::NodeType::Sequence);
+    out.SetStyle(YAML::EmitterStyle::Flow);
+    out.push_back(format_double(window.start));
+    out.push_back(format_double(window.end));
+    resolved.push_back(out);
+  }
+  r.set_resolved("windows", resolved);
+  return s;
+}
+
+DisturbanceSpec read_disturbance(YamlReader r, size_t index, double duration) {
+  DisturbanceSpec spec;
+  Disturbance& d = spec.disturbance;
+  spec.where = r.where("kind");
+  const std::string kind =
+      r.choice("kind", {"pole_torque", "paper_phi", "force_at_point", "cart_force", "impulse"}, std::nullopt);
+  d.label = r.text("label", kind + std::to_string(index));
+  if (kind == "pole_torque") {
+    d.kind = DisturbanceKind::pole_torque;
+    d.magnitude = r.number("torque", std::nullopt, Domain::any, "N*m");
+  } else if (kind == "paper_phi") {
+    d.kind = DisturbanceKind::paper_phi;
+    d.magnitude = r.number("phi", std::nullopt, Domain::any, "rad/s^2");
+  } else if (kind == "cart_force") {
+    d.kind = DisturbanceKind::cart_force;
+    d.magnitude = r.number("force", std::nullopt, Domain::any, "N");
+  } else if (kind == "force_at_point" || kind == "impulse") {
+    const bool impulse = kind == "impulse";
+    d.kind = impulse ? DisturbanceKind::impulse : DisturbanceKind::force_at_point;
+    spec.link_name = r.text("link", std::nullopt);
+    d.point = r.vector3("point", Eigen::Vector3d::Zero(), "m");
+    d.point_frame = read_frame(r, "point_frame", "link");
+    d.vector = r.vector3(impulse ? "impulse" : "force", std::nullopt, impulse ? "N*s" : "N");
+    d.vector_frame = read_frame(r, impulse ? "impulse_frame" : "force_frame", "world");
+    if (impulse) d.impulse_time = r.number("time", std::nullopt, Domain::non_negative, "s");
+  }
+  if (d.kind != DisturbanceKind::impulse) d.schedule = read_schedule(r, duration);
+  r.finish();
+  return spec;
+}
+
+std::string scalar_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  // Sequences become the controller tables' text form: rows ';', entries ','.
+  std::string out;
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      if (i > 0) out += node[i].IsSequence() ? "; " : ", ";
+      out += scalar_text(node[i]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = path;
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open scenario file (does it exist and is it readable?)");
+  std::stringstream contents;
+  contents << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(contents.str());
+  } catch (const YAML::ParserException& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw Error(path + ": expected a mapping of scenario keys at the top, got " + describe_yaml(root));
+  for (const std::string& assignment : overrides) {
+    source->command_line_keys.insert(apply_override(root, path, assignment));
+  }
+
+  Scenario s;
+  s.file = path;
+  s.resolved = YAML::Node(YAML::NodeType::Map);
+  YamlReader r(root, "", source, s.resolved);
+  s.name = r.text("name", fs::path(path).stem().string());
+  s.description = r.text("description", "");
+
+  const std::string model = r.text("model", std::nullopt);
+  const fs::path model_path = fs::path(model).is_absolute() ? fs::path(model) : fs::path(path).parent_path() / model;
+  if (!fs::is_regular_file(model_path)) {
+    r.fail("model", "model file not found: '" + model_path.string() + "' (paths are relative to the scenario file)");
+  }
+  s.model_path = fs::absolute(model_path).lexically_normal().string();
+  s.resolved["model"] = s.model_path;
+  s.cart_joint = r.text("cart_joint", "");
+  s.pole_joint = r.text("pole_joint", "");
+
+  {
+    YamlReader p = r.mapping("plant");
+    s.engine = p.choice("engine", {"bullet", "analytic"}, "bullet") == "bullet" ? PlantEngine::bullet
+                                                                              : PlantEngine::analytic;
+    s.integrator = p.choice("integrator", {"semi_implicit", "rk4"}, "rk4") == "rk4" ? Integrator::rk4
+                                                                                  : Integrator::semi_implicit;
+    s.dt = p.number("dt", 1e-3, Domain::positive, "s");
+    p.finish();
+  }
+  s.gravity = r.number("gravity", 9.8, Domain::non_negative, "m/s^2");
+  {
+    YamlReader q = r.mapping("initial_state");
+    s.initial_state.x = q.number("x", 0.0, Domain::any, "m");
+    s.initial_state.x_dot = q.number("x_dot", 0.0, Domain::any, "m/s");
+    s.initial_state.theta = q.number("theta", 0.0, Domain::any, "rad");
+    s.initial_state.theta_dot = q.number("theta_dot", 0.0, Domain::any, "rad/s");
+    q.finish();
+  }
+  s.duration = r.number("duration", std::nullopt, Domain::positive, "s");
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", std::nullopt, 0));
+
+  {
+    YamlReader c = r.mapping("controller");
+    s.controller_type = c.choice("type", controller_types(), std::nullopt);
+    s.control_rate_hz = c.number("rate_hz", 1000.0, Domain::positive, "Hz");
+    const double steps = 1.0 / (s.control_rate_hz * s.dt);
+    const double rounded = std::round(steps);
+    if (rounded < 1.0 || std::abs(steps - rounded) > 1e-9 * steps) {
+      std::ostringstream msg;
+      msg << "control period 1/rate_hz = " << 1.0 / s.control_rate_hz
+          << " s must be a whole multiple (>= 1) of plant.dt = " << s.dt << " s (got " << steps << " steps)";
+      c.fail("rate_hz", msg.str());
+    }
+    s.control_steps = static_cast<int>(rounded);
+    for (const auto& [key, node] : c.take_remaining()) {
+      if (s.controller_type == "none") c.fail(key, "controller type 'none' takes no parameters");
+      if (node.IsMap()) c.fail(key, "expected a value, got a mapping");
+      s.controller_parameters.push_back({key, scalar_text(node), c.where(key)});
+    }
+    c.finish();
+  }
+  {
+    YamlReader sensors = r.mapping("sensors");
+    s.sensors.x = read_channel(sensors.mapping("x"), false, false);
+    s.sensors.x_dot = read_channel(sensors.mapping("x_dot"), true, false);
+    s.sensors.theta = read_channel(sensors.mapping("theta"), false, true);
+    s.sensors.theta_dot = read_channel(sensors.mapping("theta_dot"), true, true);
+    sensors.finish();
+  }
+  {
+    YamlReader a = r.mapping("actuator");
+    s.actuator.force_limit = a.number("force_limit", std::numeric_limits<double>::infinity(), Domain::positive, "N");
+    s.actuator.rate_limit = a.number("rate_limit", std::numeric_limits<double>::infinity(), Domain::positive, "N/s");
+    a.finish();
+  }
+  {
+    std::vector<YamlReader> entries = r.sequence_of_mappings("disturbances");
+    for (size_t i = 0; i < entries.size(); ++i) s.disturbances.push_back(read_disturbance(entries[i], i, s.duration));
+  }
+  {
+    YamlReader t = r.mapping("termination");
+    s.fall_angle = t.number("fall_angle", 1.5, Domain::positive, "rad");
+    s.track_margin = t.number("track_margin", 5e-3, Domain::non_negative, "m");
+    t.finish();
+  }
+  {
+    YamlReader m = r.mapping("metrics");
+    s.metrics.settling_band = m.number("settling_band", 0.01, Domain::positive, "rad");
+    m.finish();
+  }
+  {
+    YamlReader o = r.mapping("outputs");
+    s.outputs.telemetry_decimation = static_cast<int>(o.integer("telemetry_decimation", 1, 1));
+    o.finish();
+  }
+  r.finish();
+  return s;
+}
+
+}  // namespace cartpole

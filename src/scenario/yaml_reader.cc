@@ -1,0 +1,311 @@
+#include "src/scenario/yaml_reader.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "src/core/error.h"
+#include "src/core/number_format.h"
+#include "src/scenario/did_you_mean.h"
+
+namespace cartpole {
+
+namespace {
+// Absent keys, "key:" with no value and "key: ~" all mean "not given".
+bool absent(const YAML::Node& node) { return !node.IsDefined() || node.IsNull(); }
+// Numbers go into the resolved tree in shortest round-trip form (9.8, not 9.8000000000000007).
+YAML::Node yaml_number(double v) {
+  if (std::isinf(v)) return YAML::Node(v > 0 ? ".inf" : "-.inf");
+  return YAML::Node(format_double(v));
+}
+}  // namespace
+
+std::string describe_yaml(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsMap()) return "a mapping";
+  if (node.IsSequence()) return "a sequence";
+  return "'" + node.Scalar() + "'";
+}
+
+YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source,
+                       YAML::Node resolved)
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      source_(std::move(source)),
+      resolved_(std::move(resolved)),
+      read_keys_(std::make_shared<std::set<std::string>>()),
+      known_keys_(std::make_shared<std::vector<std::string>>()) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    std::ostringstream out;
+    out << source_->file;
+    if (!node_.Mark().is_null()) out << ":" << node_.Mark().line + 1;
+    out << ": " << (path_.empty() ? "scenario" : path_) << ": expected a mapping of keys, got "
+        << describe_yaml(node_);
+    throw Error(out.str());
+  }
+}
+
+std::string YamlReader::full_key(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string YamlReader::where(const std::string& key) const {
+  const std::string full = full_key(key);
+  if (source_->command_line_keys.count(full) != 0) return source_->file + ": --set " + full;
+  std::ostringstream out;
+  out << source_->file;
+  YAML::Node value;
+  if (node_.IsMap()) value = node_[key];
+  const YAML::Mark mark = value.IsDefined() ? value.Mark() : node_.Mark();
+  if (!mark.is_null() && (value.IsDefined() || node_.IsMap())) out << ":" << mark.line + 1;
+  out << ": " << full;
+  return out.str();
+}
+
+void YamlReader::fail(const std::string& key, const std::string& message) const {
+  throw Error(where(key) + ": " + message);
+}
+
+bool YamlReader::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node YamlReader::lookup(const std::string& key) {
+  known_keys_->push_back(key);
+  read_keys_->insert(key);
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  YAML::Node value = node_[key];
+  return absent(value) ? YAML::Node(YAML::NodeType::Undefined) : value;
+}
+
+namespace {
+
+std::string domain_text(Domain domain) {
+  switch (domain) {
+    case Domain::positive: return "a positive number";
+    case Domain::non_negative: return "a non-negative number";
+    case Domain::any: break;
+  }
+  return "a number";
+}
+
+bool in_domain(double v, Domain domain) {
+  if (std::isnan(v)) return false;
+  switch (domain) {
+    case Domain::positive: return v > 0.0;
+    case Domain::non_negative: return v >= 0.0;
+    case Domain::any: break;
+  }
+  return true;
+}
+
+}  // namespace
+
+double YamlReader::number(const std::string& key, std::optional<double> default_value, Domain domain,
+                          const std::string& unit) {
+  const YAML::Node value = lookup(key);
+  const std::string expected = domain_text(domain) + (unit.empty() ? "" : " [" + unit + "]");
+  double v = 0.0;
+  if (!value.IsDefined()) {
+    if (!default_value) fail(key, "required: expected " + expected + ", got nothing");
+    v = *default_value;
+  } else {
+    if (!value.IsScalar()) fail(key, "expected " + expected + ", got " + describe_yaml(value));
+    try {
+      v = value.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected " + expected + ", got " + describe_yaml(value));
+    }
+    if (!in_domain(v, domain)) fail(key, "expected " + expected + ", got " + describe_yaml(value));
+  }
+  resolved_[key] = yaml_number(v);
+  return v;
+}
+
+long long YamlReader::integer(const std::string& key, std::optional<long long> default_value,
+                              long long min_value) {
+  const YAML::Node value = lookup(key);
+  const std::string expected =
+      "an integer" + (min_value == std::numeric_limits<long long>::min()
+                          ? std::string()
+                          : " >= " + std::to_string(min_value));
+  long long v = 0;
+  if (!value.IsDefined()) {
+    if (!default_value) fail(key, "required: expected " + expected + ", got nothing");
+    v = *default_value;
+  } else {
+    try {
+      v = value.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected " + expected + ", got " + describe_yaml(value));
+    }
+    if (v < min_value) fail(key, "expected " + expected + ", got " + describe_yaml(value));
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+bool YamlReader::boolean(const std::string& key, std::optional<bool> default_value) {
+  const YAML::Node value = lookup(key);
+  bool v = false;
+  if (!value.IsDefined()) {
+    if (!default_value) fail(key, "required: expected true or false, got nothing");
+    v = *default_value;
+  } else {
+    try {
+      v = value.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false, got " + describe_yaml(value));
+    }
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+std::string YamlReader::text(const std::string& key, std::optional<std::string> default_value) {
+  const YAML::Node value = lookup(key);
+  std::string v;
+  if (!value.IsDefined()) {
+    if (!default_value) fail(key, "required: expected a string, got nothing");
+    v = *default_value;
+  } else {
+    if (!value.IsScalar()) fail(key, "expected a string, got " + describe_yaml(value));
+    v = value.Scalar();
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+std::string YamlReader::choice(const std::string& key, const std::vector<std::string>& choices,
+                               std::optional<std::string> default_value) {
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : " | ") + c;
+  const YAML::Node value = lookup(key);
+  if (!value.IsDefined() && !default_value) fail(key, "required: expected one of " + list + ", got nothing");
+  if (value.IsDefined() && !value.IsScalar()) {
+    fail(key, "expected one of " + list + ", got " + describe_yaml(value));
+  }
+  const std::string v = value.IsDefined() ? value.Scalar() : *default_value;
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    fail(key, "expected one of " + list + ", got '" + v + "'" + did_you_mean(v, choices));
+  }
+  resolved_[key] = v;
+  return v;
+}
+
+Eigen::Vector3d YamlReader::vector3(const std::string& key, std::optional<Eigen::Vector3d> default_value,
+                                    const std::string& unit) {
+  const YAML::Node value = lookup(key);
+  const std::string expected = "a list of 3 numbers" + (unit.empty() ? "" : " [" + unit + "]");
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  if (!value.IsDefined()) {
+    if (!default_value) fail(key, "required: expected " + expected + ", got nothing");
+    v = *default_value;
+  } else {
+    if (!value.IsSequence() || value.size() != 3) {
+      fail(key, "expected " + expected + ", got " +
+                    (value.IsSequence() ? std::to_string(value.size()) + " entries" : describe_yaml(value)));
+    }
+    for (size_t i = 0; i < 3; ++i) {
+      try {
+        v[static_cast<Eigen::Index>(i)] = value[i].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected " + expected + ", got " + describe_yaml(value[i]) + " at entry " +
+                      std::to_string(i));
+      }
+      if (!std::isfinite(v[static_cast<Eigen::Index>(i)])) {
+        fail(key, "expected finite numbers, got " + describe_yaml(value[i]) + " at entry " + std::to_string(i));
+      }
+    }
+  }
+  YAML::Node out(YAML::NodeType::Sequence);
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  for (int i = 0; i < 3; ++i) out.push_back(yaml_number(v[i]));
+  resolved_[key] = out;
+  return v;
+}
+
+std::vector<double> YamlReader::numbers(const std::string& key,
+                                        std::optional<std::vector<double>> default_value) {
+  const YAML::Node value = lookup(key);
+  std::vector<double> v;
+  if (!value.IsDefined()) {
+    if (!default_value) fail(key, "required: expected a list of numbers, got nothing");
+    v = *default_value;
+  } else {
+    if (!value.IsSequence()) fail(key, "expected a list of numbers, got " + describe_yaml(value));
+    for (size_t i = 0; i < value.size(); ++i) {
+      try {
+        v.push_back(value[i].as<double>());
+      } catch (const YAML::Exception&) {
+        fail(key, "expected a list of numbers, got " + describe_yaml(value[i]) + " at entry " +
+                      std::to_string(i));
+      }
+    }
+  }
+  YAML::Node out(YAML::NodeType::Sequence);
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  for (double d : v) out.push_back(yaml_number(d));
+  resolved_[key] = out;
+  return v;
+}
+
+YamlReader YamlReader::mapping(const std::string& key) {
+  const YAML::Node value = lookup(key);
+  if (!absent(value) && !value.IsMap()) fail(key, "expected a mapping of keys, got " + describe_yaml(value));
+  YAML::Node resolved_child = resolved_[key];
+  if (!resolved_child.IsMap()) resolved_[key] = YAML::Node(YAML::NodeType::Map);
+  return YamlReader(value, full_key(key), source_, resolved_[key]);
+}
+
+std::vector<YamlReader> YamlReader::sequence_of_mappings(const std::string& key) {
+  const YAML::Node value = lookup(key);
+  std::vector<YamlReader> readers;
+  YAML::Node resolved_list(YAML::NodeType::Sequence);
+  resolved_[key] = resolved_list;
+  if (!value.IsDefined()) return readers;
+  if (!value.IsSequence()) fail(key, "expected a list, got " + describe_yaml(value));
+  for (size_t i = 0; i < value.size(); ++i) {
+    YAML::Node entry(YAML::NodeType::Map);
+    resolved_list.push_back(entry);
+    readers.emplace_back(value[i], full_key(key) + "[" + std::to_string(i) + "]", source_,
+                         resolved_list[i]);
+  }
+  return readers;
+}
+
+YAML::Node YamlReader::raw(const std::string& key) { return lookup(key); }
+
+void YamlReader::set_resolved(const std::string& key, const YAML::Node& value) { resolved_[key] = value; }
+
+std::vector<std::pair<std::string, YAML::Node>> YamlReader::take_remaining() {
+  std::vector<std::pair<std::string, YAML::Node>> remaining;
+  if (!node_.IsMap()) return remaining;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (read_keys_->count(key) != 0) continue;
+    read_keys_->insert(key);
+    remaining.emplace_back(key, entry.second);
+  }
+  return remaining;
+}
+
+void YamlReader::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (read_keys_->count(key) != 0) continue;
+    std::ostringstream out;
+    const std::string full = full_key(key);
+    if (source_->command_line_keys.count(full) != 0) {
+      out << source_->file << ": --set " << full;
+    } else {
+      out << source_->file << ":" << entry.first.Mark().line + 1 << ": " << full;
+    }
+    std::string known;
+    for (const std::string& k : *known_keys_) known += (known.empty() ? "" : ", ") + k;
+    out << ": unknown key" << did_you_mean(key, *known_keys_) << "; known keys here: " << known;
+    throw Error(out.str());
+  }
+}
+
+}  // namespace cartpole

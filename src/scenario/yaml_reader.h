@@ -1,0 +1,89 @@
+// Reads one YAML mapping of a scenario field by field. Every read names its key, so an error can
+// say where and what: "scenarios/x.yaml:12: controller.rate_hz: expected a positive number, got
+// 'abc'". Keys that were never read are errors with a "did you mean" hint (finish()). Each value
+// read, defaults included, is copied into a `resolved` tree: that tree is the fully resolved
+// scenario written beside a run's outputs.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace cartpole {
+
+// Where the YAML came from: the file, and the keys that --set replaced on the command line.
+struct YamlSource {
+  std::string file;
+  std::set<std::string> command_line_keys;  // full dotted paths
+};
+
+// Numeric domains a field may require.
+enum class Domain { any, positive, non_negative };
+
+class YamlReader {
+ public:
+  // `node` must be a mapping or undefined/null (read as empty); `path` is its dotted key path
+  // ("" for the root); `resolved` receives the values read.
+  YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source,
+             YAML::Node resolved);
+
+  bool has(const std::string& key) const;
+
+  double number(const std::string& key, std::optional<double> default_value,
+                Domain domain = Domain::any, const std::string& unit = "");
+  long long integer(const std::string& key, std::optional<long long> default_value,
+                    long long min_value = std::numeric_limits<long long>::min());
+  bool boolean(const std::string& key, std::optional<bool> default_value);
+  std::string text(const std::string& key, std::optional<std::string> default_value);
+  // A string that must be one of `choices`.
+  std::string choice(const std::string& key, const std::vector<std::string>& choices,
+                     std::optional<std::string> default_value);
+  Eigen::Vector3d vector3(const std::string& key, std::optional<Eigen::Vector3d> default_value,
+                          const std::string& unit = "");
+  std::vector<double> numbers(const std::string& key, std::optional<std::vector<double>> default_value);
+
+  // A nested mapping (absent: an empty one, so its fields take their defaults).
+  YamlReader mapping(const std::string& key);
+  // A sequence of mappings, one reader each (absent: empty).
+  std::vector<YamlReader> sequence_of_mappings(const std::string& key);
+
+  // The raw node of a key (marked as read; absent: undefined node); record its resolved value
+  // with set_resolved(). For structured values the typed readers do not cover.
+  YAML::Node raw(const std::string& key);
+  void set_resolved(const std::string& key, const YAML::Node& value);
+  // Keys not read so far, in file order, marked as read: for open-ended sections (controller
+  // parameters handed to the controller's own field table).
+  std::vector<std::pair<std::string, YAML::Node>> take_remaining();
+
+  // Throws for every key of this mapping that no read asked for.
+  void finish() const;
+
+  // "file:line: path.key" for messages, or "--set path.key" when it came from the command line.
+  std::string where(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+  const std::string& path() const { return path_; }
+  const YamlSource& source() const { return *source_; }
+
+ private:
+  std::string full_key(const std::string& key) const;
+  YAML::Node lookup(const std::string& key);
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const YamlSource> source_;
+  YAML::Node resolved_;
+  std::shared_ptr<std::set<std::string>> read_keys_;
+  std::shared_ptr<std::vector<std::string>> known_keys_;
+};
+
+// Describes a YAML scalar for messages: "'abc'", "a mapping", "a sequence", "nothing".
+std::string describe_yaml(const YAML::Node& node);
+
+}  // namespace cartpole

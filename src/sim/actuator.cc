@@ -1,0 +1,20 @@
+#include "src/sim/actuator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cartpole {
+
+double Actuator::apply(double commanded, double dt) {
+  double f = commanded;
+  if (std::isfinite(config_.rate_limit)) {
+    const double max_change = config_.rate_limit * dt;
+    f = std::clamp(f, applied_ - max_change, applied_ + max_change);
+  }
+  f = std::clamp(f, -config_.force_limit, config_.force_limit);
+  limiting_ = f != commanded;
+  applied_ = f;
+  return f;
+}
+
+}  // namespace cartpole

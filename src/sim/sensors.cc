@@ -1,0 +1,116 @@
+#include "src/sim/sensors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cartpole {
+namespace {
+
+enum ChannelIndex { kX = 0, kXDot = 1, kTheta = 2, kThetaDot = 3 };
+
+double component(const JointState& s, int index) {
+  switch (index) {
+    case kX: return s.x;
+    case kXDot: return s.x_dot;
+    case kTheta: return s.theta;
+    default: return s.theta_dot;
+  }
+}
+
+}  // namespace
+
+Sensors::Sensors(const SensorsConfig& config, double physics_dt, std::uint64_t seed)
+    : physics_dt_(physics_dt) {
+  const SensorChannelConfig* configs[4] = {&config.x, &config.x_dot, &config.theta, &config.theta_dot};
+  // One generator per channel; seed_seq mixes the scenario seed with the channel index.
+  for (int i = 0; i < 4; ++i) {
+    Channel& c = channels_[i];
+    c.config = *configs[i];
+    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                      static_cast<std::uint32_t>(i)};
+    c.rng.seed(seq);
+    c.delay_steps = static_cast<int>(std::lround(c.config.delay / physics_dt_));
+    max_delay_steps_ = std::max(max_delay_steps_, c.delay_steps);
+  }
+}
+
+double Sensors::effective_delay(int channel) const {
+  return channels_[channel].delay_steps * physics_dt_;
+}
+
+void Sensors::observe(double t, const JointState& true_state) {
+  t_ = t;
+  history_.push_back(true_state);
+  while (static_cast<int>(history_.size()) > max_delay_steps_ + 1) history_.pop_front();
+  // Channels with their own rate sample here, at physics resolution; the rest sample in read().
+  for (int pos : {kX, kTheta}) {
+    const int vel = pos + 1;
+    if (channels_[pos].config.rate_hz > 0.0) sample_position(channels_[pos], pos, t);
+    if (channels_[vel].config.source == VelocitySource::measured) {
+      if (channels_[vel].config.rate_hz > 0.0) sample_position(channels_[vel], vel, t);
+    }
+  }
+}
+
+double Sensors::delayed(int channel_index, int delay_steps) const {
+  const int newest = static_cast<int>(history_.size()) - 1;
+  const int index = std::max(0, newest - delay_steps);  // before enough history: the oldest state
+  return component(history_[static_cast<size_t>(index)], channel_index);
+}
+
+double Sensors::corrupt(Channel& channel, double value) {
+  const SensorChannelConfig& c = channel.config;
+  double v = value + c.bias;
+  if (c.noise_std > 0.0) v += c.noise_std * channel.normal(channel.rng);
+  if (c.resolution > 0.0) v = c.resolution * std::round(v / c.resolution);
+  return v;
+}
+
+void Sensors::sample_position(Channel& channel, int index, double t) {
+  const SensorChannelConfig& c = channel.config;
+  if (c.rate_hz > 0.0 && channel.has_sample && t + 1e-12 < channel.next_sample_time) return;
+  channel.held = corrupt(channel, delayed(index, channel.delay_steps));
+  if (c.rate_hz > 0.0) {
+    // Next sample on the channel's own grid k / rate, never drifting with physics steps.
+    const double period = 1.0 / c.rate_hz;
+    channel.next_sample_time = (std::floor(t / period + 1e-9) + 1.0) * period;
+  }
+  channel.has_sample = true;
+  // A finite-difference velocity channel that depends on this position channel updates now.
+  if (index == kX || index == kTheta) {
+    Channel& velocity = channels_[index + 1];
+    if (velocity.config.source == VelocitySource::finite_difference) {
+      if (channel.has_position_sample && t > channel.last_position_time) {
+        const double raw = (channel.held - channel.last_position_sample) / (t - channel.last_position_time);
+        const double tau = velocity.config.filter_time_constant;
+        const double h = t - channel.last_position_time;
+        const double alpha = tau > 0.0 ? h / (tau + h) : 1.0;  // backward-Euler first-order filter
+        velocity.filtered = velocity.has_sample ? velocity.filtered + alpha * (raw - velocity.filtered) : raw;
+        velocity.held = velocity.filtered;
+        velocity.has_sample = true;
+      }
+      channel.last_position_sample = channel.held;
+      channel.last_position_time = t;
+      channel.has_position_sample = true;
+    }
+  }
+}
+
+SensedState Sensors::read() {
+  for (int pos : {kX, kTheta}) {
+    if (channels_[pos].config.rate_hz <= 0.0) sample_position(channels_[pos], pos, t_);
+    Channel& vel = channels_[pos + 1];
+    if (vel.config.source == VelocitySource::measured && vel.config.rate_hz <= 0.0) {
+      sample_position(vel, pos + 1, t_);
+    }
+  }
+  SensedState s;
+  s.t = t_;
+  s.x = channels_[kX].held;
+  s.x_dot = channels_[kXDot].held;  // finite difference: 0 until two position samples exist
+  s.theta = channels_[kTheta].held;
+  s.theta_dot = channels_[kThetaDot].held;
+  return s;
+}
+
+}  // namespace cartpole

@@ -1,0 +1,136 @@
+#include "src/sim/simulator.h"
+
+#include <cmath>
+
+namespace cartpole {
+
+std::string to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::fell: return "fell";
+    case RunStatus::diverged: return "diverged";
+    case RunStatus::track_limit: return "track_limit";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+Simulator::Simulator(Plant& plant, Sensors& sensors, Controller* controller, Actuator& actuator,
+                     const Disturbances& disturbances, const SimulationConfig& config)
+    : plant_(plant),
+      sensors_(sensors),
+      controller_(controller),
+      actuator_(actuator),
+      disturbances_(disturbances),
+      config_(config) {}
+
+namespace {
+
+bool finite(const JointState& s) {
+  return std::isfinite(s.x) && std::isfinite(s.x_dot) && std::isfinite(s.theta) && std::isfinite(s.theta_dot);
+}
+
+}  // namespace
+
+RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* interrupt,
+                         const std::function<void(double)>& progress) {
+  RunResult result;
+  Tape& tape = result.tape;
+  const double dt = plant_.dt();
+  // Steps are counted, never accumulated, so t_k = k·dt exactly and the end time is exact.
+  const long long total_steps = std::llround(config_.duration / dt);
+  tape.disturbance_columns = disturbances_.column_names();
+  for (const Disturbance& d : disturbances_.list()) tape.disturbance_schedules.push_back(d.schedule);
+  if (controller_ != nullptr) {
+    tape.controller_channels = controller_->channel_names();
+    controller_->reset();
+  }
+  const size_t reserve = static_cast<size_t>(total_steps + 1);
+  tape.t.reserve(reserve);
+  tape.true_state.reserve(reserve);
+  tape.sensed.reserve(reserve);
+  tape.force_command.reserve(reserve);
+  tape.force_applied.reserve(reserve);
+  tape.actuator_limiting.reserve(reserve);
+  tape.disturbance_values.reserve(reserve * tape.disturbance_columns.size());
+  tape.controller_values.reserve(reserve * tape.controller_channels.size());
+
+  plant_.set_state(initial);
+  double command = 0.0;
+  SensedState sensed{};
+  std::vector<double> channels(tape.controller_channels.size(), 0.0);
+  std::vector<double> magnitudes(tape.disturbance_columns.size(), 0.0);
+  PlantInput input;
+  long long next_progress = 0;
+
+  auto record = [&](double t, const JointState& state, double applied) {
+    tape.t.push_back(t);
+    tape.true_state.push_back(state);
+    tape.sensed.push_back(sensed);
+    tape.force_command.push_back(command);
+    tape.force_applied.push_back(applied);
+    tape.actuator_limiting.push_back(actuator_.limiting() ? 1 : 0);
+    tape.disturbance_values.insert(tape.disturbance_values.end(), magnitudes.begin(), magnitudes.end());
+    tape.controller_values.insert(tape.controller_values.end(), channels.begin(), channels.end());
+  };
+  auto end = [&](RunStatus status, double t, std::string message) {
+    result.status = status;
+    result.t_end = t;
+    result.message = std::move(message);
+    return result;
+  };
+
+  for (long long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const JointState state = plant_.state();
+    if (!finite(state)) {
+      record(t, state, actuator_.applied());
+      return end(RunStatus::diverged, t, "the plant state became non-finite");
+    }
+    sensors_.observe(t, state);
+    if (k == total_steps) {
+      record(t, state, actuator_.applied());
+      return end(RunStatus::completed, t, "");
+    }
+    if (std::abs(state.theta) > config_.fall_angle) {
+      record(t, state, actuator_.applied());
+      return end(RunStatus::fell, t, "|theta| exceeded the fall angle");
+    }
+    if (state.x <= config_.track_lower + config_.track_margin ||
+        state.x >= config_.track_upper - config_.track_margin) {
+      record(t, state, actuator_.applied());
+      return end(RunStatus::track_limit, t, "the cart reached the end of its track");
+    }
+    if (interrupt != nullptr && interrupt->load(std::memory_order_relaxed)) {
+      record(t, state, actuator_.applied());
+      return end(RunStatus::interrupted, t, "interrupted");
+    }
+
+    if (k % config_.control_steps == 0) {
+      sensed = sensors_.read();
+      if (controller_ != nullptr) {
+        try {
+          command = controller_->update(sensed);
+        } catch (const ControllerFault& fault) {
+          record(t, state, actuator_.applied());
+          return end(RunStatus::diverged, t, fault.what());
+        }
+        channels = controller_->channel_values();
+      }
+    }
+    input.cart_force = actuator_.apply(command, dt);
+    input.pole_joint_torque = 0.0;
+    input.point_forces.clear();
+    input.link_torques.clear();
+    disturbances_.apply(t, dt, input, magnitudes);
+    record(t, state, input.cart_force);
+    plant_.step(input);
+
+    if (progress && k >= next_progress) {
+      progress(static_cast<double>(k) / static_cast<double>(total_steps));
+      next_progress += std::max<long long>(1, total_steps / 100);
+    }
+  }
+}
+
+}  // namespace cartpole

@@ -1,0 +1,76 @@
+# Checks the controller boundary (controllers/CMakeLists.txt): every #include in the C++ files
+# under SCAN_DIR must be one of
+#   <Eigen/...>, <unsupported/Eigen/...>, a C++ standard library header,
+#   "controllers/...", "src/core/signals.h", "src/core/error.h".
+# Anything else (a plant or Bullet header, a macro include) is reported as file:line and fails.
+# Usage: cmake -DSCAN_DIR=<dir> -P check_include_boundary.cmake
+cmake_minimum_required(VERSION 3.25)
+if(DEFINED SCAN_DIR)
+  get_filename_component(SCAN_DIR "${SCAN_DIR}" ABSOLUTE)
+endif()
+if(NOT DEFINED SCAN_DIR OR NOT IS_DIRECTORY "${SCAN_DIR}")
+  message(FATAL_ERROR "check_include_boundary: SCAN_DIR must name a directory (got '${SCAN_DIR}')")
+endif()
+
+set(standard_headers
+  algorithm any array atomic barrier bit bitset cassert cctype cerrno cfenv cfloat charconv chrono
+  cinttypes climits clocale cmath codecvt compare complex concepts condition_variable coroutine
+  csetjmp csignal cstdarg cstddef cstdint cstdio cstdlib cstring ctime cuchar cwchar cwctype deque
+  exception execution expected filesystem format forward_list fstream functional future
+  initializer_list iomanip ios iosfwd iostream istream iterator latch limits list locale map memory
+  memory_resource mutex new numbers numeric optional ostream queue random ranges ratio regex
+  scoped_allocator semaphore set shared_mutex source_location span sstream stack stdexcept
+  stop_token streambuf string string_view syncstream system_error thread tuple type_traits
+  typeindex typeinfo unordered_map unordered_set utility valarray variant vector version)
+set(allowed_quoted "src/core/signals.h" "src/core/error.h")
+
+file(GLOB_RECURSE sources RELATIVE "${SCAN_DIR}" "${SCAN_DIR}/*.h" "${SCAN_DIR}/*.hh" "${SCAN_DIR}/*.hpp"
+     "${SCAN_DIR}/*.cc" "${SCAN_DIR}/*.cpp" "${SCAN_DIR}/*.cxx" "${SCAN_DIR}/*.inc")
+list(SORT sources)
+set(violations 0)
+set(scanned 0)
+foreach(source IN LISTS sources)
+  math(EXPR scanned "${scanned} + 1")
+  file(STRINGS "${SCAN_DIR}/${source}" lines)
+  set(line_number 0)
+  foreach(line IN LISTS lines)
+    math(EXPR line_number "${line_number} + 1")
+    if(NOT line MATCHES "^[ \t]*#[ \t]*include")
+      continue()
+    endif()
+    set(allowed FALSE)
+    if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*<([^>]+)>")
+      set(header "${CMAKE_MATCH_1}")
+      set(shown "<${header}>")
+      if(header MATCHES "^(unsupported/)?Eigen/[A-Za-z0-9_]+$")
+        set(allowed TRUE)
+      elseif(header IN_LIST standard_headers)
+        set(allowed TRUE)
+      endif()
+    elseif(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\"")
+      set(header "${CMAKE_MATCH_1}")
+      set(shown "\"${header}\"")
+      if(header MATCHES "^controllers/[A-Za-z0-9_/]+\\.h$" AND NOT header MATCHES "\\.\\.")
+        set(allowed TRUE)
+      elseif(header IN_LIST allowed_quoted)
+        set(allowed TRUE)
+      endif()
+    else()
+      string(STRIP "${line}" shown)
+    endif()
+    if(NOT allowed)
+      math(EXPR violations "${violations} + 1")
+      message(STATUS "${source}:${line_number}: forbidden #include ${shown}")
+    endif()
+  endforeach()
+endforeach()
+
+if(scanned EQUAL 0)
+  message(FATAL_ERROR "check_include_boundary: no C++ files under ${SCAN_DIR}")
+endif()
+if(violations GREATER 0)
+  message(FATAL_ERROR "check_include_boundary: ${violations} forbidden #include line(s) in ${SCAN_DIR}; "
+    "the controllers library may include only Eigen, the standard library, controllers/... and "
+    "src/core/signals.h / src/core/error.h (see controllers/CMakeLists.txt)")
+endif()
+message(STATUS "check_include_boundary: ${scanned} files under ${SCAN_DIR}, all includes allowed")
