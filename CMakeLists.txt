@@ -31,6 +31,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 
 add_subdirectory(controllers)
 add_subdirectory(src)
+add_subdirectory(render)
 
 if(CARTPOLE_BUILD_TESTS)
   enable_testing()

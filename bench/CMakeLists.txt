@@ -7,3 +7,9 @@ target_compile_definitions(plant_step_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJE
 add_executable(plant_accuracy_table plant_accuracy_table.cc)
 target_link_libraries(plant_accuracy_table PRIVATE cartpole::plant cartpole_warnings)
 target_compile_definitions(plant_accuracy_table PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Video generation of paper case 2 against piping raw frames into the ffmpeg CLI (MuJoCo's
+# sample/record.cc method), and peak memory of a 60 s video against a 10 s one.
+add_executable(video_bench video_bench.cc)
+target_link_libraries(video_bench PRIVATE cartpole::render cartpole::run cartpole_warnings)
+target_compile_definitions(video_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,6 +19,8 @@ packages=(
   libplplot-dev plplot-driver-cairo
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # scripts/bench_report.sh composes its report with the standard library's json
+  python3-minimal
 )
 
 missing=()

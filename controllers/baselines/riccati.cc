@@ -87,7 +87,13 @@ Eigen::MatrixXd solve_continuous_riccati(const Eigen::MatrixXd& A, const Eigen::
     P = X;
     residual = next;
   }
-  if (!P.allFinite()) throw Error("CARE: the solution is not finite");
+  if (!P.allFinite()) throw Error("CARE: the solution is not finite (is (A, B) stabilizable?)");
+  const Eigen::MatrixXd closed_loop = A - B * (R.inverse() * B.transpose() * P);
+  const double abscissa = Eigen::EigenSolver<Eigen::MatrixXd>(closed_loop).eigenvalues().real().maxCoeff();
+  if (!(abscissa < 0.0)) {
+    throw Error("CARE: the solution does not stabilize A - B K (largest real part " +
+                std::to_string(abscissa) + "; is (A, B) stabilizable?)");
+  }
   return P;
 }
 
@@ -106,7 +112,13 @@ Eigen::MatrixXd solve_discrete_riccati(const Eigen::MatrixXd& A, const Eigen::Ma
     const double change = (H_next - Hk).norm();
     Hk = 0.5 * (H_next + H_next.transpose());
     if (!Hk.allFinite()) break;
-    if (change <= 1e-13 * Hk.norm()) return Hk;
+    if (change <= 1e-13 * Hk.norm()) {
+      const Eigen::MatrixXd K = (R + B.transpose() * Hk * B).inverse() * B.transpose() * Hk * A;
+      const double radius = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * K).eigenvalues().cwiseAbs().maxCoeff();
+      if (radius < 1.0) return Hk;
+      throw Error("DARE: the solution does not stabilize A - B K (spectral radius " + std::to_string(radius) +
+                  "; is (A, B) stabilizable?)");
+    }
   }
   throw Error("DARE: the doubling iteration did not converge (no stabilizing solution: check that "
               "(A, B) is stabilizable and Q, R are valid)");

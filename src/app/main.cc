@@ -3,14 +3,20 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "src/app/check_command.h"
 #include "src/app/check_model_command.h"
+#include "src/app/plot_command.h"
+#include "src/app/render_command.h"
 #include "src/app/run_command.h"
 #include "src/core/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
   app.require_subcommand(1);
+  cartpole::add_check_command(app);
   cartpole::add_check_model_command(app);
+  cartpole::add_plot_command(app);
+  cartpole::add_render_command(app);
   cartpole::add_run_command(app);
   try {
     CLI11_PARSE(app, argc, argv);  // parse errors keep CLI11's exit codes

@@ -9,6 +9,9 @@
 #include <iostream>
 #include <memory>
 
+#include "src/app/check_command.h"
+#include "src/plot/run_plots.h"
+#include "render/run_video.h"
 #include "src/run/scenario_run.h"
 
 namespace cartpole {
@@ -23,6 +26,11 @@ struct RunOptions {
   std::string out;
   std::vector<std::string> overrides;
   bool quiet = false;
+  std::string check_golden;   // --check: check the run against this golden
+  std::string update_golden;  // --update-golden: rewrite this golden from the run
+  bool plots = false;         // --plots: write DIR/plots/
+  bool video = false;         // --video [PATH]: write the run's video (default DIR/video.mp4)
+  std::string video_path;
 };
 
 void print_summary(const ScenarioRun& run, const std::string& out) {
@@ -42,6 +50,8 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
 
 void execute(const RunOptions& options) {
   Scenario scenario = load_scenario(options.scenario, options.overrides);
+  const bool video = options.video || scenario.outputs.video.enabled;
+  if (video) validate_video_settings(scenario.outputs.video);  // fail before simulating
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
   std::function<void(double)> progress;
   if (show_progress) {
@@ -54,6 +64,24 @@ void execute(const RunOptions& options) {
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
   write_run_outputs(run, options.out);
   if (!options.quiet) print_summary(run, options.out);
+  if (options.plots) {
+    const std::vector<std::string> plots =
+        write_run_plots(run.result.tape, run.scenario, (std::filesystem::path(options.out) / "plots").string());
+    if (!options.quiet) std::printf("plots      %zu files in %s/plots\n", plots.size(), options.out.c_str());
+  }
+  if (video) {
+    const std::string path =
+        options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
+    const VideoStatistics stats =
+        write_run_video(run.model, run.scenario, run.result.tape, run.scenario.outputs.video, path);
+    if (!options.quiet) std::printf("video      %s (%ld frames in %.2f s)\n", path.c_str(), stats.frames, stats.total_seconds);
+  }
+  if (!options.update_golden.empty()) update_golden_from_run(options.out, options.update_golden);
+  // With --check the verdict is the golden's (it states the expected status, early ends included).
+  if (!options.check_golden.empty()) {
+    if (!check_run_against_golden(options.out, options.check_golden, "")) throw CLI::RuntimeError(kCheckFailedExitCode);
+    return;
+  }
   if (run.result.status != RunStatus::completed) throw CLI::RuntimeError(3);
 }
 
@@ -66,7 +94,17 @@ void add_run_command(CLI::App& app) {
   run->add_option("--out,-o", options->out, "Output directory (created if missing)")->required();
   run->add_option("--set", options->overrides, "Override a scenario value: key.path=value (repeatable)");
   run->add_flag("--quiet,-q", options->quiet, "No progress line and no summary");
-  run->callback([options] { execute(*options); });
+  run->add_option("--check", options->check_golden, "Check the run against a golden file (exit 2 on a failure)");
+  run->add_option("--update-golden", options->update_golden,
+                  "Rewrite a golden file's expected values from this run (tolerances are kept)");
+  run->add_flag("--plots", options->plots, "Also write the run's figures (PNG, SVG) to DIR/plots");
+  CLI::Option* video = run->add_option("--video", options->video_path,
+                                       "Also write the run's video (outputs.video settings) to PATH, "
+                                       "default DIR/video.mp4")->expected(0, 1);
+  run->callback([options, video] {
+    options->video = video->count() > 0;
+    execute(*options);
+  });
 }
 
 }  // namespace cartpole

@@ -1,5 +1,11 @@
 #include "src/io/telemetry_csv.h"
 
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "src/core/error.h"
 #include "src/core/number_format.h"
 
 namespace cartpole {
@@ -18,8 +24,10 @@ std::string telemetry_csv(const Tape& tape, int decimation) {
     out += ',';
     out += format_double(v);
   };
-  for (size_t k = 0; k < n; k += step) {
-    // Always include the final row so the file ends at the run's end time.
+  std::vector<size_t> rows;
+  for (size_t k = 0; k < n; k += step) rows.push_back(k);
+  if (n > 0 && rows.back() != n - 1) rows.push_back(n - 1);  // always end at the run's end time
+  for (const size_t k : rows) {
     out += format_double(tape.t[k]);
     const JointState& q = tape.true_state[k];
     const SensedState& s = tape.sensed[k];
@@ -30,9 +38,74 @@ std::string telemetry_csv(const Tape& tape, int decimation) {
     for (size_t d = 0; d < tape.disturbance_columns.size(); ++d) add(tape.disturbance(k, d));
     for (size_t c = 0; c < tape.controller_channels.size(); ++c) add(tape.controller(k, c));
     out += '\n';
-    if (k + step >= n && k + 1 != n) k = n - 1 - step;  // jump to the last row next
   }
   return out;
+}
+
+namespace {
+
+constexpr int kFixedColumns = 12;  // t .. actuator_limiting, in the order written above
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+Tape read_telemetry_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open telemetry file");
+  std::string line;
+  if (!std::getline(in, line)) throw Error(path + ":1: empty telemetry file, expected a header row");
+  const std::vector<std::string> header = split_csv_line(line);
+  if (header.size() < kFixedColumns || header[0] != "t [s]" || header[3] != "theta [rad]") {
+    throw Error(path + ":1: not a cartpole telemetry header (expected 't [s],x [m],...', got '" +
+                line.substr(0, 60) + "')");
+  }
+  Tape tape;
+  for (size_t c = kFixedColumns; c < header.size(); ++c) {
+    if (header[c].rfind("dist_", 0) == 0) {
+      tape.disturbance_columns.push_back(header[c]);
+    } else if (header[c].rfind("ctrl_", 0) == 0) {
+      tape.controller_channels.push_back(header[c].substr(5));
+    } else {
+      throw Error(path + ":1: column " + std::to_string(c + 1) + ": unexpected column '" + header[c] + "'");
+    }
+  }
+  std::vector<double> row(header.size());
+  for (size_t line_number = 2; std::getline(in, line); ++line_number) {
+    const std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != header.size()) {
+      throw Error(path + ":" + std::to_string(line_number) + ": expected " + std::to_string(header.size()) +
+                  " columns, got " + std::to_string(cells.size()));
+    }
+    for (size_t c = 0; c < cells.size(); ++c) {
+      char* end = nullptr;
+      row[c] = std::strtod(cells[c].c_str(), &end);
+      if (cells[c].empty() || *end != '\0') {
+        throw Error(path + ":" + std::to_string(line_number) + ": column '" + header[c] +
+                    "': expected a number, got '" + cells[c] + "'");
+      }
+    }
+    tape.t.push_back(row[0]);
+    tape.true_state.push_back({row[1], row[2], row[3], row[4]});
+    tape.sensed.push_back({row[0], row[5], row[6], row[7], row[8]});
+    tape.force_command.push_back(row[9]);
+    tape.force_applied.push_back(row[10]);
+    tape.actuator_limiting.push_back(row[11] != 0.0 ? 1 : 0);
+    const size_t n_dist = tape.disturbance_columns.size();
+    for (size_t d = 0; d < n_dist; ++d) tape.disturbance_values.push_back(row[kFixedColumns + d]);
+    for (size_t c = 0; c < tape.controller_channels.size(); ++c) {
+      tape.controller_values.push_back(row[kFixedColumns + n_dist + c]);
+    }
+  }
+  if (tape.rows() == 0) throw Error(path + ": telemetry file has a header but no rows");
+  return tape;
 }
 
 }  // namespace cartpole

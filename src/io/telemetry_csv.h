@@ -11,4 +11,9 @@ namespace cartpole {
 
 std::string telemetry_csv(const Tape& tape, int decimation);
 
+// Reads a telemetry.csv back into a tape (disturbance schedules are not in the file: they come
+// from the run's scenario.yaml). Throws cartpole::Error naming the file, line and column on a
+// malformed file.
+Tape read_telemetry_csv(const std::string& path);
+
 }  // namespace cartpole

@@ -112,7 +112,7 @@ struct BulletPlant::Impl {
   Eigen::Vector2d articulated_body_accelerations();
   void update_collider_transforms();
 
-  const ModelDescription& model;
+  const ModelDescription model;
   BulletPlantConfig config;
   FeatherstoneLayout layout;
   std::array<Eigen::Isometry3d, kNumLinks> X_LB;  // Bullet body frame in the URDF link frame
@@ -277,6 +277,9 @@ std::vector<BulletPlant::Impl::SettingRow> BulletPlant::Impl::engine_rows() cons
       {{"collider.collision_filter_mask", "-1 (AllFilter)", std::to_string(setting::kColliderFilterMask),
         "colliders exist only so the track-limit constraint is solved; mask 0: no contacts ever"},
        filter_mask},
+      {{"world.contact_manifolds", "one per overlapping collider pair",
+        "0", "the filter mask and has_self_collision = false leave no pair to collide"},
+       std::to_string(dispatcher->getNumManifolds())},
       {{"world.gravity", "0 -10 0", format(to_bullet(config.gravity_W)), "BulletPlantConfig.gravity_W"},
        format(world->getGravity())},
       {{"world.step_size", "1/60 s (stepSimulation(dt) steps in fixed 1/60 s substeps)", format(config.dt),
@@ -469,7 +472,7 @@ std::vector<EngineSetting> BulletPlant::engine_settings_in_effect() const {
   std::vector<EngineSetting> settings;
   for (const auto& row : impl_->engine_rows()) {
     settings.push_back(row.setting);
-    settings.back().value = row.in_effect;
+    settings.back().value_used = row.in_effect;
   }
   return settings;
 }

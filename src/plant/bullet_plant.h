@@ -22,7 +22,7 @@ enum class BulletIntegrator {
 };
 
 struct BulletPlantConfig {
-  double dt = 1e-3;                              // s, physics step, > 0
+  double dt = 1e-3;                              // s, physics step, in [1e-9, 1]
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.8};     // m/s², the paper's g0 = 9.8
   BulletIntegrator integrator = BulletIntegrator::semi_implicit;
 };
@@ -36,13 +36,13 @@ std::string to_string(BulletIntegrator integrator);
 struct EngineSetting {
   std::string name;            // e.g. "multibody.linear_damping"
   std::string bullet_default;  // what Bullet would use if left alone
-  std::string value;           // what this plant uses
+  std::string value_used;      // what this plant uses
   std::string why;
 };
 
 class BulletPlant final : public Plant {
  public:
-  // Keeps a reference to the model (for poses of base links): it must outlive the plant.
+  // Keeps its own copy of the model (for poses of the base links and input link indices).
   // Throws cartpole::Error for an invalid config or a model the multibody cannot represent.
   BulletPlant(const ModelDescription& model, const BulletPlantConfig& config);
   ~BulletPlant() override;
@@ -58,7 +58,8 @@ class BulletPlant final : public Plant {
   // advances by exactly dt with stepSimulation(dt, 0). Forces are held constant in the world
   // frame over the step; link-frame forces are resolved at the start of the step.
   void step(const PlantInput& input) override;
-  // Articulated-body accelerations at a state, the plant's own state left untouched.
+  // Articulated-body accelerations at a state, the plant's own state left untouched. Joint-limit
+  // constraints act only inside step(): these are the unconstrained accelerations.
   Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input) override;
   Eigen::Matrix2d mass_matrix(const JointState& state) override;
   Eigen::Isometry3d link_pose(int link) const override;
@@ -68,7 +69,7 @@ class BulletPlant final : public Plant {
   // Every engine default this plant sets explicitly, with the value it uses and why (printed by
   // `cartpole check-model`).
   std::vector<EngineSetting> engine_settings() const;
-  // The same settings read back from the live Bullet objects (value = what Bullet reports now).
+  // The same settings read back from the live Bullet objects (value_used = what Bullet reports now).
   // "world.step_size" and "world.substeps_per_step" are known only after the first step.
   std::vector<EngineSetting> engine_settings_in_effect() const;
   // True when the rail is finite and a joint-limit constraint holds the cart.

@@ -25,7 +25,10 @@ Config configure(Config config, const std::vector<ConfigField<Config>>& fields,
     if (std::find(names.begin(), names.end(), p.name) == names.end()) {
       std::string known;
       for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw Error(p.where + ": unknown parameter" + did_you_mean(p.name, names) + "; known: " + known);
+      std::vector<std::string> candidates = names;
+      candidates.insert(candidates.end(), {"type", "rate_hz", "preset"});
+      throw Error(p.where + ": unknown parameter" + did_you_mean(p.name, candidates) + "; known: type, rate_hz, " +
+                  known);
     }
     try {
       set_config_field(fields, config, p.name, p.text);

@@ -187,6 +187,7 @@ DisturbanceSpec read_disturbance(YamlReader r, size_t index, double duration) {
     const bool impulse = kind == "impulse";
     d.kind = impulse ? DisturbanceKind::impulse : DisturbanceKind::force_at_point;
     spec.link_name = r.text("link", std::nullopt);
+    spec.where = r.where("link");
     d.point = r.vector3("point", Eigen::Vector3d::Zero(), "m");
     d.point_frame = read_frame(r, "point_frame", "link");
     d.vector = r.vector3(impulse ? "impulse" : "force", std::nullopt, impulse ? "N*s" : "N");
@@ -236,6 +237,9 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   s.file = path;
   s.resolved = YAML::Node(YAML::NodeType::Map);
   YamlReader r(root, "", source, s.resolved);
+  r.require_known_keys({"name", "description", "model", "cart_joint", "pole_joint", "plant", "gravity",
+                        "initial_state", "duration", "seed", "controller", "sensors", "actuator",
+                        "disturbances", "termination", "metrics", "outputs"});
   s.name = r.text("name", fs::path(path).stem().string());
   s.description = r.text("description", "");
 
@@ -322,6 +326,19 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   {
     YamlReader o = r.mapping("outputs");
     s.outputs.telemetry_decimation = static_cast<int>(o.integer("telemetry_decimation", 1, 1));
+    YamlReader v = o.mapping("video");
+    VideoSettings& video = s.outputs.video;
+    video.enabled = v.boolean("enabled", false);
+    video.format = v.choice("format", {"mp4", "png"}, "mp4");
+    video.fps = v.number("fps", 30.0, Domain::positive, "Hz");
+    video.width = static_cast<int>(v.integer("width", 640, 1));
+    video.height = static_cast<int>(v.integer("height", 480, 1));
+    video.camera = v.choice("camera", {"follow", "fixed"}, "follow");
+    video.fov_deg = v.number("fov_deg", 45.0, Domain::positive, "deg");
+    video.distance = v.number("distance", 3.0, Domain::positive, "m");
+    video.crf = static_cast<int>(v.integer("crf", 23, 0));
+    video.preset = v.text("preset", "veryfast");
+    v.finish();
     o.finish();
   }
   r.finish();

@@ -53,8 +53,8 @@ std::string YamlReader::where(const std::string& key) const {
   if (source_->command_line_keys.count(full) != 0) return source_->file + ": --set " + full;
   std::ostringstream out;
   out << source_->file;
-  YAML::Node value;
-  if (node_.IsMap()) value = node_[key];
+  // Copy-construct: assigning a missing key's (invalid) node would throw.
+  const YAML::Node value = node_.IsMap() ? node_[key] : YAML::Node();
   const YAML::Mark mark = value.IsDefined() ? value.Mark() : node_.Mark();
   if (!mark.is_null() && (value.IsDefined() || node_.IsMap())) out << ":" << mark.line + 1;
   out << ": " << full;
@@ -284,9 +284,24 @@ std::vector<std::pair<std::string, YAML::Node>> YamlReader::take_remaining() {
     const std::string key = entry.first.Scalar();
     if (read_keys_->count(key) != 0) continue;
     read_keys_->insert(key);
-    remaining.emplace_back(key, entry.second);
+    if (!absent(entry.second)) remaining.emplace_back(key, entry.second);
   }
   return remaining;
+}
+
+void YamlReader::require_known_keys(const std::vector<std::string>& keys) const {
+  if (!node_.IsMap()) return;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    std::string known;
+    for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
+    const std::string full = full_key(key);
+    const std::string location = source_->command_line_keys.count(full) != 0
+                                     ? source_->file + ": --set " + full
+                                     : source_->file + ":" + std::to_string(entry.first.Mark().line + 1) + ": " + full;
+    throw Error(location + ": unknown key" + did_you_mean(key, keys) + "; known keys here: " + known);
+  }
 }
 
 void YamlReader::finish() const {

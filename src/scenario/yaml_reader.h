@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -60,6 +61,10 @@ class YamlReader {
   // Keys not read so far, in file order, marked as read: for open-ended sections (controller
   // parameters handed to the controller's own field table).
   std::vector<std::pair<std::string, YAML::Node>> take_remaining();
+
+  // Throws for the first key not in `keys` (with a "did you mean"): call it before reading when a
+  // misspelled key would otherwise surface as a missing required one.
+  void require_known_keys(const std::vector<std::string>& keys) const;
 
   // Throws for every key of this mapping that no read asked for.
   void finish() const;

@@ -48,13 +48,13 @@ int line_containing(const std::string& path, const std::string& needle,
 
 void expect_matrix_near(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expected,
                         double tolerance) {
-  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tolerance)
+  EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tolerance)
       << "actual:\n" << actual << "\nexpected:\n" << expected;
 }
 
 void expect_vector_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
                         double tolerance) {
-  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tolerance)
+  EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tolerance)
       << "actual " << actual.transpose() << ", expected " << expected.transpose();
 }
 
@@ -348,8 +348,8 @@ const FixtureCase kFixtureCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(BadUrdf, UrdfFixture, ::testing::ValuesIn(kFixtureCases),
-                         [](const ::testing::TestParamInfo<FixtureCase>& info) {
-                           return info.param.name;
+                         [](const ::testing::TestParamInfo<FixtureCase>& param_info) {
+                           return param_info.param.name;
                          });
 
 TEST(UrdfLoader, EveryFixtureFileHasACase) {

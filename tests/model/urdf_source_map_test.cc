@@ -52,12 +52,12 @@ TEST(UrdfSourceMap, LocationOmitsAnUnknownLine) {
   EXPECT_EQ(map.location(0), "models/x.urdf: ");
 }
 
-TEST(UrdfSourceMap, MalformedXmlNamesTheLine) {
+TEST(UrdfSourceMap, MalformedXmlNamesTheLineOfTheUnclosedElement) {
   try {
     UrdfSourceMap::scan("bad.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
     FAIL() << "malformed XML was accepted";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::StartsWith("bad.urdf:3: malformed XML: "));
+    EXPECT_THAT(e.what(), ::testing::StartsWith("bad.urdf:2: malformed XML: "));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <map>
 #include <random>
+#include <sstream>
 
 #include "src/core/error.h"
 #include "src/model/urdf_loader.h"
@@ -83,8 +84,9 @@ TEST_P(BulletVsAnalytic, AccelerationsAndMassMatrixAgreeAtRandomStates) {
     worst_acceleration = std::max(worst_acceleration, acceleration_error);
     worst_mass = std::max(worst_mass, mass_error);
   }
-  RecordProperty("worst_relative_acceleration_error", std::to_string(worst_acceleration));
-  RecordProperty("worst_relative_mass_matrix_error", std::to_string(worst_mass));
+  std::ostringstream worst;
+  worst << std::scientific << worst_acceleration << " " << worst_mass;
+  RecordProperty("worst_relative_error_acceleration_mass_matrix", worst.str());
 }
 
 TEST_P(BulletVsAnalytic, AccelerationsLeaveThePlantStateAlone) {
@@ -291,7 +293,7 @@ TEST(BulletPlantSigns, ForceOnTheBaseHasNoEffect) {
 
 std::map<std::string, std::string> by_name(const std::vector<EngineSetting>& settings) {
   std::map<std::string, std::string> values;
-  for (const EngineSetting& setting : settings) values[setting.name] = setting.value;
+  for (const EngineSetting& setting : settings) values[setting.name] = setting.value_used;
   return values;
 }
 
@@ -310,7 +312,7 @@ TEST(BulletPlantEngineSettings, EveryValueReadsBackFromBullet) {
       ASSERT_EQ(intended.size(), in_effect.size());
       for (size_t i = 0; i < intended.size(); ++i) {
         EXPECT_EQ(intended[i].name, in_effect[i].name);
-        EXPECT_EQ(in_effect[i].value, intended[i].value) << intended[i].name;
+        EXPECT_EQ(in_effect[i].value_used, intended[i].value_used) << intended[i].name;
         EXPECT_FALSE(intended[i].bullet_default.empty()) << intended[i].name;
         EXPECT_FALSE(intended[i].why.empty()) << intended[i].name;
       }
@@ -325,6 +327,7 @@ TEST(BulletPlantEngineSettings, EveryValueReadsBackFromBullet) {
       EXPECT_EQ(value.at("multibody.has_self_collision"), "false");
       EXPECT_EQ(value.at("multibody.use_rk4_integration"),
                 integrator == BulletIntegrator::rk4 ? "true" : "false");
+      EXPECT_EQ(value.at("world.contact_manifolds"), "0");
       EXPECT_EQ(value.at("world.gravity"), "0 0 -9.8");
       EXPECT_EQ(value.at("world.step_size"), "0.0005");
       EXPECT_EQ(value.at("world.substeps_per_step"), "1");
@@ -444,6 +447,18 @@ TEST(BulletPlantDeterminism, SetStateRestartsTheClockAndTheMotion) {
   EXPECT_EQ(plant.state().theta, after_first.theta);
   EXPECT_EQ(plant.state().x, after_first.x);
   EXPECT_NEAR(plant.time(), 0.5, 1e-12);
+}
+
+TEST(BulletPlantLifetime, KeepsItsOwnCopyOfTheModel) {
+  std::unique_ptr<BulletPlant> plant;
+  {
+    const ModelDescription model = test::variant_model();
+    plant = std::make_unique<BulletPlant>(model, BulletPlantConfig{});
+  }
+  const ModelDescription same = test::variant_model();
+  plant->set_state({0.1, 0, 0.2, 0});
+  plant->step({});
+  EXPECT_TRUE(plant->link_pose(1).isApprox(link_pose_in_world(same, 1, plant->state()), 1e-15));
 }
 
 // ---- Validation -----------------------------------------------------------------------------------

@@ -65,19 +65,8 @@ TEST(Riccati, UnstabilizablePairHasNoSolution) {
   const Eigen::MatrixXd B = Eigen::Vector2d(0.0, 1.0);  // the unstable mode is not actuated
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2);
   const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(1, 1);
+  EXPECT_THROW(solve_continuous_riccati(A, B, Q, R), Error);
   EXPECT_THROW(solve_discrete_riccati(Eigen::Vector2d(1.5, 0.5).asDiagonal(), B, Q, R), Error);
-  // For the CARE the unactuated unstable mode gives no stabilizing P: either no stable subspace
-  // solution is found or the result fails to stabilize; the solver must not return silently.
-  bool rejected = false;
-  try {
-    const Eigen::MatrixXd P = solve_continuous_riccati(A, B, Q, R);
-    const Eigen::MatrixXd K = R.inverse() * B.transpose() * P;
-    rejected = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * K).eigenvalues().real().maxCoeff() >= 0.0 ||
-               continuous_riccati_relative_residual(A, B, Q, R, P) > 1e-9;
-  } catch (const Error&) {
-    rejected = true;
-  }
-  EXPECT_TRUE(rejected);
 }
 
 }  // namespace

@@ -1,0 +1,446 @@
+#include "render/scene_renderer.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "render/gl_program.h"
+#include "render/hud_text.h"
+#include "render/osmesa_context.h"
+#include "render/primitive_meshes.h"
+#include "src/core/error.h"
+#include "src/model/cart_pole_geometry.h"
+
+namespace cartpole {
+namespace {
+
+constexpr const char* lit_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 model;
+uniform mat3 normal_matrix;
+uniform mat4 view_projection;
+out vec3 world_position;
+out vec3 world_normal;
+void main() {
+  vec4 p = model * vec4(position, 1.0);
+  world_position = p.xyz;
+  world_normal = normal_matrix * normal;
+  gl_Position = view_projection * p;
+}
+)";
+
+// Directional + ambient (Lambert) lighting; the ground adds an anti-aliased 1 m grid in world
+// coordinates so motion shows even far from the track marks.
+constexpr const char* lit_fragment_shader = R"(#version 330 core
+in vec3 world_position;
+in vec3 world_normal;
+uniform vec4 color;
+uniform vec3 light_direction;
+uniform int ground_grid;
+out vec4 fragment;
+void main() {
+  vec3 n = normalize(world_normal);
+  float diffuse = abs(dot(n, light_direction));
+  vec3 rgb = color.rgb * (0.38 + 0.62 * diffuse);
+  if (ground_grid == 1) {
+    vec2 w = world_position.xy;
+    vec2 d = abs(fract(w - 0.5) - 0.5) / max(fwidth(w), vec2(1e-4));
+    float line = 1.0 - clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
+    rgb *= 1.0 - 0.22 * line;
+  }
+  fragment = vec4(rgb, color.a);
+}
+)";
+
+const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();  // gravity is along -z of the world
+const Eigen::Vector4d applied_force_color{0.10, 0.70, 0.22, 1.0};
+const Eigen::Vector4d disturbance_color{0.86, 0.08, 0.12, 1.0};
+const Eigen::Vector4d track_color{0.22, 0.22, 0.25, 1.0};
+const Eigen::Vector4d tick_color{0.97, 0.97, 0.97, 1.0};
+const Eigen::Vector4d ground_color{0.58, 0.63, 0.55, 1.0};
+constexpr double track_offset = 0.28;  // m toward the camera from the cart's line
+constexpr double camera_elevation = 10.0 * std::numbers::pi / 180.0;
+
+// The corners of a visual's bounding shape in its link frame (enough for extents).
+std::vector<Eigen::Vector3d> visual_points(const Visual& v) {
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (v.geometry.type) {
+    case Geometry::Type::box: half = v.geometry.box_size / 2.0; break;
+    case Geometry::Type::cylinder:
+      half = Eigen::Vector3d(v.geometry.radius, v.geometry.radius, v.geometry.length / 2.0);
+      break;
+    case Geometry::Type::sphere: half = Eigen::Vector3d::Constant(v.geometry.radius); break;
+    case Geometry::Type::mesh: break;
+  }
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                                 (i & 4) ? half.z() : -half.z());
+    points.push_back(v.origin.isometry() * corner);
+  }
+  return points;
+}
+
+// The frame's axes for things laid along the track: x along the cart direction, y away from
+// the camera, z up.
+Eigen::Matrix3d track_axes(const Eigen::Vector3d& e_W) {
+  const Eigen::Vector3d forward = up_W.cross(e_W).normalized();
+  Eigen::Matrix3d R;
+  R.col(0) = e_W;
+  R.col(1) = forward;
+  R.col(2) = e_W.cross(forward);
+  return R;
+}
+
+Eigen::Affine3d placed(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& size) {
+  Eigen::Affine3d X = Eigen::Affine3d::Identity();
+  X.translate(centre);
+  X.linear() = R * size.asDiagonal();
+  return X;
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturbance> disturbances,
+                             OverlayScales scales, const VideoSettings& settings, std::string scenario_name,
+                             double fixed_camera_x)
+    : model_(model),
+      disturbances_(std::move(disturbances)),
+      scales_(std::move(scales)),
+      settings_(settings),
+      scenario_name_(std::move(scenario_name)),
+      fixed_camera_x_(fixed_camera_x),
+      width_(settings.width),
+      height_(settings.height) {
+  for (const Link& link : model.links) {
+    for (const Visual& visual : link.visuals) {
+      if (visual.geometry.type == Geometry::Type::mesh) {
+        throw Error(model.source_path + ":" + std::to_string(link.source_line) + ": link '" + link.name +
+                    "': mesh visual '" + visual.geometry.mesh_filename +
+                    "' cannot be rendered (mesh files need assimp, which is not a dependency); use box, "
+                    "cylinder or sphere visuals");
+      }
+    }
+  }
+  if (scales_.disturbance_references.size() != disturbances_.size()) {
+    scales_.disturbance_references.assign(disturbances_.size(), 1.0);
+  }
+  const CartPoleGeometry geometry = geometry_from_model(model);
+  e_W_ = geometry.e_W;
+  a_W_ = geometry.a_W;
+
+  // Pole tip: the visual point farthest from the pivot (the pole frame's origin, on the axis).
+  p_P_tip_ = 2.0 * geometry.p_P_com;
+  double farthest = p_P_tip_.norm();
+  for (const Visual& visual : model.pole().visuals) {
+    const Eigen::Vector3d centre = visual.origin.translation;
+    // The far end along the visual's own axis through its centre (rod tip, not a rim corner).
+    const Eigen::Vector3d axis = visual.origin.rotation.col(2);
+    double half = 0.0;
+    switch (visual.geometry.type) {
+      case Geometry::Type::box: half = visual.geometry.box_size.z() / 2.0; break;
+      case Geometry::Type::cylinder: half = visual.geometry.length / 2.0; break;
+      case Geometry::Type::sphere: half = visual.geometry.radius; break;
+      case Geometry::Type::mesh: break;
+    }
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(centre + half * axis), Eigen::Vector3d(centre - half * axis)}) {
+      if (p.norm() > farthest) {
+        farthest = p.norm();
+        p_P_tip_ = p;
+      }
+    }
+  }
+  pole_length_ = std::max(farthest, 0.1);
+
+  // Ground just below the lowest visual at the reference configuration.
+  double lowest = 0.0;
+  bool any = false;
+  const JointState zero;
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    const Eigen::Isometry3d X_WL = link_pose_in_world(model, static_cast<int>(i), zero);
+    for (const Visual& visual : model.links[i].visuals) {
+      for (const Eigen::Vector3d& p : visual_points(visual)) {
+        const double z = (X_WL * p).dot(up_W);
+        lowest = any ? std::min(lowest, z) : z;
+        any = true;
+      }
+    }
+  }
+  ground_z_ = (any ? lowest : -0.2) - 0.01;
+
+  context_ = std::make_unique<OsmesaContext>(width_, height_);
+  lit_program_ = std::make_unique<GlProgram>("lit scene", lit_vertex_shader, lit_fragment_shader);
+  box_ = std::make_unique<GpuMesh>(unit_box_vertices());
+  cylinder_ = std::make_unique<GpuMesh>(unit_cylinder_vertices(32));
+  sphere_ = std::make_unique<GpuMesh>(unit_sphere_vertices(16, 32));
+  cone_ = std::make_unique<GpuMesh>(unit_cone_vertices(24));
+  hud_font_ = std::make_unique<HudText>(CARTPOLE_HUD_FONT, std::max(11, height_ / 30));
+  label_font_ = std::make_unique<HudText>(CARTPOLE_HUD_FONT, std::max(10, height_ / 40));
+}
+
+SceneRenderer::~SceneRenderer() {
+  // GL objects go before the context.
+  label_font_.reset();
+  hud_font_.reset();
+  cone_.reset();
+  sphere_.reset();
+  cylinder_.reset();
+  box_.reset();
+  lit_program_.reset();
+  context_.reset();
+}
+
+const std::uint8_t* SceneRenderer::rgba() const { return context_->rgba(); }
+
+Eigen::Matrix4d SceneRenderer::view_projection(const FrameState& state) const {
+  JointState camera_q;
+  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  const Eigen::Vector3d target = link_pose_in_world(model_, model_.cart_link, camera_q).translation() +
+                                 up_W * (0.4 * pole_length_);
+  const Eigen::Vector3d forward = up_W.cross(e_W_).normalized();  // e_W appears to the right
+  const Eigen::Vector3d eye = target - forward * (settings_.distance * std::cos(camera_elevation)) +
+                              up_W * (settings_.distance * std::sin(camera_elevation));
+  const Eigen::Vector3d f = (target - eye).normalized();
+  const Eigen::Vector3d s = f.cross(up_W).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = s.transpose();
+  view.block<1, 3>(1, 0) = u.transpose();
+  view.block<1, 3>(2, 0) = -f.transpose();
+  view(0, 3) = -s.dot(eye);
+  view(1, 3) = -u.dot(eye);
+  view(2, 3) = f.dot(eye);
+
+  const double aspect = static_cast<double>(width_) / static_cast<double>(height_);
+  const double near = 0.05, far = 400.0;
+  const double cot = 1.0 / std::tan(settings_.fov_deg * std::numbers::pi / 360.0);
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
+  projection(0, 0) = cot / aspect;
+  projection(1, 1) = cot;
+  projection(2, 2) = (far + near) / (near - far);
+  projection(2, 3) = 2.0 * far * near / (near - far);
+  projection(3, 2) = -1.0;
+  return projection * view;
+}
+
+Eigen::Vector2d SceneRenderer::pixel_of(const Eigen::Vector3d& p_W, const FrameState& state) const {
+  const Eigen::Vector4d clip = view_projection(state) * p_W.homogeneous();
+  const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+  return {(ndc.x() + 1.0) / 2.0 * width_, (1.0 - ndc.y()) / 2.0 * height_};
+}
+
+Eigen::Vector4d SceneRenderer::hud_rectangle() const {
+  const double line = hud_font_->line_height();
+  const double rows = 5.0 + static_cast<double>(disturbances_.size());
+  return {10.0, 10.0, hud_font_->text_width("theta = -0.00000 rad  ") + 20.0, rows * line + 14.0};
+}
+
+void SceneRenderer::draw_mesh(const GpuMesh& mesh, const Eigen::Affine3d& X_W_mesh,
+                              const Eigen::Vector4d& rgba) const {
+  lit_program_->set("model", Eigen::Matrix4f(X_W_mesh.matrix().cast<float>()));
+  lit_program_->set("normal_matrix", Eigen::Matrix3f(X_W_mesh.linear().inverse().transpose().cast<float>()));
+  lit_program_->set("color", rgba.cast<float>().eval());
+  mesh.draw();
+}
+
+void SceneRenderer::draw_arrow(const Eigen::Vector3d& tail, const Eigen::Vector3d& head,
+                               const Eigen::Vector4d& rgba) const {
+  const Eigen::Vector3d d = head - tail;
+  const double length = d.norm();
+  if (length < 1e-6) return;
+  const Eigen::Vector3d n = d / length;
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+  const double head_length = std::min(0.4 * length, 0.09);
+  const double shaft_length = length - head_length;
+  draw_mesh(*cylinder_, placed(tail + n * (shaft_length / 2.0), R, Eigen::Vector3d(0.012, 0.012, shaft_length)),
+            rgba);
+  draw_mesh(*cone_, placed(tail + n * shaft_length, R, Eigen::Vector3d(0.035, 0.035, head_length)), rgba);
+}
+
+void SceneRenderer::draw_ground_and_track(const FrameState& state) {
+  JointState camera_q;
+  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  const Eigen::Vector3d cart_origin0 = link_pose_in_world(model_, model_.cart_link, JointState{}).translation();
+  const Eigen::Vector3d centre = link_pose_in_world(model_, model_.cart_link, camera_q).translation();
+  const Eigen::Matrix3d R = track_axes(e_W_);
+  const Eigen::Vector3d forward = R.col(1);
+  auto on_ground = [&](const Eigen::Vector3d& p, double height) {
+    return p + up_W * (ground_z_ - p.dot(up_W) + height);
+  };
+
+  lit_program_->set("ground_grid", 1);
+  draw_mesh(*box_, placed(on_ground(centre, -0.005), R, Eigen::Vector3d(600.0, 600.0, 0.01)), ground_color);
+  lit_program_->set("ground_grid", 0);
+
+  // The track: a strip with a tick every 1 m and a longer one every 5 m, over the visible range.
+  const double half_view = settings_.distance * std::tan(settings_.fov_deg * std::numbers::pi / 360.0) *
+                           static_cast<double>(width_) / static_cast<double>(height_);
+  const double range = 3.0 * half_view + 6.0;
+  const double s_centre = (centre - cart_origin0).dot(e_W_);
+  const Eigen::Vector3d line0 = on_ground(cart_origin0 - forward * track_offset, 0.0);
+  draw_mesh(*box_, placed(line0 + e_W_ * s_centre + up_W * 0.002, R, Eigen::Vector3d(2.0 * range, 0.05, 0.004)),
+            track_color);
+  struct Label {
+    Eigen::Vector3d p;
+    long metres;
+  };
+  std::vector<Label> labels;
+  for (long n = static_cast<long>(std::ceil(s_centre - range)); n <= static_cast<long>(std::floor(s_centre + range));
+       ++n) {
+    const bool major = n % 5 == 0;
+    const Eigen::Vector3d p = line0 + e_W_ * static_cast<double>(n);
+    draw_mesh(*box_, placed(p + up_W * 0.004, R, Eigen::Vector3d(major ? 0.03 : 0.015, major ? 0.3 : 0.12, 0.006)),
+              tick_color);
+    if (major) labels.push_back({p - forward * 0.25, n});
+  }
+  for (const Label& label : labels) {
+    const Eigen::Vector4d clip = view_projection(state) * label.p.homogeneous();
+    if (clip.w() <= 0.0) continue;  // behind the camera
+    const Eigen::Vector2d px = pixel_of(label.p, state);
+    const std::string text = std::to_string(label.metres) + " m";
+    const float w = label_font_->text_width(text);
+    if (px.x() < -w || px.x() > static_cast<float>(width_) + w) continue;
+    label_font_->draw_text(text, static_cast<float>(px.x()) - w / 2.0f,
+                           static_cast<float>(px.y()) + static_cast<float>(label_font_->line_height()) * 0.8f,
+                           Eigen::Vector4f(0.12f, 0.12f, 0.14f, 1.0f), width_, height_);
+  }
+  lit_program_->use();
+}
+
+void SceneRenderer::draw_overlays(const FrameState& state) {
+  const double max_length = scales_.max_arrow_length;
+  auto scaled = [&](double value, double reference) {
+    return reference > 0.0 ? max_length * std::min(std::abs(value) / reference, 1.0) : 0.0;
+  };
+  // Cart centre and half-length along e_W from the cart's visuals (link origin if none).
+  const Eigen::Isometry3d X_W_cart = link_pose_in_world(model_, model_.cart_link, state.q);
+  Eigen::Vector3d cart_centre = X_W_cart.translation();
+  double cart_half_length = 0.05;
+  if (!model_.cart().visuals.empty()) {
+    cart_centre = X_W_cart * model_.cart().visuals.front().origin.translation;
+    for (const Eigen::Vector3d& p : visual_points(model_.cart().visuals.front())) {
+      cart_half_length = std::max(cart_half_length, std::abs((X_W_cart * p - cart_centre).dot(e_W_)));
+    }
+  }
+  if (state.cart_force != 0.0) {
+    const Eigen::Vector3d direction = e_W_ * (state.cart_force > 0.0 ? 1.0 : -1.0);
+    const Eigen::Vector3d tail = cart_centre + direction * cart_half_length;
+    draw_arrow(tail, tail + direction * scaled(state.cart_force, scales_.cart_force_reference), applied_force_color);
+  }
+  const Eigen::Vector3d forward = up_W.cross(e_W_).normalized();
+  const Eigen::Isometry3d X_W_pole = link_pose_in_world(model_, model_.pole_link, state.q);
+  for (size_t i = 0; i < disturbances_.size() && i < state.disturbance_values.size(); ++i) {
+    const double value = state.disturbance_values[i];
+    if (value == 0.0) continue;
+    const Disturbance& d = disturbances_[i];
+    const double length = scaled(value, scales_.disturbance_references[i]);
+    const double sign = value > 0.0 ? 1.0 : -1.0;
+    switch (d.kind) {
+      case DisturbanceKind::pole_torque:
+      case DisturbanceKind::paper_phi: {
+        // A torque about a_W, drawn as the tangential push it gives the tip (+ tilts toward +theta).
+        const Eigen::Vector3d tip = X_W_pole * p_P_tip_;
+        const Eigen::Vector3d tangent = a_W_.cross(tip - X_W_pole.translation()).normalized() * sign;
+        draw_arrow(tip, tip + tangent * length, disturbance_color);
+        break;
+      }
+      case DisturbanceKind::cart_force: {
+        const Eigen::Vector3d direction = e_W_ * sign;
+        const Eigen::Vector3d tail = cart_centre - forward * 0.15 + direction * cart_half_length;
+        draw_arrow(tail, tail + direction * length, disturbance_color);
+        break;
+      }
+      case DisturbanceKind::force_at_point:
+      case DisturbanceKind::impulse: {
+        const Eigen::Isometry3d X_W_link = link_pose_in_world(model_, d.link, state.q);
+        const Eigen::Vector3d point = d.point_frame == Frame::link ? Eigen::Vector3d(X_W_link * d.point) : d.point;
+        Eigen::Vector3d direction = d.vector_frame == Frame::link ? Eigen::Vector3d(X_W_link.linear() * d.vector)
+                                                                 : d.vector;
+        if (direction.norm() == 0.0) break;
+        direction.normalize();
+        draw_arrow(point - direction * length, point, disturbance_color);  // pushing at the point
+        break;
+      }
+    }
+  }
+}
+
+void SceneRenderer::draw_hud(const FrameState& state) {
+  const Eigen::Vector4d r = hud_rectangle();
+  const float x = static_cast<float>(r[0]), y = static_cast<float>(r[1]);
+  hud_font_->draw_rectangle(x, y, static_cast<float>(r[2]), static_cast<float>(r[3]),
+                            Eigen::Vector4f(0.08f, 0.09f, 0.12f, 0.72f), width_, height_);
+  const float line = static_cast<float>(hud_font_->line_height());
+  const Eigen::Vector4f white(0.97f, 0.97f, 0.97f, 1.0f);
+  char buffer[160];
+  float baseline = y + 7.0f + line * 0.85f;
+  auto row = [&](const std::string& text, const Eigen::Vector4f& color) {
+    hud_font_->draw_text(text, x + 10.0f, baseline, color, width_, height_);
+    baseline += line;
+  };
+  row(scenario_name_, white);
+  std::snprintf(buffer, sizeof buffer, "t = %.3f s", state.t);
+  row(buffer, white);
+  std::snprintf(buffer, sizeof buffer, "theta = %+.5f rad", state.q.theta);
+  row(buffer, white);
+  std::snprintf(buffer, sizeof buffer, "x = %+.2f m", state.q.x);
+  row(buffer, white);
+  std::snprintf(buffer, sizeof buffer, "F = %+.3f N", state.cart_force);
+  row(buffer, Eigen::Vector4f(0.45f, 0.92f, 0.5f, 1.0f));  // the applied-force arrow's green, lightened
+  for (size_t i = 0; i < disturbances_.size(); ++i) {
+    const double value = i < state.disturbance_values.size() ? state.disturbance_values[i] : 0.0;
+    std::snprintf(buffer, sizeof buffer, "%s = %.4g%s", disturbances_[i].label.c_str(), value,
+                  value != 0.0 ? "" : " (off)");
+    row(buffer, value != 0.0 ? Eigen::Vector4f(1.0f, 0.35f, 0.35f, 1.0f) : Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.0f));
+  }
+}
+
+void SceneRenderer::render(const FrameState& state) {
+  context_->begin_frame();
+  const Eigen::Vector3f sky = background_color();
+  glClearColor(sky.x(), sky.y(), sky.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_MULTISAMPLE);
+
+  lit_program_->use();
+  lit_program_->set("view_projection", view_projection(state).cast<float>().eval());
+  lit_program_->set("light_direction", Eigen::Vector3f(-0.35f, -0.55f, 0.76f).normalized().eval());
+  lit_program_->set("ground_grid", 0);
+  draw_ground_and_track(state);
+
+  for (size_t i = 0; i < model_.links.size(); ++i) {
+    const Eigen::Isometry3d X_WL = link_pose_in_world(model_, static_cast<int>(i), state.q);
+    for (const Visual& visual : model_.links[i].visuals) {
+      const Eigen::Isometry3d X_WV = X_WL * visual.origin.isometry();
+      Eigen::Affine3d X = Eigen::Affine3d::Identity();
+      X.translate(X_WV.translation());
+      const GpuMesh* mesh = box_.get();
+      Eigen::Vector3d size = visual.geometry.box_size;
+      switch (visual.geometry.type) {
+        case Geometry::Type::box: break;
+        case Geometry::Type::cylinder:
+          mesh = cylinder_.get();
+          size = Eigen::Vector3d(visual.geometry.radius, visual.geometry.radius, visual.geometry.length);
+          break;
+        case Geometry::Type::sphere:
+          mesh = sphere_.get();
+          size = Eigen::Vector3d::Constant(visual.geometry.radius);
+          break;
+        case Geometry::Type::mesh: continue;  // refused in the constructor
+      }
+      X.linear() = X_WV.linear() * size.asDiagonal();
+      draw_mesh(*mesh, X, visual.material.rgba);
+    }
+  }
+  draw_overlays(state);
+  draw_hud(state);
+  context_->finish_frame();
+}
+
+}  // namespace cartpole

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The main job: the paper's disturbed scenario (case 2) end to end on the Bullet plant.
+# Installs what is missing, builds, prints the model's import audit, runs paper_case2 and writes
+# its outputs to out/paper_case2/ (or the directory given as $1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-out/paper_case2}"
+scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)" --target cartpole
+cartpole=build/release/src/app/cartpole
+echo "== import audit of models/cartpole.urdf"
+"$cartpole" check-model models/cartpole.urdf
+echo
+echo "== paper case 2 (Bullet plant): scenarios/paper_case2.yaml"
+"$cartpole" run scenarios/paper_case2.yaml --out "$out"
+echo
+echo "outputs in $out/"
+ls -l "$out"

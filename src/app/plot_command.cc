@@ -1,0 +1,58 @@
+#include "src/app/plot_command.h"
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "src/core/error.h"
+#include "src/plot/run_plots.h"
+
+namespace cartpole {
+namespace {
+
+struct PlotOptions {
+  std::string run_directory;
+  std::string out;
+  std::string size = "1000x600";
+  std::vector<std::string> formats = {"png", "svg"};
+};
+
+// "1000x600" -> {1000, 600}.
+std::pair<int, int> parse_size(const std::string& text) {
+  const size_t x = text.find('x');
+  try {
+    size_t used_w = 0, used_h = 0;
+    if (x != std::string::npos) {
+      const int w = std::stoi(text.substr(0, x), &used_w);
+      const int h = std::stoi(text.substr(x + 1), &used_h);
+      if (used_w == x && used_h == text.size() - x - 1 && w > 0 && h > 0) return {w, h};
+    }
+  } catch (const std::exception&) {
+  }
+  throw Error("--size: expected WIDTHxHEIGHT in pixels, e.g. 1000x600 (got '" + text + "')");
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto options = std::make_shared<PlotOptions>();
+  CLI::App* plot = app.add_subcommand("plot", "Plot a saved run's figures (PNG/SVG via PLplot)");
+  plot->add_option("run_dir", options->run_directory, "Run directory (from cartpole run --out)")->required();
+  plot->add_option("--out,-o", options->out, "Directory for the plots (default RUN_DIR/plots)");
+  plot->add_option("--size", options->size, "Plot size in pixels, WIDTHxHEIGHT")->capture_default_str();
+  plot->add_option("--format", options->formats, "Formats to write (repeatable)")
+      ->check(CLI::IsMember({"png", "svg"}))
+      ->capture_default_str();
+  plot->callback([options] {
+    RunPlotOptions plot_options;
+    std::tie(plot_options.width, plot_options.height) = parse_size(options->size);
+    plot_options.formats.clear();
+    for (const std::string& f : options->formats) plot_options.formats.push_back(f == "png" ? PlotFormat::png : PlotFormat::svg);
+    for (const std::string& path : write_run_plots_from_directory(options->run_directory, plot_options, options->out)) {
+      std::cout << "wrote " << path << "\n";
+    }
+  });
+}
+
+}  // namespace cartpole

@@ -1,0 +1,80 @@
+#include "src/app/render_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "src/core/error.h"
+#include "src/io/telemetry_csv.h"
+#include "src/model/urdf_loader.h"
+#include "src/scenario/scenario.h"
+
+namespace cartpole {
+namespace {
+
+struct RenderOptions {
+  std::string run_directory;
+  std::string out;
+  RenderOverrides overrides;
+};
+
+template <typename T>
+void apply(const std::optional<T>& value, T& field) {
+  if (value) field = *value;
+}
+
+}  // namespace
+
+RenderedRun render_saved_run(const std::string& run_directory, const std::string& out,
+                             const RenderOverrides& overrides) {
+  namespace fs = std::filesystem;
+  const fs::path dir(run_directory);
+  for (const char* file : {"scenario.yaml", "telemetry.csv"}) {
+    if (!fs::is_regular_file(dir / file)) {
+      throw Error(run_directory + ": not a run directory (no " + file + "; expected the output of cartpole run --out)");
+    }
+  }
+  Scenario scenario = load_scenario((dir / "scenario.yaml").string());
+  VideoSettings settings = scenario.outputs.video;
+  apply(overrides.fps, settings.fps);
+  apply(overrides.width, settings.width);
+  apply(overrides.height, settings.height);
+  apply(overrides.camera, settings.camera);
+  apply(overrides.format, settings.format);
+  apply(overrides.fov_deg, settings.fov_deg);
+  apply(overrides.distance, settings.distance);
+  apply(overrides.crf, settings.crf);
+  apply(overrides.preset, settings.preset);
+  validate_video_settings(settings);  // before the slow part
+
+  const ModelDescription model = load_model(scenario.model_path);
+  const Tape tape = read_telemetry_csv((dir / "telemetry.csv").string());
+  RenderedRun rendered;
+  rendered.path = out.empty() ? default_video_path(run_directory, settings) : out;
+  rendered.statistics = write_run_video(model, scenario, tape, settings, rendered.path);
+  return rendered;
+}
+
+void add_render_command(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* render = app.add_subcommand("render", "Re-render a saved run's video (MP4 or PNG frames)");
+  render->add_option("run_dir", options->run_directory, "Run directory (from cartpole run --out)")->required();
+  render->add_option("--out,-o", options->out, "Output file (mp4) or directory (png); default RUN_DIR/video.mp4");
+  RenderOverrides& o = options->overrides;
+  render->add_option("--fps", o.fps, "Frames per second of sim time");
+  render->add_option("--width", o.width, "Frame width, pixels (even for mp4)");
+  render->add_option("--height", o.height, "Frame height, pixels (even for mp4)");
+  render->add_option("--camera", o.camera, "follow (tracks the cart) or fixed");
+  render->add_option("--format", o.format, "mp4 (H.264) or png (a frame sequence)");
+  render->add_option("--fov", o.fov_deg, "Vertical field of view, degrees");
+  render->add_option("--distance", o.distance, "Camera distance to its target, m");
+  render->add_option("--crf", o.crf, "x264 constant rate factor, 0-51");
+  render->add_option("--preset", o.preset, "x264 preset, e.g. veryfast");
+  render->callback([options] {
+    const RenderedRun rendered = render_saved_run(options->run_directory, options->out, options->overrides);
+    std::cout << "wrote " << rendered.path << " (" << rendered.statistics.frames << " frames in "
+              << rendered.statistics.total_seconds << " s)\n";
+  });
+}
+
+}  // namespace cartpole

@@ -1,0 +1,37 @@
+// `cartpole render RUN_DIR [--out PATH] [--fps F] [--width W] [--height H] [--camera follow|fixed]
+// [--format mp4|png] ...`: re-renders a finished run's video from its telemetry.csv and
+// scenario.yaml (and the model that names), without re-simulating. Settings default to the run's
+// outputs.video; flags override them. Exit 1 with a message on bad input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "render/run_video.h"
+
+namespace cartpole {
+
+struct RenderOverrides {
+  std::optional<double> fps;
+  std::optional<int> width;
+  std::optional<int> height;
+  std::optional<std::string> camera;
+  std::optional<std::string> format;
+  std::optional<double> fov_deg;
+  std::optional<double> distance;
+  std::optional<int> crf;
+  std::optional<std::string> preset;
+};
+
+struct RenderedRun {
+  std::string path;
+  VideoStatistics statistics;
+};
+
+// The work of the command, callable in-process. `out` empty: RUN_DIR/video.mp4 (or RUN_DIR/frames).
+RenderedRun render_saved_run(const std::string& run_directory, const std::string& out, const RenderOverrides& overrides);
+
+void add_render_command(CLI::App& app);
+
+}  // namespace cartpole

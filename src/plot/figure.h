@@ -1,0 +1,37 @@
+// A figure as data (panels of x-y series with labels and shaded x-intervals) and its rendering
+// through PLplot to PNG (pngcairo) or SVG (svg), written atomically: PLplot renders to a temporary
+// name in the target directory, which is then renamed over the target.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cartpole {
+
+struct PlotSeries {
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+struct PlotPanel {
+  std::string title;
+  std::string x_label;  // with unit, e.g. "t [s]"
+  std::string y_label;
+  std::vector<PlotSeries> series;                  // drawn in colour order
+  std::vector<std::pair<double, double>> shaded_x;  // [start, end) intervals shaded behind the data
+};
+
+struct Figure {
+  std::vector<PlotPanel> panels;  // stacked top to bottom
+};
+
+enum class PlotFormat { png, svg };
+
+std::string extension(PlotFormat format);  // "png", "svg"
+
+// Renders `figure` to `path` at width × height pixels (SVG: the same size in px). Throws
+// cartpole::Error naming the path if the directory is not writable or a panel has no data.
+void render_figure(const Figure& figure, const std::string& path, PlotFormat format, int width, int height);
+
+}  // namespace cartpole

@@ -1,0 +1,129 @@
+#include "src/app/check_model_command.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "src/model/urdf_loader.h"
+
+namespace cartpole {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+std::string audit_of(const std::string& path) {
+  std::ostringstream out;
+  print_model_audit(load_model(path), out);
+  return out.str();
+}
+
+TEST(CheckModelAudit, PaperModelReportsMassesRolesAndSigns) {
+  const std::string audit = audit_of("models/cartpole.urdf");
+  EXPECT_THAT(audit, HasSubstr("File:  models/cartpole.urdf"));
+  EXPECT_THAT(audit, HasSubstr("Robot: cartpole"));
+  EXPECT_THAT(audit, HasSubstr("rail  [fixed base (root)]  massless"));
+  EXPECT_THAT(audit, HasSubstr("mass       0.2 kg"));
+  EXPECT_THAT(audit, HasSubstr("COM        0 0 0.5 m"));
+  EXPECT_THAT(audit, HasSubstr("principal moments 1e-05 0.0166666667 0.0166666667 kg·m²"));
+  EXPECT_THAT(audit, HasSubstr("cart_slide  prismatic  rail -> cart  [cart joint]"));
+  EXPECT_THAT(audit, HasSubstr("pole_hinge  continuous  cart -> pole  [pole joint]"));
+  EXPECT_THAT(audit, HasSubstr("limits     -1000000 .. 1000000 m"));
+  EXPECT_THAT(audit, HasSubstr("+theta moves the pole COM toward world +x: yes"));
+  EXPECT_THAT(audit, HasSubstr("+F moves the cart along world +x:          yes"));
+  EXPECT_THAT(audit, ::testing::Not(HasSubstr("normalized from")));
+}
+
+TEST(CheckModelAudit, VariantReportsNormalizedAxesAndRotatedOrigins) {
+  const std::string audit = audit_of("models/cartpole_variant.urdf");
+  EXPECT_THAT(audit, HasSubstr("axis       0 -1 0  (normalized from 0 -3 0)"));
+  EXPECT_THAT(audit, HasSubstr("axis       0 -1 0  (normalized from 0 -2 0)"));
+  EXPECT_THAT(audit, HasSubstr("origin     xyz 0.03 -0.02 0.06 m, rpy 0 0 1.57079633 rad"));
+  EXPECT_THAT(audit, HasSubstr("track  [fixed base (fixed to the root)]"));
+  EXPECT_THAT(audit, HasSubstr("pivot at x = 0                    0.22 -0.07 0.36 m"));
+  EXPECT_THAT(audit, HasSubstr("limits     -1.5 .. 1.5 rad"));
+  EXPECT_THAT(audit, HasSubstr("+theta moves the pole COM toward world +x: yes"));
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs the real binary (from the repository top, as ctest does) and collects its streams.
+CommandResult run_cartpole(const std::string& arguments) {
+  const std::string stem = ::testing::TempDir() + "check_model_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string command = std::string(CARTPOLE_BINARY) + " " + arguments + " >" + stem +
+                              ".out 2>" + stem + ".err";
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  result.out = read_file(stem + ".out");
+  result.err = read_file(stem + ".err");
+  return result;
+}
+
+TEST(CheckModelCommand, GoodFileExitsZeroWithTheAudit) {
+  const CommandResult r = run_cartpole("check-model models/cartpole.urdf");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, StartsWith("File:  models/cartpole.urdf\nRobot: cartpole\n"));
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(CheckModelCommand, BadFileExitsOneWithThePreciseError) {
+  const CommandResult r = run_cartpole("check-model tests/data/urdf/zero_axis.urdf");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "");
+  // Line 27 of the fixture is its <axis xyz="0 0 0"/>; the loader test derives it from the text.
+  EXPECT_THAT(r.err, StartsWith("error: tests/data/urdf/zero_axis.urdf:27: joint 'hinge': "
+                                "axis must be non-zero (got 0 0 0)"));
+}
+
+TEST(CheckModelCommand, UrdfdomMessagesGoIntoTheErrorNotStderrNoise) {
+  const CommandResult r = run_cartpole("check-model tests/data/urdf/non_numeric_mass.urdf");
+  EXPECT_EQ(r.exit_code, 1);
+  // One line: "error: ...", urdfdom's own words inside it, nothing printed by console_bridge.
+  EXPECT_THAT(r.err, StartsWith("error: tests/data/urdf/non_numeric_mass.urdf:14: link 'pole': "));
+  EXPECT_THAT(r.err, HasSubstr("[urdfdom: Inertial: mass [abc] is not a float"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(CheckModelCommand, MissingFileExitsOne) {
+  const CommandResult r = run_cartpole("check-model models/no_such_model.urdf");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "error: models/no_such_model.urdf: cannot open URDF file: no such file\n");
+}
+
+TEST(CheckModelCommand, JointFlagsSelectAndRefuse) {
+  const CommandResult named =
+      run_cartpole("check-model models/cartpole.urdf --cart-joint cart_slide --pole-joint pole_hinge");
+  EXPECT_EQ(named.exit_code, 0) << named.err;
+  const CommandResult wrong = run_cartpole("check-model models/cartpole.urdf --pole-joint swing");
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_THAT(wrong.err, HasSubstr("no joint named 'swing' for the pole joint (joints: "
+                                   "cart_slide (prismatic), pole_hinge (continuous))"));
+}
+
+TEST(CheckModelCommand, MissingArgumentKeepsCli11ExitCode) {
+  const CommandResult r = run_cartpole("check-model");
+  EXPECT_EQ(r.exit_code, static_cast<int>(CLI::ExitCodes::RequiredError));
+  EXPECT_THAT(r.err, HasSubstr("file is required"));
+}
+
+}  // namespace
+}  // namespace cartpole

@@ -1,0 +1,87 @@
+#include "src/check/golden.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "src/core/error.h"
+
+namespace cartpole {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_golden(text, "bad.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(GoldenTest, ParsesMetricsInFileOrderWithTolerances) {
+  const Golden g = parse_golden(R"({"scenario": "s", "status": "completed", "metrics": {
+      "theta_rms": {"expected": 0.01293, "rel_tol": 0.03, "why": "table"},
+      "windows[0].theta_peak_abs": {"expected": 0.0086, "abs_tol": 3e-4, "why": "table"},
+      "settling_time": {"expected": null, "why": "never settles"}}})", "g.json");
+  ASSERT_EQ(g.metrics.size(), 3u);
+  EXPECT_EQ(g.scenario, "s");
+  EXPECT_EQ(g.metrics[0].key, "theta_rms");
+  EXPECT_DOUBLE_EQ(g.metrics[0].allowed_deviation(), 0.03 * 0.01293);
+  EXPECT_EQ(g.metrics[0].tolerance_text(), "±3 %");
+  EXPECT_EQ(g.metrics[1].key, "windows[0].theta_peak_abs");
+  EXPECT_DOUBLE_EQ(g.metrics[1].allowed_deviation(), 3e-4);
+  EXPECT_FALSE(g.metrics[2].expected.has_value());
+  EXPECT_EQ(g.metrics[2].tolerance_text(), "null");
+}
+
+TEST(GoldenTest, BothTolerancesGiveTheLooserBound) {
+  const Golden g = parse_golden(R"({"scenario": "s", "status": "completed", "metrics": {
+      "x": {"expected": 100, "abs_tol": 0.5, "rel_tol": 0.01, "why": "w"},
+      "y": {"expected": 1, "abs_tol": 0.5, "rel_tol": 0.01, "why": "w"}}})", "g.json");
+  EXPECT_DOUBLE_EQ(g.metrics[0].allowed_deviation(), 1.0);
+  EXPECT_DOUBLE_EQ(g.metrics[1].allowed_deviation(), 0.5);
+}
+
+TEST(GoldenTest, MalformedGoldensNameFileAndKey) {
+  EXPECT_THAT(error_of("{"), HasSubstr("bad.json: not valid JSON"));
+  EXPECT_THAT(error_of("[]"), HasSubstr("bad.json: expected a JSON object at the top, got array"));
+  EXPECT_THAT(error_of(R"({"status": "completed", "metrics": {}})"), HasSubstr("bad.json: key 'scenario': missing"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": 3, "metrics": {}})"),
+              HasSubstr("bad.json: key 'status': expected a non-empty string, got number 3"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metric": {}})"),
+              HasSubstr("bad.json: key 'metric': unknown"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {}})"),
+              HasSubstr("bad.json: key 'metrics': expected a non-empty object"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": 1}})"),
+              HasSubstr("bad.json: key 'metrics.a': expected an object"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.a': a numeric expectation needs abs_tol and/or rel_tol"));
+  EXPECT_THAT(
+      error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "rel_tol": -1, "why": "w"}}})"),
+      HasSubstr("bad.json: key 'metrics.a.rel_tol': expected a finite number >= 0, got number -1"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": "1", "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.a.expected': expected a number or null, got string \"1\""));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1}}})"),
+              HasSubstr("bad.json: key 'metrics.a.why': missing or empty"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1, "why": "w", "tol": 2}}})"),
+              HasSubstr("bad.json: key 'metrics.a.tol': unknown field"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": null, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.a': a null expectation takes no tolerance"));
+}
+
+TEST(GoldenTest, MissingFileIsAnError) {
+  EXPECT_THROW(load_golden("tests/golden/no_such_golden.json"), Error);
+}
+
+// The shipped goldens all load, and every entry carries its justification.
+TEST(GoldenTest, ShippedGoldensAreValid) {
+  for (const char* name : {"paper_case1_analytic", "paper_case1_bullet", "paper_case2_analytic", "paper_case2_bullet"}) {
+    const Golden g = load_golden(std::string("tests/golden/") + name + ".json");
+    EXPECT_EQ(g.status, "completed") << name;
+    for (const GoldenMetric& m : g.metrics) EXPECT_FALSE(m.why.empty()) << name << " " << m.key;
+  }
+}
+
+}  // namespace
+}  // namespace cartpole

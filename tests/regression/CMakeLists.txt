@@ -1,0 +1,30 @@
+# Golden regression checks (label `regression`): run each scenario with the cartpole binary and
+# check its metrics against tests/golden/<scenario>_<plant>.json in the same step.
+set(regression_runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+
+function(cartpole_add_regression scenario golden)
+  add_test(NAME regression.${golden}
+    COMMAND $<TARGET_FILE:cartpole> run scenarios/${scenario}.yaml --out ${regression_runs}/${golden} --quiet
+      --check tests/golden/${golden}.json
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(regression.${golden} PROPERTIES LABELS regression TIMEOUT 120)
+endfunction()
+
+cartpole_add_regression(paper_case1_analytic paper_case1_analytic)
+cartpole_add_regression(paper_case2_analytic paper_case2_analytic)
+cartpole_add_regression(paper_case1 paper_case1_bullet)
+cartpole_add_regression(paper_case2 paper_case2_bullet)
+# The lead's extra scenarios, once they and their goldens exist.
+foreach(extra lqr_balance lab)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/scenarios/${extra}.yaml AND EXISTS ${PROJECT_SOURCE_DIR}/tests/golden/${extra}.json)
+    cartpole_add_regression(${extra} ${extra})
+  endif()
+endforeach()
+
+# The check can fail: a perturbed controller gain (k3 = 3 instead of 6) must fail the case-1
+# golden with exit code 2 and a readable FAIL row.
+add_test(NAME regression.perturbed_gain_fails
+  COMMAND ${CMAKE_COMMAND} -DCARTPOLE=$<TARGET_FILE:cartpole> -DOUT=${regression_runs}/perturbed_k3
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check_failure.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(regression.perturbed_gain_fails PROPERTIES LABELS regression TIMEOUT 120)

@@ -1,0 +1,11 @@
+# The render tests read videos back with libavformat/libavcodec (mp4_probe.cc).
+pkg_check_modules(LIBAV_PROBE REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
+
+cartpole_add_test(NAME scene_renderer_test SOURCES scene_renderer_test.cc
+  LIBS cartpole::render cartpole::model LABELS render)
+cartpole_add_test(NAME frame_sampler_test SOURCES frame_sampler_test.cc
+  LIBS cartpole::render LABELS render)
+cartpole_add_test(NAME video_encoder_test SOURCES video_encoder_test.cc mp4_probe.cc
+  LIBS cartpole::render PkgConfig::LIBAV_PROBE LABELS render)
+cartpole_add_test(NAME run_video_test SOURCES run_video_test.cc mp4_probe.cc
+  LIBS cartpole::render cartpole::model PkgConfig::LIBAV_PROBE LABELS render)

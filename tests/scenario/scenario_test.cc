@@ -1,0 +1,84 @@
+#include "src/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/core/error.h"
+
+namespace cartpole {
+namespace {
+
+TEST(Scenario, PaperCase2ResolvesEveryField) {
+  const Scenario s = load_scenario("scenarios/paper_case2.yaml");
+  EXPECT_EQ(s.name, "paper_case2");
+  EXPECT_EQ(s.engine, PlantEngine::bullet);
+  EXPECT_EQ(s.integrator, Integrator::rk4);
+  EXPECT_DOUBLE_EQ(s.dt, 1e-3);
+  EXPECT_EQ(s.control_steps, 1);
+  EXPECT_DOUBLE_EQ(s.initial_state.theta, 0.2);
+  ASSERT_EQ(s.disturbances.size(), 1u);
+  const Disturbance& d = s.disturbances[0].disturbance;
+  EXPECT_EQ(d.kind, DisturbanceKind::paper_phi);
+  EXPECT_DOUBLE_EQ(d.magnitude, 10.0);
+  ASSERT_EQ(d.schedule.windows.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.schedule.windows[1].start, 12.5);
+  // Defaults are written into the resolved tree, so a run can be reproduced from it.
+  EXPECT_EQ(s.resolved["sensors"]["theta"]["noise_std"].as<double>(), 0.0);
+  EXPECT_EQ(s.resolved["actuator"]["force_limit"].as<std::string>(), ".inf");
+  EXPECT_EQ(s.resolved["gravity"].Scalar(), "9.8");
+}
+
+TEST(Scenario, CommandLineOverridesReplaceValues) {
+  const Scenario s = load_scenario("scenarios/paper_case1.yaml",
+                                   {"initial_state.theta=0.1", "plant.engine=analytic", "controller.rate_hz=500",
+                                    "sensors.theta.noise_std=0.001"});
+  EXPECT_DOUBLE_EQ(s.initial_state.theta, 0.1);
+  EXPECT_EQ(s.engine, PlantEngine::analytic);
+  EXPECT_EQ(s.control_steps, 2);
+  EXPECT_DOUBLE_EQ(s.sensors.theta.noise_std, 0.001);
+}
+
+TEST(Scenario, OverrideOfAListEntry) {
+  const Scenario s = load_scenario("scenarios/paper_case2.yaml", {"disturbances[0].phi=5"});
+  EXPECT_DOUBLE_EQ(s.disturbances[0].disturbance.magnitude, 5.0);
+}
+
+TEST(Scenario, MalformedOverrideIsAnError) {
+  try {
+    load_scenario("scenarios/paper_case1.yaml", {"initial_state.theta"});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected key.path=value"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenario, OverrideToUnknownKeyIsNamedAsCommandLine) {
+  try {
+    load_scenario("scenarios/paper_case1.yaml", {"plant.dtt=0.002"});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--set plant.dtt"), std::string::npos) << m;
+    EXPECT_NE(m.find("did you mean 'dt'"), std::string::npos) << m;
+  }
+}
+
+TEST(Scenario, SensorEncoderCountsBecomeAResolution) {
+  const Scenario s = load_scenario("scenarios/lab.yaml");
+  EXPECT_NEAR(s.sensors.theta.resolution, 2.0 * M_PI / 8192.0, 1e-15);
+  EXPECT_EQ(s.sensors.theta_dot.source, VelocitySource::finite_difference);
+  EXPECT_DOUBLE_EQ(s.actuator.force_limit, 30.0);
+}
+
+TEST(Scenario, PulseTrainScheduleExpandsToWindows) {
+  const Schedule train = Schedule::pulse_train(1.0, 2.0, 0.5, 3, 100.0);
+  ASSERT_EQ(train.windows.size(), 3u);
+  EXPECT_DOUBLE_EQ(train.windows[2].start, 5.0);
+  EXPECT_TRUE(train.active(5.2));
+  EXPECT_FALSE(train.active(5.5));  // half-open windows
+  EXPECT_EQ(Schedule::pulse_train(0.0, 1.0, 0.1, 0, 3.0).windows.size(), 3u);  // count 0: to the horizon
+}
+
+}  // namespace
+}  // namespace cartpole

@@ -1,0 +1,122 @@
+#include "src/sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/model/urdf_loader.h"
+#include "src/plant/analytic_plant.h"
+
+namespace cartpole {
+namespace {
+
+// Returns a fixed force and counts its updates; records the sensed times.
+class ConstantForce final : public Controller {
+ public:
+  explicit ConstantForce(double force) : force_(force) {}
+  std::string type() const override { return "constant"; }
+  void reset() override { times.clear(); }
+  double update(const SensedState& sensed) override {
+    times.push_back(sensed.t);
+    return force_;
+  }
+  const std::vector<std::string>& channel_names() const override { return names_; }
+  std::vector<double> channel_values() const override { return {static_cast<double>(times.size())}; }
+  std::vector<double> times;
+
+ private:
+  double force_;
+  std::vector<std::string> names_{"updates"};
+};
+
+class NonFinite final : public Controller {
+ public:
+  std::string type() const override { return "faulty"; }
+  void reset() override {}
+  double update(const SensedState& s) override {
+    if (s.t > 0.05) throw ControllerFault("faulty: u is not finite at t = " + std::to_string(s.t));
+    return 0.0;
+  }
+  const std::vector<std::string>& channel_names() const override { return names_; }
+  std::vector<double> channel_values() const override { return {}; }
+
+ private:
+  std::vector<std::string> names_;
+};
+
+struct Rig {
+  ModelDescription model = load_model("models/cartpole.urdf");
+  AnalyticPlant plant{model, AnalyticPlantConfig{}};
+  Sensors sensors{SensorsConfig{}, 1e-3, 1};
+  Actuator actuator{ActuatorConfig{}};
+  Disturbances disturbances{{}, model, Eigen::Vector3d(0, 0, -9.8)};
+};
+
+TEST(Simulator, ControllerRunsEveryControlPeriodWithZeroOrderHold) {
+  Rig rig;
+  ConstantForce controller(0.5);
+  SimulationConfig config;
+  config.duration = 0.1;
+  config.control_steps = 4;
+  Simulator sim(rig.plant, rig.sensors, &controller, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({0, 0, 0.01, 0});
+  EXPECT_EQ(r.status, RunStatus::completed);
+  EXPECT_DOUBLE_EQ(r.t_end, 0.1);
+  EXPECT_EQ(r.tape.rows(), 101u);  // 100 steps + the final state
+  ASSERT_EQ(controller.times.size(), 25u);
+  EXPECT_DOUBLE_EQ(controller.times[1], 0.004);
+  for (size_t k = 0; k + 1 < r.tape.rows(); ++k) EXPECT_EQ(r.tape.force_applied[k], 0.5);
+  EXPECT_EQ(r.tape.controller(5, 0), 2.0);  // channel held between updates
+}
+
+TEST(Simulator, FellEndsTheRunAndKeepsTheTape) {
+  Rig rig;
+  SimulationConfig config;
+  config.duration = 10.0;
+  config.fall_angle = 0.5;
+  Simulator sim(rig.plant, rig.sensors, nullptr, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({0, 0, 0.1, 0});
+  EXPECT_EQ(r.status, RunStatus::fell);
+  EXPECT_LT(r.t_end, 2.0);
+  EXPECT_GT(std::abs(r.tape.true_state.back().theta), 0.5);
+  EXPECT_EQ(r.tape.rows(), r.tape.force_applied.size());
+}
+
+TEST(Simulator, ControllerFaultEndsAsDiverged) {
+  Rig rig;
+  NonFinite controller;
+  SimulationConfig config;
+  config.duration = 1.0;
+  Simulator sim(rig.plant, rig.sensors, &controller, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({0, 0, 0.01, 0});
+  EXPECT_EQ(r.status, RunStatus::diverged);
+  EXPECT_NE(r.message.find("not finite"), std::string::npos);
+  EXPECT_NEAR(r.t_end, 0.051, 1e-9);
+}
+
+TEST(Simulator, TrackLimitEndsTheRun) {
+  Rig rig;
+  ConstantForce push(5.0);
+  SimulationConfig config;
+  config.duration = 10.0;
+  config.fall_angle = 10.0;
+  config.track_upper = 0.5;
+  Simulator sim(rig.plant, rig.sensors, &push, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({});
+  EXPECT_EQ(r.status, RunStatus::track_limit);
+  EXPECT_GE(r.tape.true_state.back().x, 0.5 - config.track_margin);
+}
+
+TEST(Simulator, InterruptEndsTheRun) {
+  Rig rig;
+  std::atomic<bool> interrupt{true};
+  SimulationConfig config;
+  Simulator sim(rig.plant, rig.sensors, nullptr, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({}, &interrupt);
+  EXPECT_EQ(r.status, RunStatus::interrupted);
+  EXPECT_EQ(r.t_end, 0.0);
+  EXPECT_EQ(r.tape.rows(), 1u);
+}
+
+}  // namespace
+}  // namespace cartpole
