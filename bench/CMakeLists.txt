@@ -13,3 +13,9 @@ target_compile_definitions(plant_accuracy_table PRIVATE CARTPOLE_SOURCE_DIR="${P
 add_executable(video_bench video_bench.cc)
 target_link_libraries(video_bench PRIVATE cartpole::render cartpole::run cartpole_warnings)
 target_compile_definitions(video_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The closed loop (sensors + controller + disturbances + tape) against raw Bullet stepping, and the
+# real-time factor of paper case 2 end to end.
+add_executable(closed_loop_bench closed_loop_bench.cc)
+target_link_libraries(closed_loop_bench PRIVATE cartpole::run benchmark::benchmark cartpole_warnings)
+target_compile_definitions(closed_loop_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

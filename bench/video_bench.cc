@@ -5,9 +5,9 @@
 // Then peak memory (VmHWM while making the video, in a child process) of a 60 s video vs a 10 s
 // one: frames are streamed, so it should not grow with length.
 //
-//   build/video/bench/video_bench [SCENARIO]   (default scenarios/paper_case2.yaml)
+//   build/video/bench/video_bench [--quick] [SCENARIO]   (default scenarios/paper_case2.yaml;
+//   --quick: the in-process timings only)
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -78,7 +78,7 @@ int memory_child(const std::string& scenario_path, double duration, const std::s
 }
 
 struct MemoryResult {
-  long frames = 0, hwm_before_video = 0, hwm_after = 0, rusage_maxrss = 0;
+  long frames = 0, hwm_before_video = 0, hwm_after = 0;
 };
 
 MemoryResult measure_memory(const std::string& self, const std::string& scenario_path, double duration,
@@ -105,14 +105,13 @@ MemoryResult measure_memory(const std::string& self, const std::string& scenario
   }
   std::fclose(in);
   int status = 0;
-  rusage usage{};
-  ::wait4(pid, &status, 0, &usage);
-  m.rusage_maxrss = usage.ru_maxrss;
+  ::waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("the memory child failed");
   m.hwm_before_video = reset;  // the floor the HWM was reset to
   return m;
 }
 
-int bench(const std::string& self, const std::string& scenario_path) {
+int bench(const std::string& self, const std::string& scenario_path, bool render_only) {
   const std::string out_dir = (std::filesystem::temp_directory_path() / ("video_bench_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(out_dir);
   std::printf("video_bench: %s, 30 fps, 640x480, x264 veryfast crf 23 (2-core machine, shared)\n", scenario_path.c_str());
@@ -127,9 +126,11 @@ int bench(const std::string& self, const std::string& scenario_path) {
   settings.crf = 23;
   settings.preset = "veryfast";
 
-  // 1. In-process: render + encode, timed separately and end to end.
-  double render_s = 0.0, encode_s = 0.0;
+  // 1. In-process, end to end: render, then hand the frame to the encoder (which converts and
+  //    encodes on its worker thread while the next frame renders).
+  double render_s = 0.0;
   long frames = 0;
+  std::vector<std::vector<std::uint8_t>> clip;  // the first 60 frames, for the encode-only runs
   const auto t_ours = Clock::now();
   {
     SceneRenderer renderer = make_renderer(r, settings);
@@ -140,52 +141,87 @@ int bench(const std::string& self, const std::string& scenario_path) {
       const FrameState state = sampler.sample(k);
       const auto a = Clock::now();
       renderer.render(state);
-      const auto b = Clock::now();
+      render_s += seconds_since(a);
       encoder.write_frame(renderer.rgba());
-      encode_s += std::chrono::duration<double>(Clock::now() - b).count();
-      render_s += std::chrono::duration<double>(b - a).count();
+      if (clip.size() < 60) clip.emplace_back(renderer.rgba(), renderer.rgba() + 640 * 480 * 4);
     }
-    const auto c = Clock::now();
     encoder.finish();
-    encode_s += seconds_since(c);
     frames = sampler.frame_count();
   }
   const double ours_s = seconds_since(t_ours);
+  if (render_only) {
+    std::printf("  render %.0f fps, end to end %.0f fps\n", static_cast<double>(frames) / render_s,
+                static_cast<double>(frames) / ours_s);
+    return 0;
+  }
 
-  // 2. The ffmpeg-CLI pipe: same frames, read back as RGB24 (as record.cc does), piped raw.
+  const std::string ffmpeg = "ffmpeg -y -loglevel error -f rawvideo -pixel_format rgb24 -video_size 640x480 "
+                             "-framerate 30 -i - -vf vflip -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p ";
+  std::vector<std::uint8_t> rgb(640 * 480 * 3);
+  auto to_rgb24 = [&rgb](const std::uint8_t* rgba) {  // what record.cc's glReadPixels(GL_RGB) gives
+    for (size_t i = 0, n = 640 * 480; i < n; ++i) std::memcpy(&rgb[3 * i], &rgba[4 * i], 3);
+  };
+  auto open_pipe = [&](const std::string& file) {
+    FILE* pipe = ::popen((ffmpeg + out_dir + "/" + file).c_str(), "w");
+    if (pipe == nullptr) throw Error("cannot start ffmpeg");
+    return pipe;
+  };
+  auto write_rgb = [&rgb](FILE* pipe) {
+    if (std::fwrite(rgb.data(), 1, rgb.size(), pipe) != rgb.size()) throw Error("ffmpeg pipe closed");
+  };
+
+  // 2. The ffmpeg-CLI pipe, end to end: the same frames, read back as RGB24, piped raw.
   const auto t_pipe = Clock::now();
   {
     SceneRenderer renderer = make_renderer(r, settings);
     FrameSampler sampler(r.result.tape, settings.fps);
-    const std::string command = "ffmpeg -y -loglevel error -f rawvideo -pixel_format rgb24 -video_size 640x480 "
-                                "-framerate 30 -i - -vf vflip -c:v libx264 -preset veryfast -crf 23 "
-                                "-pix_fmt yuv420p " + out_dir + "/pipe.mp4";
-    FILE* pipe = ::popen(command.c_str(), "w");
-    if (pipe == nullptr) throw Error("cannot start ffmpeg");
-    std::vector<std::uint8_t> rgb(640 * 480 * 3);
+    FILE* pipe = open_pipe("pipe.mp4");
     for (long k = 0; k < sampler.frame_count(); ++k) {
       renderer.render(sampler.sample(k));
-      const std::uint8_t* rgba = renderer.rgba();
-      for (size_t i = 0, n = 640 * 480; i < n; ++i) std::memcpy(&rgb[3 * i], &rgba[4 * i], 3);
-      if (std::fwrite(rgb.data(), 1, rgb.size(), pipe) != rgb.size()) throw Error("ffmpeg pipe closed");
+      to_rgb24(renderer.rgba());
+      write_rgb(pipe);
     }
     if (::pclose(pipe) != 0) throw Error("ffmpeg failed");
   }
   const double pipe_s = seconds_since(t_pipe);
 
-  std::printf("  frames                        %ld (%.3f s of video)\n", frames, static_cast<double>(frames) / 30.0);
-  std::printf("  render (OSMesa, 4x MSAA, HUD) %.0f fps\n", static_cast<double>(frames) / render_s);
-  std::printf("  encode (calling thread)       %.0f fps\n", static_cast<double>(frames) / encode_s);
-  std::printf("  end to end, in-process        %.2f s = %.0f fps\n", ours_s, static_cast<double>(frames) / ours_s);
-  std::printf("  end to end, ffmpeg CLI pipe   %.2f s = %.0f fps\n", pipe_s, static_cast<double>(frames) / pipe_s);
-  std::printf("  ratio pipe / in-process       %.2fx (target >= 1.5x)\n", pipe_s / ours_s);
+  // 3. Encode only (no rendering): 600 frames cycling through the first 60 rendered ones.
+  const auto t_encode = Clock::now();
+  {
+    VideoEncoderOptions options{settings.width, settings.height, settings.fps, settings.crf, settings.preset};
+    VideoEncoder encoder(out_dir + "/encode_only.mp4", options);
+    for (long k = 0; k < frames; ++k) encoder.write_frame(clip[static_cast<size_t>(k) % clip.size()].data());
+    encoder.finish();
+  }
+  const double encode_s = seconds_since(t_encode);
+  const auto t_encode_pipe = Clock::now();
+  {
+    FILE* pipe = open_pipe("encode_only_pipe.mp4");
+    for (long k = 0; k < frames; ++k) {
+      to_rgb24(clip[static_cast<size_t>(k) % clip.size()].data());
+      write_rgb(pipe);
+    }
+    if (::pclose(pipe) != 0) throw Error("ffmpeg failed");
+  }
+  const double encode_pipe_s = seconds_since(t_encode_pipe);
 
-  // 3. Peak memory: a 10 s and a 60 s video, each in a fresh child process.
+  const double n = static_cast<double>(frames);
+  std::printf("  frames                        %ld (%.3f s of video)\n", frames, n / 30.0);
+  std::printf("  render (OSMesa, 4x MSAA, HUD) %.0f fps\n", n / render_s);
+  std::printf("  encode only, in-process       %.0f fps\n", n / encode_s);
+  std::printf("  encode only, ffmpeg CLI pipe  %.0f fps   ratio %.2fx\n", n / encode_pipe_s, encode_pipe_s / encode_s);
+  std::printf("  end to end, in-process        %.2f s = %.0f fps\n", ours_s, n / ours_s);
+  std::printf("  end to end, ffmpeg CLI pipe   %.2f s = %.0f fps\n", pipe_s, n / pipe_s);
+  std::printf("  ratio pipe / in-process       %.2fx end to end (target >= 1.5x)\n", pipe_s / ours_s);
+
+  // 4. Peak memory: a 10 s and a 60 s video, each in a fresh child process.
   const MemoryResult ten = measure_memory(self, scenario_path, 10.0, out_dir + "/ten.mp4");
   const MemoryResult sixty = measure_memory(self, scenario_path, 60.0, out_dir + "/sixty.mp4");
   auto show = [](const char* label, const MemoryResult& m) {
-    std::printf("  peak RSS, %s  %ld frames: VmHWM %ld KiB from a floor of %ld KiB (+%ld KiB); ru_maxrss %ld KiB\n",
-                label, m.frames, m.hwm_after, m.hwm_before_video, m.hwm_after - m.hwm_before_video, m.rusage_maxrss);
+    // VmHWM after resetting it (clear_refs 5) just before the video; the child's ru_maxrss would
+    // include the parent's RSS at spawn time, so it is not used.
+    std::printf("  peak RSS, %s  %ld frames: VmHWM %ld KiB from a floor of %ld KiB (+%ld KiB)\n", label, m.frames,
+                m.hwm_after, m.hwm_before_video, m.hwm_after - m.hwm_before_video);
   };
   show("10 s video", ten);
   show("60 s video", sixty);
@@ -204,8 +240,11 @@ int main(int argc, char** argv) {
     if (argc >= 5 && std::string(argv[1]) == "--memory-child") {
       return cartpole::memory_child(argv[2], std::stod(argv[3]), argv[4]);
     }
-    const std::string scenario = argc >= 2 ? argv[1] : std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml";
-    return cartpole::bench(std::filesystem::read_symlink("/proc/self/exe").string(), scenario);
+    std::vector<std::string> args(argv + 1, argv + argc);
+    const bool quick = !args.empty() && args.front() == "--quick";  // in-process timings only
+    if (quick) args.erase(args.begin());
+    const std::string scenario = !args.empty() ? args.front() : std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml";
+    return cartpole::bench(std::filesystem::read_symlink("/proc/self/exe").string(), scenario, quick);
   } catch (const cartpole::Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

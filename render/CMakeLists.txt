@@ -5,6 +5,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(cartpole_render
   osmesa_context.cc
@@ -23,4 +24,4 @@ target_compile_definitions(cartpole_render PRIVATE GL_GLEXT_PROTOTYPES
   CARTPOLE_HUD_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 target_link_libraries(cartpole_render
   PUBLIC cartpole::model cartpole::scenario cartpole::sim Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Freetype::Freetype PNG::PNG cartpole_warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Freetype::Freetype PNG::PNG Threads::Threads cartpole_warnings)

@@ -17,18 +17,21 @@ namespace {
 constexpr const char* text_vertex_shader = R"(#version 330 core
 layout(location = 0) in vec2 pixel;
 layout(location = 1) in vec2 uv;
+layout(location = 2) in vec4 rgba;
 uniform vec2 frame_size;
 out vec2 atlas_uv;
+out vec4 color;
 void main() {
   atlas_uv = uv;
+  color = rgba;
   gl_Position = vec4(2.0 * pixel.x / frame_size.x - 1.0, 1.0 - 2.0 * pixel.y / frame_size.y, 0.0, 1.0);
 }
 )";
 
 constexpr const char* text_fragment_shader = R"(#version 330 core
 in vec2 atlas_uv;
+in vec4 color;
 uniform sampler2D atlas;
-uniform vec4 color;
 out vec4 fragment;
 void main() { fragment = vec4(color.rgb, color.a * texture(atlas, atlas_uv).r); }
 )";
@@ -100,10 +103,13 @@ HudText::HudText(const std::string& font_path, int pixel_size) {
   glBindVertexArray(vertex_array_);
   glGenBuffers(1, &vertex_buffer_);
   glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
+  const GLsizei stride = 8 * sizeof(float);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), reinterpret_cast<const void*>(2 * sizeof(float)));
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(2 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(4 * sizeof(float)));
   glBindVertexArray(0);
   program_ = std::make_unique<GlProgram>("hud text", text_vertex_shader, text_fragment_shader);
 }
@@ -122,55 +128,46 @@ float HudText::text_width(const std::string& text) const {
   return w;
 }
 
-void HudText::draw_quads(const std::vector<float>& vertices, const Eigen::Vector4f& rgba, int width,
-                         int height) const {
-  if (vertices.empty()) return;
-  program_->use();
-  program_->set("frame_size", Eigen::Vector2f(static_cast<float>(width), static_cast<float>(height)));
-  program_->set("color", rgba);
-  program_->set("atlas", 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, texture_);
-  glBindVertexArray(vertex_array_);
-  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
-               GL_STREAM_DRAW);
-  glDisable(GL_DEPTH_TEST);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
-  glDisable(GL_BLEND);
-  glEnable(GL_DEPTH_TEST);
+void HudText::add_quad(float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1,
+                       const Eigen::Vector4f& c) {
+  const float r = c[0], g = c[1], b = c[2], a = c[3];
+  queued_.insert(queued_.end(), {x0, y0, u0, v0, r, g, b, a, x1, y0, u1, v0, r, g, b, a, x1, y1, u1, v1, r, g, b, a,
+                                 x0, y0, u0, v0, r, g, b, a, x1, y1, u1, v1, r, g, b, a, x0, y1, u0, v1, r, g, b, a});
 }
 
-namespace {
-void push_quad(std::vector<float>& v, float x0, float y0, float x1, float y1, float u0, float v0, float u1,
-               float v1) {
-  v.insert(v.end(), {x0, y0, u0, v0, x1, y0, u1, v0, x1, y1, u1, v1, x0, y0, u0, v0, x1, y1, u1, v1, x0, y1, u0, v1});
-}
-}  // namespace
-
-void HudText::draw_text(const std::string& text, float x, float y, const Eigen::Vector4f& rgba, int width,
-                        int height) const {
-  std::vector<float> vertices;
+void HudText::add_text(const std::string& text, float x, float y, const Eigen::Vector4f& rgba) {
   float pen = x;
   for (char c : text) {
     if (c < first_char || c > last_char) continue;
     const Glyph& g = glyphs_[static_cast<size_t>(c - first_char)];
     const float x0 = pen + static_cast<float>(g.bearing_x);
     const float y0 = y - static_cast<float>(g.bearing_y);
-    push_quad(vertices, x0, y0, x0 + static_cast<float>(g.width), y0 + static_cast<float>(g.height), g.u0, g.v0,
-              g.u1, g.v1);
+    add_quad(x0, y0, x0 + static_cast<float>(g.width), y0 + static_cast<float>(g.height), g.u0, g.v0, g.u1, g.v1, rgba);
     pen += g.advance;
   }
-  draw_quads(vertices, rgba, width, height);
 }
 
-void HudText::draw_rectangle(float x, float y, float w, float h, const Eigen::Vector4f& rgba, int width,
-                             int height) const {
-  std::vector<float> vertices;
-  push_quad(vertices, x, y, x + w, y + h, white_u_, white_v_, white_u_, white_v_);
-  draw_quads(vertices, rgba, width, height);
+void HudText::add_rectangle(float x, float y, float w, float h, const Eigen::Vector4f& rgba) {
+  add_quad(x, y, x + w, y + h, white_u_, white_v_, white_u_, white_v_, rgba);
+}
+
+void HudText::flush(int width, int height) {
+  if (queued_.empty()) return;
+  program_->use();
+  program_->set("frame_size", Eigen::Vector2f(static_cast<float>(width), static_cast<float>(height)));
+  program_->set("atlas", 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glBindVertexArray(vertex_array_);
+  glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(queued_.size() * sizeof(float)), queued_.data(), GL_STREAM_DRAW);
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(queued_.size() / 8));
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  queued_.clear();
 }
 
 }  // namespace cartpole

@@ -64,7 +64,7 @@ const Eigen::Vector4d track_color{0.22, 0.22, 0.25, 1.0};
 const Eigen::Vector4d tick_color{0.97, 0.97, 0.97, 1.0};
 const Eigen::Vector4d ground_color{0.58, 0.63, 0.55, 1.0};
 constexpr double track_offset = 0.28;  // m toward the camera from the cart's line
-constexpr double camera_elevation = 10.0 * std::numbers::pi / 180.0;
+constexpr double camera_elevation = 14.0 * std::numbers::pi / 180.0;
 
 // The corners of a visual's bounding shape in its link frame (enough for extents).
 std::vector<Eigen::Vector3d> visual_points(const Visual& v) {
@@ -274,7 +274,13 @@ void SceneRenderer::draw_ground_and_track(const FrameState& state) {
   };
 
   lit_program_->set("ground_grid", 1);
+  // The ground is the farthest thing drawn: no depth test or write for it (it covers most of the
+  // frame, and per-sample depth work there roughly halves llvmpipe's frame rate with 4x MSAA).
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
   draw_mesh(*box_, placed(on_ground(centre, -0.005), R, Eigen::Vector3d(600.0, 600.0, 0.01)), ground_color);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
   lit_program_->set("ground_grid", 0);
 
   // The track: a strip with a tick every 1 m and a longer one every 5 m, over the visible range.
@@ -294,7 +300,7 @@ void SceneRenderer::draw_ground_and_track(const FrameState& state) {
        ++n) {
     const bool major = n % 5 == 0;
     const Eigen::Vector3d p = line0 + e_W_ * static_cast<double>(n);
-    draw_mesh(*box_, placed(p + up_W * 0.004, R, Eigen::Vector3d(major ? 0.03 : 0.015, major ? 0.3 : 0.12, 0.006)),
+    draw_mesh(*box_, placed(p + up_W * 0.01, R, Eigen::Vector3d(major ? 0.05 : 0.03, major ? 0.36 : 0.2, 0.02)),
               tick_color);
     if (major) labels.push_back({p - forward * 0.25, n});
   }
@@ -305,11 +311,10 @@ void SceneRenderer::draw_ground_and_track(const FrameState& state) {
     const std::string text = std::to_string(label.metres) + " m";
     const float w = label_font_->text_width(text);
     if (px.x() < -w || px.x() > static_cast<float>(width_) + w) continue;
-    label_font_->draw_text(text, static_cast<float>(px.x()) - w / 2.0f,
-                           static_cast<float>(px.y()) + static_cast<float>(label_font_->line_height()) * 0.8f,
-                           Eigen::Vector4f(0.12f, 0.12f, 0.14f, 1.0f), width_, height_);
+    label_font_->add_text(text, static_cast<float>(px.x()) - w / 2.0f,
+                          static_cast<float>(px.y()) + static_cast<float>(label_font_->line_height()) * 0.8f,
+                          Eigen::Vector4f(0.12f, 0.12f, 0.14f, 1.0f));
   }
-  lit_program_->use();
 }
 
 void SceneRenderer::draw_overlays(const FrameState& state) {
@@ -373,14 +378,14 @@ void SceneRenderer::draw_overlays(const FrameState& state) {
 void SceneRenderer::draw_hud(const FrameState& state) {
   const Eigen::Vector4d r = hud_rectangle();
   const float x = static_cast<float>(r[0]), y = static_cast<float>(r[1]);
-  hud_font_->draw_rectangle(x, y, static_cast<float>(r[2]), static_cast<float>(r[3]),
-                            Eigen::Vector4f(0.08f, 0.09f, 0.12f, 0.72f), width_, height_);
+  hud_font_->add_rectangle(x, y, static_cast<float>(r[2]), static_cast<float>(r[3]),
+                           Eigen::Vector4f(0.08f, 0.09f, 0.12f, 0.72f));
   const float line = static_cast<float>(hud_font_->line_height());
   const Eigen::Vector4f white(0.97f, 0.97f, 0.97f, 1.0f);
   char buffer[160];
   float baseline = y + 7.0f + line * 0.85f;
   auto row = [&](const std::string& text, const Eigen::Vector4f& color) {
-    hud_font_->draw_text(text, x + 10.0f, baseline, color, width_, height_);
+    hud_font_->add_text(text, x + 10.0f, baseline, color);
     baseline += line;
   };
   row(scenario_name_, white);
@@ -440,6 +445,9 @@ void SceneRenderer::render(const FrameState& state) {
   }
   draw_overlays(state);
   draw_hud(state);
+  // Text last, in one draw per font (labels under the HUD panel).
+  label_font_->flush(width_, height_);
+  hud_font_->flush(width_, height_);
   context_->finish_frame();
 }
 

@@ -12,6 +12,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
@@ -111,9 +112,45 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoEncoderOptions& o
   s.frame->height = options.height;
   rc = av_frame_get_buffer(s.frame, 0);
   if (rc < 0) throw Error(path + ": cannot allocate a video frame: " + av_message(rc));
+  const size_t frame_bytes = static_cast<size_t>(options.width) * static_cast<size_t>(options.height) * 4;
+  slot_.resize(frame_bytes);
+  working_.resize(frame_bytes);
+  worker_ = std::thread([this] { work(); });
+}
+
+void VideoEncoder::stop_worker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void VideoEncoder::work() {
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return slot_full_ || stopping_; });
+      if (!slot_full_) return;  // stopping, and every handed-over frame is encoded
+      slot_.swap(working_);
+      slot_full_ = false;
+    }
+    changed_.notify_all();
+    try {
+      encode(working_.data());
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      worker_error_ = std::current_exception();
+      stopping_ = true;
+      changed_.notify_all();
+      return;
+    }
+  }
 }
 
 VideoEncoder::~VideoEncoder() {
+  stop_worker();
   if (!finished_) {
     state_.reset();  // closes the file before removing it
     std::error_code ignored;
@@ -136,6 +173,17 @@ void VideoEncoder::drain(bool flushing) {
 }
 
 void VideoEncoder::write_frame(const std::uint8_t* rgba) {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return !slot_full_ || worker_error_; });
+    if (worker_error_) std::rethrow_exception(worker_error_);
+    std::copy(rgba, rgba + slot_.size(), slot_.begin());
+    slot_full_ = true;
+  }
+  changed_.notify_all();
+}
+
+void VideoEncoder::encode(const std::uint8_t* rgba) {
   State& s = *state_;
   const int rc = av_frame_make_writable(s.frame);
   if (rc < 0) throw Error(path_ + ": cannot reuse the video frame: " + av_message(rc));
@@ -150,6 +198,8 @@ void VideoEncoder::write_frame(const std::uint8_t* rgba) {
 }
 
 void VideoEncoder::finish() {
+  stop_worker();  // after the frames already handed over are encoded
+  if (worker_error_) std::rethrow_exception(worker_error_);
   State& s = *state_;
   const int sent = avcodec_send_frame(s.codec, nullptr);
   if (sent < 0) throw Error(path_ + ": H.264 encoding failed: " + av_message(sent));

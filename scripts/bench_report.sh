@@ -9,7 +9,8 @@
 #
 # Usage: scripts/bench_report.sh [OUT_DIR]        (default bench/report)
 # Environment: BUILD_DIR (default build/bench-report), BENCH_ARGS (default --benchmark_min_time=0.2),
-#              RUNS (cartpole runs per scenario for the real-time factor, median taken; default 3).
+#              RUNS (cartpole runs per scenario for the real-time factor, median taken; default 3),
+#              REPORT_ONLY=1 (rewrite the report from OUT_DIR/raw without building or running).
 set -uo pipefail
 
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,13 +20,19 @@ bench_args=${BENCH_ARGS:---benchmark_min_time=0.2}
 runs=${RUNS:-3}
 raw="$out/raw"
 mkdir -p "$raw"
-rm -f "$raw"/*.json "$raw"/*.log "$raw"/*.txt
 
 log() { echo "bench_report: $*" >&2; }
 
-log "configuring $build (Release)"
-if ! cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCARTPOLE_BUILD_TESTS=OFF \
-     -DCARTPOLE_BUILD_BENCH=ON >"$raw/configure.log" 2>&1; then
+if [ -z "${REPORT_ONLY:-}" ]; then
+rm -f "$raw"/*.json "$raw"/*.log "$raw"/*.txt "$raw"/*.steps
+
+# A fresh build directory is configured for Release without tests; an existing one keeps its cache.
+configure=(cmake -S "$top" -B "$build")
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  configure+=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DCARTPOLE_BUILD_TESTS=OFF -DCARTPOLE_BUILD_BENCH=ON)
+fi
+log "configuring $build"
+if ! "${configure[@]}" >"$raw/configure.log" 2>&1; then
   log "configure failed (see $raw/configure.log); the report will say 'not measured'"
 fi
 
@@ -73,6 +80,8 @@ if [ -n "$cartpole" ]; then
       dir="$raw/run_${scenario}_$i"
       if (cd "$top" && "$cartpole" run "scenarios/$scenario.yaml" --out "$dir" --quiet >"$raw/run_$scenario.log" 2>&1); then
         cp "$dir/run.json" "$raw/run_${scenario}_$i.json"
+        # physics steps = telemetry rows - 1 (header excluded), for the per-step closed-loop cost
+        echo $(( $(wc -l <"$dir/telemetry.csv") - 2 )) >"$raw/run_${scenario}_$i.steps"
       fi
       rm -rf "$dir"
     done
@@ -80,14 +89,17 @@ if [ -n "$cartpole" ]; then
 fi
 
 printf '%s\n' "${status_lines[@]}" >"$raw/status.txt"
+fi  # REPORT_ONLY
 /usr/bin/python3 - "$raw" "$out" <<'PY'
 import glob, json, os, re, statistics, sys
 
 raw, out = sys.argv[1], sys.argv[2]
 UNIT = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
-# name -> ns per iteration (median aggregate when repetitions were run, else the single run)
-bench, sources = {}, {}
+# name -> ns per physics step when the benchmark counts "steps/s", else CPU ns per iteration (CPU
+# time: the machine is shared, and wall time then measures the neighbours). Median aggregate when
+# repetitions were run, else the single run.
+bench, sources, per, counters = {}, {}, {}, {}
 for path in sorted(glob.glob(os.path.join(raw, "*.json"))):
     if os.path.basename(path).startswith("run_"):
         continue
@@ -101,9 +113,13 @@ for path in sorted(glob.glob(os.path.join(raw, "*.json"))):
         name = b.get("run_name", b["name"])
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
-        ns = b["real_time"] * UNIT.get(b.get("time_unit", "ns"), 1.0)
+        if b.get("steps/s"):
+            ns, unit = 1e9 / b["steps/s"], "ns/step"
+        else:
+            ns, unit = b["cpu_time"] * UNIT.get(b.get("time_unit", "ns"), 1.0), "ns/iteration (CPU)"
         if b.get("run_type") == "aggregate" or name not in bench:
-            bench[name], sources[name] = ns, os.path.basename(path)[:-5]
+            bench[name], sources[name], per[name] = ns, os.path.basename(path)[:-5], unit
+            counters[name] = {k: v for k, v in b.items() if k == "real_time_factor"}
 
 def find(*patterns, exclude=None):
     """First benchmark whose name matches every pattern (case-insensitive)."""
@@ -120,32 +136,46 @@ for scenario in ("paper_case1", "paper_case1_analytic", "paper_case2", "paper_ca
     values = [v for v in values if v]
     rtf[scenario] = {"median": statistics.median(values), "runs": len(values)} if values else None
 
-report = {"ratios": {}, "benchmarks_ns_per_iteration": bench, "real_time_factor": rtf}
+report = {"ratios": {}, "benchmarks": {}, "real_time_factor": rtf}
 lines = ["# Benchmark report", "", "Produced by `scripts/bench_report.sh` (Release build, %s)." % os.uname().nodename, ""]
 
 def ratio(key, title, numerator, denominator, meaning):
     entry = {"title": title, "numerator": numerator, "denominator": denominator}
     if numerator in bench and denominator in bench:
         entry["value"] = bench[numerator] / bench[denominator]
-        text = "%.2f  (%s %.0f ns / %s %.0f ns) — %s" % (entry["value"], numerator, bench[numerator],
-                                                          denominator, bench[denominator], meaning)
+        text = "%.2f  (%s %.0f %s / %s %.0f %s) — %s" % (entry["value"], numerator, bench[numerator], per[numerator],
+                                                          denominator, bench[denominator], per[denominator], meaning)
     else:
         entry["value"] = None
-        missing = [n for n in (numerator, denominator) if n not in bench] if numerator and denominator else []
-        text = "not measured (missing benchmark%s: %s)" % ("s" if len(missing) != 1 else "",
-                                                           ", ".join(m or "?" for m in missing) or "no match")
+        sides = title.split(" / ")
+        missing = [side for side, name in zip(sides, (numerator, denominator)) if name not in bench]
+        text = "not measured (no benchmark for: %s)" % "; ".join(missing)
     report["ratios"][key] = entry
     lines.append("| %s | %s |" % (title, text))
 
 semi = find(r"bullet", r"semi")
 rk4 = find(r"bullet", r"rk4")
 analytic = find(r"analytic|closed.?form")
-closed_loop = find(r"closed.?loop", exclude=r"video|render")
+closed_loop = find(r"closed.?loop", r"rk4", exclude=r"video|render")
+raw_rk4 = find(r"raw", r"bullet", r"rk4") or rk4  # the baseline measured beside the closed loop
 video = find(r"video|encode", exclude=r"pipe|ffmpeg")
 pipe = find(r"pipe|ffmpeg")
 
+if closed_loop is None:
+    # No closed-loop benchmark: the per-step wall time of the 20 s Bullet RK4 paper run (sensors,
+    # controller, actuator, disturbances and tape recording included), median over the runs.
+    per_step = []
+    for path in glob.glob(os.path.join(raw, "run_paper_case1_[0-9]*.json")):
+        steps_path = path[:-5] + ".steps"
+        wall = json.load(open(path)).get("wall_time")
+        if wall and os.path.exists(steps_path) and int(open(steps_path).read()) > 0:
+            per_step.append(wall * 1e9 / int(open(steps_path).read()))
+    if per_step:
+        closed_loop = "cartpole run paper_case1 (per step)"
+        bench[closed_loop], sources[closed_loop] = statistics.median(per_step), "cartpole"
+        per[closed_loop] = "ns/step (wall)"
 lines += ["## Ratios", "", "| ratio | value |", "|---|---|"]
-ratio("closed_loop_vs_bullet_step", "closed-loop step / raw Bullet RK4 step", closed_loop, rk4,
+ratio("closed_loop_vs_bullet_step", "closed-loop step / raw Bullet RK4 step", closed_loop, raw_rk4,
       "cost of sensors + controller + actuator + tape on top of the physics")
 ratio("bullet_rk4_vs_semi_implicit", "Bullet RK4 step / Bullet semi-implicit step", rk4, semi,
       "RK4 runs the engine 4 times per step")
@@ -153,8 +183,24 @@ ratio("bullet_semi_implicit_vs_closed_form", "Bullet semi-implicit step / closed
       "engine overhead against the 4-state closed form")
 ratio("bullet_rk4_vs_closed_form", "Bullet RK4 step / closed-form RK4 step", rk4, analytic,
       "what the true (engine) plant costs over the reference")
-ratio("video_vs_ffmpeg_pipe", "in-process video / render -> ffmpeg pipe", video, pipe,
-      "< 1: the in-process encoder is faster")
+if video and pipe:
+    ratio("video_vs_ffmpeg_pipe", "in-process video / render -> ffmpeg pipe", video, pipe,
+          "< 1: the in-process encoder is faster")
+else:
+    # bench/video_bench is a plain program: read its end-to-end times from its printed table.
+    text = open(os.path.join(raw, "video_bench.txt")).read() if os.path.exists(os.path.join(raw, "video_bench.txt")) else ""
+    ours = re.search(r"end to end, in-process\s+([0-9.]+) s", text)
+    theirs = re.search(r"end to end, ffmpeg CLI pipe\s+([0-9.]+) s", text)
+    entry = {"title": "in-process video / render -> ffmpeg pipe", "numerator": "video_bench in-process",
+             "denominator": "video_bench ffmpeg CLI pipe"}
+    if ours and theirs and float(theirs.group(1)) > 0:
+        entry["value"] = float(ours.group(1)) / float(theirs.group(1))
+        lines.append("| %s | %.2f  (in-process %s s / ffmpeg pipe %s s, same frames; from video_bench) — "
+                     "< 1: the in-process encoder is faster |" % (entry["title"], entry["value"], ours.group(1), theirs.group(1)))
+    else:
+        entry["value"] = None
+        lines.append("| %s | not measured (no video benchmark output) |" % entry["title"])
+    report["ratios"]["video_vs_ffmpeg_pipe"] = entry
 for scenario, entry in rtf.items():
     key = "real_time_factor_" + scenario
     if entry:
@@ -165,9 +211,15 @@ for scenario, entry in rtf.items():
         report["ratios"][key] = {"title": "real-time factor, " + scenario, "value": None}
         lines.append("| real-time factor, `%s` | not measured (cartpole missing or the run failed) |" % scenario)
 
-lines += ["", "## All benchmarks", "", "| benchmark | executable | ns / iteration |", "|---|---|---|"]
+for name in sorted(counters):
+    if counters[name].get("real_time_factor"):
+        value = counters[name]["real_time_factor"]
+        report["ratios"]["real_time_factor_" + name] = {"title": "real-time factor, " + name, "value": value}
+        lines.append("| real-time factor, %s (Google Benchmark, CPU time) | %.0fx |" % (name, value))
+
+lines += ["", "## All benchmarks", "", "| benchmark | executable | time | unit |", "|---|---|---|---|"]
 for name in sorted(bench):
-    lines.append("| %s | %s | %.1f |" % (name, sources[name], bench[name]))
+    lines.append("| %s | %s | %.1f | %s |" % (name, sources[name], bench[name], per[name]))
 if not bench:
     lines.append("| (none measured) | | |")
 status = open(os.path.join(raw, "status.txt")).read().split("\n") if os.path.exists(os.path.join(raw, "status.txt")) else []
@@ -177,6 +229,7 @@ for path in sorted(glob.glob(os.path.join(raw, "*.txt"))):
         continue
     lines += ["", "## Output of %s" % os.path.basename(path)[:-4], "", "```", open(path).read().rstrip()[-6000:], "```"]
 report["status"] = [s for s in status if s]
+report["benchmarks"] = {n: {"value": bench[n], "unit": per[n], "executable": sources[n]} for n in sorted(bench)}
 
 def write(path, text):  # atomically, like the simulator's outputs
     tmp = path + ".tmp"

@@ -10,6 +10,8 @@
 
 #include "src/model/cart_pole_geometry.h"
 #include "src/model/urdf_loader.h"
+#include "src/plant/bullet_plant.h"
+#include "src/plant/featherstone_layout.h"
 
 namespace cartpole {
 namespace {
@@ -126,6 +128,34 @@ void print_reduction_and_signs(const ModelDescription& model, std::ostream& out)
       << " (e_W . x = " << number(g.e_W.x()) << ")\n";
 }
 
+// What Bullet is given: each moving link in its principal-axes COM frame, the joint-limit
+// constraint if the rail is finite, and every engine default the plant overrides.
+void print_engine(const ModelDescription& model, std::ostream& out) {
+  const FeatherstoneLayout layout = featherstone_layout(model);
+  out << "Bullet multibody (double precision; link frames at the COM, principal axes):\n";
+  const std::pair<const char*, const FeatherstoneLink*> links[] = {{"link 0 (cart)", &layout.cart},
+                                                                   {"link 1 (pole)", &layout.pole}};
+  for (const auto& [label, link] : links) {
+    out << "  " << label << ": mass " << number(link->mass) << " kg, principal inertia "
+        << vector3(link->principal_inertia) << " kg·m², COM in link frame "
+        << vector3(link->X_LB.translation()) << " m, joint axis (body frame) " << vector3(link->joint_axis_B)
+        << "\n";
+  }
+  if (layout.track_limits) {
+    out << "  track limits enforced by a joint-limit constraint: " << number(layout.track_limits->lower) << " .. "
+        << number(layout.track_limits->upper) << " m\n";
+  } else {
+    out << "  track: unbounded (limits at or beyond " << number(kUnboundedJointLimit)
+        << " m: no constraint)\n";
+  }
+  const BulletPlant plant(model, BulletPlantConfig{});
+  out << "Engine defaults overridden (Bullet default -> value used):\n";
+  for (const EngineSetting& setting : plant.engine_settings()) {
+    out << "  " << setting.name << ": " << setting.bullet_default << " -> " << setting.value_used << "  (" << setting.why
+        << ")\n";
+  }
+}
+
 }  // namespace
 
 void print_model_audit(const ModelDescription& model, std::ostream& out) {
@@ -134,6 +164,7 @@ void print_model_audit(const ModelDescription& model, std::ostream& out) {
   print_links(model, out);
   print_joints(model, out);
   print_reduction_and_signs(model, out);
+  print_engine(model, out);
 }
 
 void add_check_model_command(CLI::App& app) {

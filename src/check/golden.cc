@@ -48,10 +48,10 @@ GoldenMetric parse_metric(const std::string& key, const Json& entry, const std::
   if (!entry.is_object()) {
     throw Error(where + "': expected an object {expected, abs_tol|rel_tol, why}, got " + type_name(entry));
   }
-  static const std::vector<std::string> known = {"expected", "abs_tol", "rel_tol", "why"};
+  static const std::vector<std::string> known = {"expected", "abs_tol", "rel_tol", "why", "reference"};
   for (const auto& [field, value] : entry.items()) {
     if (std::find(known.begin(), known.end(), field) == known.end()) {
-      throw Error(where + "." + field + "': unknown field (expected one of expected, abs_tol, rel_tol, why)");
+      throw Error(where + "." + field + "': unknown field (expected one of expected, abs_tol, rel_tol, why, reference)");
     }
   }
   GoldenMetric metric;
@@ -76,6 +76,13 @@ GoldenMetric parse_metric(const std::string& key, const Json& entry, const std::
     throw Error(where + ".why': missing or empty (every tolerance needs its justification)");
   }
   metric.why = entry.at("why").get<std::string>();
+  if (entry.contains("reference")) {
+    if (!entry.at("reference").is_boolean()) {
+      throw Error(where + ".reference': expected true or false, got " + type_name(entry.at("reference")) + " " +
+                  entry.at("reference").dump());
+    }
+    metric.reference = entry.at("reference").get<bool>();
+  }
   return metric;
 }
 

@@ -12,7 +12,9 @@
 // whole document (so "t_end" and "controller.eta_hat" work). `expected` is a number, or null for a
 // metric that must be null. A numeric entry needs abs_tol and/or rel_tol (>= 0); when both are
 // given the looser bound applies: |actual - expected| <= max(abs_tol, rel_tol * |expected|).
-// Every entry needs a non-empty "why".
+// Every entry needs a non-empty "why". "reference": true marks an expected value that comes from
+// outside the program (controller.md's table, theta0, a physical law) rather than a recording:
+// regenerating the golden keeps it.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -28,6 +30,7 @@ struct GoldenMetric {
   std::optional<double> abs_tol;
   std::optional<double> rel_tol;
   std::string why;
+  bool reference = false;  // not a recording: an update keeps `expected`
 
   // The allowed |actual - expected| (0 for a null expectation).
   double allowed_deviation() const;

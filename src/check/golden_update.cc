@@ -53,6 +53,11 @@ GoldenUpdate update_golden(const Golden& golden, const Json& metrics_document,
       throw Error(golden.file + ": key 'metrics." + metric.key + "': the run has no such metric; remove the entry or fix the key");
     }
     Json& expected = document["metrics"][metric.key]["expected"];
+    if (metric.reference) {
+      update.diff.push_back(metric.key + ": " + text_of(expected) + " kept (reference value; the run has " +
+                            text_of(*actual) + ")");
+      continue;
+    }
     if (expected.is_null() != actual->is_null() || (!actual->is_null() && !actual->is_number())) {
       throw Error(golden.file + ": key 'metrics." + metric.key + "': the value changes from " + text_of(expected) +
                   " to " + text_of(*actual) + "; edit this entry (and its tolerance) by hand");

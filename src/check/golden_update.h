@@ -1,6 +1,7 @@
 // Regenerating a golden is explicit (`cartpole check RUN --golden FILE --update`, or `cartpole run
-// ... --update-golden FILE`): the expected values and the status are replaced by the run's, every
-// tolerance and "why" is kept, and the change is shown per metric (old -> new).
+// ... --update-golden FILE`): the recorded expected values and the status are replaced by the
+// run's, every tolerance and "why" is kept, entries marked "reference" keep their value, and the
+// change is shown per metric (old -> new).
 #pragma once
 
 #include <nlohmann/json.hpp>

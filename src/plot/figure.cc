@@ -33,7 +33,25 @@ struct Range {
   }
 };
 
-void draw_panel(plstream& pls, const PlotPanel& panel, const std::string& path) {
+}  // namespace
+
+PlotSeries simplified_for_pixels(const PlotSeries& series, double x_per_pixel, double y_per_pixel) {
+  const size_t n = std::min(series.x.size(), series.y.size());
+  PlotSeries kept;
+  for (size_t i = 0; i < n; ++i) {
+    const bool moved = kept.x.empty() || std::abs(series.x[i] - kept.x.back()) >= 0.5 * x_per_pixel ||
+                       std::abs(series.y[i] - kept.y.back()) >= 0.5 * y_per_pixel;
+    if (moved || i + 1 == n) {
+      kept.x.push_back(series.x[i]);
+      kept.y.push_back(series.y[i]);
+    }
+  }
+  return kept;
+}
+
+namespace {
+
+void draw_panel(plstream& pls, const PlotPanel& panel, const std::string& path, int width, int panel_height) {
   Range x_range, y_range;
   for (const PlotSeries& s : panel.series) {
     for (double v : s.x) x_range.add(v);
@@ -61,9 +79,11 @@ void draw_panel(plstream& pls, const PlotPanel& panel, const std::string& path) 
   pls.lab(panel.x_label.c_str(), panel.y_label.c_str(), panel.title.c_str());
   pls.width(1.5);
   for (size_t i = 0; i < panel.series.size(); ++i) {
-    const PlotSeries& s = panel.series[i];
+    // Long tapes (20 000 rows) are drawn at the output's resolution, so SVGs stay small.
+    const PlotSeries s = simplified_for_pixels(panel.series[i], (x_range.high - x_range.low) / width,
+                                               (y.high - y.low) / panel_height);
     pls.col0(kFirstSeries + static_cast<int>(i % std::size(kSeriesColours)));
-    pls.line(static_cast<PLINT>(std::min(s.x.size(), s.y.size())), s.x.data(), s.y.data());
+    pls.line(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
   }
 }
 
@@ -100,7 +120,8 @@ void render_figure(const Figure& figure, const std::string& path, PlotFormat for
     pls.init();
     pls.schr(0.0, figure.panels.size() > 1 ? 0.8 : 1.0);
     try {
-      for (const PlotPanel& panel : figure.panels) draw_panel(pls, panel, path);
+      const int panel_height = height / static_cast<int>(figure.panels.size());
+      for (const PlotPanel& panel : figure.panels) draw_panel(pls, panel, path, width, panel_height);
     } catch (...) {
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);

@@ -30,6 +30,11 @@ enum class PlotFormat { png, svg };
 
 std::string extension(PlotFormat format);  // "png", "svg"
 
+// The points of `series` a renderer needs at the given data units per pixel: a point is kept
+// when it moved at least half a pixel along either axis since the last kept one; the last point is
+// always kept. Fast transients keep every row, flat stretches collapse.
+PlotSeries simplified_for_pixels(const PlotSeries& series, double x_per_pixel, double y_per_pixel);
+
 // Renders `figure` to `path` at width × height pixels (SVG: the same size in px). Throws
 // cartpole::Error naming the path if the directory is not writable or a panel has no data.
 void render_figure(const Figure& figure, const std::string& path, PlotFormat format, int width, int height);

@@ -8,16 +8,6 @@
 namespace cartpole {
 namespace {
 
-// Evenly thinned row indices, always including the first and last row.
-std::vector<size_t> plotted_rows(size_t rows, size_t max_points) {
-  std::vector<size_t> picked;
-  if (rows == 0) return picked;
-  const size_t stride = max_points < 2 || rows <= max_points ? 1 : (rows + max_points - 2) / (max_points - 1);
-  for (size_t k = 0; k < rows; k += stride) picked.push_back(k);
-  if (picked.back() != rows - 1) picked.push_back(rows - 1);
-  return picked;
-}
-
 template <typename Value>
 PlotSeries series(const std::vector<size_t>& rows, const std::vector<double>& x, Value value) {
   PlotSeries s;
@@ -39,8 +29,9 @@ PlotPanel time_panel(const std::string& title, const std::string& y_label, PlotS
 
 std::vector<std::pair<std::string, Figure>> run_figures(const Tape& tape,
                                                         const std::vector<std::pair<double, double>>& windows,
-                                                        const std::string& scenario_name, size_t max_points) {
-  const std::vector<size_t> rows = plotted_rows(tape.rows(), max_points);
+                                                        const std::string& scenario_name) {
+  std::vector<size_t> rows(tape.rows());
+  for (size_t k = 0; k < rows.size(); ++k) rows[k] = k;
   const std::string of = " — " + scenario_name;
   std::vector<std::pair<std::string, Figure>> figures;
   auto add = [&figures](const std::string& name, std::vector<PlotPanel> panels) {
@@ -88,7 +79,7 @@ std::vector<std::string> write_run_plots(const Tape& tape, const Scenario& scena
   std::filesystem::create_directories(directory, error);
   if (error) throw Error(directory + ": cannot create the plot directory: " + error.message());
   std::vector<std::string> written;
-  for (const auto& [name, figure] : run_figures(tape, disturbance_windows(scenario), scenario.name, options.max_points)) {
+  for (const auto& [name, figure] : run_figures(tape, disturbance_windows(scenario), scenario.name)) {
     for (PlotFormat format : options.formats) {
       const std::string path = (std::filesystem::path(directory) / (name + "." + extension(format))).string();
       render_figure(figure, path, format, options.width, options.height);

@@ -18,13 +18,12 @@ struct RunPlotOptions {
   int width = 1000;   // pixels
   int height = 600;
   std::vector<PlotFormat> formats = {PlotFormat::png, PlotFormat::svg};
-  size_t max_points = 5000;  // per series; longer tapes are thinned evenly (the last row is kept)
 };
 
 // Figure name ("pole_angle", ...) and figure, for the tape.
 std::vector<std::pair<std::string, Figure>> run_figures(const Tape& tape,
                                                         const std::vector<std::pair<double, double>>& windows,
-                                                        const std::string& scenario_name, size_t max_points);
+                                                        const std::string& scenario_name);
 
 // Every window of every disturbance of the scenario (always-on disturbances are not shaded).
 std::vector<std::pair<double, double>> disturbance_windows(const Scenario& scenario);

@@ -66,6 +66,8 @@ TEST(GoldenTest, MalformedGoldensNameFileAndKey) {
               HasSubstr("bad.json: key 'metrics.a.why': missing or empty"));
   EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1, "why": "w", "tol": 2}}})"),
               HasSubstr("bad.json: key 'metrics.a.tol': unknown field"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1, "why": "w", "reference": 1}}})"),
+              HasSubstr("bad.json: key 'metrics.a.reference': expected true or false, got number 1"));
   EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": null, "abs_tol": 1, "why": "w"}}})"),
               HasSubstr("bad.json: key 'metrics.a': a null expectation takes no tolerance"));
 }
@@ -76,10 +78,15 @@ TEST(GoldenTest, MissingFileIsAnError) {
 
 // The shipped goldens all load, and every entry carries its justification.
 TEST(GoldenTest, ShippedGoldensAreValid) {
-  for (const char* name : {"paper_case1_analytic", "paper_case1_bullet", "paper_case2_analytic", "paper_case2_bullet"}) {
+  for (const char* name : {"paper_case1_analytic", "paper_case1_bullet", "paper_case2_analytic", "paper_case2_bullet",
+                           "lqr_balance", "lab"}) {
     const Golden g = load_golden(std::string("tests/golden/") + name + ".json");
     EXPECT_EQ(g.status, "completed") << name;
     for (const GoldenMetric& m : g.metrics) EXPECT_FALSE(m.why.empty()) << name << " " << m.key;
+  }
+  // The paper goldens follow controller.md's table: every value is a reference, never regenerated.
+  for (const GoldenMetric& m : load_golden("tests/golden/paper_case2_analytic.json").metrics) {
+    EXPECT_TRUE(m.reference) << m.key;
   }
 }
 

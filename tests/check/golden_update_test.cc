@@ -31,6 +31,18 @@ TEST(GoldenUpdateTest, ReplacesExpectedValuesAndKeepsTolerancesAndWhy) {
   EXPECT_TRUE(check_against_golden(updated, run, "case1").passed());
 }
 
+TEST(GoldenUpdateTest, KeepsReferenceValues) {
+  const Golden golden = parse_golden(R"({"scenario": "case1", "status": "completed", "metrics": {
+      "theta_rms": {"expected": 0.01293, "rel_tol": 0.03, "why": "controller.md table", "reference": true}}})",
+                                     "g.json");
+  const Json run = Json::parse(R"({"status": "completed", "metrics": {"theta_rms": 0.0125}})");
+  const GoldenUpdate update = update_golden(golden, run, "case1");
+  EXPECT_DOUBLE_EQ(*parse_golden(update.text, "new.json").metrics[0].expected, 0.01293);
+  EXPECT_TRUE(parse_golden(update.text, "new.json").metrics[0].reference);
+  EXPECT_EQ(update.changed, 0);
+  EXPECT_THAT(update.diff, ::testing::Contains("theta_rms: 0.01293 kept (reference value; the run has 0.0125)"));
+}
+
 TEST(GoldenUpdateTest, RefusesAMissingMetricOrAnotherScenario) {
   const Golden golden = parse_golden(kGolden, "g.json");
   const Json run = Json::parse(R"({"status": "completed", "metrics": {"theta_rms": 0.0125}, "controller": {}})");

@@ -57,6 +57,25 @@ TEST(FigureTest, SvgIsWritten) {
   EXPECT_THAT(text.str(), ::testing::HasSubstr("</svg>"));
 }
 
+TEST(FigureTest, SimplificationKeepsTransientsAndDropsFlatStretches) {
+  PlotSeries s;
+  for (int i = 0; i <= 1000; ++i) {  // a step at i = 500 on a flat line, 1000 samples over 10 px
+    s.x.push_back(0.01 * i);
+    s.y.push_back(i < 500 ? 0.0 : 1.0);
+  }
+  const PlotSeries kept = simplified_for_pixels(s, 1.0, 0.01);
+  EXPECT_LT(kept.x.size(), 30u);
+  EXPECT_GT(kept.x.size(), 10u);
+  EXPECT_DOUBLE_EQ(kept.x.back(), 10.0);  // the end is always kept
+  // The step survives: the first kept point with y = 1 is at the step.
+  for (size_t i = 0; i < kept.y.size(); ++i) {
+    if (kept.y[i] == 1.0) {
+      EXPECT_DOUBLE_EQ(kept.x[i], 5.0);
+      break;
+    }
+  }
+}
+
 TEST(FigureTest, BadRequestsAreErrorsNotCrashes) {
   EXPECT_THROW(render_figure(sine_figure(), "/nonexistent_dir/x.png", PlotFormat::png, 320, 240), Error);
   EXPECT_THROW(render_figure(sine_figure(), (scratch("small") / "x.png").string(), PlotFormat::png, 4, 4), Error);

@@ -56,7 +56,7 @@ TEST(RunPlotsTest, WritesThePaperFiguresWithShadedDisturbanceWindows) {
 
 TEST(RunPlotsTest, NoAdaptiveFigureWithoutTheChannelsAndNoShadeWithoutDisturbances) {
   const Scenario scenario = load_scenario("scenarios/paper_case1_analytic.yaml");
-  const auto figures = run_figures(synthetic_tape(false), disturbance_windows(scenario), scenario.name, 5000);
+  const auto figures = run_figures(synthetic_tape(false), disturbance_windows(scenario), scenario.name);
   ASSERT_EQ(figures.size(), 5u);
   for (const auto& [name, figure] : figures) {
     EXPECT_NE(name, "adaptive_signals");
@@ -64,14 +64,13 @@ TEST(RunPlotsTest, NoAdaptiveFigureWithoutTheChannelsAndNoShadeWithoutDisturbanc
   }
 }
 
-TEST(RunPlotsTest, ControlSignalIsMinusTheForceAndLongTapesAreThinned) {
+TEST(RunPlotsTest, ControlSignalIsMinusTheForce) {
   const Tape tape = synthetic_tape(true);
-  const auto figures = run_figures(tape, {}, "s", 1000);
-  const PlotSeries& u = figures[3].second.panels[0].series[0];
+  const auto figures = run_figures(tape, {}, "s");
   ASSERT_EQ(figures[3].first, "control_signal");
-  EXPECT_LE(u.x.size(), 1001u);
-  EXPECT_DOUBLE_EQ(u.x.back(), tape.t.back());  // the run's end is always plotted
-  EXPECT_DOUBLE_EQ(u.y.front(), -tape.force_applied.front());
+  const PlotSeries& u = figures[3].second.panels[0].series[0];
+  ASSERT_EQ(u.y.size(), tape.rows());
+  for (size_t k = 0; k < tape.rows(); k += 1000) EXPECT_DOUBLE_EQ(u.y[k], -tape.force_applied[k]);
 }
 
 }  // namespace

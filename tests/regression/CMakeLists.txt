@@ -14,12 +14,9 @@ cartpole_add_regression(paper_case1_analytic paper_case1_analytic)
 cartpole_add_regression(paper_case2_analytic paper_case2_analytic)
 cartpole_add_regression(paper_case1 paper_case1_bullet)
 cartpole_add_regression(paper_case2 paper_case2_bullet)
-# The lead's extra scenarios, once they and their goldens exist.
-foreach(extra lqr_balance lab)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/scenarios/${extra}.yaml AND EXISTS ${PROJECT_SOURCE_DIR}/tests/golden/${extra}.json)
-    cartpole_add_regression(${extra} ${extra})
-  endif()
-endforeach()
+# Baselines without an external reference: physical expectations plus a recorded transient.
+cartpole_add_regression(lqr_balance lqr_balance)
+cartpole_add_regression(lab lab)
 
 # The check can fail: a perturbed controller gain (k3 = 3 instead of 6) must fail the case-1
 # golden with exit code 2 and a readable FAIL row.
@@ -28,3 +25,10 @@ add_test(NAME regression.perturbed_gain_fails
     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check_failure.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(regression.perturbed_gain_fails PROPERTIES LABELS regression TIMEOUT 120)
+
+# Regenerating a golden is explicit and keeps tolerances; JUnit XML reports the failure.
+add_test(NAME regression.update_golden
+  COMMAND ${CMAKE_COMMAND} -DCARTPOLE=$<TARGET_FILE:cartpole> -DOUT=${regression_runs}/update_golden
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_update_golden.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(regression.update_golden PROPERTIES LABELS regression TIMEOUT 120)
