@@ -55,6 +55,10 @@ struct Link {
   int source_line = 0;  // line of <link> in the URDF, 0 if unknown
 };
 
+// Limits at or beyond this distance from zero describe an unbounded joint (e.g. the +-1e6 m rail:
+// a URDF prismatic joint must state some limit): no constraint is created for them.
+inline constexpr double kUnboundedJointLimit = 1e5;  // m or rad
+
 enum class JointType { fixed, prismatic, revolute, continuous };
 // The URDF spelling: "fixed", "prismatic", "revolute", "continuous".
 const char* to_string(JointType type);

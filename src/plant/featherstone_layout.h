@@ -14,9 +14,6 @@
 
 namespace cartpole {
 
-// Limits at or beyond this distance from zero describe an unbounded joint (e.g. the +-1e6 m rail:
-// a URDF prismatic joint must state some limit): no constraint is created for them.
-inline constexpr double kUnboundedJointLimit = 1e5;  // m or rad
 
 struct FeatherstoneLink {
   double mass = 0.0;                                         // kg

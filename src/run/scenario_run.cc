@@ -18,9 +18,6 @@
 namespace cartpole {
 namespace {
 
-// A cart joint limit at or beyond this is an unbounded rail (models/cartpole.urdf uses ±1e6 m).
-constexpr double kUnboundedRail = 1e5;
-
 std::vector<Disturbance> resolve_disturbances(const std::vector<DisturbanceSpec>& specs,
                                               const ModelDescription& model) {
   std::vector<Disturbance> list;
@@ -79,8 +76,8 @@ ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
   sim.track_margin = scenario.track_margin;
   const Joint& cart_joint = run.model.cart_joint_description();
   if (cart_joint.limits) {
-    if (std::abs(cart_joint.limits->lower) < kUnboundedRail) sim.track_lower = cart_joint.limits->lower;
-    if (std::abs(cart_joint.limits->upper) < kUnboundedRail) sim.track_upper = cart_joint.limits->upper;
+    if (std::abs(cart_joint.limits->lower) < kUnboundedJointLimit) sim.track_lower = cart_joint.limits->lower;
+    if (std::abs(cart_joint.limits->upper) < kUnboundedJointLimit) sim.track_upper = cart_joint.limits->upper;
   }
 
   Simulator simulator(*plant, sensors, controller.get(), actuator, disturbances, sim);
