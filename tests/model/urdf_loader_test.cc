@@ -278,6 +278,8 @@ struct FixtureCase {
   std::string needle_after; // look for line_needle only after the line containing this
   std::vector<std::string> fragments;  // element, expected, found
 };
+// Names the case in test output (instead of a byte dump).
+void PrintTo(const FixtureCase& c, std::ostream* os) { *os << c.name; }
 
 class UrdfFixture : public ::testing::TestWithParam<FixtureCase> {};
 

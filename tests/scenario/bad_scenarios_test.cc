@@ -14,6 +14,7 @@ struct BadScenario {
   std::string file;
   std::vector<std::string> message_parts;  // each must appear in stderr
 };
+void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.file; }
 
 struct CommandResult {
   int exit_code = -1;
