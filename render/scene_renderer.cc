@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 #include "render/gl_program.h"
@@ -34,28 +35,41 @@ void main() {
 }
 )";
 
-// Directional + ambient (Lambert) lighting; the ground adds an anti-aliased 1 m grid in world
-// coordinates so motion shows even far from the track marks.
+// Directional + ambient (Lambert) lighting.
 constexpr const char* lit_fragment_shader = R"(#version 330 core
 in vec3 world_position;
 in vec3 world_normal;
 uniform vec4 color;
 uniform vec3 light_direction;
-uniform int ground_grid;
 out vec4 fragment;
 void main() {
   vec3 n = normalize(world_normal);
   float diffuse = abs(dot(n, light_direction));
   vec3 rgb = color.rgb * (0.38 + 0.62 * diffuse);
-  if (ground_grid == 1) {
-    vec2 w = world_position.xy;
-    vec2 d = abs(fract(w - 0.5) - 0.5) / max(fwidth(w), vec2(1e-4));
-    float line = 1.0 - clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
-    rgb *= 1.0 - 0.22 * line;
-  }
   fragment = vec4(rgb, color.a);
 }
 )";
+
+// The ground's 1 m grid: GL_LINES on the ground plane (z = offset.z), flat colour. Vertices are
+// integer offsets from the grid centre (offset.xy, a whole number of metres).
+constexpr const char* grid_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec2 position;
+uniform vec3 offset;
+uniform mat4 view_projection;
+void main() {
+  gl_Position = view_projection * vec4(position + offset.xy, offset.z, 1.0);
+}
+)";
+constexpr const char* grid_fragment_shader = R"(#version 330 core
+uniform vec4 color;
+out vec4 fragment;
+void main() { fragment = color; }
+)";
+
+constexpr int grid_half_extent = 301;  // m: grid lines span +-this around the camera target
+constexpr double ground_half_size = 300.0;  // m: the ground reaches this far beyond the target
+constexpr double far_plane = 400.0, near_plane = 0.05;
+const Eigen::Vector3f light_direction = Eigen::Vector3f(-0.35f, -0.55f, 0.76f).normalized();
 
 const Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();  // gravity is along -z of the world
 const Eigen::Vector4d applied_force_color{0.10, 0.70, 0.22, 1.0};
@@ -179,6 +193,21 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
   cylinder_ = std::make_unique<GpuMesh>(unit_cylinder_vertices(32));
   sphere_ = std::make_unique<GpuMesh>(unit_sphere_vertices(16, 32));
   cone_ = std::make_unique<GpuMesh>(unit_cone_vertices(24));
+  grid_program_ = std::make_unique<GlProgram>("ground grid", grid_vertex_shader, grid_fragment_shader);
+  std::vector<float> grid;
+  for (int i = -grid_half_extent; i <= grid_half_extent; ++i) {
+    const float a = static_cast<float>(i), h = static_cast<float>(grid_half_extent);
+    grid.insert(grid.end(), {a, -h, a, h, -h, a, h, a});  // x = i and y = i
+  }
+  grid_vertex_count_ = static_cast<int>(grid.size() / 2);
+  glGenVertexArrays(1, &grid_vertex_array_);
+  glBindVertexArray(grid_vertex_array_);
+  glGenBuffers(1, &grid_vertex_buffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, grid_vertex_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(float)), grid.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glBindVertexArray(0);
   hud_font_ = std::make_unique<HudText>(CARTPOLE_HUD_FONT, std::max(11, height_ / 30));
   label_font_ = std::make_unique<HudText>(CARTPOLE_HUD_FONT, std::max(10, height_ / 40));
 }
@@ -191,6 +220,9 @@ SceneRenderer::~SceneRenderer() {
   sphere_.reset();
   cylinder_.reset();
   box_.reset();
+  glDeleteBuffers(1, &grid_vertex_buffer_);
+  glDeleteVertexArrays(1, &grid_vertex_array_);
+  grid_program_.reset();
   lit_program_.reset();
   context_.reset();
 }
@@ -217,7 +249,7 @@ Eigen::Matrix4d SceneRenderer::view_projection(const FrameState& state) const {
   view(2, 3) = f.dot(eye);
 
   const double aspect = static_cast<double>(width_) / static_cast<double>(height_);
-  const double near = 0.05, far = 400.0;
+  const double near = near_plane, far = far_plane;
   const double cot = 1.0 / std::tan(settings_.fov_deg * std::numbers::pi / 360.0);
   Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
   projection(0, 0) = cot / aspect;
@@ -262,6 +294,57 @@ void SceneRenderer::draw_arrow(const Eigen::Vector3d& tail, const Eigen::Vector3
   draw_mesh(*cone_, placed(tail + n * shaft_length, R, Eigen::Vector3d(0.035, 0.035, head_length)), rgba);
 }
 
+int SceneRenderer::ground_rows(const FrameState& state) const {
+  // The camera has no roll and the ground is a horizontal plane, so the ground's far edge (its
+  // boundary ground_half_size beyond the target, or the far plane's cut, whichever is nearer) is a
+  // horizontal line on screen: the ground is every row below it.
+  JointState camera_q;
+  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  const Eigen::Vector3d centre = link_pose_in_world(model_, model_.cart_link, camera_q).translation();
+  const Eigen::Vector3d forward = track_axes(e_W_).col(1);
+  const Eigen::Vector3d g0 = centre + up_W * (ground_z_ - centre.dot(up_W));
+  const Eigen::Matrix4d vp = view_projection(state);
+  const double w0 = (vp * g0.homogeneous()).w();  // view depth on the ground below the target
+  const double slope = (vp * (g0 + forward).homogeneous()).w() - w0;  // per m forward
+  double t = ground_half_size;
+  if (slope > 0.0) t = std::min(t, (far_plane - w0) / slope);
+  const Eigen::Vector4d clip = vp * (g0 + forward * t).homogeneous();
+  if (clip.w() <= 0.0) return height_;
+  const double row_from_top = (1.0 - clip.y() / clip.w()) / 2.0 * height_;
+  return static_cast<int>(std::clamp(std::lround(height_ - row_from_top), 0L, static_cast<long>(height_)));
+}
+
+void SceneRenderer::draw_ground(const FrameState& state) {
+  const int rows = ground_rows(state);
+  if (rows <= 0) return;
+  // A flat horizontal plane under a directional light has one colour (the lit shader's Lambert
+  // term for the up normal); the grid lines darken it by 22%.
+  const float diffuse = std::abs(light_direction.dot(up_W.cast<float>()));
+  const Eigen::Vector3f ground = ground_color.head<3>().cast<float>() * (0.38f + 0.62f * diffuse);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, width_, rows);
+  glClearColor(ground.x(), ground.y(), ground.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  // The ground is the farthest thing drawn: no depth test or write for it.
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  JointState camera_q;
+  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  const Eigen::Vector3d centre = link_pose_in_world(model_, model_.cart_link, camera_q).translation();
+  grid_program_->use();
+  grid_program_->set("view_projection", view_projection(state).cast<float>().eval());
+  grid_program_->set("offset", Eigen::Vector3f(static_cast<float>(std::round(centre.x())),
+                                               static_cast<float>(std::round(centre.y())),
+                                               static_cast<float>(ground_z_)));
+  const Eigen::Vector3f line = ground * (1.0f - 0.22f);
+  grid_program_->set("color", Eigen::Vector4f(line.x(), line.y(), line.z(), 1.0f));
+  glBindVertexArray(grid_vertex_array_);
+  static const int tmp_n = std::getenv("GRID_N") ? std::atoi(std::getenv("GRID_N")) : grid_half_extent;
+  if (tmp_n > 0) glDrawArrays(GL_LINES, 4 * (grid_half_extent - tmp_n), 4 * (2 * tmp_n + 1));
+  glDepthMask(GL_TRUE);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void SceneRenderer::draw_ground_and_track(const FrameState& state) {
   JointState camera_q;
   camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
@@ -273,15 +356,6 @@ void SceneRenderer::draw_ground_and_track(const FrameState& state) {
     return p + up_W * (ground_z_ - p.dot(up_W) + height);
   };
 
-  lit_program_->set("ground_grid", 1);
-  // The ground is the farthest thing drawn: no depth test or write for it (it covers most of the
-  // frame, and per-sample depth work there roughly halves llvmpipe's frame rate with 4x MSAA).
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  draw_mesh(*box_, placed(on_ground(centre, -0.005), R, Eigen::Vector3d(600.0, 600.0, 0.01)), ground_color);
-  glDepthMask(GL_TRUE);
-  glEnable(GL_DEPTH_TEST);
-  lit_program_->set("ground_grid", 0);
 
   // The track: a strip with a tick every 1 m and a longer one every 5 m, over the visible range.
   const double half_view = settings_.distance * std::tan(settings_.fov_deg * std::numbers::pi / 360.0) *
@@ -410,13 +484,13 @@ void SceneRenderer::render(const FrameState& state) {
   const Eigen::Vector3f sky = background_color();
   glClearColor(sky.x(), sky.y(), sky.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
   glEnable(GL_MULTISAMPLE);
+  draw_ground(state);
+  glEnable(GL_DEPTH_TEST);
 
   lit_program_->use();
   lit_program_->set("view_projection", view_projection(state).cast<float>().eval());
-  lit_program_->set("light_direction", Eigen::Vector3f(-0.35f, -0.55f, 0.76f).normalized().eval());
-  lit_program_->set("ground_grid", 0);
+  lit_program_->set("light_direction", light_direction);
   draw_ground_and_track(state);
 
   for (size_t i = 0; i < model_.links.size(); ++i) {

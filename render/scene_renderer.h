@@ -68,6 +68,9 @@ class SceneRenderer {
   Eigen::Matrix4d view_projection(const FrameState& state) const;
   void draw_mesh(const GpuMesh& mesh, const Eigen::Affine3d& X_W_mesh, const Eigen::Vector4d& rgba) const;
   void draw_arrow(const Eigen::Vector3d& tail, const Eigen::Vector3d& head, const Eigen::Vector4d& rgba) const;
+  // Rows (from the bottom) the ground covers: below the horizon-parallel far edge.
+  int ground_rows(const FrameState& state) const;
+  void draw_ground(const FrameState& state);
   void draw_ground_and_track(const FrameState& state);
   void draw_overlays(const FrameState& state);
   void draw_hud(const FrameState& state);
@@ -88,6 +91,10 @@ class SceneRenderer {
   std::unique_ptr<OsmesaContext> context_;
   std::unique_ptr<GlProgram> lit_program_;
   std::unique_ptr<GpuMesh> box_, cylinder_, sphere_, cone_;
+  std::unique_ptr<GlProgram> grid_program_;
+  unsigned grid_vertex_array_ = 0;
+  unsigned grid_vertex_buffer_ = 0;
+  int grid_vertex_count_ = 0;
   std::unique_ptr<HudText> hud_font_;
   std::unique_ptr<HudText> label_font_;
 };

@@ -130,7 +130,7 @@ void print_reduction_and_signs(const ModelDescription& model, std::ostream& out)
 
 // What Bullet is given: each moving link in its principal-axes COM frame, the joint-limit
 // constraint if the rail is finite, and every engine default the plant overrides.
-void print_engine(const ModelDescription& model, std::ostream& out) {
+void print_engine(const ModelDescription& model, const BulletPlantConfig& config, std::ostream& out) {
   const FeatherstoneLayout layout = featherstone_layout(model);
   out << "Bullet multibody (double precision; link frames at the COM, principal axes):\n";
   const std::pair<const char*, const FeatherstoneLink*> links[] = {{"link 0 (cart)", &layout.cart},
@@ -148,8 +148,9 @@ void print_engine(const ModelDescription& model, std::ostream& out) {
     out << "  track: unbounded (limits at or beyond " << number(kUnboundedJointLimit)
         << " m: no constraint)\n";
   }
-  const BulletPlant plant(model, BulletPlantConfig{});
-  out << "Engine defaults overridden (Bullet default -> value used):\n";
+  const BulletPlant plant(model, config);
+  out << "Engine defaults overridden (Bullet default -> value used; plant dt " << number(config.dt) << " s, "
+      << to_string(config.integrator) << "):\n";
   for (const EngineSetting& setting : plant.engine_settings()) {
     out << "  " << setting.name << ": " << setting.bullet_default << " -> " << setting.value_used << "  (" << setting.why
         << ")\n";
@@ -158,19 +159,21 @@ void print_engine(const ModelDescription& model, std::ostream& out) {
 
 }  // namespace
 
-void print_model_audit(const ModelDescription& model, std::ostream& out) {
+void print_model_audit(const ModelDescription& model, std::ostream& out, const BulletPlantConfig& config) {
   out << "File:  " << model.source_path << "\n"
       << "Robot: " << model.name << "\n";
   print_links(model, out);
   print_joints(model, out);
   print_reduction_and_signs(model, out);
-  print_engine(model, out);
+  print_engine(model, config, out);
 }
 
 void add_check_model_command(CLI::App& app) {
   struct Arguments {
     std::string urdf_path;
     ModelLoadOptions options;
+    std::string integrator = "rk4";
+    double dt = 1e-3;
   };
   auto arguments = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -180,9 +183,18 @@ void add_check_model_command(CLI::App& app) {
                       "Name of the prismatic cart joint (default: found by structure)");
   command->add_option("--pole-joint", arguments->options.pole_joint_name,
                       "Name of the revolute/continuous pole joint (default: found by structure)");
+  command->add_option("--integrator", arguments->integrator, "Bullet integrator the audit assumes")
+      ->check(CLI::IsMember({"rk4", "semi_implicit"}))
+      ->capture_default_str();
+  command->add_option("--dt", arguments->dt, "Physics step [s] the audit assumes")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->callback([arguments] {
     const ModelDescription model = load_model(arguments->urdf_path, arguments->options);
-    print_model_audit(model, std::cout);
+    BulletPlantConfig config;
+    config.dt = arguments->dt;
+    config.integrator = arguments->integrator == "rk4" ? BulletIntegrator::rk4 : BulletIntegrator::semi_implicit;
+    print_model_audit(model, std::cout, config);
   });
 }
 

@@ -1,4 +1,5 @@
-// `cartpole check-model FILE [--cart-joint NAME] [--pole-joint NAME]`: loads a URDF through the
+// `cartpole check-model FILE [--cart-joint NAME] [--pole-joint NAME] [--integrator rk4|semi_implicit]
+// [--dt S]`: loads a URDF through the
 // same loader the simulator uses and prints what the plants will see, so a model can be audited
 // before it is simulated.
 #pragma once
@@ -7,6 +8,7 @@
 #include <ostream>
 
 #include "src/model/model_description.h"
+#include "src/plant/bullet_plant.h"
 
 namespace cartpole {
 
@@ -15,7 +17,8 @@ void add_check_model_command(CLI::App& app);
 
 // The audit text: links (mass, COM, inertia in the link frame, principal moments), joints
 // (type, parent/child, origin, axis, limits), the cart/pole assignment, the world-frame reduction
-// and the sign-convention check.
-void print_model_audit(const ModelDescription& model, std::ostream& out);
+// the sign-convention check, the Bullet links and every engine default the plant overrides.
+void print_model_audit(const ModelDescription& model, std::ostream& out,
+                       const BulletPlantConfig& config = BulletPlantConfig{});
 
 }  // namespace cartpole

@@ -40,6 +40,17 @@ TEST(CheckModelAudit, PaperModelReportsMassesRolesAndSigns) {
   EXPECT_THAT(audit, ::testing::Not(HasSubstr("normalized from")));
 }
 
+TEST(CheckModelAudit, ReportsTheBulletLinksAndEveryOverriddenEngineDefault) {
+  const std::string audit = audit_of("models/cartpole.urdf");
+  EXPECT_THAT(audit, HasSubstr("link 1 (pole): mass 0.2 kg, principal inertia 1e-05 0.0166666667 0.0166666667"));
+  EXPECT_THAT(audit, HasSubstr("track: unbounded"));
+  EXPECT_THAT(audit, HasSubstr("multibody.linear_damping: 0.04 -> 0"));
+  EXPECT_THAT(audit, HasSubstr("multibody.max_coordinate_velocity: 100 -> 10000"));
+  EXPECT_THAT(audit, HasSubstr("world.substeps_per_step"));
+  EXPECT_THAT(audit_of("models/cartpole_track_2m.urdf"),
+              HasSubstr("track limits enforced by a joint-limit constraint: -2 .. 2 m"));
+}
+
 TEST(CheckModelAudit, VariantReportsNormalizedAxesAndRotatedOrigins) {
   const std::string audit = audit_of("models/cartpole_variant.urdf");
   EXPECT_THAT(audit, HasSubstr("axis       0 -1 0  (normalized from 0 -3 0)"));
