@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include "render/gl_program.h"
@@ -66,7 +65,9 @@ out vec4 fragment;
 void main() { fragment = color; }
 )";
 
-constexpr int grid_half_extent = 301;  // m: grid lines span +-this around the camera target
+// m: grid lines span +-this around the camera target. Farther out they crowd into the few rows
+// under the horizon, and every line costs llvmpipe time (about 6 us each at 640x480, 4x MSAA).
+constexpr int grid_half_extent = 25;
 constexpr double ground_half_size = 300.0;  // m: the ground reaches this far beyond the target
 constexpr double far_plane = 400.0, near_plane = 0.05;
 const Eigen::Vector3f light_direction = Eigen::Vector3f(-0.35f, -0.55f, 0.76f).normalized();
@@ -316,15 +317,28 @@ int SceneRenderer::ground_rows(const FrameState& state) const {
 
 void SceneRenderer::draw_ground(const FrameState& state) {
   const int rows = ground_rows(state);
-  if (rows <= 0) return;
+  if (rows <= 0) {
+    const Eigen::Vector3f sky = background_color();
+    glClearColor(sky.x(), sky.y(), sky.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    return;
+  }
   // A flat horizontal plane under a directional light has one colour (the lit shader's Lambert
   // term for the up normal); the grid lines darken it by 22%.
   const float diffuse = std::abs(light_direction.dot(up_W.cast<float>()));
   const Eigen::Vector3f ground = ground_color.head<3>().cast<float>() * (0.38f + 0.62f * diffuse);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(0, 0, width_, rows);
+  // Clear the whole frame to the ground's colour (an unscissored clear is llvmpipe's fast path),
+  // then the rows above the horizon, usually the smaller part, to the sky's.
   glClearColor(ground.x(), ground.y(), ground.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  if (rows < height_) {
+    const Eigen::Vector3f sky = background_color();
+    glScissor(0, rows, width_, height_ - rows);
+    glClearColor(sky.x(), sky.y(), sky.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glScissor(0, 0, width_, rows);
   // The ground is the farthest thing drawn: no depth test or write for it.
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
@@ -339,8 +353,7 @@ void SceneRenderer::draw_ground(const FrameState& state) {
   const Eigen::Vector3f line = ground * (1.0f - 0.22f);
   grid_program_->set("color", Eigen::Vector4f(line.x(), line.y(), line.z(), 1.0f));
   glBindVertexArray(grid_vertex_array_);
-  static const int tmp_n = std::getenv("GRID_N") ? std::atoi(std::getenv("GRID_N")) : grid_half_extent;
-  if (tmp_n > 0) glDrawArrays(GL_LINES, 4 * (grid_half_extent - tmp_n), 4 * (2 * tmp_n + 1));
+  glDrawArrays(GL_LINES, 0, grid_vertex_count_);
   glDepthMask(GL_TRUE);
   glDisable(GL_SCISSOR_TEST);
 }
@@ -481,11 +494,9 @@ void SceneRenderer::draw_hud(const FrameState& state) {
 
 void SceneRenderer::render(const FrameState& state) {
   context_->begin_frame();
-  const Eigen::Vector3f sky = background_color();
-  glClearColor(sky.x(), sky.y(), sky.z(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_MULTISAMPLE);
-  draw_ground(state);
+  draw_ground(state);  // clears the colour: sky above the horizon, ground below
   glEnable(GL_DEPTH_TEST);
 
   lit_program_->use();
