@@ -106,6 +106,20 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular) {
                    ? VelocitySource::measured
                    : VelocitySource::finite_difference;
     c.filter_time_constant = r.number("filter_time_constant", 0.0, Domain::non_negative, "s");
+    // Settings that the chosen source would ignore are errors, not silent no-ops.
+    if (c.source == VelocitySource::finite_difference) {
+      const std::pair<const char*, double> measured_only[] = {
+          {"noise_std", c.noise_std}, {"bias", c.bias}, {"resolution", c.resolution}, {"delay", c.delay},
+          {"rate_hz", c.rate_hz}};
+      for (const auto& [key, value] : measured_only) {
+        if (value != 0.0) {
+          r.fail(key, "applies only to source: measured; a finite-difference velocity inherits the noise, "
+                      "quantization, delay and rate of its position channel");
+        }
+      }
+    } else if (c.filter_time_constant != 0.0) {
+      r.fail("filter_time_constant", "applies only to source: finite_difference");
+    }
   }
   r.finish();
   return c;

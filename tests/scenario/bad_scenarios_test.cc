@@ -73,6 +73,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"invalid_controller_parameter.yaml", {"controller.ghat_min", "> 0", "got -1"}},
         BadScenario{"negative_noise.yaml", {"sensors.theta.noise_std", "non-negative", "got '-0.1'"}},
         BadScenario{"unknown_velocity_source.yaml", {"sensors.theta_dot.source", "measured | finite_difference"}},
+        BadScenario{"noise_on_finite_difference_velocity.yaml",
+                    {"sensors.theta_dot.noise_std", "applies only to source: measured"}},
         BadScenario{"not_a_mapping.yaml", {"expected a mapping of scenario keys", "a sequence"}}),
     [](const ::testing::TestParamInfo<BadScenario>& param) {
       return param.param.file.substr(0, param.param.file.size() - 5);
