@@ -4,6 +4,8 @@
 #include <cmath>
 #include <system_error>
 
+#include "src/core/number_format.h"
+
 namespace cartpole {
 namespace {
 
@@ -96,11 +98,7 @@ std::vector<std::vector<double>> parse_matrix_field(std::string_view field, std:
   return rows;
 }
 
-std::string format_real(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+std::string format_real(double value) { return format_double(value); }
 
 std::string format_bool(bool value) { return value ? "true" : "false"; }
 

@@ -1,11 +1,11 @@
 # Include paths are rooted at the repository top ("src/plant/plant.h"), as Drake roots at drake/.
 
-# The signal types: the only simulator header the controllers may see.
+# The signal types, errors and number text: the only simulator headers the controllers may see.
 add_library(cartpole_signals INTERFACE)
 add_library(cartpole::signals ALIAS cartpole_signals)
 target_include_directories(cartpole_signals INTERFACE ${PROJECT_SOURCE_DIR})
 target_sources(cartpole_signals INTERFACE FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}
-  FILES core/signals.h core/error.h)
+  FILES core/signals.h core/error.h core/number_format.h)
 
 add_library(cartpole_core INTERFACE)
 add_library(cartpole::core ALIAS cartpole_core)

@@ -1,7 +1,7 @@
 # Checks the controller boundary (controllers/CMakeLists.txt): every #include in the C++ files
 # under SCAN_DIR must be one of
 #   <Eigen/...>, <unsupported/Eigen/...>, a C++ standard library header,
-#   "controllers/...", "src/core/signals.h", "src/core/error.h".
+#   "controllers/...", "src/core/signals.h", "src/core/error.h", "src/core/number_format.h".
 # Anything else (a plant or Bullet header, a macro include) is reported as file:line and fails.
 # Usage: cmake -DSCAN_DIR=<dir> -P check_include_boundary.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -22,7 +22,7 @@ set(standard_headers
   scoped_allocator semaphore set shared_mutex source_location span sstream stack stdexcept
   stop_token streambuf string string_view syncstream system_error thread tuple type_traits
   typeindex typeinfo unordered_map unordered_set utility valarray variant vector version)
-set(allowed_quoted "src/core/signals.h" "src/core/error.h")
+set(allowed_quoted "src/core/signals.h" "src/core/error.h" "src/core/number_format.h")
 
 file(GLOB_RECURSE sources RELATIVE "${SCAN_DIR}" "${SCAN_DIR}/*.h" "${SCAN_DIR}/*.hh" "${SCAN_DIR}/*.hpp"
      "${SCAN_DIR}/*.cc" "${SCAN_DIR}/*.cpp" "${SCAN_DIR}/*.cxx" "${SCAN_DIR}/*.inc")
@@ -71,6 +71,6 @@ endif()
 if(violations GREATER 0)
   message(FATAL_ERROR "check_include_boundary: ${violations} forbidden #include line(s) in ${SCAN_DIR}; "
     "the controllers library may include only Eigen, the standard library, controllers/... and "
-    "src/core/signals.h / src/core/error.h (see controllers/CMakeLists.txt)")
+    "src/core/signals.h / src/core/error.h / src/core/number_format.h (see controllers/CMakeLists.txt)")
 endif()
 message(STATUS "check_include_boundary: ${scanned} files under ${SCAN_DIR}, all includes allowed")
