@@ -6,9 +6,17 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)
+include(cmake/CartpoleLibrary.cmake)
+
 option(CARTPOLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
-option(CARTPOLE_BUILD_TESTS "Build the test suite" ON)
-option(CARTPOLE_BUILD_BENCH "Build the benchmarks" ON)
+# A project that adds cartpole as a subdirectory (or FetchContent) gets the libraries only.
+option(CARTPOLE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(CARTPOLE_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+# A consumer that only simulates needs neither OSMesa, libav, FreeType, libpng (render/) nor
+# PLplot (src/plot/); the CLI then refuses --video, render, --plots and plot with a message.
+option(CARTPOLE_WITH_RENDER "Build render/ (videos of runs)" ON)
+option(CARTPOLE_WITH_PLOTS "Build src/plot/ (the paper's figures)" ON)
 
 # Warnings apply to our targets only (not to the dependencies' headers, which are SYSTEM).
 add_library(cartpole_warnings INTERFACE)
@@ -31,7 +39,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 
 add_subdirectory(controllers)
 add_subdirectory(src)
-add_subdirectory(render)
+if(CARTPOLE_WITH_RENDER)
+  add_subdirectory(render)
+endif()
+include(cmake/CartpoleInstall.cmake)
 
 if(CARTPOLE_BUILD_TESTS)
   enable_testing()

@@ -10,9 +10,11 @@ target_compile_definitions(plant_accuracy_table PRIVATE CARTPOLE_SOURCE_DIR="${P
 
 # Video generation of paper case 2 against piping raw frames into the ffmpeg CLI (MuJoCo's
 # sample/record.cc method), and peak memory of a 60 s video against a 10 s one.
-add_executable(video_bench video_bench.cc)
-target_link_libraries(video_bench PRIVATE cartpole::render cartpole::run cartpole_warnings)
-target_compile_definitions(video_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(CARTPOLE_WITH_RENDER)
+  add_executable(video_bench video_bench.cc)
+  target_link_libraries(video_bench PRIVATE cartpole::render cartpole::run cartpole_warnings)
+  target_compile_definitions(video_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 # The closed loop (sensors + controller + disturbances + tape) against raw Bullet stepping, and the
 # real-time factor of paper case 2 end to end.

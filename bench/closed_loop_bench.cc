@@ -11,11 +11,11 @@
 #include <map>
 #include <string>
 
-#include "controllers/pct_rbfn/pct_rbfn_controller.h"
-#include "src/model/urdf_loader.h"
-#include "src/plant/bullet_plant.h"
-#include "src/run/scenario_run.h"
-#include "src/sim/simulator.h"
+#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/bullet_plant.h"
+#include "cartpole/run/scenario_run.h"
+#include "cartpole/sim/simulator.h"
 
 namespace {
 
@@ -62,7 +62,7 @@ void closed_loop(benchmark::State& state, BulletIntegrator integrator) {
     Sensors sensors(SensorsConfig{}, 1e-3, 1);
     Actuator actuator(ActuatorConfig{});
     PctRbfnController controller(PctRbfnConfig{});
-    Simulator simulator(plant, sensors, &controller, actuator, disturbances, config);
+    Simulator simulator(plant, sensors, controller, actuator, disturbances, config);
     const RunResult result = simulator.run({0, 0, 0.2, 0});
     benchmark::DoNotOptimize(result.tape.rows());
   }

@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "src/model/urdf_loader.h"
-#include "src/plant/analytic_plant.h"
-#include "src/plant/bullet_plant.h"
-#include "src/plant/plant_comparison.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/analytic_plant.h"
+#include "cartpole/plant/bullet_plant.h"
+#include "cartpole/plant/plant_comparison.h"
 
 namespace {
 

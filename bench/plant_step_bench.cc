@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "src/model/urdf_loader.h"
-#include "src/plant/analytic_plant.h"
-#include "src/plant/bullet_plant.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/analytic_plant.h"
+#include "cartpole/plant/bullet_plant.h"
 
 namespace {
 

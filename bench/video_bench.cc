@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_sampler.h"
-#include "render/run_video.h"
-#include "render/scene_renderer.h"
-#include "render/video_encoder.h"
-#include "src/core/error.h"
-#include "src/run/scenario_run.h"
+#include "cartpole/render/frame_sampler.h"
+#include "cartpole/render/run_video.h"
+#include "cartpole/render/scene_renderer.h"
+#include "cartpole/render/video_encoder.h"
+#include "cartpole/core/error.h"
+#include "cartpole/run/scenario_run.h"
 
 extern char** environ;
 

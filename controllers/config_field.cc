@@ -1,10 +1,10 @@
-#include "controllers/config_field.h"
+#include "cartpole/controllers/config_field.h"
 
 #include <charconv>
 #include <cmath>
 #include <system_error>
 
-#include "src/core/number_format.h"
+#include "cartpole/core/number_format.h"
 
 namespace cartpole {
 namespace {

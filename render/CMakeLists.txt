@@ -7,21 +7,10 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(cartpole_render
-  osmesa_context.cc
-  gl_program.cc
-  primitive_meshes.cc
-  hud_text.cc
-  scene_renderer.cc
-  frame_sampler.cc
-  video_encoder.cc
-  png_sequence_writer.cc
-  run_video.cc
-)
-add_library(cartpole::render ALIAS cartpole_render)
-target_include_directories(cartpole_render PUBLIC ${PROJECT_SOURCE_DIR})
+cartpole_add_library(render
+  SOURCES osmesa_context.cc gl_program.cc primitive_meshes.cc hud_text.cc scene_renderer.cc
+          frame_sampler.cc video_encoder.cc png_sequence_writer.cc run_video.cc
+  PUBLIC cartpole::model cartpole::scenario cartpole::core Eigen3::Eigen
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Freetype::Freetype PNG::PNG Threads::Threads)
 target_compile_definitions(cartpole_render PRIVATE GL_GLEXT_PROTOTYPES
   CARTPOLE_HUD_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
-target_link_libraries(cartpole_render
-  PUBLIC cartpole::model cartpole::scenario cartpole::sim Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Freetype::Freetype PNG::PNG Threads::Threads cartpole_warnings)

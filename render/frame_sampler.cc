@@ -1,9 +1,9 @@
-#include "render/frame_sampler.h"
+#include "cartpole/render/frame_sampler.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "render/gl_program.h"
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -1,11 +1,11 @@
-#include "render/osmesa_context.h"
+#include "cartpole/render/osmesa_context.h"
 
 #include <GL/osmesa.h>
 #include <GL/glext.h>
 
 #include <string>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 

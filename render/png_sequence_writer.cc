@@ -1,4 +1,4 @@
-#include "render/png_sequence_writer.h"
+#include "cartpole/render/png_sequence_writer.h"
 
 #include <png.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

@@ -1,15 +1,15 @@
-#include "render/run_video.h"
+#include "cartpole/render/run_video.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
-#include "render/frame_sampler.h"
-#include "render/png_sequence_writer.h"
-#include "render/scene_renderer.h"
-#include "render/video_encoder.h"
-#include "src/core/error.h"
+#include "cartpole/render/frame_sampler.h"
+#include "cartpole/render/png_sequence_writer.h"
+#include "cartpole/render/scene_renderer.h"
+#include "cartpole/render/video_encoder.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/scene_renderer.h"
+#include "cartpole/render/scene_renderer.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -10,10 +10,10 @@
 
 #include "render/gl_program.h"
 #include "render/hud_text.h"
-#include "render/osmesa_context.h"
+#include "cartpole/render/osmesa_context.h"
 #include "render/primitive_meshes.h"
-#include "src/core/error.h"
-#include "src/model/cart_pole_geometry.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/cart_pole_geometry.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/video_encoder.h"
+#include "cartpole/render/video_encoder.h"
 
 #include <unistd.h>
 
@@ -17,7 +17,7 @@ extern "C" {
 #include <filesystem>
 #include <system_error>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -1,5 +1,5 @@
 # Paper Section 4, case 1 (nominal): Table 1 plant, gains (30), 20 s, the canonical defaults of
-# ../shared/design/controller.md, on the Bullet plant (RK4 at 1 ms: see README for why).
+# docs/controller.md, on the Bullet plant (RK4 at 1 ms: see README for why).
 name: paper_case1
 description: PCT-RBFN balancing the Table 1 cart-pole from theta0 = 0.2 rad, no disturbance
 model: ../models/cartpole.urdf

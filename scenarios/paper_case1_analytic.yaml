@@ -1,5 +1,5 @@
 # Paper Section 4, case 1 (nominal): Table 1 plant, gains (30), 20 s, the canonical defaults of
-# ../shared/design/controller.md, on the closed-form plant (RK4 at 1 ms), as the paper simulated it.
+# docs/controller.md, on the closed-form plant (RK4 at 1 ms), as the paper simulated it.
 name: paper_case1_analytic
 description: PCT-RBFN balancing the Table 1 cart-pole from theta0 = 0.2 rad, no disturbance
 model: ../models/cartpole.urdf

@@ -1,5 +1,5 @@
 # Paper Section 4, case 2 (disturbed, eq. 31): Table 1 plant, gains (30), 20 s, the canonical defaults of
-# ../shared/design/controller.md, on the Bullet plant (RK4 at 1 ms: see README for why).
+# docs/controller.md, on the Bullet plant (RK4 at 1 ms: see README for why).
 name: paper_case2
 description: PCT-RBFN balancing the Table 1 cart-pole from theta0 = 0.2 rad against phi = 10 rad/s^2 on 2.5-7.5 s and 12.5-17.5 s
 model: ../models/cartpole.urdf

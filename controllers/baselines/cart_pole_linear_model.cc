@@ -1,4 +1,4 @@
-#include "controllers/baselines/cart_pole_linear_model.h"
+#include "cartpole/controllers/baselines/cart_pole_linear_model.h"
 
 #include <Eigen/LU>
 

@@ -1,9 +1,11 @@
-#include "controllers/baselines/lqr_controller.h"
+#include "cartpole/controllers/baselines/lqr_controller.h"
+
+#include "cartpole/controllers/table_controller_type.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "controllers/baselines/riccati.h"
+#include "cartpole/controllers/baselines/riccati.h"
 
 namespace cartpole {
 namespace {
@@ -132,6 +134,11 @@ Eigen::Vector4cd LqrController::closed_loop_eigenvalues() const {
                                      ? Eigen::Matrix4d(linear_.A - linear_.B * gain_)
                                      : Eigen::Matrix4d(Ad_ - Bd_ * gain_);
   return Eigen::EigenSolver<Eigen::Matrix4d>(closed).eigenvalues();
+}
+
+ControllerType lqr_controller_type() {
+  return table_controller_type<LqrConfig, LqrController>(
+      "lqr", "LQR full-state feedback on the cart-pole linearized about upright", lqr_config_fields());
 }
 
 }  // namespace cartpole

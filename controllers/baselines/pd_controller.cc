@@ -1,4 +1,6 @@
-#include "controllers/baselines/pd_controller.h"
+#include "cartpole/controllers/baselines/pd_controller.h"
+
+#include "cartpole/controllers/table_controller_type.h"
 
 #include <cmath>
 
@@ -50,5 +52,10 @@ const std::vector<std::string>& PdController::channel_names() const {
 }
 
 std::vector<double> PdController::channel_values() const { return last_; }
+
+ControllerType pd_controller_type() {
+  return table_controller_type<PdConfig, PdController>(
+      "pd", "PD feedback on the pole angle (and optionally the cart)", pd_config_fields());
+}
 
 }  // namespace cartpole

@@ -1,4 +1,4 @@
-#include "controllers/baselines/riccati.h"
+#include "cartpole/controllers/baselines/riccati.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -6,7 +6,7 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

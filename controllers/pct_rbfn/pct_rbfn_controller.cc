@@ -1,4 +1,6 @@
-#include "controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+
+#include "cartpole/controllers/table_controller_type.h"
 
 #include <algorithm>
 #include <cmath>
@@ -138,6 +140,13 @@ std::vector<double> PctRbfnController::channel_values() const {
   const PctRbfnSignals& s = last_;
   return {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r, s.eta_hat, s.u,
           s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm};
+}
+
+ControllerType pct_rbfn_controller_type() {
+  return table_controller_type<PctRbfnConfig, PctRbfnController>(
+      "pct_rbfn", "PCT-RBFN adaptive cascade of Rahmani et al. (2021), corrected (docs/controller.md)",
+      pct_rbfn_config_fields(),
+      {{"canonical", PctRbfnConfig{}}, {"paper_literal", PctRbfnConfig::paper_literal()}});
 }
 
 }  // namespace cartpole

@@ -1,11 +1,11 @@
-#include "controllers/pct_rbfn/rbf_network.h"
+#include "cartpole/controllers/pct_rbfn/rbf_network.h"
 
 #include <cassert>
 #include <cmath>
 #include <string>
 #include <utility>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 

@@ -8,8 +8,19 @@ add_library(cartpole_commands
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands
-  PUBLIC cartpole::model cartpole::run cartpole::check cartpole::plot cartpole::render CLI11::CLI11
+  PUBLIC cartpole::model cartpole::run cartpole::check CLI11::CLI11
   PRIVATE cartpole_warnings)
+# Built without render/ or src/plot/, the commands that need them stop with a message
+# (src/app/optional_modules.h); the definitions are 1 or 0.
+target_compile_definitions(cartpole_commands PUBLIC
+  CARTPOLE_WITH_RENDER=$<BOOL:${CARTPOLE_WITH_RENDER}> CARTPOLE_WITH_PLOTS=$<BOOL:${CARTPOLE_WITH_PLOTS}>)
+if(CARTPOLE_WITH_RENDER)
+  target_link_libraries(cartpole_commands PUBLIC cartpole::render)
+endif()
+if(CARTPOLE_WITH_PLOTS)
+  target_link_libraries(cartpole_commands PUBLIC cartpole::plot)
+endif()
+target_include_directories(cartpole_commands PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_executable(cartpole main.cc)
 target_link_libraries(cartpole PRIVATE cartpole::commands cartpole::plant cartpole_warnings)

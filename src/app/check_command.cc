@@ -4,11 +4,11 @@
 #include <iostream>
 #include <memory>
 
-#include "src/check/golden.h"
-#include "src/check/golden_check.h"
-#include "src/check/golden_update.h"
-#include "src/check/junit_xml.h"
-#include "src/io/atomic_file.h"
+#include "cartpole/check/golden.h"
+#include "cartpole/check/golden_check.h"
+#include "cartpole/check/golden_update.h"
+#include "cartpole/check/junit_xml.h"
+#include "cartpole/io/atomic_file.h"
 
 namespace cartpole {
 namespace {

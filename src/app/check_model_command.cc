@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "src/model/cart_pole_geometry.h"
-#include "src/model/urdf_loader.h"
-#include "src/plant/bullet_plant.h"
+#include "cartpole/model/cart_pole_geometry.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/bullet_plant.h"
 #include "src/plant/featherstone_layout.h"
 
 namespace cartpole {

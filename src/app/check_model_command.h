@@ -7,8 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <ostream>
 
-#include "src/model/model_description.h"
-#include "src/plant/bullet_plant.h"
+#include "cartpole/model/model_description.h"
+#include "cartpole/plant/bullet_plant.h"
 
 namespace cartpole {
 

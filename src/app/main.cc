@@ -8,7 +8,7 @@
 #include "src/app/plot_command.h"
 #include "src/app/render_command.h"
 #include "src/app/run_command.h"
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};

@@ -5,8 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "src/core/error.h"
-#include "src/plot/run_plots.h"
+#include "cartpole/core/error.h"
+#include "src/app/optional_modules.h"
+#if CARTPOLE_WITH_PLOTS
+#include "cartpole/plot/run_plots.h"
+#endif
 
 namespace cartpole {
 namespace {
@@ -18,6 +21,7 @@ struct PlotOptions {
   std::vector<std::string> formats = {"png", "svg"};
 };
 
+#if CARTPOLE_WITH_PLOTS
 // "1000x600" -> {1000, 600}.
 std::pair<int, int> parse_size(const std::string& text) {
   const size_t x = text.find('x');
@@ -32,6 +36,7 @@ std::pair<int, int> parse_size(const std::string& text) {
   }
   throw Error("--size: expected WIDTHxHEIGHT in pixels, e.g. 1000x600 (got '" + text + "')");
 }
+#endif
 
 }  // namespace
 
@@ -45,6 +50,9 @@ void add_plot_command(CLI::App& app) {
       ->check(CLI::IsMember({"png", "svg"}))
       ->capture_default_str();
   plot->callback([options] {
+#if !CARTPOLE_WITH_PLOTS
+    throw Error(std::string("plot: ") + kBuiltWithoutPlots);
+#else
     RunPlotOptions plot_options;
     std::tie(plot_options.width, plot_options.height) = parse_size(options->size);
     plot_options.formats.clear();
@@ -52,6 +60,7 @@ void add_plot_command(CLI::App& app) {
     for (const std::string& path : write_run_plots_from_directory(options->run_directory, plot_options, options->out)) {
       std::cout << "wrote " << path << "\n";
     }
+#endif
   });
 }
 

@@ -4,10 +4,11 @@
 #include <iostream>
 #include <memory>
 
-#include "src/core/error.h"
-#include "src/io/telemetry_csv.h"
-#include "src/model/urdf_loader.h"
-#include "src/scenario/scenario.h"
+#include "cartpole/core/error.h"
+#include "cartpole/io/telemetry_csv.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/scenario/scenario.h"
+#include "src/app/optional_modules.h"
 
 namespace cartpole {
 namespace {
@@ -25,6 +26,7 @@ void apply(const std::optional<T>& value, T& field) {
 
 }  // namespace
 
+#if CARTPOLE_WITH_RENDER
 RenderedRun render_saved_run(const std::string& run_directory, const std::string& out,
                              const RenderOverrides& overrides) {
   namespace fs = std::filesystem;
@@ -54,6 +56,7 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
   rendered.statistics = write_run_video(model, scenario, tape, settings, rendered.path);
   return rendered;
 }
+#endif
 
 void add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
@@ -71,9 +74,13 @@ void add_render_command(CLI::App& app) {
   render->add_option("--crf", o.crf, "x264 constant rate factor, 0-51");
   render->add_option("--preset", o.preset, "x264 preset, e.g. veryfast");
   render->callback([options] {
+#if CARTPOLE_WITH_RENDER
     const RenderedRun rendered = render_saved_run(options->run_directory, options->out, options->overrides);
     std::cout << "wrote " << rendered.path << " (" << rendered.statistics.frames << " frames in "
               << rendered.statistics.total_seconds << " s)\n";
+#else
+    throw Error(std::string("render: ") + kBuiltWithoutRender);
+#endif
   });
 }
 

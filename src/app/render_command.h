@@ -8,7 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "render/run_video.h"
+#if CARTPOLE_WITH_RENDER
+#include "cartpole/render/run_video.h"
+#endif
 
 namespace cartpole {
 
@@ -24,6 +26,7 @@ struct RenderOverrides {
   std::optional<std::string> preset;
 };
 
+#if CARTPOLE_WITH_RENDER
 struct RenderedRun {
   std::string path;
   VideoStatistics statistics;
@@ -31,7 +34,9 @@ struct RenderedRun {
 
 // The work of the command, callable in-process. `out` empty: RUN_DIR/video.mp4 (or RUN_DIR/frames).
 RenderedRun render_saved_run(const std::string& run_directory, const std::string& out, const RenderOverrides& overrides);
+#endif
 
+// Without render/ (CARTPOLE_WITH_RENDER=OFF) the command takes the same arguments and exits 1.
 void add_render_command(CLI::App& app);
 
 }  // namespace cartpole

@@ -10,9 +10,15 @@
 #include <memory>
 
 #include "src/app/check_command.h"
-#include "src/plot/run_plots.h"
-#include "render/run_video.h"
-#include "src/run/scenario_run.h"
+#include "src/app/optional_modules.h"
+#include "cartpole/core/error.h"
+#include "cartpole/run/scenario_run.h"
+#if CARTPOLE_WITH_PLOTS
+#include "cartpole/plot/run_plots.h"
+#endif
+#if CARTPOLE_WITH_RENDER
+#include "cartpole/render/run_video.h"
+#endif
 
 namespace cartpole {
 namespace {
@@ -51,7 +57,18 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
 void execute(const RunOptions& options) {
   Scenario scenario = load_scenario(options.scenario, options.overrides);
   const bool video = options.video || scenario.outputs.video.enabled;
-  if (video) validate_video_settings(scenario.outputs.video);  // fail before simulating
+  // Fail before simulating.
+#if CARTPOLE_WITH_RENDER
+  if (video) validate_video_settings(scenario.outputs.video);
+#else
+  if (video) {
+    throw Error((options.video ? std::string("--video") : scenario.file + ": outputs.video.enabled") + ": " +
+                kBuiltWithoutRender);
+  }
+#endif
+#if !CARTPOLE_WITH_PLOTS
+  if (options.plots) throw Error(std::string("--plots: ") + kBuiltWithoutPlots);
+#endif
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
   std::function<void(double)> progress;
   if (show_progress) {
@@ -64,11 +81,14 @@ void execute(const RunOptions& options) {
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
   write_run_outputs(run, options.out);
   if (!options.quiet) print_summary(run, options.out);
+#if CARTPOLE_WITH_PLOTS
   if (options.plots) {
     const std::vector<std::string> plots =
         write_run_plots(run.result.tape, run.scenario, (std::filesystem::path(options.out) / "plots").string());
     if (!options.quiet) std::printf("plots      %zu files in %s/plots\n", plots.size(), options.out.c_str());
   }
+#endif
+#if CARTPOLE_WITH_RENDER
   if (video) {
     const std::string path =
         options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
@@ -76,6 +96,7 @@ void execute(const RunOptions& options) {
         write_run_video(run.model, run.scenario, run.result.tape, run.scenario.outputs.video, path);
     if (!options.quiet) std::printf("video      %s (%ld frames in %.2f s)\n", path.c_str(), stats.frames, stats.total_seconds);
   }
+#endif
   if (!options.update_golden.empty()) update_golden_from_run(options.out, options.update_golden);
   // With --check the verdict is the golden's (it states the expected status, early ends included).
   if (!options.check_golden.empty()) {

@@ -1,12 +1,12 @@
-#include "src/check/golden.h"
+#include "cartpole/check/golden.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/core/number_format.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 
 namespace cartpole {
 namespace {

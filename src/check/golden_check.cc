@@ -1,4 +1,4 @@
-#include "src/check/golden_check.h"
+#include "cartpole/check/golden_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/core/number_format.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 
 namespace cartpole {
 namespace {

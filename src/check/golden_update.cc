@@ -1,13 +1,13 @@
-#include "src/check/golden_update.h"
+#include "cartpole/check/golden_update.h"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "src/check/golden_check.h"
-#include "src/core/error.h"
-#include "src/core/number_format.h"
-#include "src/io/atomic_file.h"
+#include "cartpole/check/golden_check.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
+#include "cartpole/io/atomic_file.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "src/check/junit_xml.h"
+#include "cartpole/check/junit_xml.h"
 
 #include <tinyxml2.h>
 

@@ -6,9 +6,8 @@ if(NOT CARTPOLE_GIT_REVISION)
 endif()
 configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/generated/src/io/build_info.h @ONLY)
 
-add_library(cartpole_io atomic_file.cc run_report.cc telemetry_csv.cc)
-add_library(cartpole::io ALIAS cartpole_io)
-target_include_directories(cartpole_io PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(cartpole_io
+cartpole_add_library(io
+  SOURCES atomic_file.cc run_report.cc telemetry_csv.cc
   PUBLIC cartpole::metrics nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::BULLET cartpole_warnings)
+  PRIVATE PkgConfig::BULLET)
+target_include_directories(cartpole_io PRIVATE ${PROJECT_BINARY_DIR}/generated)

@@ -1,4 +1,4 @@
-#include "src/io/atomic_file.h"
+#include "cartpole/io/atomic_file.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 

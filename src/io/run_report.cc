@@ -1,4 +1,4 @@
-#include "src/io/run_report.h"
+#include "cartpole/io/run_report.h"
 
 #include <LinearMath/btScalar.h>
 

@@ -1,12 +1,12 @@
-#include "src/io/telemetry_csv.h"
+#include "cartpole/io/telemetry_csv.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/core/number_format.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 
 namespace cartpole {
 

@@ -1,3 +1,1 @@
-add_library(cartpole_metrics balance_metrics.cc)
-add_library(cartpole::metrics ALIAS cartpole_metrics)
-target_link_libraries(cartpole_metrics PUBLIC cartpole::sim PRIVATE cartpole_warnings)
+cartpole_add_library(metrics SOURCES balance_metrics.cc PUBLIC cartpole::core)

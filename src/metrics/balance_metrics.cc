@@ -1,4 +1,4 @@
-#include "src/metrics/balance_metrics.h"
+#include "cartpole/metrics/balance_metrics.h"
 
 #include <algorithm>
 #include <cassert>

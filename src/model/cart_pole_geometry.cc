@@ -1,4 +1,4 @@
-#include "src/model/cart_pole_geometry.h"
+#include "cartpole/model/cart_pole_geometry.h"
 
 #include <cassert>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "src/model/model_description.h"
+#include "cartpole/model/model_description.h"
 
 namespace cartpole {
 

@@ -1,4 +1,4 @@
-#include "src/model/urdf_loader.h"
+#include "cartpole/model/urdf_loader.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 #include "src/model/urdf_source_checks.h"
 #include "src/model/urdf_source_map.h"
 #include "src/model/urdfdom_parse.h"

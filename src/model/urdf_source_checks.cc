@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <tinyxml2.h>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

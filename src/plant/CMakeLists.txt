@@ -1,10 +1,4 @@
-add_library(cartpole_plant
-  analytic_plant.cc
-  bullet_plant.cc
-  featherstone_layout.cc
-  plant_comparison.cc
-)
-add_library(cartpole::plant ALIAS cartpole_plant)
-target_link_libraries(cartpole_plant
+cartpole_add_library(plant
+  SOURCES analytic_plant.cc bullet_plant.cc featherstone_layout.cc plant_comparison.cc
   PUBLIC cartpole::model
-  PRIVATE cartpole_warnings PkgConfig::BULLET)
+  PRIVATE PkgConfig::BULLET)

@@ -1,4 +1,4 @@
-#include "src/plant/analytic_plant.h"
+#include "cartpole/plant/analytic_plant.h"
 
 #include <Eigen/LU>
 

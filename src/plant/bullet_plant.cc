@@ -1,4 +1,4 @@
-#include "src/plant/bullet_plant.h"
+#include "cartpole/plant/bullet_plant.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -14,8 +14,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/model/cart_pole_geometry.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/cart_pole_geometry.h"
 #include "src/plant/bullet_conversions.h"
 #include "src/plant/featherstone_layout.h"
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
-#include "src/core/error.h"
-#include "src/model/cart_pole_geometry.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/cart_pole_geometry.h"
 
 namespace cartpole {
 namespace {

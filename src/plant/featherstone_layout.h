@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "src/model/model_description.h"
+#include "cartpole/model/model_description.h"
 
 namespace cartpole {
 

@@ -1,10 +1,10 @@
-#include "src/plant/plant_comparison.h"
+#include "cartpole/plant/plant_comparison.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

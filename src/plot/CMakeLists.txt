@@ -2,8 +2,7 @@
 # Debian's plplotConfig.cmake imports every binding (Tcl, Qt, ...) and fails unless all of them
 # are installed.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
-add_library(cartpole_plot figure.cc run_plots.cc)
-add_library(cartpole::plot ALIAS cartpole_plot)
-target_link_libraries(cartpole_plot
-  PUBLIC cartpole::scenario cartpole::sim
-  PRIVATE cartpole::io PkgConfig::PLPLOT cartpole_warnings)
+cartpole_add_library(plot
+  SOURCES figure.cc run_plots.cc
+  PUBLIC cartpole::scenario cartpole::core
+  PRIVATE cartpole::io PkgConfig::PLPLOT)

@@ -1,4 +1,4 @@
-#include "src/plot/figure.h"
+#include "cartpole/plot/figure.h"
 
 #include <plplot/plstream.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <limits>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

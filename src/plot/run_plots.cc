@@ -1,9 +1,9 @@
-#include "src/plot/run_plots.h"
+#include "cartpole/plot/run_plots.h"
 
 #include <filesystem>
 
-#include "src/core/error.h"
-#include "src/io/telemetry_csv.h"
+#include "cartpole/core/error.h"
+#include "cartpole/io/telemetry_csv.h"
 
 namespace cartpole {
 namespace {

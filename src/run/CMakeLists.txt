@@ -1,5 +1,3 @@
-add_library(cartpole_run scenario_run.cc)
-add_library(cartpole::run ALIAS cartpole_run)
-target_link_libraries(cartpole_run
-  PUBLIC cartpole::scenario cartpole::metrics cartpole::io cartpole::plant cartpole::model
-  PRIVATE cartpole_warnings)
+cartpole_add_library(run
+  SOURCES scenario_run.cc
+  PUBLIC cartpole::scenario cartpole::metrics cartpole::io cartpole::plant cartpole::model)

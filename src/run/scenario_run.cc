@@ -1,19 +1,18 @@
-#include "src/run/scenario_run.h"
+#include "cartpole/run/scenario_run.h"
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 
-#include "src/core/error.h"
-#include "src/io/atomic_file.h"
-#include "src/io/run_report.h"
-#include "src/io/telemetry_csv.h"
-#include "src/model/urdf_loader.h"
-#include "src/plant/analytic_plant.h"
-#include "src/plant/bullet_plant.h"
-#include "src/scenario/controller_factory.h"
-#include "src/scenario/did_you_mean.h"
+#include "cartpole/core/error.h"
+#include "cartpole/io/atomic_file.h"
+#include "cartpole/io/run_report.h"
+#include "cartpole/io/telemetry_csv.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/analytic_plant.h"
+#include "cartpole/plant/bullet_plant.h"
+#include "cartpole/core/did_you_mean.h"
 
 namespace cartpole {
 namespace {
@@ -43,6 +42,12 @@ std::vector<Disturbance> resolve_disturbances(const std::vector<DisturbanceSpec>
 
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress) {
+  const std::unique_ptr<Controller> controller = scenario.controller->make();
+  return run_scenario(std::move(scenario), *controller, interrupt, progress);
+}
+
+ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt,
+                         const std::function<void(double)>& progress) {
   ScenarioRun run;
   run.model = load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint});
   const Eigen::Vector3d gravity_W(0.0, 0.0, -scenario.gravity);
@@ -63,7 +68,6 @@ ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
     run.plant_label = "analytic (rk4)";
   }
 
-  std::unique_ptr<Controller> controller = make_controller(scenario, scenario.resolved["controller"]);
   Sensors sensors(scenario.sensors, scenario.dt, scenario.seed);
   Actuator actuator(scenario.actuator);
   Disturbances disturbances(resolve_disturbances(scenario.disturbances, run.model), run.model, gravity_W);
@@ -80,7 +84,7 @@ ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
     if (std::abs(cart_joint.limits->upper) < kUnboundedJointLimit) sim.track_upper = cart_joint.limits->upper;
   }
 
-  Simulator simulator(*plant, sensors, controller.get(), actuator, disturbances, sim);
+  Simulator simulator(*plant, sensors, controller, actuator, disturbances, sim);
   const auto start = std::chrono::steady_clock::now();
   run.result = simulator.run(scenario.initial_state, interrupt, progress);
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

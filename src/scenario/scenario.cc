@@ -1,21 +1,16 @@
-#include "src/scenario/scenario.h"
+#include "cartpole/scenario/scenario.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/core/number_format.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 #include "src/scenario/yaml_reader.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
-
-const std::vector<std::string>& controller_types() {
-  static const std::vector<std::string> types = {"pct_rbfn", "lqr", "pd", "none"};
-  return types;
-}
 
 namespace {
 
@@ -290,7 +285,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
   {
     YamlReader c = r.mapping("controller");
-    s.controller_type = c.choice("type", controller_types(), std::nullopt);
+    const ControllerRegistry& registry = controller_registry();
+    s.controller_type = c.choice("type", registry.names(), std::nullopt);
     s.control_rate_hz = c.number("rate_hz", 1000.0, Domain::positive, "Hz");
     const double steps = 1.0 / (s.control_rate_hz * s.dt);
     const double rounded = std::round(steps);
@@ -301,11 +297,17 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
       c.fail("rate_hz", msg.str());
     }
     s.control_steps = static_cast<int>(rounded);
+    std::vector<ControllerParameter> parameters;
     for (const auto& [key, node] : c.take_remaining()) {
-      if (s.controller_type == "none") c.fail(key, "controller type 'none' takes no parameters");
       if (node.IsMap()) c.fail(key, "expected a value, got a mapping");
-      s.controller_parameters.push_back({key, scalar_text(node), c.where(key)});
+      parameters.push_back({key, scalar_text(node), c.where(key)});
     }
+    ControllerContext context;
+    context.control_period = 1.0 / s.control_rate_hz;
+    context.scenario_file = path;
+    context.scenario_directory = fs::absolute(fs::path(path)).parent_path().string();
+    s.controller = registry.get(s.controller_type, c.where("type")).configure(parameters, context);
+    for (const auto& [name, value] : s.controller->resolved_fields()) c.set_resolved(name, YAML::Node(value));
     c.finish();
   }
   {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/core/number_format.h"
-#include "src/scenario/did_you_mean.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
+#include "cartpole/core/did_you_mean.h"
 
 namespace cartpole {
 

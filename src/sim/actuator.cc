@@ -1,4 +1,4 @@
-#include "src/sim/actuator.h"
+#include "cartpole/sim/actuator.h"
 
 #include <algorithm>
 #include <cmath>

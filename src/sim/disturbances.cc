@@ -1,29 +1,11 @@
-#include "src/sim/disturbances.h"
+#include "cartpole/sim/disturbances.h"
 
 #include <Eigen/LU>
 #include <cmath>
 
-#include "src/plant/analytic_plant.h"
+#include "cartpole/plant/analytic_plant.h"
 
 namespace cartpole {
-
-bool Schedule::active(double t) const {
-  if (always) return true;
-  for (const Window& w : windows) {
-    if (t >= w.start && t < w.end) return true;
-  }
-  return false;
-}
-
-Schedule Schedule::pulse_train(double start, double period, double width, int count, double horizon) {
-  Schedule s;
-  for (int k = 0; count == 0 || k < count; ++k) {
-    const double t0 = start + k * period;
-    if (t0 >= horizon) break;
-    s.windows.push_back({t0, t0 + width});
-  }
-  return s;
-}
 
 Disturbances::Disturbances(std::vector<Disturbance> list, const ModelDescription& model,
                            const Eigen::Vector3d& gravity_W)

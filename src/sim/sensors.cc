@@ -1,4 +1,4 @@
-#include "src/sim/sensors.h"
+#include "cartpole/sim/sensors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,17 +20,34 @@ double component(const JointState& s, int index) {
 }  // namespace
 
 Sensors::Sensors(const SensorsConfig& config, double physics_dt, std::uint64_t seed)
-    : physics_dt_(physics_dt) {
+    : physics_dt_(physics_dt), seed_(seed) {
   const SensorChannelConfig* configs[4] = {&config.x, &config.x_dot, &config.theta, &config.theta_dot};
-  // One generator per channel; seed_seq mixes the scenario seed with the channel index.
   for (int i = 0; i < 4; ++i) {
     Channel& c = channels_[i];
     c.config = *configs[i];
-    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                      static_cast<std::uint32_t>(i)};
-    c.rng.seed(seq);
     c.delay_steps = static_cast<int>(std::lround(c.config.delay / physics_dt_));
     max_delay_steps_ = std::max(max_delay_steps_, c.delay_steps);
+  }
+  reset();
+}
+
+void Sensors::reset() {
+  history_.clear();
+  t_ = 0.0;
+  // One generator per channel; seed_seq mixes the scenario seed with the channel index.
+  for (int i = 0; i < 4; ++i) {
+    Channel& c = channels_[i];
+    std::seed_seq seq{static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32),
+                      static_cast<std::uint32_t>(i)};
+    c.rng.seed(seq);
+    c.normal.reset();
+    c.next_sample_time = 0.0;
+    c.has_sample = false;
+    c.held = 0.0;
+    c.last_position_sample = 0.0;
+    c.last_position_time = 0.0;
+    c.has_position_sample = false;
+    c.filtered = 0.0;
   }
 }
 

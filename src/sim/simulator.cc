@@ -1,21 +1,10 @@
-#include "src/sim/simulator.h"
+#include "cartpole/sim/simulator.h"
 
 #include <cmath>
 
 namespace cartpole {
 
-std::string to_string(RunStatus status) {
-  switch (status) {
-    case RunStatus::completed: return "completed";
-    case RunStatus::fell: return "fell";
-    case RunStatus::diverged: return "diverged";
-    case RunStatus::track_limit: return "track_limit";
-    case RunStatus::interrupted: return "interrupted";
-  }
-  return "unknown";
-}
-
-Simulator::Simulator(Plant& plant, Sensors& sensors, Controller* controller, Actuator& actuator,
+Simulator::Simulator(Plant& plant, Sensors& sensors, Controller& controller, Actuator& actuator,
                      const Disturbances& disturbances, const SimulationConfig& config)
     : plant_(plant),
       sensors_(sensors),
@@ -41,10 +30,12 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   const long long total_steps = std::llround(config_.duration / dt);
   tape.disturbance_columns = disturbances_.column_names();
   for (const Disturbance& d : disturbances_.list()) tape.disturbance_schedules.push_back(d.schedule);
-  if (controller_ != nullptr) {
-    tape.controller_channels = controller_->channel_names();
-    controller_->reset();
-  }
+  // Every stateful part starts from its initial state, so two runs on the same objects give the
+  // same tape (the plant's state is set from `initial` below).
+  tape.controller_channels = controller_.channel_names();
+  controller_.reset();
+  sensors_.reset();
+  actuator_.reset();
   const size_t reserve = static_cast<size_t>(total_steps + 1);
   tape.t.reserve(reserve);
   tape.true_state.reserve(reserve);
@@ -108,15 +99,13 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
 
     if (k % config_.control_steps == 0) {
       sensed = sensors_.read();
-      if (controller_ != nullptr) {
-        try {
-          command = controller_->update(sensed);
-        } catch (const ControllerFault& fault) {
-          record(t, state, actuator_.applied());
-          return end(RunStatus::diverged, t, fault.what());
-        }
-        channels = controller_->channel_values();
+      try {
+        command = controller_.update(sensed);
+      } catch (const ControllerFault& fault) {
+        record(t, state, actuator_.applied());
+        return end(RunStatus::diverged, t, fault.what());
       }
+      channels = controller_.channel_values();
     }
     input.cart_force = actuator_.apply(command, dt);
     input.pole_joint_torque = 0.0;

@@ -5,3 +5,25 @@ cartpole_add_test(NAME check_model_command_test SOURCES check_model_command_test
 target_compile_definitions(check_model_command_test PRIVATE
   CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
 add_dependencies(check_model_command_test cartpole)
+
+# Built without render/ or src/plot/, the commands and flags that need them exit 1 with a message.
+function(cartpole_add_refusal name message arguments)
+  add_test(NAME app.${name}
+    COMMAND ${CMAKE_COMMAND} -DCARTPOLE=$<TARGET_FILE:cartpole> "-DARGS=${arguments}" "-DMESSAGE=${message}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_refusal.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.${name} PROPERTIES LABELS unit)
+endfunction()
+set(refused_run ${CMAKE_CURRENT_BINARY_DIR}/refused_run)
+if(NOT CARTPOLE_WITH_RENDER)
+  set(without_render "this cartpole was built without rendering (CARTPOLE_WITH_RENDER=OFF)")
+  cartpole_add_refusal(without_render.run_video "--video: ${without_render}"
+    "run scenarios/lqr_balance.yaml --out ${refused_run} --video")
+  cartpole_add_refusal(without_render.render "render: ${without_render}" "render ${refused_run}")
+endif()
+if(NOT CARTPOLE_WITH_PLOTS)
+  set(without_plots "this cartpole was built without plots (CARTPOLE_WITH_PLOTS=OFF)")
+  cartpole_add_refusal(without_plots.run_plots "--plots: ${without_plots}"
+    "run scenarios/lqr_balance.yaml --out ${refused_run} --plots")
+  cartpole_add_refusal(without_plots.plot "plot: ${without_plots}" "plot ${refused_run}")
+endif()

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "src/model/urdf_loader.h"
+#include "cartpole/model/urdf_loader.h"
 
 namespace cartpole {
 namespace {

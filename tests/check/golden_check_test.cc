@@ -1,9 +1,9 @@
-#include "src/check/golden_check.h"
+#include "cartpole/check/golden_check.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -1,10 +1,10 @@
-#include "src/check/golden_update.h"
+#include "cartpole/check/golden_update.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "src/check/golden_check.h"
-#include "src/core/error.h"
+#include "cartpole/check/golden_check.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

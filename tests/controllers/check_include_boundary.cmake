@@ -1,7 +1,7 @@
 # Checks the controller boundary (controllers/CMakeLists.txt): every #include in the C++ files
 # under SCAN_DIR must be one of
 #   <Eigen/...>, <unsupported/Eigen/...>, a C++ standard library header,
-#   "controllers/...", "src/core/signals.h", "src/core/error.h", "src/core/number_format.h".
+#   "cartpole/controllers/...", the headers listed in allowed_quoted and allowed_system_headers below.
 # Anything else (a plant or Bullet header, a macro include) is reported as file:line and fails.
 # Usage: cmake -DSCAN_DIR=<dir> -P check_include_boundary.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -22,7 +22,13 @@ set(standard_headers
   scoped_allocator semaphore set shared_mutex source_location span sstream stack stdexcept
   stop_token streambuf string string_view syncstream system_error thread tuple type_traits
   typeindex typeinfo unordered_map unordered_set utility valarray variant vector version)
-set(allowed_quoted "src/core/signals.h" "src/core/error.h" "src/core/number_format.h")
+set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "cartpole/core/number_format.h"
+  "cartpole/core/did_you_mean.h"
+  # The plugin ABI: a pure C header with no dependencies (controllers/plugin/).
+  "cartpole/controller_plugin.h")
+# System headers beyond the standard library. dlfcn.h: controllers/plugin/ loads controller plugins
+# with dlopen/dlsym; it gives access to no part of the simulator.
+set(allowed_system_headers dlfcn.h)
 
 file(GLOB_RECURSE sources RELATIVE "${SCAN_DIR}" "${SCAN_DIR}/*.h" "${SCAN_DIR}/*.hh" "${SCAN_DIR}/*.hpp"
      "${SCAN_DIR}/*.cc" "${SCAN_DIR}/*.cpp" "${SCAN_DIR}/*.cxx" "${SCAN_DIR}/*.inc")
@@ -44,13 +50,13 @@ foreach(source IN LISTS sources)
       set(shown "<${header}>")
       if(header MATCHES "^(unsupported/)?Eigen/[A-Za-z0-9_]+$")
         set(allowed TRUE)
-      elseif(header IN_LIST standard_headers)
+      elseif(header IN_LIST standard_headers OR header IN_LIST allowed_system_headers)
         set(allowed TRUE)
       endif()
     elseif(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\"")
       set(header "${CMAKE_MATCH_1}")
       set(shown "\"${header}\"")
-      if(header MATCHES "^controllers/[A-Za-z0-9_/]+\\.h$" AND NOT header MATCHES "\\.\\.")
+      if(header MATCHES "^(cartpole/)?controllers/[A-Za-z0-9_/]+\\.h$" AND NOT header MATCHES "\\.\\.")
         set(allowed TRUE)
       elseif(header IN_LIST allowed_quoted)
         set(allowed TRUE)
@@ -70,7 +76,7 @@ if(scanned EQUAL 0)
 endif()
 if(violations GREATER 0)
   message(FATAL_ERROR "check_include_boundary: ${violations} forbidden #include line(s) in ${SCAN_DIR}; "
-    "the controllers library may include only Eigen, the standard library, controllers/... and "
-    "src/core/signals.h / src/core/error.h / src/core/number_format.h (see controllers/CMakeLists.txt)")
+    "the controllers library may include only Eigen, the standard library, cartpole/controllers/... and "
+    "${allowed_quoted} ${allowed_system_headers} (see controllers/CMakeLists.txt)")
 endif()
 message(STATUS "check_include_boundary: ${scanned} files under ${SCAN_DIR}, all includes allowed")

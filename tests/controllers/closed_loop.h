@@ -8,8 +8,8 @@
 #include <functional>
 #include <vector>
 
-#include "controllers/controller.h"
-#include "src/plant/plant.h"
+#include "cartpole/controllers/controller.h"
+#include "cartpole/plant/plant.h"
 
 namespace cartpole::testing {
 

@@ -1,4 +1,4 @@
-#include "controllers/config_field.h"
+#include "cartpole/controllers/config_field.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

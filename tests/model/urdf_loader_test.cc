@@ -1,4 +1,4 @@
-#include "src/model/urdf_loader.h"
+#include "cartpole/model/urdf_loader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "src/core/error.h"
-#include "src/model/cart_pole_geometry.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/cart_pole_geometry.h"
 
 namespace cartpole {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

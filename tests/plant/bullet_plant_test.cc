@@ -1,4 +1,4 @@
-#include "src/plant/bullet_plant.h"
+#include "cartpole/plant/bullet_plant.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,10 +9,10 @@
 #include <random>
 #include <sstream>
 
-#include "src/core/error.h"
-#include "src/model/urdf_loader.h"
-#include "src/plant/analytic_plant.h"
-#include "src/plant/plant_comparison.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/analytic_plant.h"
+#include "cartpole/plant/plant_comparison.h"
 #include "tests/plant/test_models.h"
 
 namespace cartpole {

@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "src/core/error.h"
-#include "src/model/cart_pole_geometry.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/cart_pole_geometry.h"
 #include "tests/plant/test_models.h"
 
 namespace cartpole {

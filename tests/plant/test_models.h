@@ -3,7 +3,7 @@
 // Table 1 plant on a finite track.
 #pragma once
 
-#include "src/model/model_description.h"
+#include "cartpole/model/model_description.h"
 
 namespace cartpole::test {
 

@@ -1,4 +1,4 @@
-#include "src/plot/figure.h"
+#include "cartpole/plot/figure.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 #include "tests/plot/png_image.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "src/plot/run_plots.h"
+#include "cartpole/plot/run_plots.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

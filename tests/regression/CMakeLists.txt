@@ -32,3 +32,14 @@ add_test(NAME regression.update_golden
     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_update_golden.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(regression.update_golden PROPERTIES LABELS regression TIMEOUT 120)
+
+# Restructurings must not move a byte of what a run writes: telemetry.csv and metrics.json of every
+# shipped scenario against the SHA-256 digests in tests/golden/output_digests.txt.
+foreach(scenario paper_case1 paper_case1_analytic paper_case2 paper_case2_analytic lqr_balance lab)
+  add_test(NAME regression.output_digests.${scenario}
+    COMMAND ${CMAKE_COMMAND} -DCARTPOLE=$<TARGET_FILE:cartpole> -DSCENARIO=${scenario}
+      -DOUT=${regression_runs}/digests_${scenario} -DDIGESTS=${PROJECT_SOURCE_DIR}/tests/golden/output_digests.txt
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/output_digests.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(regression.output_digests.${scenario} PROPERTIES LABELS regression TIMEOUT 120)
+endforeach()

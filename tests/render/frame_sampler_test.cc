@@ -1,10 +1,10 @@
-#include "render/frame_sampler.h"
+#include "cartpole/render/frame_sampler.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 #include "tests/render/synthetic_tape.h"
 
 namespace cartpole {

@@ -1,5 +1,5 @@
 // A short run's video end to end (tape -> frames -> MP4 or PNGs), and bad video options.
-#include "render/run_video.h"
+#include "cartpole/render/run_video.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <functional>
 
-#include "src/core/error.h"
-#include "src/model/urdf_loader.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/urdf_loader.h"
 #include "tests/render/mp4_probe.h"
 #include "tests/render/synthetic_tape.h"
 

@@ -2,15 +2,15 @@
 // the cart's centre land on pixels of their materials' colours, arrows appear where forces act,
 // the HUD panel stands out from the background. Colour tests compare hues with margins, so
 // rasterization and lighting details do not matter (no golden image).
-#include "render/scene_renderer.h"
+#include "cartpole/render/scene_renderer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "src/core/error.h"
-#include "src/model/cart_pole_geometry.h"
-#include "src/model/urdf_loader.h"
+#include "cartpole/core/error.h"
+#include "cartpole/model/cart_pole_geometry.h"
+#include "cartpole/model/urdf_loader.h"
 
 namespace cartpole {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "src/sim/tape.h"
+#include "cartpole/core/tape.h"
 
 namespace cartpole::testing {
 

@@ -1,5 +1,5 @@
 // Encodes synthetic frames and reads the file back with libavformat/libavcodec (mp4_probe.cc).
-#include "render/video_encoder.h"
+#include "cartpole/render/video_encoder.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 #include "tests/render/mp4_probe.h"
 
 namespace cartpole {

@@ -1,6 +1,6 @@
 // Acceptance of the simulator (issue 4): the paper's scenarios against controller.md's reference
 // table on both plants, determinism of the outputs, and the lab scenario balancing.
-#include "src/run/scenario_run.h"
+#include "cartpole/run/scenario_run.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "src/io/telemetry_csv.h"
+#include "cartpole/io/telemetry_csv.h"
 
 namespace cartpole {
 namespace {

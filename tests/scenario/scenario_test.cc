@@ -1,10 +1,10 @@
-#include "src/scenario/scenario.h"
+#include "cartpole/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -1,9 +1,9 @@
-#include "src/sim/disturbances.h"
+#include "cartpole/sim/disturbances.h"
 
 #include <gtest/gtest.h>
 
-#include "src/model/urdf_loader.h"
-#include "src/plant/analytic_plant.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

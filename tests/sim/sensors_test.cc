@@ -1,4 +1,4 @@
-#include "src/sim/sensors.h"
+#include "cartpole/sim/sensors.h"
 
 #include <gtest/gtest.h>
 

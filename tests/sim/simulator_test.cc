@@ -1,11 +1,13 @@
-#include "src/sim/simulator.h"
+#include "cartpole/sim/simulator.h"
+
+#include "cartpole/controllers/baselines/zero_force_controller.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "src/model/urdf_loader.h"
-#include "src/plant/analytic_plant.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {
@@ -58,7 +60,7 @@ TEST(Simulator, ControllerRunsEveryControlPeriodWithZeroOrderHold) {
   SimulationConfig config;
   config.duration = 0.1;
   config.control_steps = 4;
-  Simulator sim(rig.plant, rig.sensors, &controller, rig.actuator, rig.disturbances, config);
+  Simulator sim(rig.plant, rig.sensors, controller, rig.actuator, rig.disturbances, config);
   const RunResult r = sim.run({0, 0, 0.01, 0});
   EXPECT_EQ(r.status, RunStatus::completed);
   EXPECT_DOUBLE_EQ(r.t_end, 0.1);
@@ -74,7 +76,8 @@ TEST(Simulator, FellEndsTheRunAndKeepsTheTape) {
   SimulationConfig config;
   config.duration = 10.0;
   config.fall_angle = 0.5;
-  Simulator sim(rig.plant, rig.sensors, nullptr, rig.actuator, rig.disturbances, config);
+  ZeroForceController none;
+  Simulator sim(rig.plant, rig.sensors, none, rig.actuator, rig.disturbances, config);
   const RunResult r = sim.run({0, 0, 0.1, 0});
   EXPECT_EQ(r.status, RunStatus::fell);
   EXPECT_LT(r.t_end, 2.0);
@@ -87,7 +90,7 @@ TEST(Simulator, ControllerFaultEndsAsDiverged) {
   NonFinite controller;
   SimulationConfig config;
   config.duration = 1.0;
-  Simulator sim(rig.plant, rig.sensors, &controller, rig.actuator, rig.disturbances, config);
+  Simulator sim(rig.plant, rig.sensors, controller, rig.actuator, rig.disturbances, config);
   const RunResult r = sim.run({0, 0, 0.01, 0});
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("not finite"), std::string::npos);
@@ -101,7 +104,7 @@ TEST(Simulator, TrackLimitEndsTheRun) {
   config.duration = 10.0;
   config.fall_angle = 10.0;
   config.track_upper = 0.5;
-  Simulator sim(rig.plant, rig.sensors, &push, rig.actuator, rig.disturbances, config);
+  Simulator sim(rig.plant, rig.sensors, push, rig.actuator, rig.disturbances, config);
   const RunResult r = sim.run({});
   EXPECT_EQ(r.status, RunStatus::track_limit);
   EXPECT_GE(r.tape.true_state.back().x, 0.5 - config.track_margin);
@@ -111,7 +114,8 @@ TEST(Simulator, InterruptEndsTheRun) {
   Rig rig;
   std::atomic<bool> interrupt{true};
   SimulationConfig config;
-  Simulator sim(rig.plant, rig.sensors, nullptr, rig.actuator, rig.disturbances, config);
+  ZeroForceController none;
+  Simulator sim(rig.plant, rig.sensors, none, rig.actuator, rig.disturbances, config);
   const RunResult r = sim.run({}, &interrupt);
   EXPECT_EQ(r.status, RunStatus::interrupted);
   EXPECT_EQ(r.t_end, 0.0);

@@ -1,8 +1,8 @@
-#include "controllers/baselines/cart_pole_linear_model.h"
+#include "cartpole/controllers/baselines/cart_pole_linear_model.h"
 
 #include <gtest/gtest.h>
 
-#include "src/plant/analytic_plant.h"
+#include "cartpole/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

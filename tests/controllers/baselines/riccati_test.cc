@@ -1,11 +1,11 @@
-#include "controllers/baselines/riccati.h"
+#include "cartpole/controllers/baselines/riccati.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 
-#include "controllers/baselines/cart_pole_linear_model.h"
-#include "src/core/error.h"
+#include "cartpole/controllers/baselines/cart_pole_linear_model.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -1,10 +1,10 @@
-#include "controllers/pct_rbfn/rbf_network.h"
+#include "cartpole/controllers/pct_rbfn/rbf_network.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "src/core/error.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {

@@ -2,7 +2,7 @@
 // Lines 6 and 7 must be reported; the others are allowed.
 #include <cmath>
 #include <Eigen/Core>
-#include "controllers/controller.h"
-#include "src/plant/plant.h"
+#include "cartpole/controllers/controller.h"
+#include "cartpole/plant/plant.h"
 #include <btBulletDynamicsCommon.h>
-#include "src/core/signals.h"
+#include "cartpole/core/signals.h"

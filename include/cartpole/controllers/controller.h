@@ -1,0 +1,41 @@
+// The controller boundary. A controller sees only the SensedState the sensors report (never the
+// plant), is updated once per control period and returns the cart force F in newtons along +x.
+// The caller holds F constant until the next update (zero-order hold). Its internal signals are
+// exposed as named channels for telemetry.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cartpole/core/error.h"
+#include "cartpole/core/signals.h"
+
+namespace cartpole {
+
+// Thrown by Controller::update when the controller cannot produce a valid force: a non-finite
+// sensed value, a non-finite result, or (PCT-RBFN without its protection) a divisor of the wrong
+// sign. The message names the controller, the quantity, its value and the time.
+class ControllerFault : public Error {
+ public:
+  using Error::Error;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  // "pct_rbfn", "lqr", "pd": the name a scenario selects the controller by.
+  virtual std::string type() const = 0;
+  // Restores the initial internal state from the configuration (integrators, adaptive weights).
+  virtual void reset() = 0;
+  // One control period: consumes the sensed state at time sensed.t, returns F [N] along +x.
+  // Never returns a non-finite value: throws ControllerFault instead.
+  virtual double update(const SensedState& sensed) = 0;
+
+  // Telemetry: names (snake_case ASCII, fixed for the controller's lifetime) and the values of
+  // the most recent update, in the same order. Before the first update the values are zero.
+  virtual const std::vector<std::string>& channel_names() const = 0;
+  virtual std::vector<double> channel_values() const = 0;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,86 @@
+// The controllers a scenario can name, one entry per type (architecture: one table per kind of
+// extension, every consumer reads the table). An entry carries the type's name, a one-line
+// description, its field table (names, units, defaults) and a `configure` function that turns the
+// scenario's parameters into a validated ControllerRecipe when the scenario is loaded. Each run
+// then builds a fresh controller from the recipe: nothing is parsed or looked up per step.
+//
+// Built-in types register themselves on first use of controller_registry(); code that uses
+// cartpole as a library adds its own with controller_registry().add(...) before loading a
+// scenario that names them. An unknown name is an error listing the registered ones.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cartpole/controllers/config_field.h"
+#include "cartpole/controllers/controller.h"
+
+namespace cartpole {
+
+// One `controller.<name>: <value>` entry of a scenario. Sequences arrive as the field tables'
+// text form (rows ';', entries ','). `where` is "file:line: controller.<name>" for messages.
+struct ControllerParameter {
+  std::string name;
+  std::string text;
+  std::string where;
+};
+
+// What configure() is told besides the parameters.
+struct ControllerContext {
+  double control_period = 1e-3;    // s, 1 / controller.rate_hz
+  std::string scenario_file;       // for messages
+  std::string scenario_directory;  // relative paths in parameters resolve against it
+};
+
+// A field as `cartpole list controllers` and the docs show it.
+struct FieldInfo {
+  std::string name;
+  std::string unit;                  // SI unit, "1" dimensionless, "" non-numeric
+  std::optional<std::string> default_text;  // nullopt: required
+  std::string description;
+};
+
+// A validated controller configuration, made once per scenario load.
+class ControllerRecipe {
+ public:
+  virtual ~ControllerRecipe() = default;
+  // A new controller in its initial state. Throws cartpole::Error if it cannot be built.
+  virtual std::unique_ptr<Controller> make() const = 0;
+  // Every field with its resolved value, in table order (written to the resolved scenario).
+  virtual std::vector<std::pair<std::string, std::string>> resolved_fields() const = 0;
+};
+
+struct ControllerType {
+  std::string name;         // what `controller.type` says
+  std::string description;  // one line
+  std::vector<FieldInfo> fields;
+  // Throws cartpole::Error naming the parameter's `where` for a bad or unknown parameter.
+  std::function<std::shared_ptr<const ControllerRecipe>(const std::vector<ControllerParameter>&,
+                                                        const ControllerContext&)>
+      configure;
+};
+
+class ControllerRegistry {
+ public:
+  // Throws cartpole::Error if the name is empty, not snake_case, or taken, or configure is empty.
+  void add(ControllerType type);
+  // The entry named `name`, or null.
+  const ControllerType* find(const std::string& name) const;
+  // The entry named `name`; throws cartpole::Error "<where>: unknown controller type 'x' (did you
+  // mean ...?); registered: a, b, c" otherwise.
+  const ControllerType& get(const std::string& name, const std::string& where) const;
+  std::vector<std::string> names() const;
+  const std::vector<ControllerType>& types() const { return types_; }
+
+ private:
+  std::vector<ControllerType> types_;
+};
+
+// The process-wide registry, with the built-in types (controllers/builtin_controllers.cc).
+ControllerRegistry& controller_registry();
+
+}  // namespace cartpole

@@ -1,0 +1,132 @@
+// A ControllerType for a controller whose configuration is a struct with a field table
+// (config_field.h): the parameters set fields by name, the control period sets the `dt` field if
+// the table has one, the constructor validates, and the resolved fields are read back from the
+// table. Optional presets replace the defaults before the parameters apply (`controller.preset`).
+#pragma once
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cartpole/controllers/config_field.h"
+#include "cartpole/controllers/controller_registry.h"
+#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/error.h"
+
+namespace cartpole {
+
+template <class Config>
+struct ControllerPreset {
+  std::string name;
+  Config config;
+};
+
+template <class Config, class Impl>
+class TableControllerRecipe final : public ControllerRecipe {
+ public:
+  TableControllerRecipe(Config config, const std::vector<ConfigField<Config>>& fields, std::string preset)
+      : config_(std::move(config)), fields_(fields), preset_(std::move(preset)) {}
+
+  std::unique_ptr<Controller> make() const override { return std::make_unique<Impl>(config_); }
+
+  std::vector<std::pair<std::string, std::string>> resolved_fields() const override {
+    std::vector<std::pair<std::string, std::string>> out;
+    if (!preset_.empty()) out.emplace_back("preset", preset_);
+    for (const ConfigField<Config>& field : fields_) {
+      if (field.name != "dt") out.emplace_back(field.name, field.get(config_));
+    }
+    return out;
+  }
+
+  const Config& config() const { return config_; }
+
+ private:
+  Config config_;
+  const std::vector<ConfigField<Config>>& fields_;
+  std::string preset_;  // as the scenario named it; empty when not given
+};
+
+// `fields` must outlive the registry (the controllers' tables are function-local statics).
+// `presets`: the first is the default configuration; empty means Config{}.
+template <class Config, class Impl>
+ControllerType table_controller_type(std::string name, std::string description,
+                                     const std::vector<ConfigField<Config>>& fields,
+                                     std::vector<ControllerPreset<Config>> presets = {}) {
+  if (presets.empty()) presets.push_back({"", Config{}});
+  ControllerType type;
+  type.name = name;
+  type.description = std::move(description);
+  if (presets.size() > 1) {
+    std::string names;
+    for (const auto& preset : presets) names += (names.empty() ? "" : " | ") + preset.name;
+    type.fields.push_back({"preset", "", presets.front().name, "starting configuration: " + names});
+  }
+  bool has_period_field = false;
+  for (const ConfigField<Config>& field : fields) {
+    if (field.name == "dt") {
+      has_period_field = true;
+      continue;
+    }
+    type.fields.push_back({field.name, field.unit, field.get(presets.front().config), field.description});
+  }
+  type.configure = [name, &fields, presets, has_period_field](const std::vector<ControllerParameter>& parameters,
+                                                            const ControllerContext& context)
+      -> std::shared_ptr<const ControllerRecipe> {
+    std::vector<std::string> names;
+    for (const ConfigField<Config>& field : fields) {
+      if (field.name != "dt") names.push_back(field.name);
+    }
+    Config config = presets.front().config;
+    std::string preset_name;
+    for (const ControllerParameter& p : parameters) {
+      if (p.name != "preset") continue;
+      if (presets.size() < 2) throw Error(p.where + ": controller type '" + name + "' has no presets");
+      std::vector<std::string> preset_names;
+      const ControllerPreset<Config>* chosen = nullptr;
+      for (const auto& preset : presets) {
+        preset_names.push_back(preset.name);
+        if (preset.name == p.text) chosen = &preset;
+      }
+      if (chosen == nullptr) {
+        std::string listed;
+        for (const std::string& n : preset_names) listed += (listed.empty() ? "" : " | ") + n;
+        throw Error(p.where + ": expected " + listed + ", got '" + p.text + "'" + did_you_mean(p.text, preset_names));
+      }
+      config = chosen->config;
+      preset_name = p.text;
+    }
+    for (const ControllerParameter& p : parameters) {
+      if (p.name == "preset") continue;
+      if (p.name == "dt") {
+        throw Error(p.where + ": the control period is set by controller.rate_hz, not by a parameter");
+      }
+      if (std::find(names.begin(), names.end(), p.name) == names.end()) {
+        std::string known;
+        for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+        std::vector<std::string> candidates = names;
+        candidates.insert(candidates.end(), {"type", "rate_hz", "preset"});
+        throw Error(p.where + ": unknown parameter" + did_you_mean(p.name, candidates) + "; known: type, rate_hz, " +
+                    known);
+      }
+      try {
+        set_config_field(fields, config, p.name, p.text);
+      } catch (const Error& e) {
+        throw Error(p.where.substr(0, p.where.rfind(": ")) + ": " + e.what());
+      }
+    }
+    if (has_period_field) set_config_field(fields, config, "dt", format_real(context.control_period));
+    // Validate now, at load time: the constructor checks ranges (and LQR solves its Riccati
+    // equation), so a scenario that loads can always build its controller.
+    try {
+      Impl probe(config);
+    } catch (const Error& e) {
+      throw Error(context.scenario_file + ": " + e.what());
+    }
+    return std::make_shared<TableControllerRecipe<Config, Impl>>(config, fields, preset_name);
+  };
+  return type;
+}
+
+}  // namespace cartpole

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+namespace cartpole {
+
+// Video of a run (render/): frames sampled in sim time at `fps`, encoded in-process.
+struct VideoSettings {
+  bool enabled = false;          // also turned on by `cartpole run --video`
+  std::string format = "mp4";    // mp4 (H.264, yuv420p) | png (a numbered frame sequence)
+  double fps = 30.0;
+  int width = 640;               // pixels
+  int height = 480;
+  std::string camera = "follow"; // follow (tracks the cart) | fixed
+  double fov_deg = 45.0;         // vertical field of view
+  double distance = 3.0;         // m from the camera to its target
+  int crf = 23;                  // x264 constant rate factor (0-51)
+  std::string preset = "veryfast";  // x264 preset
+};
+
+}  // namespace cartpole

@@ -1,0 +1,41 @@
+// The figures of a run: the paper's Figs 2-5 (case 1) / 6-9 (case 2) — pole angle, angular
+// velocity, phase plane (theta vs theta_dot), control signal u = -F — plus cart position and the
+// controller's adaptive signals (g_hat, eta_hat, when the tape has those channels). Disturbance
+// windows are shaded on every time axis.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cartpole/plot/figure.h"
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/core/tape.h"
+
+namespace cartpole {
+
+struct RunPlotOptions {
+  int width = 1000;   // pixels
+  int height = 600;
+  std::vector<PlotFormat> formats = {PlotFormat::png, PlotFormat::svg};
+};
+
+// Figure name ("pole_angle", ...) and figure, for the tape.
+std::vector<std::pair<std::string, Figure>> run_figures(const Tape& tape,
+                                                        const std::vector<std::pair<double, double>>& windows,
+                                                        const std::string& scenario_name);
+
+// Every window of every disturbance of the scenario (always-on disturbances are not shaded).
+std::vector<std::pair<double, double>> disturbance_windows(const Scenario& scenario);
+
+// Writes each figure in each format to DIR/<name>.<ext> (DIR created). Returns the paths written.
+std::vector<std::string> write_run_plots(const Tape& tape, const Scenario& scenario, const std::string& directory,
+                                         const RunPlotOptions& options = {});
+
+// From a saved run: RUN_DIR/telemetry.csv and RUN_DIR/scenario.yaml, into RUN_DIR/plots/ (or
+// `directory` when not empty).
+std::vector<std::string> write_run_plots_from_directory(const std::string& run_directory,
+                                                        const RunPlotOptions& options = {},
+                                                        const std::string& directory = "");
+
+}  // namespace cartpole

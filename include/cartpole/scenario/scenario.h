@@ -1,0 +1,80 @@
+// A scenario: everything a run needs, as data (architecture.md, example 1). load_scenario() reads
+// and validates a YAML file (with --set overrides) and resolves every field, defaults included;
+// `resolved` is the YAML written beside a run's outputs so the run can be reproduced exactly.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cartpole/controllers/controller_registry.h"
+#include "cartpole/core/signals.h"
+#include "cartpole/core/video_settings.h"
+#include "cartpole/sim/actuator.h"
+#include "cartpole/sim/disturbances.h"
+#include "cartpole/sim/sensors.h"
+
+namespace cartpole {
+
+enum class PlantEngine { bullet, analytic };
+enum class Integrator { semi_implicit, rk4 };
+
+// A disturbance entry before it is resolved against a model (link names to indices).
+struct DisturbanceSpec {
+  Disturbance disturbance;  // link left -1; link_name holds the name
+  std::string link_name;
+  std::string where;
+};
+
+struct MetricSettings {
+  double settling_band = 0.01;  // rad, absolute band of settling_time and recovery times
+};
+
+struct OutputSettings {
+  int telemetry_decimation = 1;  // write every n-th tape row to telemetry.csv
+  VideoSettings video;
+};
+
+struct Scenario {
+  std::string file;  // the scenario file as given
+  std::string name;
+  std::string description;
+  std::string model_path;  // resolved: relative to the scenario file's directory
+  std::string cart_joint;  // empty: found by structure
+  std::string pole_joint;
+
+  PlantEngine engine = PlantEngine::bullet;
+  Integrator integrator = Integrator::rk4;
+  double dt = 1e-3;          // s, physics step
+  double gravity = 9.8;      // m/s², along −z of the world
+  JointState initial_state;
+  double duration = 20.0;    // s
+  std::uint64_t seed = 0;
+
+  std::string controller_type;  // a name in controller_registry()
+  double control_rate_hz = 1000.0;
+  int control_steps = 1;        // physics steps per control period (1/(rate·dt), checked integral)
+  // Validated at load time; builds a fresh controller for each run.
+  std::shared_ptr<const ControllerRecipe> controller;
+
+  SensorsConfig sensors;
+  ActuatorConfig actuator;
+  std::vector<DisturbanceSpec> disturbances;
+  double fall_angle = 1.5;      // rad
+  double track_margin = 5e-3;   // m
+  MetricSettings metrics;
+  OutputSettings outputs;
+
+  YAML::Node resolved;  // every field, defaults included
+};
+
+// Reads and validates a scenario. `overrides` are "dotted.key=value" strings from --set, applied
+// before validation (value parsed as YAML). Throws cartpole::Error naming the file, the key, what
+// was expected and what was found.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace cartpole

@@ -1,0 +1,35 @@
+// The actuator between the controller's command and the cart: F_applied follows the commanded
+// force, optionally rate-limited (|dF/dt| <= rate_limit) and saturated (|F| <= force_limit). The
+// applied force is what the plant gets and what the tape records.
+#pragma once
+
+#include <limits>
+
+namespace cartpole {
+
+struct ActuatorConfig {
+  double force_limit = std::numeric_limits<double>::infinity();  // N; inf = none
+  double rate_limit = std::numeric_limits<double>::infinity();   // N/s; inf = none
+};
+
+class Actuator {
+ public:
+  explicit Actuator(const ActuatorConfig& config) : config_(config) {}
+  // The force applied over the next physics step of length dt for a held command.
+  double apply(double commanded, double dt);
+  double applied() const { return applied_; }
+  // Back to rest: no force applied, not limiting.
+  void reset() {
+    applied_ = 0.0;
+    limiting_ = false;
+  }
+  // True when the last apply() changed the command (saturation or rate limit acted).
+  bool limiting() const { return limiting_; }
+
+ private:
+  ActuatorConfig config_;
+  double applied_ = 0.0;
+  bool limiting_ = false;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,82 @@
+// Sensors: turn the true joint state into what a controller is allowed to see. Each of the four
+// channels (x, x_dot, theta, theta_dot) has its own model, applied in this order:
+//   delay (the value from `delay` seconds ago) -> bias + Gaussian noise -> quantization
+// sampled and held at the channel's own rate. A velocity channel either measures the true
+// velocity through that chain, or estimates it by finite differences of its position channel's
+// samples, smoothed by a first-order low-pass filter. The default is an ideal sensor (the paper).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string>
+
+#include "cartpole/core/signals.h"
+
+namespace cartpole {
+
+enum class VelocitySource { measured, finite_difference };
+
+struct SensorChannelConfig {
+  double noise_std = 0.0;   // standard deviation of additive Gaussian noise, channel unit
+  double bias = 0.0;        // constant offset, channel unit
+  double resolution = 0.0;  // quantization step (m/count or rad/count); 0 = none
+  double delay = 0.0;       // s, transport delay (rounded to whole physics steps)
+  double rate_hz = 0.0;     // sample rate; 0 = sampled at every control update
+  // Velocity channels only:
+  VelocitySource source = VelocitySource::measured;
+  double filter_time_constant = 0.0;  // s, first-order filter on finite differences; 0 = none
+};
+
+struct SensorsConfig {
+  SensorChannelConfig x, x_dot, theta, theta_dot;
+};
+
+// The four channels with their delay lines, held samples, noise generators and filters.
+class Sensors {
+ public:
+  // `physics_dt` is the step at which observe() is called; `seed` seeds the noise (one generator
+  // per channel, derived from it, so adding noise to one channel leaves the others unchanged).
+  Sensors(const SensorsConfig& config, double physics_dt, std::uint64_t seed);
+
+  // Back to the state after construction: generators re-seeded, history and held samples cleared.
+  void reset();
+
+  // Records the true state at time t; call once per physics step, before read() at that time.
+  void observe(double t, const JointState& true_state);
+  // The sensed state at the most recent observe() time.
+  SensedState read();
+
+  // Effective delays after rounding to whole steps, for the audit trail.
+  double effective_delay(int channel) const;
+
+ private:
+  struct Channel {
+    SensorChannelConfig config;
+    std::mt19937_64 rng;
+    std::normal_distribution<double> normal{0.0, 1.0};
+    int delay_steps = 0;
+    double next_sample_time = 0.0;
+    bool has_sample = false;
+    double held = 0.0;
+    // finite-difference state
+    double last_position_sample = 0.0;
+    double last_position_time = 0.0;
+    bool has_position_sample = false;
+    double filtered = 0.0;
+  };
+
+  double corrupt(Channel& channel, double value);
+  double delayed(int channel_index, int delay_steps) const;
+  void sample_position(Channel& channel, int index, double t);
+  void sample_velocity(Channel& velocity, Channel& position, int index, int position_index, double t);
+
+  double physics_dt_;
+  std::uint64_t seed_;
+  Channel channels_[4];
+  std::deque<JointState> history_;  // newest at the back
+  double t_ = 0.0;
+  int max_delay_steps_ = 0;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,49 @@
+// The simulator owns the clock: a fixed physics step dt, a control period that is an integer
+// multiple of it, zero-order hold on the command, actuation and disturbances re-applied every
+// physics step (architecture.md, examples 6). It sees the plant's true state; the controller
+// sees only what the sensors make of it.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "cartpole/controllers/controller.h"
+#include "cartpole/plant/plant.h"
+#include "cartpole/sim/actuator.h"
+#include "cartpole/sim/disturbances.h"
+#include "cartpole/sim/sensors.h"
+#include "cartpole/core/run_result.h"
+
+namespace cartpole {
+
+struct SimulationConfig {
+  double duration = 20.0;          // s
+  int control_steps = 1;           // physics steps per control period
+  double fall_angle = 1.5;         // rad; |theta| beyond this ends the run as `fell`
+  double track_lower = -std::numeric_limits<double>::infinity();  // m, finite track ends
+  double track_upper = std::numeric_limits<double>::infinity();
+  double track_margin = 5e-3;      // m; within this of a track end counts as `track_limit`
+};
+
+class Simulator {
+ public:
+  Simulator(Plant& plant, Sensors& sensors, Controller& controller, Actuator& actuator,
+            const Disturbances& disturbances, const SimulationConfig& config);
+
+  // Runs from `initial`. `interrupt` (may be null) is polled each step; `progress` (may be
+  // empty) is called about every 1 % of sim time with the fraction done.
+  RunResult run(const JointState& initial, const std::atomic<bool>* interrupt = nullptr,
+                const std::function<void(double)>& progress = {});
+
+ private:
+  Plant& plant_;
+  Sensors& sensors_;
+  Controller& controller_;
+  Actuator& actuator_;
+  const Disturbances& disturbances_;
+  SimulationConfig config_;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,1 @@
+cartpole_add_test(NAME core_test SOURCES did_you_mean_test.cc LIBS cartpole::core LABELS unit)

@@ -1,0 +1,26 @@
+# The installed package as a consumer sees it (label `package`). package.install installs this
+# build tree into a temporary prefix and checks the installed CMake files; the others use that
+# prefix: examples/custom_controller configured, built (same compiler) and run against it on the
+# installed model, and the installed `cartpole` run on an installed scenario from outside the
+# source tree. It installs what the build produced, so it needs a complete build (ctest runs after
+# one). fmt's and Box2D's find-package tests work the same way.
+set(package_script ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set(package_arguments
+  -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+  -DBINDIR=${CMAKE_INSTALL_BINDIR}
+  -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+  -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+  -DDATADIR=${CMAKE_INSTALL_DATADIR}
+  -DGENERATOR=${CMAKE_GENERATOR}
+  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+  -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+  -DBUILD_TYPE=${CMAKE_BUILD_TYPE})
+
+foreach(step install custom_controller installed_cli)
+  add_test(NAME package.${step} COMMAND ${CMAKE_COMMAND} ${package_arguments} -DSTEP=${step} -P ${package_script})
+  set_tests_properties(package.${step} PROPERTIES LABELS package TIMEOUT 600)
+endforeach()
+set_tests_properties(package.install PROPERTIES FIXTURES_SETUP cartpole_installed)
+set_tests_properties(package.custom_controller package.installed_cli PROPERTIES FIXTURES_REQUIRED cartpole_installed)

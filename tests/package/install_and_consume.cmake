@@ -1,0 +1,131 @@
+# cmake -DSTEP=install|custom_controller|installed_cli -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+#       -DBINDIR=... -DLIBDIR=... -DINCLUDEDIR=... -DDATADIR=... -DGENERATOR=... -DCXX_COMPILER=...
+#       [-DCXX_COMPILER_LAUNCHER=...] [-DBUILD_TYPE=...] -P install_and_consume.cmake
+# One step of the package test (tests/package/CMakeLists.txt); every step works in WORK_DIR, with the
+# installed tree in WORK_DIR/prefix.
+set(prefix ${WORK_DIR}/prefix)
+
+function(fail)
+  string(JOIN "" text ${ARGN})
+  message(FATAL_ERROR "package.${STEP}: ${text}")
+endfunction()
+
+# Runs a command in WORK_DIR (outside the source and build trees); fails unless it exits with
+# `expected_exit`. Sets <prefix>_output in the caller to its stdout and stderr.
+function(run_command name expected_exit)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK_DIR}
+    RESULT_VARIABLE exit OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "$ ${ARGN}\n${out}${err}")
+  if(NOT exit STREQUAL expected_exit)
+    string(JOIN " " command ${ARGN})
+    fail("${name}: expected exit code ${expected_exit}, got ${exit} from: ${command}\n${out}${err}")
+  endif()
+  set(${name}_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+function(require_match name regex text)
+  if(NOT text MATCHES "${regex}")
+    fail("${name}: expected output matching '${regex}', got:\n${text}")
+  endif()
+endfunction()
+
+function(require_file path)
+  if(NOT EXISTS ${path})
+    fail("expected ${path} to exist")
+  endif()
+endfunction()
+
+if(STEP STREQUAL "install")
+  file(REMOVE_RECURSE ${WORK_DIR})
+  file(MAKE_DIRECTORY ${WORK_DIR})
+  # Fails with "file INSTALL cannot find ..." if the build tree is incomplete.
+  run_command(install 0 ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+
+  set(cmake_dir ${prefix}/${LIBDIR}/cmake/cartpole)
+  foreach(file ${BINDIR}/cartpole ${LIBDIR}/libcartpole_core.a ${LIBDIR}/libcartpole_run.a
+               ${LIBDIR}/cmake/cartpole/cartpoleConfig.cmake ${LIBDIR}/cmake/cartpole/cartpoleConfigVersion.cmake
+               ${LIBDIR}/cmake/cartpole/cartpoleTargets.cmake ${INCLUDEDIR}/cartpole/run/scenario_run.h
+               ${INCLUDEDIR}/cartpole/controllers/table_controller_type.h
+               ${DATADIR}/cartpole/models/cartpole.urdf ${DATADIR}/cartpole/scenarios/lqr_balance.yaml)
+    require_file(${prefix}/${file})
+  endforeach()
+
+  # The installed package must not lean on the trees it was built from, nor on where it was
+  # installed (it is relocatable), and the private warning flags must not reach consumers.
+  file(GLOB_RECURSE installed_text ${cmake_dir}/*.cmake ${prefix}/${INCLUDEDIR}/*.h)
+  foreach(file ${installed_text})
+    file(READ ${file} text)
+    foreach(path ${BUILD_DIR} ${SOURCE_DIR} ${prefix})
+      string(FIND "${text}" "${path}" at)
+      if(NOT at EQUAL -1)
+        fail("${file} names the path ${path}")
+      endif()
+    endforeach()
+  endforeach()
+  file(GLOB target_files ${cmake_dir}/cartpoleTargets*.cmake)
+  foreach(file ${target_files})
+    file(READ ${file} text)
+    if(text MATCHES "cartpole_warnings")
+      fail("${file} exports the private target cartpole_warnings (link it through $<BUILD_INTERFACE:...>)")
+    endif()
+  endforeach()
+  message(STATUS "installed into ${prefix}: ${BINDIR}/cartpole, libraries, headers, CMake package, models, scenarios")
+
+elseif(STEP STREQUAL "custom_controller")
+  # A fresh consumer build with the same compiler, finding cartpole only through the prefix.
+  set(example_build ${WORK_DIR}/custom_controller_build)
+  file(REMOVE_RECURSE ${example_build})
+  set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/custom_controller -B ${example_build} -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_COMPILE_WARNING_AS_ERROR=ON)
+  if(BUILD_TYPE)
+    list(APPEND configure -DCMAKE_BUILD_TYPE=${BUILD_TYPE})
+  endif()
+  if(CXX_COMPILER_LAUNCHER)
+    list(APPEND configure -DCMAKE_CXX_COMPILER_LAUNCHER=${CXX_COMPILER_LAUNCHER})
+  endif()
+  run_command(configure 0 ${configure})
+  # The package found must be the temporary one, not another installed cartpole.
+  file(STRINGS ${example_build}/CMakeCache.txt found_dir REGEX "^cartpole_DIR:")
+  if(NOT found_dir STREQUAL "cartpole_DIR:PATH=${prefix}/${LIBDIR}/cmake/cartpole")
+    fail("configured against ${found_dir}, expected the package in ${prefix}")
+  endif()
+  run_command(build 0 ${CMAKE_COMMAND} --build ${example_build})
+
+  set(example ${example_build}/custom_controller)
+  set(scenario ${SOURCE_DIR}/examples/custom_controller/sliding_mode_balance.yaml)
+  set(model ${prefix}/${DATADIR}/cartpole/models/cartpole.urdf)
+  set(out ${WORK_DIR}/custom_controller_run)
+  run_command(balance 0 ${example} ${scenario} --model ${model} --out ${out})
+  require_match(balance "registered controller types: [^\n]*sliding_mode" "${balance_output}")
+  require_match(balance "controller 'sliding_mode' from the registry:\n  status     completed" "${balance_output}")
+  require_match(balance "run_scenario\\(scenario, controller\\)[^\n]*\n  status     completed" "${balance_output}")
+  foreach(file telemetry.csv metrics.json run.json scenario.yaml)
+    require_file(${out}/${file})
+  endforeach()
+  file(READ ${out}/scenario.yaml resolved)
+  require_match(resolved "type: sliding_mode" "${resolved}")
+  require_match(resolved "model: ${model}" "${resolved}")
+  # telemetry.csv carries the example's own channels.
+  file(STRINGS ${out}/telemetry.csv header LIMIT_COUNT 1)
+  require_match(telemetry "ctrl_surface" "${header}")
+
+  # The verdict can say no: without a reaching law the surface never gets to 0 (s stays at
+  # lambda theta0), the pole does not settle, and the example exits 3.
+  run_command(unbalanced 3 ${example} ${scenario} --model ${model} --out ${WORK_DIR}/custom_controller_unbalanced
+    --set controller.reaching_gain=0 --set controller.switching_gain=0)
+  require_match(unbalanced "from the registry:\n[^\n]*\n[^\n]*settling time never[^v]*verdict    did not balance"
+    "${unbalanced_output}")
+
+elseif(STEP STREQUAL "installed_cli")
+  # The README's command line, as an installed program: scenarios and models from the prefix.
+  set(out ${WORK_DIR}/installed_cli_run)
+  file(REMOVE_RECURSE ${out})
+  run_command(run 0 ${prefix}/${BINDIR}/cartpole run ${prefix}/${DATADIR}/cartpole/scenarios/lqr_balance.yaml
+    --out ${out} --quiet)
+  require_file(${out}/metrics.json)
+  # The same numbers as the build tree's binary: the regression golden of this scenario.
+  run_command(check 0 ${prefix}/${BINDIR}/cartpole check ${out} --golden ${SOURCE_DIR}/tests/golden/lqr_balance.json)
+
+else()
+  fail("unknown STEP '${STEP}' (expected install, custom_controller or installed_cli)")
+endif()
