@@ -79,7 +79,7 @@ void BM_PaperCase2EndToEnd(benchmark::State& state) {
   const Scenario scenario = load_scenario(std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml");
   for (auto _ : state) {
     const ScenarioRun run = run_scenario(scenario);
-    benchmark::DoNotOptimize(run.metrics.theta_rms);
+    benchmark::DoNotOptimize(run.metrics.value("theta_rms"));
   }
   // Simulated seconds per wall-clock second.
   state.counters["real_time_factor"] =

@@ -1,10 +1,10 @@
 #include "cartpole/controllers/pct_rbfn/rbf_network.h"
 
-#include <cassert>
 #include <cmath>
 #include <string>
 #include <utility>
 
+#include "cartpole/core/demand.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {
@@ -22,7 +22,7 @@ RbfNetwork::RbfNetwork(Eigen::MatrixXd centres, double width)
 }
 
 Eigen::VectorXd RbfNetwork::activations(const Eigen::VectorXd& z) const {
-  assert(z.size() == centres_.cols());
+  CARTPOLE_DEMAND(z.size() == centres_.cols());
   const double two_b_squared = 2.0 * width_ * width_;
   Eigen::VectorXd h(centres_.rows());
   for (Eigen::Index j = 0; j < centres_.rows(); ++j) {

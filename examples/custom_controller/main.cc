@@ -10,6 +10,7 @@
 // Exit code 0 when both runs completed with the pole balanced, 3 when one did not, 1 on bad input.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,18 +57,19 @@ Arguments parse_arguments(int argc, char** argv) {
 
 // Balanced: the run went the whole duration and the pole ended inside the settling band.
 bool balanced(const cartpole::ScenarioRun& run) {
-  return run.result.status == cartpole::RunStatus::completed && run.metrics.settling_time.has_value();
+  return run.result.status == cartpole::RunStatus::completed && run.metrics.find("settling_time").has_value();
 }
 
 void print_run(const cartpole::ScenarioRun& run) {
   const cartpole::BalanceMetrics& m = run.metrics;
-  const std::string settling = m.settling_time ? std::to_string(*m.settling_time) + " s" : "never";
+  char settling[32] = "never";
+  if (const std::optional<double> t = m.find("settling_time")) std::snprintf(settling, sizeof settling, "%.3f s", *t);
   std::printf("  status     %s at t = %.3f s%s%s\n", cartpole::to_string(run.result.status).c_str(),
               run.result.t_end, run.result.message.empty() ? "" : ": ", run.result.message.c_str());
-  std::printf("  theta      peak %.4g rad, rms %.4g rad, settling time %s (band %.3g rad)\n", m.theta_peak_abs,
-              m.theta_rms, settling.c_str(), m.settling_band);
-  std::printf("  force      max %.4g N, integral F^2 %.4g N^2*s\n", m.force_max_abs, m.force_sq_integral);
-  std::printf("  cart       x(end) %.4g m, max |x| %.4g m\n", m.cart_x_final, m.cart_x_max_abs);
+  std::printf("  theta      peak %.4g rad, rms %.4g rad, settling time %s (band %.3g rad)\n", m.value("theta_peak_abs"),
+              m.value("theta_rms"), settling, m.value("settling_band"));
+  std::printf("  force      max %.4g N, integral F^2 %.4g N^2*s\n", m.value("force_max_abs"), m.value("force_sq_integral"));
+  std::printf("  cart       x(end) %.4g m, max |x| %.4g m\n", m.value("cart_x_final"), m.value("cart_x_max_abs"));
   std::printf("  verdict    %s\n", balanced(run) ? "balanced" : "did not balance");
 }
 

@@ -17,5 +17,5 @@ controller:
   reaching_gain: 10
   switching_gain: 3
   boundary_layer: 0.1
-  k_x: 0.5
-  k_x_dot: 1.0
+  k_x: 1.5
+  k_x_dot: 4.0

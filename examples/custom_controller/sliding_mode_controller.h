@@ -32,8 +32,8 @@ struct SlidingModeConfig {
   double reaching_gain = 10.0;  // k, 1/s
   double switching_gain = 3.0;  // eta, rad/s^2
   double boundary_layer = 0.1;  // phi, rad/s
-  double k_x = 0.5;             // N/m
-  double k_x_dot = 1.0;         // N s/m
+  double k_x = 1.5;             // N/m
+  double k_x_dot = 4.0;         // N s/m
   cartpole::NominalCartPole nominal;  // Table 1 of the paper, like models/cartpole.urdf
 
   // Throws cartpole::Error naming the field, its unit and the value found.

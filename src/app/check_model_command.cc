@@ -10,19 +10,13 @@
 
 #include "cartpole/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/bullet_plant.h"
-#include "src/plant/featherstone_layout.h"
+#include "cartpole/core/number_format.h"
+#include "cartpole/plant/engine_registry.h"
 
 namespace cartpole {
 namespace {
 
-std::string number(double value) {
-  // Rounding noise of the rotations (1e-19 kg·m², -0) is no information in an audit.
-  if (std::abs(value) < 1e-15) value = 0.0;
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
+std::string number(double value) { return format_audit_number(value); }
 
 std::string vector3(const Eigen::Vector3d& v) {
   return number(v.x()) + " " + number(v.y()) + " " + number(v.z());
@@ -128,50 +122,23 @@ void print_reduction_and_signs(const ModelDescription& model, std::ostream& out)
       << " (e_W . x = " << number(g.e_W.x()) << ")\n";
 }
 
-// What Bullet is given: each moving link in its principal-axes COM frame, the joint-limit
-// constraint if the rail is finite, and every engine default the plant overrides.
-void print_engine(const ModelDescription& model, const BulletPlantConfig& config, std::ostream& out) {
-  const FeatherstoneLayout layout = featherstone_layout(model);
-  out << "Bullet multibody (double precision; link frames at the COM, principal axes):\n";
-  const std::pair<const char*, const FeatherstoneLink*> links[] = {{"link 0 (cart)", &layout.cart},
-                                                                   {"link 1 (pole)", &layout.pole}};
-  for (const auto& [label, link] : links) {
-    out << "  " << label << ": mass " << number(link->mass) << " kg, principal inertia "
-        << vector3(link->principal_inertia) << " kg·m², COM in link frame "
-        << vector3(link->X_LB.translation()) << " m, joint axis (body frame) " << vector3(link->joint_axis_B)
-        << "\n";
-  }
-  if (layout.track_limits) {
-    out << "  track limits enforced by a joint-limit constraint: " << number(layout.track_limits->lower) << " .. "
-        << number(layout.track_limits->upper) << " m\n";
-  } else {
-    out << "  track: unbounded (limits at or beyond " << number(kUnboundedJointLimit)
-        << " m: no constraint)\n";
-  }
-  const BulletPlant plant(model, config);
-  out << "Engine defaults overridden (Bullet default -> value used; plant dt " << number(config.dt) << " s, "
-      << to_string(config.integrator) << "):\n";
-  for (const EngineSetting& setting : plant.engine_settings()) {
-    out << "  " << setting.name << ": " << setting.bullet_default << " -> " << setting.value_used << "  (" << setting.why
-        << ")\n";
-  }
-}
-
 }  // namespace
 
-void print_model_audit(const ModelDescription& model, std::ostream& out, const BulletPlantConfig& config) {
+void print_model_audit(const ModelDescription& model, std::ostream& out, const PlantRecipe& engine,
+                       const PlantSettings& settings) {
   out << "File:  " << model.source_path << "\n"
       << "Robot: " << model.name << "\n";
   print_links(model, out);
   print_joints(model, out);
   print_reduction_and_signs(model, out);
-  print_engine(model, config, out);
+  engine.print_audit(model, settings, out);
 }
 
 void add_check_model_command(CLI::App& app) {
   struct Arguments {
     std::string urdf_path;
     ModelLoadOptions options;
+    std::string engine = "bullet";
     std::string integrator = "rk4";
     double dt = 1e-3;
   };
@@ -183,18 +150,21 @@ void add_check_model_command(CLI::App& app) {
                       "Name of the prismatic cart joint (default: found by structure)");
   command->add_option("--pole-joint", arguments->options.pole_joint_name,
                       "Name of the revolute/continuous pole joint (default: found by structure)");
-  command->add_option("--integrator", arguments->integrator, "Bullet integrator the audit assumes")
-      ->check(CLI::IsMember({"rk4", "semi_implicit"}))
+  command->add_option("--engine", arguments->engine, "Plant engine whose settings are audited")
+      ->check(CLI::IsMember(engine_registry().names()))
+      ->capture_default_str();
+  command->add_option("--integrator", arguments->integrator, "Integrator the audit assumes")
       ->capture_default_str();
   command->add_option("--dt", arguments->dt, "Physics step [s] the audit assumes")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->callback([arguments] {
     const ModelDescription model = load_model(arguments->urdf_path, arguments->options);
-    BulletPlantConfig config;
-    config.dt = arguments->dt;
-    config.integrator = arguments->integrator == "rk4" ? BulletIntegrator::rk4 : BulletIntegrator::semi_implicit;
-    print_model_audit(model, std::cout, config);
+    const PlantEngine& engine = engine_registry().get(arguments->engine, "--engine");
+    const auto recipe = engine.configure({{"integrator", arguments->integrator, "--integrator"}});
+    PlantSettings settings;
+    settings.dt = arguments->dt;
+    print_model_audit(model, std::cout, *recipe, settings);
   });
 }
 

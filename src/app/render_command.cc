@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
+#include "cartpole/io/run_model_files.h"
 #include "cartpole/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
 #include "cartpole/scenario/scenario.h"
@@ -36,6 +37,7 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
       throw Error(run_directory + ": not a run directory (no " + file + "; expected the output of cartpole run --out)");
     }
   }
+  verify_run_model_files(run_directory);  // never draw a model other than the one that ran
   Scenario scenario = load_scenario((dir / "scenario.yaml").string());
   VideoSettings settings = scenario.outputs.video;
   apply(overrides.fps, settings.fps);

@@ -46,9 +46,9 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
   std::printf("status     %s at t = %.3f s%s%s\n", to_string(run.result.status).c_str(), run.result.t_end,
               run.result.message.empty() ? "" : ": ", run.result.message.c_str());
   std::printf("theta      peak %.4g rad, undershoot %.4g rad, rms %.4g rad, iae %.4g rad*s\n",
-              m.theta_peak_abs, m.theta_undershoot, m.theta_rms, m.theta_iae);
-  std::printf("force      max %.4g N, integral F^2 %.4g N^2*s\n", m.force_max_abs, m.force_sq_integral);
-  std::printf("cart       x(end) %.4g m, x_dot(end) %.4g m/s\n", m.cart_x_final, m.cart_x_dot_final);
+              m.value("theta_peak_abs"), m.value("theta_undershoot"), m.value("theta_rms"), m.value("theta_iae"));
+  std::printf("force      max %.4g N, integral F^2 %.4g N^2*s\n", m.value("force_max_abs"), m.value("force_sq_integral"));
+  std::printf("cart       x(end) %.4g m, x_dot(end) %.4g m/s\n", m.value("cart_x_final"), m.value("cart_x_dot_final"));
   std::printf("speed      %.3g s simulated in %.3g s (%.0fx real time)\n", run.result.t_end, run.wall_time,
               run.wall_time > 0 ? run.result.t_end / run.wall_time : 0.0);
   std::printf("outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", out.c_str());

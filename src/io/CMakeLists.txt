@@ -6,8 +6,11 @@ if(NOT CARTPOLE_GIT_REVISION)
 endif()
 configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/generated/src/io/build_info.h @ONLY)
 
+# SHA-256 of the files a run directory carries (file_digest.cc), through OpenSSL's libcrypto.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
 cartpole_add_library(io
-  SOURCES atomic_file.cc run_report.cc telemetry_csv.cc
+  SOURCES atomic_file.cc file_digest.cc run_model_files.cc run_report.cc telemetry_csv.cc
   PUBLIC cartpole::metrics nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::BULLET)
+  PRIVATE OpenSSL::Crypto)
 target_include_directories(cartpole_io PRIVATE ${PROJECT_BINARY_DIR}/generated)

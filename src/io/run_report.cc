@@ -1,6 +1,5 @@
 #include "cartpole/io/run_report.h"
 
-#include <LinearMath/btScalar.h>
 
 #include <fstream>
 #include <string>
@@ -34,20 +33,7 @@ nlohmann::ordered_json metrics_json(const RunResult& result, const BalanceMetric
   j["t_end"] = result.t_end;
   if (!result.message.empty()) j["message"] = result.message;
   nlohmann::ordered_json& metrics = j["metrics"];
-  metrics["theta_peak_abs"] = m.theta_peak_abs;
-  metrics["theta_undershoot"] = m.theta_undershoot;
-  metrics["theta_rms"] = m.theta_rms;
-  metrics["theta_iae"] = m.theta_iae;
-  metrics["theta_ise"] = m.theta_ise;
-  metrics["theta_itae"] = m.theta_itae;
-  metrics["settling_time"] = optional_number(m.settling_time);
-  metrics["settling_band"] = m.settling_band;
-  metrics["force_max_abs"] = m.force_max_abs;
-  metrics["force_sq_integral"] = m.force_sq_integral;
-  metrics["saturation_time"] = m.saturation_time;
-  metrics["cart_x_final"] = m.cart_x_final;
-  metrics["cart_x_dot_final"] = m.cart_x_dot_final;
-  metrics["cart_x_max_abs"] = m.cart_x_max_abs;
+  for (const auto& [name, value] : m.values) metrics[name] = optional_number(value);
   nlohmann::ordered_json windows = nlohmann::ordered_json::array();
   for (const WindowMetrics& w : m.windows) {
     windows.push_back({{"disturbance", w.disturbance},
@@ -68,8 +54,7 @@ nlohmann::ordered_json provenance_json(const Provenance& p) {
   j["project"] = "cartpole";
   j["version"] = kProjectVersion;
   j["git_revision"] = kGitRevision;
-  j["bullet_version"] = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
-  j["bullet_precision"] = sizeof(btScalar) == sizeof(double) ? "double" : "single";
+  for (const auto& [key, value] : p.engine) j[key] = value;
   j["compiler"] = kCompiler;
   j["build_type"] = kBuildType;
   j["cpu"] = cpu_model();

@@ -1,7 +1,8 @@
 #include "cartpole/model/cart_pole_geometry.h"
 
-#include <cassert>
 #include <vector>
+
+#include "cartpole/core/demand.h"
 
 namespace cartpole {
 namespace {
@@ -72,7 +73,7 @@ CartPoleGeometry CartPoleGeometry::paper_table1() {
 }
 
 CartPoleGeometry geometry_from_model(const ModelDescription& model) {
-  assert(model.cart_joint >= 0 && model.pole_joint >= 0);
+  CARTPOLE_DEMAND(model.cart_joint >= 0 && model.pole_joint >= 0);
   const Joint& cart_joint = model.cart_joint_description();
   const Joint& pole_joint = model.pole_joint_description();
   const JointState zero{};

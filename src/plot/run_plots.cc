@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cartpole/core/error.h"
+#include "cartpole/io/run_model_files.h"
 #include "cartpole/io/telemetry_csv.h"
 
 namespace cartpole {
@@ -92,6 +93,7 @@ std::vector<std::string> write_run_plots(const Tape& tape, const Scenario& scena
 std::vector<std::string> write_run_plots_from_directory(const std::string& run_directory,
                                                         const RunPlotOptions& options, const std::string& directory) {
   const std::filesystem::path run(run_directory);
+  verify_run_model_files(run_directory);  // the scenario read below names the run's copy of the model
   const Tape tape = read_telemetry_csv((run / "telemetry.csv").string());
   const Scenario scenario = load_scenario((run / "scenario.yaml").string());
   return write_run_plots(tape, scenario, directory.empty() ? (run / "plots").string() : directory, options);

@@ -10,9 +10,8 @@
 #include "cartpole/io/run_report.h"
 #include "cartpole/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/analytic_plant.h"
-#include "cartpole/plant/bullet_plant.h"
 #include "cartpole/core/did_you_mean.h"
+#include "src/run/run_directory.h"
 
 namespace cartpole {
 namespace {
@@ -52,21 +51,11 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
   run.model = load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint});
   const Eigen::Vector3d gravity_W(0.0, 0.0, -scenario.gravity);
 
-  std::unique_ptr<Plant> plant;
-  if (scenario.engine == PlantEngine::bullet) {
-    BulletPlantConfig config;
-    config.dt = scenario.dt;
-    config.gravity_W = gravity_W;
-    config.integrator = scenario.integrator == Integrator::rk4 ? BulletIntegrator::rk4 : BulletIntegrator::semi_implicit;
-    plant = std::make_unique<BulletPlant>(run.model, config);
-    run.plant_label = "bullet (" + to_string(config.integrator) + ")";
-  } else {
-    AnalyticPlantConfig config;
-    config.dt = scenario.dt;
-    config.gravity_W = gravity_W;
-    plant = std::make_unique<AnalyticPlant>(run.model, config);
-    run.plant_label = "analytic (rk4)";
-  }
+  PlantSettings plant_settings;
+  plant_settings.dt = scenario.dt;
+  plant_settings.gravity_W = gravity_W;
+  const std::unique_ptr<Plant> plant = scenario.plant->make(run.model, plant_settings);
+  run.plant_label = scenario.plant->label();
 
   Sensors sensors(scenario.sensors, scenario.dt, scenario.seed);
   Actuator actuator(scenario.actuator);
@@ -99,8 +88,13 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   if (error) throw Error(directory + ": cannot create the output directory: " + error.message());
   const std::filesystem::path dir(directory);
 
+  // The directory carries its model, and its scenario.yaml names that copy, relative to itself,
+  // so the directory can be moved or copied and still be rendered, plotted and re-run.
+  const RunModelFiles model_files = copy_model_into_run_directory(run.model, directory);
+  YAML::Node resolved_in_directory = YAML::Clone(run.scenario.resolved);
+  resolved_in_directory["model"] = model_files.model.file;
   YAML::Emitter resolved;
-  resolved << run.scenario.resolved;
+  resolved << resolved_in_directory;
   write_file_atomically((dir / "scenario.yaml").string(),
                         "# Fully resolved scenario of this run (every default written out).\n"
                         "# Re-run it exactly with: cartpole run scenario.yaml\n" +
@@ -112,10 +106,13 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   provenance.scenario_name = run.scenario.name;
   provenance.scenario_file = run.scenario.file;
   provenance.plant = run.plant_label;
+  provenance.engine = run.scenario.plant->provenance();
   provenance.seed = run.scenario.seed;
   provenance.sim_time = run.result.t_end;
   provenance.wall_time = run.wall_time;
-  write_file_atomically((dir / "run.json").string(), json_text(provenance_json(provenance)));
+  nlohmann::ordered_json run_json = provenance_json(provenance);
+  record_run_model_files(model_files, run_json);
+  write_file_atomically((dir / "run.json").string(), json_text(run_json));
 }
 
 }  // namespace cartpole

@@ -264,12 +264,21 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
   {
     YamlReader p = r.mapping("plant");
-    s.engine = p.choice("engine", {"bullet", "analytic"}, "bullet") == "bullet" ? PlantEngine::bullet
-                                                                              : PlantEngine::analytic;
-    s.integrator = p.choice("integrator", {"semi_implicit", "rk4"}, "rk4") == "rk4" ? Integrator::rk4
-                                                                                  : Integrator::semi_implicit;
+    const EngineRegistry& engines = engine_registry();
+    s.engine = p.choice("engine", engines.names(), "bullet");
+    const PlantEngine& engine = engines.get(s.engine, p.where("engine"));
     s.dt = p.number("dt", 1e-3, Domain::positive, "s");
-    p.finish();
+    // The rest of the section is the engine's own settings, named by its field table.
+    std::vector<std::string> known = {"engine", "dt"};
+    for (const FieldInfo& field : engine.fields) known.push_back(field.name);
+    p.require_known_keys(known);
+    std::vector<Parameter> parameters;
+    for (const auto& [key, node] : p.take_remaining()) {
+      if (!node.IsScalar()) p.fail(key, "expected a value, got " + describe_yaml(node));
+      parameters.push_back({key, node.Scalar(), p.where(key)});
+    }
+    s.plant = engine.configure(parameters);
+    for (const auto& [name, value] : s.plant->resolved_fields()) p.set_resolved(name, YAML::Node(value));
   }
   s.gravity = r.number("gravity", 9.8, Domain::non_negative, "m/s^2");
   {

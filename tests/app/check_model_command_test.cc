@@ -20,7 +20,8 @@ using ::testing::StartsWith;
 
 std::string audit_of(const std::string& path) {
   std::ostringstream out;
-  print_model_audit(load_model(path), out);
+  const auto bullet = engine_registry().get("bullet", "test").configure({{"integrator", "rk4", "test"}});
+  print_model_audit(load_model(path), out, *bullet, PlantSettings{});
   return out.str();
 }
 

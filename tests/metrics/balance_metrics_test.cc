@@ -25,30 +25,30 @@ TEST(BalanceMetrics, IntegralsPeaksAndFinals) {
   const Tape tape = make_tape({0.2, -0.1, 0.05, 0.0, 0.0});
   const BalanceMetrics m = compute_balance_metrics(tape, 0.06, {});
   EXPECT_DOUBLE_EQ(m.duration, 0.4);
-  EXPECT_DOUBLE_EQ(m.theta_peak_abs, 0.2);
-  EXPECT_DOUBLE_EQ(m.theta_undershoot, 0.1);
-  EXPECT_NEAR(m.theta_iae, 0.1 * (0.2 + 0.1 + 0.05 + 0.0), 1e-15);
-  EXPECT_NEAR(m.theta_ise, 0.1 * (0.04 + 0.01 + 0.0025), 1e-15);
-  EXPECT_NEAR(m.theta_itae, 0.1 * (0.0 * 0.2 + 0.1 * 0.1 + 0.2 * 0.05), 1e-15);
-  EXPECT_NEAR(m.theta_rms, std::sqrt(m.theta_ise / 0.4), 1e-15);
-  EXPECT_NEAR(m.force_sq_integral, 4.0 * 0.4, 1e-12);
-  EXPECT_DOUBLE_EQ(m.force_max_abs, 2.0);
-  EXPECT_NEAR(m.saturation_time, 0.1, 1e-15);
-  ASSERT_TRUE(m.settling_time.has_value());
-  EXPECT_NEAR(*m.settling_time, 0.2, 1e-15);  // |theta| > 0.06 last at row 1
-  EXPECT_DOUBLE_EQ(m.cart_x_final, 0.04);
-  EXPECT_DOUBLE_EQ(m.cart_x_dot_final, 0.5);
-  EXPECT_DOUBLE_EQ(m.cart_x_max_abs, 0.04);
+  EXPECT_DOUBLE_EQ(m.value("theta_peak_abs"), 0.2);
+  EXPECT_DOUBLE_EQ(m.value("theta_undershoot"), 0.1);
+  EXPECT_NEAR(m.value("theta_iae"), 0.1 * (0.2 + 0.1 + 0.05 + 0.0), 1e-15);
+  EXPECT_NEAR(m.value("theta_ise"), 0.1 * (0.04 + 0.01 + 0.0025), 1e-15);
+  EXPECT_NEAR(m.value("theta_itae"), 0.1 * (0.0 * 0.2 + 0.1 * 0.1 + 0.2 * 0.05), 1e-15);
+  EXPECT_NEAR(m.value("theta_rms"), std::sqrt(m.value("theta_ise") / 0.4), 1e-15);
+  EXPECT_NEAR(m.value("force_sq_integral"), 4.0 * 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(m.value("force_max_abs"), 2.0);
+  EXPECT_NEAR(m.value("saturation_time"), 0.1, 1e-15);
+  ASSERT_TRUE(m.find("settling_time").has_value());
+  EXPECT_NEAR(*m.find("settling_time"), 0.2, 1e-15);  // |theta| > 0.06 last at row 1
+  EXPECT_DOUBLE_EQ(m.value("cart_x_final"), 0.04);
+  EXPECT_DOUBLE_EQ(m.value("cart_x_dot_final"), 0.5);
+  EXPECT_DOUBLE_EQ(m.value("cart_x_max_abs"), 0.04);
 }
 
 TEST(BalanceMetrics, NotSettledWhenTheLastSampleIsOutsideTheBand) {
   const BalanceMetrics m = compute_balance_metrics(make_tape({0.0, 0.0, 0.3}), 0.01, {});
-  EXPECT_FALSE(m.settling_time.has_value());
+  EXPECT_FALSE(m.find("settling_time").has_value());
 }
 
 TEST(BalanceMetrics, UndershootUsesTheFirstExcursionWhenThetaStartsAtZero) {
   const BalanceMetrics m = compute_balance_metrics(make_tape({0.0, -0.05, 0.02, -0.01}), 0.01, {});
-  EXPECT_DOUBLE_EQ(m.theta_undershoot, 0.02);
+  EXPECT_DOUBLE_EQ(m.value("theta_undershoot"), 0.02);
 }
 
 TEST(BalanceMetrics, WindowPeakAndRecovery) {

@@ -104,13 +104,15 @@ elseif(STEP STREQUAL "custom_controller")
   endforeach()
   file(READ ${out}/scenario.yaml resolved)
   require_match(resolved "type: sliding_mode" "${resolved}")
-  require_match(resolved "model: ${model}" "${resolved}")
+  # The run directory carries its model; scenario.yaml names that copy, relative to it.
+  require_match(resolved "\nmodel: model/cartpole.urdf\n" "${resolved}")
+  require_file(${out}/model/cartpole.urdf)
   # telemetry.csv carries the example's own channels.
   file(STRINGS ${out}/telemetry.csv header LIMIT_COUNT 1)
   require_match(telemetry "ctrl_surface" "${header}")
 
-  # The verdict can say no: without a reaching law the surface never gets to 0 (s stays at
-  # lambda theta0), the pole does not settle, and the example exits 3.
+  # The verdict can say no: without the reaching law nothing drives s to 0, the pole falls, and
+  # the example exits 3.
   run_command(unbalanced 3 ${example} ${scenario} --model ${model} --out ${WORK_DIR}/custom_controller_unbalanced
     --set controller.reaching_gain=0 --set controller.switching_gain=0)
   require_match(unbalanced "from the registry:\n[^\n]*\n[^\n]*settling time never[^v]*verdict    did not balance"

@@ -33,20 +33,20 @@ void expect_reference(const ScenarioRun& run, const Reference& ref, bool disturb
   ASSERT_EQ(run.result.status, RunStatus::completed) << run.result.message;
   // Tolerances of controller.md: theta metrics ±3 %, ∫u² and eta_hat ±5 %, max|u| ±10 %,
   // case-2 x(20) ±1 % (case-1 x(20) is given to two digits: ±0.01 m).
-  EXPECT_NEAR(m.theta_undershoot, ref.undershoot, 0.03 * ref.undershoot);
-  EXPECT_NEAR(m.theta_rms, ref.rms, 0.03 * ref.rms);
-  EXPECT_NEAR(m.theta_iae, ref.iae, 0.03 * ref.iae);
-  EXPECT_NEAR(m.theta_ise, ref.ise, 0.03 * ref.ise);
-  EXPECT_NEAR(m.force_max_abs, ref.max_u, 0.10 * ref.max_u);
-  EXPECT_NEAR(m.force_sq_integral, ref.u_sq, 0.05 * ref.u_sq);
+  EXPECT_NEAR(m.value("theta_undershoot"), ref.undershoot, 0.03 * ref.undershoot);
+  EXPECT_NEAR(m.value("theta_rms"), ref.rms, 0.03 * ref.rms);
+  EXPECT_NEAR(m.value("theta_iae"), ref.iae, 0.03 * ref.iae);
+  EXPECT_NEAR(m.value("theta_ise"), ref.ise, 0.03 * ref.ise);
+  EXPECT_NEAR(m.value("force_max_abs"), ref.max_u, 0.10 * ref.max_u);
+  EXPECT_NEAR(m.value("force_sq_integral"), ref.u_sq, 0.05 * ref.u_sq);
   EXPECT_NEAR(controller_final(m, "eta_hat"), ref.eta_hat, 0.05 * ref.eta_hat);
   if (disturbed) {
-    EXPECT_NEAR(m.cart_x_final, ref.x_final, 0.01 * ref.x_final);
+    EXPECT_NEAR(m.value("cart_x_final"), ref.x_final, 0.01 * ref.x_final);
     ASSERT_EQ(m.windows.size(), 2u);
     EXPECT_NEAR(m.windows[0].theta_peak_abs, 0.0086, 0.03 * 0.0086);
     EXPECT_NEAR(m.windows[1].theta_peak_abs, 0.0020, 0.03 * 0.0020);
   } else {
-    EXPECT_NEAR(m.cart_x_final, ref.x_final, 0.01);
+    EXPECT_NEAR(m.value("cart_x_final"), ref.x_final, 0.01);
   }
 }
 
@@ -115,7 +115,7 @@ TEST(ScenarioRun, LabScenarioBalances) {
     if (run.result.tape.t[k] >= 10.0) late_peak = std::max(late_peak, std::abs(run.result.tape.true_state[k].theta));
   }
   EXPECT_LT(late_peak, 0.01);
-  EXPECT_LE(run.metrics.force_max_abs, 30.0);
+  EXPECT_LE(run.metrics.value("force_max_abs"), 30.0);
 }
 
 TEST(ScenarioRun, OpenLoopRunFallsAndStillWritesEveryOutput) {

@@ -12,8 +12,8 @@ namespace {
 TEST(Scenario, PaperCase2ResolvesEveryField) {
   const Scenario s = load_scenario("scenarios/paper_case2.yaml");
   EXPECT_EQ(s.name, "paper_case2");
-  EXPECT_EQ(s.engine, PlantEngine::bullet);
-  EXPECT_EQ(s.integrator, Integrator::rk4);
+  EXPECT_EQ(s.engine, "bullet");
+  EXPECT_EQ(s.plant->label(), "bullet (rk4)");
   EXPECT_DOUBLE_EQ(s.dt, 1e-3);
   EXPECT_EQ(s.control_steps, 1);
   EXPECT_DOUBLE_EQ(s.initial_state.theta, 0.2);
@@ -34,7 +34,7 @@ TEST(Scenario, CommandLineOverridesReplaceValues) {
                                    {"initial_state.theta=0.1", "plant.engine=analytic", "controller.rate_hz=500",
                                     "sensors.theta.noise_std=0.001"});
   EXPECT_DOUBLE_EQ(s.initial_state.theta, 0.1);
-  EXPECT_EQ(s.engine, PlantEngine::analytic);
+  EXPECT_EQ(s.engine, "analytic");
   EXPECT_EQ(s.control_steps, 2);
   EXPECT_DOUBLE_EQ(s.sensors.theta.noise_std, 0.001);
 }

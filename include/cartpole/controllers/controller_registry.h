@@ -11,37 +11,25 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "cartpole/controllers/config_field.h"
 #include "cartpole/controllers/controller.h"
+#include "cartpole/core/parameters.h"
+#include "cartpole/core/registry.h"
 
 namespace cartpole {
 
-// One `controller.<name>: <value>` entry of a scenario. Sequences arrive as the field tables'
-// text form (rows ';', entries ','). `where` is "file:line: controller.<name>" for messages.
-struct ControllerParameter {
-  std::string name;
-  std::string text;
-  std::string where;
-};
+// One `controller.<name>: <value>` entry of a scenario.
+using ControllerParameter = Parameter;
 
 // What configure() is told besides the parameters.
 struct ControllerContext {
   double control_period = 1e-3;    // s, 1 / controller.rate_hz
   std::string scenario_file;       // for messages
   std::string scenario_directory;  // relative paths in parameters resolve against it
-};
-
-// A field as `cartpole list controllers` and the docs show it.
-struct FieldInfo {
-  std::string name;
-  std::string unit;                  // SI unit, "1" dimensionless, "" non-numeric
-  std::optional<std::string> default_text;  // nullopt: required
-  std::string description;
 };
 
 // A validated controller configuration, made once per scenario load.
@@ -64,21 +52,7 @@ struct ControllerType {
       configure;
 };
 
-class ControllerRegistry {
- public:
-  // Throws cartpole::Error if the name is empty, not snake_case, or taken, or configure is empty.
-  void add(ControllerType type);
-  // The entry named `name`, or null.
-  const ControllerType* find(const std::string& name) const;
-  // The entry named `name`; throws cartpole::Error "<where>: unknown controller type 'x' (did you
-  // mean ...?); registered: a, b, c" otherwise.
-  const ControllerType& get(const std::string& name, const std::string& where) const;
-  std::vector<std::string> names() const;
-  const std::vector<ControllerType>& types() const { return types_; }
-
- private:
-  std::vector<ControllerType> types_;
-};
+using ControllerRegistry = Registry<ControllerType>;
 
 // The process-wide registry, with the built-in types (controllers/builtin_controllers.cc).
 ControllerRegistry& controller_registry();

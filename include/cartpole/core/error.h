@@ -1,5 +1,5 @@
-// Errors for bad user input (files, fields, options). Broken internal invariants use assert instead
-// (the Drake split between DRAKE_THROW_UNLESS and DRAKE_DEMAND).
+// Errors for bad user input (files, fields, options). Broken internal invariants use CARTPOLE_DEMAND
+// instead (cartpole/core/demand.h; the Drake split between DRAKE_THROW_UNLESS and DRAKE_DEMAND).
 #pragma once
 
 #include <stdexcept>

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cartpole/metrics/balance_metrics.h"
 #include "cartpole/core/run_result.h"
@@ -17,6 +19,7 @@ struct Provenance {
   std::string scenario_name;
   std::string scenario_file;
   std::string plant;  // "bullet (rk4)", "analytic (rk4)"
+  std::vector<std::pair<std::string, std::string>> engine;  // the engine's own provenance (version, precision)
   std::uint64_t seed = 0;
   double sim_time = 0.0;   // s simulated
   double wall_time = 0.0;  // s of wall-clock time the simulation took

@@ -13,15 +13,13 @@
 
 #include "cartpole/controllers/controller_registry.h"
 #include "cartpole/core/signals.h"
+#include "cartpole/plant/engine_registry.h"
 #include "cartpole/core/video_settings.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbances.h"
 #include "cartpole/sim/sensors.h"
 
 namespace cartpole {
-
-enum class PlantEngine { bullet, analytic };
-enum class Integrator { semi_implicit, rk4 };
 
 // A disturbance entry before it is resolved against a model (link names to indices).
 struct DisturbanceSpec {
@@ -47,8 +45,8 @@ struct Scenario {
   std::string cart_joint;  // empty: found by structure
   std::string pole_joint;
 
-  PlantEngine engine = PlantEngine::bullet;
-  Integrator integrator = Integrator::rk4;
+  std::string engine;  // a name in engine_registry()
+  std::shared_ptr<const PlantRecipe> plant;  // the engine with its own settings, validated at load
   double dt = 1e-3;          // s, physics step
   double gravity = 9.8;      // m/s², along −z of the world
   JointState initial_state;

@@ -1,0 +1,1 @@
+cartpole_add_test(NAME io_test SOURCES file_digest_test.cc run_model_files_test.cc LIBS cartpole::io LABELS unit)
