@@ -50,12 +50,9 @@ void raw_stepping(benchmark::State& state, BulletIntegrator integrator) {
 
 void closed_loop(benchmark::State& state, BulletIntegrator integrator) {
   BulletPlant plant(table1_model(), plant_config(integrator));
-  Disturbance phi;
-  phi.kind = DisturbanceKind::paper_phi;
-  phi.label = "phi";
-  phi.magnitude = 10.0;
-  phi.schedule.windows = {{0.5, 1.5}};
-  const Disturbances disturbances({phi}, table1_model(), {0, 0, -9.8});
+  const Disturbances disturbances(
+      {parse_disturbance("{kind: paper_phi, label: phi, phi: 10, windows: [[0.5, 1.5]]}", "closed_loop_bench", 2.0)},
+      table1_model(), {0, 0, -9.8});
   SimulationConfig config;
   config.duration = kStepsPerIteration * 1e-3;
   for (auto _ : state) {

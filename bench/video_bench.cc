@@ -50,15 +50,13 @@ ScenarioRun run(const std::string& scenario_path, double duration) {
 }
 
 SceneRenderer make_renderer(const ScenarioRun& r, const VideoSettings& settings) {
-  std::vector<Disturbance> disturbances;
-  for (const DisturbanceSpec& spec : r.scenario.disturbances) disturbances.push_back(spec.disturbance);
   OverlayScales scales;
   for (double f : r.result.tape.force_applied) scales.cart_force_reference = std::max(scales.cart_force_reference, std::abs(f));
-  scales.disturbance_references.assign(disturbances.size(), 0.0);
+  scales.disturbance_references.assign(r.disturbance_drawings.size(), 0.0);
   for (size_t row = 0; row < r.result.tape.rows(); ++row)
-    for (size_t c = 0; c < disturbances.size(); ++c)
+    for (size_t c = 0; c < r.disturbance_drawings.size(); ++c)
       scales.disturbance_references[c] = std::max(scales.disturbance_references[c], std::abs(r.result.tape.disturbance(row, c)));
-  return SceneRenderer(r.model, disturbances, scales, settings, r.scenario.name, r.result.tape.true_state.front().x);
+  return SceneRenderer(r.model, r.disturbance_drawings, scales, settings, r.scenario.name, r.result.tape.true_state.front().x);
 }
 
 // Child mode: make a `duration` s video and print the VmHWM growth while doing it (KiB).
@@ -72,7 +70,7 @@ int memory_child(const std::string& scenario_path, double duration, const std::s
   // Reset the high-water mark to the current RSS so the figure is the video's own peak.
   { std::ofstream("/proc/self/clear_refs") << "5"; }
   const long reset = vm_hwm_kib();
-  const VideoStatistics stats = write_run_video(r.model, r.scenario, r.result.tape, settings, out);
+  const VideoStatistics stats = write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out);
   std::printf("%ld %ld %ld %ld\n", stats.frames, before, reset, vm_hwm_kib());
   return 0;
 }

@@ -10,7 +10,7 @@ find_package(Threads REQUIRED)
 cartpole_add_library(render
   SOURCES osmesa_context.cc gl_program.cc primitive_meshes.cc hud_text.cc scene_renderer.cc
           frame_sampler.cc video_encoder.cc png_sequence_writer.cc run_video.cc
-  PUBLIC cartpole::model cartpole::scenario cartpole::core Eigen3::Eigen
+  PUBLIC cartpole::model cartpole::core Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Freetype::Freetype PNG::PNG Threads::Threads)
 target_compile_definitions(cartpole_render PRIVATE GL_GLEXT_PROTOTYPES
   CARTPOLE_HUD_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -30,21 +30,6 @@ std::string joined(const std::vector<std::string>& words) {
   return out;
 }
 
-std::vector<Disturbance> resolve_disturbances(const ModelDescription& model, const Scenario& scenario) {
-  std::vector<Disturbance> resolved;
-  for (const DisturbanceSpec& spec : scenario.disturbances) {
-    Disturbance d = spec.disturbance;
-    if (!spec.link_name.empty()) {
-      d.link = model.find_link(spec.link_name);
-      if (d.link < 0) {
-        throw Error(spec.where + ": link '" + spec.link_name + "' is not in the model " + model.source_path);
-      }
-    }
-    resolved.push_back(std::move(d));
-  }
-  return resolved;
-}
-
 }  // namespace
 
 void validate_video_settings(const VideoSettings& s) {
@@ -87,14 +72,14 @@ std::string default_video_path(const std::string& run_directory, const VideoSett
   return run_directory + (settings.format == "png" ? "/frames" : "/video.mp4");
 }
 
-VideoStatistics write_run_video(const ModelDescription& model, const Scenario& scenario, const Tape& tape,
-                                const VideoSettings& settings, const std::string& output_path) {
+VideoStatistics write_run_video(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
+                                const std::string& title, const Tape& tape, const VideoSettings& settings,
+                                const std::string& output_path) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   validate_video_settings(settings);
-  std::vector<Disturbance> disturbances = resolve_disturbances(model, scenario);
   if (tape.disturbance_columns.size() != disturbances.size()) {
-    throw Error(scenario.file + ": the scenario lists " + std::to_string(disturbances.size()) +
+    throw Error(title + ": the scenario lists " + std::to_string(disturbances.size()) +
                 " disturbances but the telemetry has " + std::to_string(tape.disturbance_columns.size()) +
                 " disturbance columns");
   }
@@ -122,7 +107,7 @@ VideoStatistics write_run_video(const ModelDescription& model, const Scenario& s
     options.preset = settings.preset;
     sink = std::make_unique<VideoEncoder>(output_path, options);
   }
-  SceneRenderer renderer(model, std::move(disturbances), scales, settings, scenario.name, tape.true_state.front().x);
+  SceneRenderer renderer(model, std::move(disturbances), scales, settings, title, tape.true_state.front().x);
 
   VideoStatistics statistics;
   std::chrono::duration<double> rendering{0.0};

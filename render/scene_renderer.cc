@@ -121,7 +121,7 @@ Eigen::Affine3d placed(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, 
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturbance> disturbances,
+SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
                              OverlayScales scales, const VideoSettings& settings, std::string scenario_name,
                              double fixed_camera_x)
     : model_(model),
@@ -130,6 +130,7 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
       settings_(settings),
       scenario_name_(std::move(scenario_name)),
       fixed_camera_x_(fixed_camera_x),
+      fixed_camera_(settings.camera == "fixed"),
       width_(settings.width),
       height_(settings.height) {
   for (const Link& link : model.links) {
@@ -232,7 +233,7 @@ const std::uint8_t* SceneRenderer::rgba() const { return context_->rgba(); }
 
 Eigen::Matrix4d SceneRenderer::view_projection(const FrameState& state) const {
   JointState camera_q;
-  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  camera_q.x = fixed_camera_ ? fixed_camera_x_ : state.q.x;
   const Eigen::Vector3d target = link_pose_in_world(model_, model_.cart_link, camera_q).translation() +
                                  up_W * (0.4 * pole_length_);
   const Eigen::Vector3d forward = up_W.cross(e_W_).normalized();  // e_W appears to the right
@@ -300,7 +301,7 @@ int SceneRenderer::ground_rows(const FrameState& state) const {
   // boundary ground_half_size beyond the target, or the far plane's cut, whichever is nearer) is a
   // horizontal line on screen: the ground is every row below it.
   JointState camera_q;
-  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  camera_q.x = fixed_camera_ ? fixed_camera_x_ : state.q.x;
   const Eigen::Vector3d centre = link_pose_in_world(model_, model_.cart_link, camera_q).translation();
   const Eigen::Vector3d forward = track_axes(e_W_).col(1);
   const Eigen::Vector3d g0 = centre + up_W * (ground_z_ - centre.dot(up_W));
@@ -343,7 +344,7 @@ void SceneRenderer::draw_ground(const FrameState& state) {
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   JointState camera_q;
-  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  camera_q.x = fixed_camera_ ? fixed_camera_x_ : state.q.x;
   const Eigen::Vector3d centre = link_pose_in_world(model_, model_.cart_link, camera_q).translation();
   grid_program_->use();
   grid_program_->set("view_projection", view_projection(state).cast<float>().eval());
@@ -360,7 +361,7 @@ void SceneRenderer::draw_ground(const FrameState& state) {
 
 void SceneRenderer::draw_ground_and_track(const FrameState& state) {
   JointState camera_q;
-  camera_q.x = settings_.camera == "fixed" ? fixed_camera_x_ : state.q.x;
+  camera_q.x = fixed_camera_ ? fixed_camera_x_ : state.q.x;
   const Eigen::Vector3d cart_origin0 = link_pose_in_world(model_, model_.cart_link, JointState{}).translation();
   const Eigen::Vector3d centre = link_pose_in_world(model_, model_.cart_link, camera_q).translation();
   const Eigen::Matrix3d R = track_axes(e_W_);
@@ -429,30 +430,29 @@ void SceneRenderer::draw_overlays(const FrameState& state) {
   for (size_t i = 0; i < disturbances_.size() && i < state.disturbance_values.size(); ++i) {
     const double value = state.disturbance_values[i];
     if (value == 0.0) continue;
-    const Disturbance& d = disturbances_[i];
+    const DisturbanceDrawing& d = disturbances_[i];
     const double length = scaled(value, scales_.disturbance_references[i]);
     const double sign = value > 0.0 ? 1.0 : -1.0;
-    switch (d.kind) {
-      case DisturbanceKind::pole_torque:
-      case DisturbanceKind::paper_phi: {
+    switch (d.anchor) {
+      case DisturbanceDrawing::Anchor::pole_tip_tangent: {
         // A torque about a_W, drawn as the tangential push it gives the tip (+ tilts toward +theta).
         const Eigen::Vector3d tip = X_W_pole * p_P_tip_;
         const Eigen::Vector3d tangent = a_W_.cross(tip - X_W_pole.translation()).normalized() * sign;
         draw_arrow(tip, tip + tangent * length, disturbance_color);
         break;
       }
-      case DisturbanceKind::cart_force: {
+      case DisturbanceDrawing::Anchor::cart_axis: {
         const Eigen::Vector3d direction = e_W_ * sign;
         const Eigen::Vector3d tail = cart_centre - forward * 0.15 + direction * cart_half_length;
         draw_arrow(tail, tail + direction * length, disturbance_color);
         break;
       }
-      case DisturbanceKind::force_at_point:
-      case DisturbanceKind::impulse: {
+      case DisturbanceDrawing::Anchor::link_point: {
         const Eigen::Isometry3d X_W_link = link_pose_in_world(model_, d.link, state.q);
-        const Eigen::Vector3d point = d.point_frame == Frame::link ? Eigen::Vector3d(X_W_link * d.point) : d.point;
-        Eigen::Vector3d direction = d.vector_frame == Frame::link ? Eigen::Vector3d(X_W_link.linear() * d.vector)
-                                                                 : d.vector;
+        const Eigen::Vector3d p(d.point[0], d.point[1], d.point[2]);
+        const Eigen::Vector3d v(d.direction[0], d.direction[1], d.direction[2]);
+        const Eigen::Vector3d point = d.point_in_world ? p : Eigen::Vector3d(X_W_link * p);
+        Eigen::Vector3d direction = d.direction_in_world ? v : Eigen::Vector3d(X_W_link.linear() * v);
         if (direction.norm() == 0.0) break;
         direction.normalize();
         draw_arrow(point - direction * length, point, disturbance_color);  // pushing at the point

@@ -2,6 +2,7 @@
 # dependencies at all, so metrics, I/O, plots and the renderer need no engine to read them.
 cartpole_add_library(core SOURCES core/did_you_mean.cc core/run_result.cc core/schedule.cc core/tape.cc)
 
+add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(plant)
 add_subdirectory(sim)

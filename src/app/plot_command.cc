@@ -1,5 +1,6 @@
 #include "src/app/plot_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 #include "src/app/optional_modules.h"
 #if CARTPOLE_WITH_PLOTS
 #include "cartpole/plot/run_plots.h"
+#include "cartpole/run/saved_run.h"
 #endif
 
 namespace cartpole {
@@ -57,7 +59,10 @@ void add_plot_command(CLI::App& app) {
     std::tie(plot_options.width, plot_options.height) = parse_size(options->size);
     plot_options.formats.clear();
     for (const std::string& f : options->formats) plot_options.formats.push_back(f == "png" ? PlotFormat::png : PlotFormat::svg);
-    for (const std::string& path : write_run_plots_from_directory(options->run_directory, plot_options, options->out)) {
+    const SavedRun saved = load_saved_run(options->run_directory);
+    const std::string directory =
+        options->out.empty() ? (std::filesystem::path(options->run_directory) / "plots").string() : options->out;
+    for (const std::string& path : write_run_plots(saved.tape, saved.scenario.name, directory, plot_options)) {
       std::cout << "wrote " << path << "\n";
     }
 #endif

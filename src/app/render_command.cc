@@ -5,10 +5,7 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/run_model_files.h"
-#include "cartpole/io/telemetry_csv.h"
-#include "cartpole/model/urdf_loader.h"
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/run/saved_run.h"
 #include "src/app/optional_modules.h"
 
 namespace cartpole {
@@ -30,16 +27,8 @@ void apply(const std::optional<T>& value, T& field) {
 #if CARTPOLE_WITH_RENDER
 RenderedRun render_saved_run(const std::string& run_directory, const std::string& out,
                              const RenderOverrides& overrides) {
-  namespace fs = std::filesystem;
-  const fs::path dir(run_directory);
-  for (const char* file : {"scenario.yaml", "telemetry.csv"}) {
-    if (!fs::is_regular_file(dir / file)) {
-      throw Error(run_directory + ": not a run directory (no " + file + "; expected the output of cartpole run --out)");
-    }
-  }
-  verify_run_model_files(run_directory);  // never draw a model other than the one that ran
-  Scenario scenario = load_scenario((dir / "scenario.yaml").string());
-  VideoSettings settings = scenario.outputs.video;
+  const SavedRun saved = load_saved_run(run_directory);
+  VideoSettings settings = saved.scenario.outputs.video;
   apply(overrides.fps, settings.fps);
   apply(overrides.width, settings.width);
   apply(overrides.height, settings.height);
@@ -51,11 +40,10 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
   apply(overrides.preset, settings.preset);
   validate_video_settings(settings);  // before the slow part
 
-  const ModelDescription model = load_model(scenario.model_path);
-  const Tape tape = read_telemetry_csv((dir / "telemetry.csv").string());
   RenderedRun rendered;
   rendered.path = out.empty() ? default_video_path(run_directory, settings) : out;
-  rendered.statistics = write_run_video(model, scenario, tape, settings, rendered.path);
+  rendered.statistics = write_run_video(saved.model, saved.disturbance_drawings, saved.scenario.name, saved.tape,
+                                        settings, rendered.path);
   return rendered;
 }
 #endif

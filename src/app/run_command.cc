@@ -84,7 +84,7 @@ void execute(const RunOptions& options) {
 #if CARTPOLE_WITH_PLOTS
   if (options.plots) {
     const std::vector<std::string> plots =
-        write_run_plots(run.result.tape, run.scenario, (std::filesystem::path(options.out) / "plots").string());
+        write_run_plots(run.result.tape, run.scenario.name, (std::filesystem::path(options.out) / "plots").string());
     if (!options.quiet) std::printf("plots      %zu files in %s/plots\n", plots.size(), options.out.c_str());
   }
 #endif
@@ -93,7 +93,8 @@ void execute(const RunOptions& options) {
     const std::string path =
         options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
     const VideoStatistics stats =
-        write_run_video(run.model, run.scenario, run.result.tape, run.scenario.outputs.video, path);
+        write_run_video(run.model, run.disturbance_drawings, run.scenario.name, run.result.tape,
+                        run.scenario.outputs.video, path);
     if (!options.quiet) std::printf("video      %s (%ld frames in %.2f s)\n", path.c_str(), stats.frames, stats.total_seconds);
   }
 #endif

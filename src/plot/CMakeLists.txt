@@ -4,5 +4,5 @@
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 cartpole_add_library(plot
   SOURCES figure.cc run_plots.cc
-  PUBLIC cartpole::scenario cartpole::core
-  PRIVATE cartpole::io PkgConfig::PLPLOT)
+  PUBLIC cartpole::core
+  PRIVATE PkgConfig::PLPLOT)

@@ -3,8 +3,6 @@
 #include <filesystem>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/run_model_files.h"
-#include "cartpole/io/telemetry_csv.h"
 
 namespace cartpole {
 namespace {
@@ -65,22 +63,22 @@ std::vector<std::pair<std::string, Figure>> run_figures(const Tape& tape,
   return figures;
 }
 
-std::vector<std::pair<double, double>> disturbance_windows(const Scenario& scenario) {
+std::vector<std::pair<double, double>> disturbance_windows(const std::vector<Schedule>& schedules) {
   std::vector<std::pair<double, double>> windows;
-  for (const DisturbanceSpec& spec : scenario.disturbances) {
-    for (const Schedule::Window& w : spec.disturbance.schedule.windows) windows.emplace_back(w.start, w.end);
+  for (const Schedule& schedule : schedules) {
+    for (const Schedule::Window& w : schedule.windows) windows.emplace_back(w.start, w.end);
   }
   return windows;
 }
 
-std::vector<std::string> write_run_plots(const Tape& tape, const Scenario& scenario, const std::string& directory,
+std::vector<std::string> write_run_plots(const Tape& tape, const std::string& title, const std::string& directory,
                                          const RunPlotOptions& options) {
   if (tape.rows() < 2) throw Error(directory + ": cannot plot a run with fewer than 2 telemetry rows");
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) throw Error(directory + ": cannot create the plot directory: " + error.message());
   std::vector<std::string> written;
-  for (const auto& [name, figure] : run_figures(tape, disturbance_windows(scenario), scenario.name)) {
+  for (const auto& [name, figure] : run_figures(tape, disturbance_windows(tape.disturbance_schedules), title)) {
     for (PlotFormat format : options.formats) {
       const std::string path = (std::filesystem::path(directory) / (name + "." + extension(format))).string();
       render_figure(figure, path, format, options.width, options.height);
@@ -88,15 +86,6 @@ std::vector<std::string> write_run_plots(const Tape& tape, const Scenario& scena
     }
   }
   return written;
-}
-
-std::vector<std::string> write_run_plots_from_directory(const std::string& run_directory,
-                                                        const RunPlotOptions& options, const std::string& directory) {
-  const std::filesystem::path run(run_directory);
-  verify_run_model_files(run_directory);  // the scenario read below names the run's copy of the model
-  const Tape tape = read_telemetry_csv((run / "telemetry.csv").string());
-  const Scenario scenario = load_scenario((run / "scenario.yaml").string());
-  return write_run_plots(tape, scenario, directory.empty() ? (run / "plots").string() : directory, options);
 }
 
 }  // namespace cartpole

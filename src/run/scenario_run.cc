@@ -14,31 +14,6 @@
 #include "src/run/run_directory.h"
 
 namespace cartpole {
-namespace {
-
-std::vector<Disturbance> resolve_disturbances(const std::vector<DisturbanceSpec>& specs,
-                                              const ModelDescription& model) {
-  std::vector<Disturbance> list;
-  std::vector<std::string> link_names;
-  for (const Link& link : model.links) link_names.push_back(link.name);
-  for (const DisturbanceSpec& spec : specs) {
-    Disturbance d = spec.disturbance;
-    if (!spec.link_name.empty()) {
-      d.link = model.find_link(spec.link_name);
-      if (d.link < 0) {
-        std::string known;
-        for (const std::string& n : link_names) known += (known.empty() ? "" : ", ") + n;
-        throw Error(spec.where + ": link '" + spec.link_name + "' is not in " + model.source_path +
-                    did_you_mean(spec.link_name, link_names) + "; links: " + known);
-      }
-    }
-    list.push_back(d);
-  }
-  return list;
-}
-
-}  // namespace
-
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress) {
   const std::unique_ptr<Controller> controller = scenario.controller->make();
@@ -59,8 +34,9 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
 
   Sensors sensors(scenario.sensors, scenario.dt, scenario.seed);
   Actuator actuator(scenario.actuator);
-  Disturbances disturbances(resolve_disturbances(scenario.disturbances, run.model), run.model, gravity_W);
-  for (const Disturbance& d : disturbances.list()) run.disturbance_labels.push_back(d.label);
+  const Disturbances disturbances(scenario.disturbances, run.model, gravity_W);
+  run.disturbance_labels = disturbances.labels();
+  run.disturbance_drawings = disturbances.drawings();
 
   SimulationConfig sim;
   sim.duration = scenario.duration;

@@ -1,3 +1,3 @@
 cartpole_add_library(scenario
-  SOURCES scenario.cc yaml_reader.cc
-  PUBLIC cartpole::sim yaml-cpp Eigen3::Eigen)
+  SOURCES scenario.cc
+  PUBLIC cartpole::sim cartpole::config yaml-cpp Eigen3::Eigen)

@@ -7,7 +7,7 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
-#include "src/scenario/yaml_reader.h"
+#include "cartpole/config/yaml_reader.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -118,94 +118,6 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular) {
   }
   r.finish();
   return c;
-}
-
-Frame read_frame(YamlReader& r, const std::string& key, const std::string& default_frame) {
-  return r.choice(key, {"world", "link"}, default_frame) == "world" ? Frame::world : Frame::link;
-}
-
-Schedule read_schedule(YamlReader& r, double duration) {
-  Schedule s;
-  const int given = (r.has("windows") ? 1 : 0) + (r.has("pulse_train") ? 1 : 0) + (r.has("always") ? 1 : 0);
-  if (given != 1) {
-    r.fail("windows", "expected exactly one schedule: windows: [[start, end], ...], pulse_train: {...} "
-                      "or always: true; got " + std::to_string(given));
-  }
-  if (r.has("always")) {
-    s.always = r.boolean("always", std::nullopt);
-    if (!s.always) r.fail("always", "expected true (omit the disturbance to turn it off), got false");
-    return s;
-  }
-  if (r.has("pulse_train")) {
-    YamlReader p = r.mapping("pulse_train");
-    const double start = p.number("start", 0.0, Domain::non_negative, "s");
-    const double period = p.number("period", std::nullopt, Domain::positive, "s");
-    const double width = p.number("width", std::nullopt, Domain::positive, "s");
-    const long long count = p.integer("count", 0, 0);
-    if (width > period) p.fail("width", "pulse width must not exceed the period");
-    p.finish();
-    return Schedule::pulse_train(start, period, width, static_cast<int>(count), duration);
-  }
-  const YAML::Node windows = r.raw("windows");
-  if (!windows.IsSequence()) r.fail("windows", "expected a list of [start, end] pairs, got " + describe_yaml(windows));
-  YAML::Node resolved(YAML::NodeType::Sequence);
-  for (size_t i = 0; i < windows.size(); ++i) {
-    const YAML::Node w = windows[i];
-    const std::string entry = "windows[" + std::to_string(i) + "]";
-    if (!w.IsSequence() || w.size() != 2) {
-      r.fail(entry, "expected [start, end] in seconds, got " + describe_yaml(w));
-    }
-    Schedule::Window window;
-    try {
-      window.start = w[0].as<double>();
-      window.end = w[1].as<double>();
-    } catch (const YAML::Exception&) {
-      r.fail(entry, "expected [start, end] in seconds, got [" + w[0].Scalar() + ", " + w[1].Scalar() + "]");
-    }
-    if (!(window.start >= 0.0) || !(window.end > window.start) || !std::isfinite(window.end)) {
-      r.fail(entry, "expected 0 <= start < end, got [" + w[0].Scalar() + ", " + w[1].Scalar() + "]");
-    }
-    s.windows.push_back(window);
-    YAML::Node out(YAML::NodeType::Sequence);
-    out.SetStyle(YAML::EmitterStyle::Flow);
-    out.push_back(format_double(window.start));
-    out.push_back(format_double(window.end));
-    resolved.push_back(out);
-  }
-  r.set_resolved("windows", resolved);
-  return s;
-}
-
-DisturbanceSpec read_disturbance(YamlReader r, size_t index, double duration) {
-  DisturbanceSpec spec;
-  Disturbance& d = spec.disturbance;
-  spec.where = r.where("kind");
-  const std::string kind =
-      r.choice("kind", {"pole_torque", "paper_phi", "force_at_point", "cart_force", "impulse"}, std::nullopt);
-  d.label = r.text("label", kind + std::to_string(index));
-  if (kind == "pole_torque") {
-    d.kind = DisturbanceKind::pole_torque;
-    d.magnitude = r.number("torque", std::nullopt, Domain::any, "N*m");
-  } else if (kind == "paper_phi") {
-    d.kind = DisturbanceKind::paper_phi;
-    d.magnitude = r.number("phi", std::nullopt, Domain::any, "rad/s^2");
-  } else if (kind == "cart_force") {
-    d.kind = DisturbanceKind::cart_force;
-    d.magnitude = r.number("force", std::nullopt, Domain::any, "N");
-  } else if (kind == "force_at_point" || kind == "impulse") {
-    const bool impulse = kind == "impulse";
-    d.kind = impulse ? DisturbanceKind::impulse : DisturbanceKind::force_at_point;
-    spec.link_name = r.text("link", std::nullopt);
-    spec.where = r.where("link");
-    d.point = r.vector3("point", Eigen::Vector3d::Zero(), "m");
-    d.point_frame = read_frame(r, "point_frame", "link");
-    d.vector = r.vector3(impulse ? "impulse" : "force", std::nullopt, impulse ? "N*s" : "N");
-    d.vector_frame = read_frame(r, impulse ? "impulse_frame" : "force_frame", "world");
-    if (impulse) d.impulse_time = r.number("time", std::nullopt, Domain::non_negative, "s");
-  }
-  if (d.kind != DisturbanceKind::impulse) d.schedule = read_schedule(r, duration);
-  r.finish();
-  return spec;
 }
 
 std::string scalar_text(const YAML::Node& node) {

@@ -29,7 +29,7 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   // Steps are counted, never accumulated, so t_k = k·dt exactly and the end time is exact.
   const long long total_steps = std::llround(config_.duration / dt);
   tape.disturbance_columns = disturbances_.column_names();
-  for (const Disturbance& d : disturbances_.list()) tape.disturbance_schedules.push_back(d.schedule);
+  tape.disturbance_schedules = disturbances_.schedules();
   // Every stateful part starts from its initial state, so two runs on the same objects give the
   // same tape (the plant's state is set from `initial` below).
   tape.controller_channels = controller_.channel_names();

@@ -16,7 +16,7 @@ set(package_arguments
   -DGENERATOR=${CMAKE_GENERATOR}
   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
   -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-  -DBUILD_TYPE=${CMAKE_BUILD_TYPE})
+  -DBUILD_TYPE=$<CONFIG>)
 
 foreach(step install custom_controller installed_cli)
   add_test(NAME package.${step} COMMAND ${CMAKE_COMMAND} ${package_arguments} -DSTEP=${step} -P ${package_script})

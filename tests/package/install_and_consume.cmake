@@ -39,7 +39,11 @@ if(STEP STREQUAL "install")
   file(REMOVE_RECURSE ${WORK_DIR})
   file(MAKE_DIRECTORY ${WORK_DIR})
   # Fails with "file INSTALL cannot find ..." if the build tree is incomplete.
-  run_command(install 0 ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+  set(install ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+  if(BUILD_TYPE)
+    list(APPEND install --config ${BUILD_TYPE})
+  endif()
+  run_command(install 0 ${install})
 
   set(cmake_dir ${prefix}/${LIBDIR}/cmake/cartpole)
   foreach(file ${BINDIR}/cartpole ${LIBDIR}/libcartpole_core.a ${LIBDIR}/libcartpole_run.a

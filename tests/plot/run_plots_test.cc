@@ -1,5 +1,7 @@
 #include "cartpole/plot/run_plots.h"
 
+#include "cartpole/scenario/scenario.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -35,11 +37,13 @@ TEST(RunPlotsTest, WritesThePaperFiguresWithShadedDisturbanceWindows) {
   const fs::path dir = fs::temp_directory_path() / "cartpole_run_plots_test";
   fs::remove_all(dir);
   const Scenario scenario = load_scenario("scenarios/paper_case2_analytic.yaml");
-  ASSERT_EQ(disturbance_windows(scenario).size(), 2u);
+  Tape tape = synthetic_tape(true);
+  for (const DisturbanceSpec& d : scenario.disturbances) tape.disturbance_schedules.push_back(d.schedule);
+  ASSERT_EQ(disturbance_windows(tape.disturbance_schedules).size(), 2u);
   RunPlotOptions options;
   options.width = 640;
   options.height = 400;
-  const std::vector<std::string> written = write_run_plots(synthetic_tape(true), scenario, dir.string(), options);
+  const std::vector<std::string> written = write_run_plots(tape, scenario.name, dir.string(), options);
   EXPECT_EQ(written.size(), 12u);  // 6 figures × {png, svg}
   for (const char* name : {"pole_angle", "angular_velocity", "phase_plane", "control_signal", "cart_position",
                            "adaptive_signals"}) {
@@ -56,7 +60,8 @@ TEST(RunPlotsTest, WritesThePaperFiguresWithShadedDisturbanceWindows) {
 
 TEST(RunPlotsTest, NoAdaptiveFigureWithoutTheChannelsAndNoShadeWithoutDisturbances) {
   const Scenario scenario = load_scenario("scenarios/paper_case1_analytic.yaml");
-  const auto figures = run_figures(synthetic_tape(false), disturbance_windows(scenario), scenario.name);
+  ASSERT_TRUE(scenario.disturbances.empty());
+  const auto figures = run_figures(synthetic_tape(false), disturbance_windows({}), scenario.name);
   ASSERT_EQ(figures.size(), 5u);
   for (const auto& [name, figure] : figures) {
     EXPECT_NE(name, "adaptive_signals");

@@ -22,12 +22,9 @@ class RunVideoTest : public ::testing::Test {
       : model_(load_model("models/cartpole.urdf")),
         dir_(fs::temp_directory_path() / ("cartpole_run_video_test_" + std::to_string(::getpid()))) {
     fs::create_directories(dir_);
-    scenario_.name = "synthetic";
-    scenario_.file = "synthetic.yaml";
-    DisturbanceSpec phi;
-    phi.disturbance.kind = DisturbanceKind::paper_phi;
-    phi.disturbance.label = "phi";
-    scenario_.disturbances = {phi};
+    DisturbanceDrawing phi;  // a pole torque, drawn at the tip
+    phi.label = "phi";
+    drawings_ = {phi};
     settings_.width = 128;
     settings_.height = 96;
     settings_.fps = 20.0;
@@ -39,7 +36,7 @@ class RunVideoTest : public ::testing::Test {
     VideoSettings settings = settings_;
     change(settings);
     try {
-      write_run_video(model_, scenario_, testing::synthetic_tape(0.2, 1e-3, true), settings, (dir_ / name).string());
+      write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(0.2, 1e-3, true), settings, (dir_ / name).string());
     } catch (const Error& e) {
       return e.what();
     }
@@ -48,14 +45,14 @@ class RunVideoTest : public ::testing::Test {
 
   ModelDescription model_;
   fs::path dir_;
-  Scenario scenario_;
+  std::vector<DisturbanceDrawing> drawings_;
   VideoSettings settings_;
 };
 
 TEST_F(RunVideoTest, ARunBecomesAnMp4LastingItsDuration) {
   const Tape tape = testing::synthetic_tape(1.0, 1e-3, true);
   const fs::path path = dir_ / "video.mp4";
-  const VideoStatistics stats = write_run_video(model_, scenario_, tape, settings_, path.string());
+  const VideoStatistics stats = write_run_video(model_, drawings_, "synthetic", tape, settings_, path.string());
   EXPECT_EQ(stats.frames, 20);
   const testing::Mp4Probe probe = testing::probe_video(path.string());
   EXPECT_EQ(probe.codec, "h264");
@@ -70,7 +67,7 @@ TEST_F(RunVideoTest, PngFormatWritesOneNumberedFramePerVideoFrame) {
   settings_.format = "png";
   settings_.width = 65;  // odd sizes are fine for PNGs
   const fs::path frames = dir_ / "frames";
-  write_run_video(model_, scenario_, testing::synthetic_tape(0.5, 1e-3, true), settings_, frames.string());
+  write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(0.5, 1e-3, true), settings_, frames.string());
   long count = 0;
   for (const auto& entry : fs::directory_iterator(frames)) {
     EXPECT_EQ(entry.path().extension(), ".png");
@@ -80,7 +77,7 @@ TEST_F(RunVideoTest, PngFormatWritesOneNumberedFramePerVideoFrame) {
   EXPECT_TRUE(fs::exists(frames / "frame_000009.png"));
   // Rendering again replaces the earlier frames.
   settings_.fps = 10.0;
-  write_run_video(model_, scenario_, testing::synthetic_tape(0.5, 1e-3, true), settings_, frames.string());
+  write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(0.5, 1e-3, true), settings_, frames.string());
   count = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(frames)) ++count;
   EXPECT_EQ(count, 5);
@@ -109,7 +106,7 @@ TEST_F(RunVideoTest, AnUnwritableOutputIsAnErrorNamingThePath) {
 TEST_F(RunVideoTest, TelemetryThatDoesNotMatchTheScenarioIsRefused) {
   const std::string message = [&] {
     try {
-      write_run_video(model_, scenario_, testing::synthetic_tape(0.2, 1e-3, false), settings_,
+      write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(0.2, 1e-3, false), settings_,
                       (dir_ / "x.mp4").string());
     } catch (const Error& e) {
       return std::string(e.what());

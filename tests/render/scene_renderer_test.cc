@@ -108,8 +108,7 @@ TEST_F(SceneRendererTest, FrameIsNotBlankAndTheHudStandsOut) {
 }
 
 TEST_F(SceneRendererTest, ArrowsShowTheAppliedForceAndTheDisturbance) {
-  Disturbance phi;
-  phi.kind = DisturbanceKind::paper_phi;
+  DisturbanceDrawing phi;  // pole_tip_tangent, as paper_phi draws
   phi.label = "phi";
   OverlayScales scales;
   scales.cart_force_reference = 10.0;

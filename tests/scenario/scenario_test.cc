@@ -18,9 +18,10 @@ TEST(Scenario, PaperCase2ResolvesEveryField) {
   EXPECT_EQ(s.control_steps, 1);
   EXPECT_DOUBLE_EQ(s.initial_state.theta, 0.2);
   ASSERT_EQ(s.disturbances.size(), 1u);
-  const Disturbance& d = s.disturbances[0].disturbance;
-  EXPECT_EQ(d.kind, DisturbanceKind::paper_phi);
-  EXPECT_DOUBLE_EQ(d.magnitude, 10.0);
+  const DisturbanceSpec& d = s.disturbances[0];
+  EXPECT_EQ(d.kind, "paper_phi");
+  EXPECT_EQ(d.unit, "rad/s^2");
+  EXPECT_EQ(s.resolved["disturbances"][0]["phi"].as<double>(), 10.0);
   ASSERT_EQ(d.schedule.windows.size(), 2u);
   EXPECT_DOUBLE_EQ(d.schedule.windows[1].start, 12.5);
   // Defaults are written into the resolved tree, so a run can be reproduced from it.
@@ -41,7 +42,7 @@ TEST(Scenario, CommandLineOverridesReplaceValues) {
 
 TEST(Scenario, OverrideOfAListEntry) {
   const Scenario s = load_scenario("scenarios/paper_case2.yaml", {"disturbances[0].phi=5"});
-  EXPECT_DOUBLE_EQ(s.disturbances[0].disturbance.magnitude, 5.0);
+  EXPECT_EQ(s.resolved["disturbances"][0]["phi"].as<double>(), 5.0);
 }
 
 TEST(Scenario, MalformedOverrideIsAnError) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cartpole/plot/figure.h"
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/core/schedule.h"
 #include "cartpole/core/tape.h"
 
 namespace cartpole {
@@ -25,17 +25,12 @@ std::vector<std::pair<std::string, Figure>> run_figures(const Tape& tape,
                                                         const std::vector<std::pair<double, double>>& windows,
                                                         const std::string& scenario_name);
 
-// Every window of every disturbance of the scenario (always-on disturbances are not shaded).
-std::vector<std::pair<double, double>> disturbance_windows(const Scenario& scenario);
+// Every window of every schedule (always-on disturbances are not shaded).
+std::vector<std::pair<double, double>> disturbance_windows(const std::vector<Schedule>& schedules);
 
-// Writes each figure in each format to DIR/<name>.<ext> (DIR created). Returns the paths written.
-std::vector<std::string> write_run_plots(const Tape& tape, const Scenario& scenario, const std::string& directory,
+// Writes each figure in each format to DIR/<name>.<ext> (DIR created), titled `title`, windows
+// shaded from tape.disturbance_schedules. Returns the paths written.
+std::vector<std::string> write_run_plots(const Tape& tape, const std::string& title, const std::string& directory,
                                          const RunPlotOptions& options = {});
-
-// From a saved run: RUN_DIR/telemetry.csv and RUN_DIR/scenario.yaml, into RUN_DIR/plots/ (or
-// `directory` when not empty).
-std::vector<std::string> write_run_plots_from_directory(const std::string& run_directory,
-                                                        const RunPlotOptions& options = {},
-                                                        const std::string& directory = "");
 
 }  // namespace cartpole

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "cartpole/model/model_description.h"
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/core/disturbance_drawing.h"
+#include "cartpole/core/video_settings.h"
 #include "cartpole/core/tape.h"
 
 namespace cartpole {
@@ -25,9 +27,11 @@ struct VideoStatistics {
   double total_seconds = 0.0;   // wall time including encoding and file output
 };
 
-// Writes the video of `tape` (a run of `scenario` on `model`) to `output_path` atomically: on any
-// failure nothing is left at `output_path` (nor a temporary file). Throws cartpole::Error.
-VideoStatistics write_run_video(const ModelDescription& model, const Scenario& scenario, const Tape& tape,
-                                const VideoSettings& settings, const std::string& output_path);
+// Writes the video of `tape` (a run on `model`, with one drawing per disturbance column, titled
+// `title` in the HUD and in messages) to `output_path` atomically: on any failure nothing is left
+// at `output_path` (nor a temporary file). Throws cartpole::Error.
+VideoStatistics write_run_video(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
+                                const std::string& title, const Tape& tape, const VideoSettings& settings,
+                                const std::string& output_path);
 
 }  // namespace cartpole

@@ -13,8 +13,8 @@
 
 #include "cartpole/core/signals.h"
 #include "cartpole/model/model_description.h"
-#include "cartpole/scenario/scenario.h"
-#include "cartpole/sim/disturbances.h"
+#include "cartpole/core/disturbance_drawing.h"
+#include "cartpole/core/video_settings.h"
 
 namespace cartpole {
 
@@ -43,7 +43,7 @@ class SceneRenderer {
  public:
   // `disturbances` resolved against `model` (link indices set). Throws cartpole::Error for a mesh
   // visual (naming the link and file), or when OSMesa/GL cannot be set up.
-  SceneRenderer(const ModelDescription& model, std::vector<Disturbance> disturbances, OverlayScales scales,
+  SceneRenderer(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances, OverlayScales scales,
                 const VideoSettings& settings, std::string scenario_name, double fixed_camera_x);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
@@ -76,11 +76,12 @@ class SceneRenderer {
   void draw_hud(const FrameState& state);
 
   const ModelDescription& model_;
-  std::vector<Disturbance> disturbances_;
+  std::vector<DisturbanceDrawing> disturbances_;
   OverlayScales scales_;
   VideoSettings settings_;
   std::string scenario_name_;
   double fixed_camera_x_;
+  bool fixed_camera_;  // settings_.camera, decided once rather than compared per frame
   int width_;
   int height_;
   Eigen::Vector3d e_W_;       // cart direction

@@ -16,12 +16,13 @@
 namespace cartpole {
 
 struct ScenarioRun {
-  Scenario scenario;  // with `resolved` completed (controller fields included)
+  Scenario scenario;
   ModelDescription model;
   std::string plant_label;  // "bullet (rk4)", "analytic (rk4)"
   RunResult result;
   BalanceMetrics metrics;
   std::vector<std::string> disturbance_labels;
+  std::vector<DisturbanceDrawing> disturbance_drawings;  // for the video
   double wall_time = 0.0;  // s spent simulating
 };
 
@@ -35,8 +36,10 @@ ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt =
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt = nullptr,
                          const std::function<void(double)>& progress = {});
 
-// Writes DIR/telemetry.csv, metrics.json, run.json and scenario.yaml (the resolved scenario),
-// each atomically. Creates DIR. Throws cartpole::Error naming the path on failure.
+// Writes DIR/telemetry.csv, metrics.json, run.json, scenario.yaml (the resolved scenario, naming
+// the model copy) and model/ (the model and its meshes, SHA-256 in run.json:
+// cartpole/io/run_model_files.h), each atomically, so DIR can be moved and still rendered, plotted
+// and re-run. Creates DIR. Throws cartpole::Error naming the path on failure.
 void write_run_outputs(const ScenarioRun& run, const std::string& directory);
 
 }  // namespace cartpole

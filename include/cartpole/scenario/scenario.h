@@ -21,13 +21,6 @@
 
 namespace cartpole {
 
-// A disturbance entry before it is resolved against a model (link names to indices).
-struct DisturbanceSpec {
-  Disturbance disturbance;  // link left -1; link_name holds the name
-  std::string link_name;
-  std::string where;
-};
-
 struct MetricSettings {
   double settling_band = 0.01;  // rad, absolute band of settling_time and recovery times
 };

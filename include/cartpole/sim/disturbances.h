@@ -1,59 +1,66 @@
-// External disturbances as data: what is applied (a kind with its parameters) and when (a
-// schedule). They enter the plant on the disturbance channels of PlantInput, never as actuation.
+// External disturbances: what acts (a registered kind with its fields, disturbance_registry.h)
+// and when (a schedule). They enter the plant on the disturbance channels of PlantInput, never as
+// actuation.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "cartpole/config/yaml_reader.h"
+#include "cartpole/core/disturbance_drawing.h"
 #include "cartpole/core/schedule.h"
 #include "cartpole/model/model_description.h"
 #include "cartpole/plant/plant.h"
+#include "cartpole/sim/disturbance_registry.h"
 
 namespace cartpole {
 
-enum class DisturbanceKind {
-  pole_torque,     // pure torque `torque` [N·m] about the pole axis a_W (+ tilts toward +theta)
-  paper_phi,       // the paper's phi [rad/s²] in theta_ddot, as the equivalent pole torque at theta = 0
-  force_at_point,  // force [N] at `point` on `link`, each in world or link frame
-  cart_force,      // force [N] along the cart axis, on the disturbance channel (not the actuator)
-  impulse,         // `impulse` [N·s] (vector) at `point` on `link`, delivered over one physics step
+// One entry of a scenario's `disturbances` list, validated at load, not yet bound to a model.
+struct DisturbanceSpec {
+  std::string kind;   // a name in disturbance_registry()
+  std::string label;  // telemetry column dist_<label>, HUD text
+  std::string unit;   // of its magnitude (the kind's)
+  Schedule schedule;  // empty for kinds that are not scheduled (impulse)
+  std::shared_ptr<const DisturbanceRecipe> recipe;
 };
 
-struct Disturbance {
-  DisturbanceKind kind = DisturbanceKind::pole_torque;
-  std::string label;       // e.g. "paper_phi[0]", used in telemetry column names
-  double magnitude = 0.0;  // N·m (pole_torque), rad/s² (paper_phi), N (cart_force)
-  int link = -1;           // force_at_point, impulse
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Frame point_frame = Frame::link;
-  Eigen::Vector3d vector = Eigen::Vector3d::Zero();  // force [N] or impulse [N·s]
-  Frame vector_frame = Frame::world;
-  double impulse_time = 0.0;  // s, impulse only: delivered over the step containing this time
-  Schedule schedule;
-};
+// Reads entry `index` of the list: kind, label (default <kind><index>), the schedule (windows |
+// pulse_train | always, pulse trains expanded up to `duration`), then the kind's own fields.
+// Throws cartpole::Error with file:line:key for anything wrong.
+DisturbanceSpec read_disturbance(YamlReader entry, size_t index, double duration);
 
-// The disturbances of a scenario, resolved against the model (paper_phi -> torque).
+// One entry from YAML text, e.g. "{kind: paper_phi, phi: 10, windows: [[2.5, 7.5]]}", for code
+// that builds disturbances without a scenario file; `origin` names it in messages.
+DisturbanceSpec parse_disturbance(const std::string& yaml, const std::string& origin, double duration);
+
+// The disturbances of a run, bound to the model.
 class Disturbances {
  public:
-  Disturbances(std::vector<Disturbance> list, const ModelDescription& model, const Eigen::Vector3d& gravity_W);
+  // Throws cartpole::Error naming the scenario key of an entry that cannot bind (unknown link).
+  Disturbances(const std::vector<DisturbanceSpec>& specs, const ModelDescription& model,
+               const Eigen::Vector3d& gravity_W);
 
   // Adds the disturbances active over the step [t, t + dt) to `input`; fills `magnitudes` with
   // each entry's signed magnitude in its telemetry unit (0 when off).
   void apply(double t, double dt, PlantInput& input, std::vector<double>& magnitudes) const;
 
-  const std::vector<Disturbance>& list() const { return list_; }
+  size_t size() const { return applied_.size(); }
+  const std::vector<std::string>& labels() const { return labels_; }
+  const std::vector<Schedule>& schedules() const { return schedules_; }
+  // Telemetry column name with unit of each entry: "dist_<label> [<unit>]".
+  std::vector<std::string> column_names() const;
+  // What the renderer draws for each entry.
+  std::vector<DisturbanceDrawing> drawings() const;
   // Pole torque [N·m] equivalent to phi = 1 rad/s² at theta = 0 for this model.
   double torque_per_unit_phi() const { return torque_per_unit_phi_; }
-  // Telemetry column name and unit of each entry.
-  std::vector<std::string> column_names() const;
 
  private:
-  std::vector<Disturbance> list_;
-  int cart_link_ = -1;
-  int pole_link_ = -1;
-  Eigen::Vector3d a_W_ = Eigen::Vector3d::UnitY();
-  Eigen::Vector3d e_W_ = Eigen::Vector3d::UnitX();
+  std::vector<std::unique_ptr<AppliedDisturbance>> applied_;
+  std::vector<std::string> labels_;
+  std::vector<std::string> units_;
+  std::vector<Schedule> schedules_;
   double torque_per_unit_phi_ = 0.0;
 };
 

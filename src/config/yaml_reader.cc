@@ -1,4 +1,4 @@
-#include "src/scenario/yaml_reader.h"
+#include "cartpole/config/yaml_reader.h"
 
 #include <cmath>
 #include <sstream>

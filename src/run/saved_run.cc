@@ -1,0 +1,37 @@
+#include "cartpole/run/saved_run.h"
+
+#include <filesystem>
+
+#include "cartpole/core/error.h"
+#include "cartpole/io/run_model_files.h"
+#include "cartpole/io/telemetry_csv.h"
+#include "cartpole/model/urdf_loader.h"
+#include "cartpole/sim/disturbances.h"
+
+namespace cartpole {
+
+SavedRun load_saved_run(const std::string& run_directory) {
+  namespace fs = std::filesystem;
+  const fs::path dir(run_directory);
+  for (const char* file : {"scenario.yaml", "telemetry.csv"}) {
+    if (!fs::is_regular_file(dir / file)) {
+      throw Error(run_directory + ": not a run directory (no " + file + "; expected the output of cartpole run --out)");
+    }
+  }
+  verify_run_model_files(run_directory);  // never use a model other than the one that ran
+  SavedRun saved{load_scenario((dir / "scenario.yaml").string()), {}, {}, {}};
+  const Scenario& s = saved.scenario;
+  saved.model = load_model(s.model_path, {s.cart_joint, s.pole_joint});
+  saved.tape = read_telemetry_csv((dir / "telemetry.csv").string());
+  const Disturbances disturbances(s.disturbances, saved.model, Eigen::Vector3d(0.0, 0.0, -s.gravity));
+  if (saved.tape.disturbance_columns.size() != disturbances.size()) {
+    throw Error(run_directory + ": scenario.yaml lists " + std::to_string(disturbances.size()) +
+                " disturbances but telemetry.csv has " + std::to_string(saved.tape.disturbance_columns.size()) +
+                " disturbance columns");
+  }
+  saved.tape.disturbance_schedules = disturbances.schedules();
+  saved.disturbance_drawings = disturbances.drawings();
+  return saved;
+}
+
+}  // namespace cartpole
