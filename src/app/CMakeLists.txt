@@ -2,6 +2,7 @@
 add_library(cartpole_commands
   check_command.cc
   check_model_command.cc
+  list_command.cc
   plot_command.cc
   render_command.cc
   run_command.cc

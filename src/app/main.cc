@@ -5,6 +5,7 @@
 
 #include "src/app/check_command.h"
 #include "src/app/check_model_command.h"
+#include "src/app/list_command.h"
 #include "src/app/plot_command.h"
 #include "src/app/render_command.h"
 #include "src/app/run_command.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cartpole::add_check_command(app);
   cartpole::add_check_model_command(app);
+  cartpole::add_list_command(app);
   cartpole::add_plot_command(app);
   cartpole::add_render_command(app);
   cartpole::add_run_command(app);

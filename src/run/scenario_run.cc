@@ -17,7 +17,9 @@ namespace cartpole {
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress) {
   const std::unique_ptr<Controller> controller = scenario.controller->make();
-  return run_scenario(std::move(scenario), *controller, interrupt, progress);
+  ScenarioRun run = run_scenario(std::move(scenario), *controller, interrupt, progress);
+  run.controller_from_scenario = true;
+  return run;
 }
 
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt,
@@ -54,6 +56,7 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
   run.result = simulator.run(scenario.initial_state, interrupt, progress);
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.metrics = compute_balance_metrics(run.result.tape, scenario.metrics.settling_band, run.disturbance_labels);
+  run.controller_type = controller.type();
   run.scenario = std::move(scenario);
   return run;
 }
@@ -69,11 +72,22 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   const RunModelFiles model_files = copy_model_into_run_directory(run.model, directory);
   YAML::Node resolved_in_directory = YAML::Clone(run.scenario.resolved);
   resolved_in_directory["model"] = model_files.model.file;
+  std::string controller_note;
+  if (!run.controller_from_scenario) {
+    // The caller's controller ran, not the one the scenario describes: say which, and that the
+    // file re-runs only where that type is registered with its configuration.
+    YAML::Node controller(YAML::NodeType::Map);
+    controller["type"] = run.controller_type;
+    controller["rate_hz"] = run.scenario.resolved["controller"]["rate_hz"];
+    resolved_in_directory["controller"] = controller;
+    controller_note = "# The controller was an object of type '" + run.controller_type +
+                      "' provided by the calling program; its configuration is not recorded here.\n";
+  }
   YAML::Emitter resolved;
   resolved << resolved_in_directory;
   write_file_atomically((dir / "scenario.yaml").string(),
                         "# Fully resolved scenario of this run (every default written out).\n"
-                        "# Re-run it exactly with: cartpole run scenario.yaml\n" +
+                        "# Re-run it exactly with: cartpole run scenario.yaml\n" + controller_note +
                             std::string(resolved.c_str()) + "\n");
   write_file_atomically((dir / "telemetry.csv").string(),
                         telemetry_csv(run.result.tape, run.scenario.outputs.telemetry_decimation));

@@ -27,3 +27,11 @@ if(NOT CARTPOLE_WITH_PLOTS)
     "run scenarios/lqr_balance.yaml --out ${refused_run} --plots")
   cartpole_add_refusal(without_plots.plot "plot: ${without_plots}" "plot ${refused_run}")
 endif()
+
+# `cartpole list`, and the generated docs kept equal to it.
+add_test(NAME app.registry_docs
+  COMMAND ${CMAKE_COMMAND} -DCARTPOLE=$<TARGET_FILE:cartpole> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/registry_docs.cmake)
+set_tests_properties(app.registry_docs PROPERTIES LABELS unit)
+add_test(NAME app.list_unknown_kind COMMAND $<TARGET_FILE:cartpole> list controlers)
+set_tests_properties(app.list_unknown_kind PROPERTIES LABELS unit WILL_FAIL TRUE)

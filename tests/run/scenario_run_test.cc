@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cartpole/controllers/baselines/pd_controller.h"
 #include "cartpole/io/telemetry_csv.h"
 
 namespace cartpole {
@@ -129,6 +130,34 @@ TEST(ScenarioRun, OpenLoopRunFallsAndStillWritesEveryOutput) {
     EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
   }
   EXPECT_NE(read_file(dir / "metrics.json").find("\"status\": \"fell\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cartpole
+
+namespace cartpole {
+namespace {
+
+// A controller object of the caller's runs instead of the scenario's, and the run directory says
+// so instead of describing the scenario's controller.
+TEST(ScenarioRun, ACallersControllerRunsAndTheResolvedScenarioNamesIt) {
+  const Scenario scenario = load_scenario("scenarios/lqr_balance.yaml", {"duration=2"});
+  PdConfig config;
+  config.kp_x = 1.0;
+  config.kd_x = 2.0;
+  PdController pd(config);
+  const ScenarioRun run = run_scenario(scenario, pd);
+  EXPECT_EQ(run.controller_type, "pd");
+  EXPECT_FALSE(run.controller_from_scenario);
+  EXPECT_EQ(run.result.tape.controller_channels, pd.channel_names());
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "callers_controller";
+  write_run_outputs(run, dir.string());
+  const std::string resolved = read_file(dir / "scenario.yaml");
+  EXPECT_NE(resolved.find("object of type 'pd' provided by the calling program"), std::string::npos) << resolved;
+  const YAML::Node written = YAML::LoadFile((dir / "scenario.yaml").string());
+  EXPECT_EQ(written["controller"]["type"].as<std::string>(), "pd");
+  EXPECT_FALSE(written["controller"]["q_theta"].IsDefined());  // the LQR's fields are not claimed
+  EXPECT_TRUE(run_scenario(scenario).controller_from_scenario);
 }
 
 }  // namespace

@@ -124,3 +124,44 @@ TEST(Simulator, InterruptEndsTheRun) {
 
 }  // namespace
 }  // namespace cartpole
+
+namespace cartpole {
+namespace {
+
+// Every stateful part (controller, noisy sensors with delay, rate-limited actuator) is put back
+// to its initial state by run(): the same objects run twice give the same tape, bit for bit.
+TEST(Simulator, TwoRunsOnTheSameObjectsGiveIdenticalTapes) {
+  const ModelDescription model = load_model("models/cartpole.urdf");
+  AnalyticPlant plant(model, AnalyticPlantConfig{});
+  SensorsConfig sensing;
+  sensing.theta.noise_std = 1e-3;
+  sensing.theta.delay = 2e-3;
+  sensing.x.noise_std = 1e-3;
+  Sensors sensors(sensing, 1e-3, 7);
+  ActuatorConfig limits;
+  limits.rate_limit = 500.0;
+  Actuator actuator(limits);
+  const Disturbances disturbances(
+      {parse_disturbance("{kind: paper_phi, phi: 5, windows: [[0.2, 0.4]]}", "test", 1.0)}, model,
+      Eigen::Vector3d(0, 0, -9.8));
+  const std::unique_ptr<Controller> controller =
+      controller_registry().get("pct_rbfn", "test").configure({}, ControllerContext{})->make();
+  SimulationConfig config;
+  config.duration = 1.0;
+  Simulator sim(plant, sensors, *controller, actuator, disturbances, config);
+  JointState initial;
+  initial.theta = 0.1;
+  const RunResult first = sim.run(initial);
+  const RunResult second = sim.run(initial);
+  ASSERT_EQ(first.tape.rows(), second.tape.rows());
+  for (size_t k = 0; k < first.tape.rows(); ++k) {
+    ASSERT_EQ(first.tape.true_state[k].theta, second.tape.true_state[k].theta) << k;
+    ASSERT_EQ(first.tape.sensed[k].theta, second.tape.sensed[k].theta) << k;
+    ASSERT_EQ(first.tape.force_applied[k], second.tape.force_applied[k]) << k;
+  }
+  EXPECT_EQ(first.tape.controller_values, second.tape.controller_values);
+  EXPECT_EQ(first.tape.disturbance_values, second.tape.disturbance_values);
+}
+
+}  // namespace
+}  // namespace cartpole

@@ -23,6 +23,8 @@ struct ScenarioRun {
   BalanceMetrics metrics;
   std::vector<std::string> disturbance_labels;
   std::vector<DisturbanceDrawing> disturbance_drawings;  // for the video
+  std::string controller_type;            // Controller::type() of the controller that ran
+  bool controller_from_scenario = false;  // false: the caller's object (scenario.yaml then says so)
   double wall_time = 0.0;  // s spent simulating
 };
 
