@@ -1,4 +1,4 @@
-# Headless video of runs (architecture.md "render/"): an OSMesa GL 3.3 core context, a scene drawn
+# Headless video of runs: an OSMesa GL 3.3 core context, a scene drawn
 # from the ModelDescription and the Tape only (never the physics world), a FreeType HUD, and an
 # in-process H.264/MP4 encoder (libavcodec/libx264) or a PNG frame sequence (libpng).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

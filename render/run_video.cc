@@ -10,6 +10,7 @@
 #include "cartpole/render/scene_renderer.h"
 #include "cartpole/render/video_encoder.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 namespace {
@@ -24,11 +25,6 @@ const std::vector<std::string>& x264_presets() {
   return presets;
 }
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (const std::string& w : words) out += (out.empty() ? "" : ", ") + w;
-  return out;
-}
 
 }  // namespace
 
@@ -64,7 +60,7 @@ void validate_video_settings(const VideoSettings& s) {
   if (s.crf < 0 || s.crf > 51) throw Error("video.crf: expected 0-51, got " + std::to_string(s.crf));
   const auto& presets = x264_presets();
   if (std::find(presets.begin(), presets.end(), s.preset) == presets.end()) {
-    throw Error("video.preset: expected one of " + joined(presets) + ", got '" + s.preset + "'");
+    throw Error("video.preset: expected one of " + join(presets) + ", got '" + s.preset + "'");
   }
 }
 

@@ -1,5 +1,7 @@
 #include "cartpole/controllers/plugin/plugin_controller.h"
 
+#include "cartpole/core/registry.h"
+
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -10,14 +12,6 @@
 
 namespace cartpole {
 namespace {
-
-bool is_snake_case_ascii(const std::string& name) {
-  if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) return false;
-  for (char c : name) {
-    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
-  }
-  return true;
-}
 
 std::string plugin_label(const PluginLibrary& library) { return "controller plugin '" + library.path() + "'"; }
 

@@ -139,7 +139,7 @@ void add_check_model_command(CLI::App& app) {
     std::string urdf_path;
     ModelLoadOptions options;
     std::string engine = "bullet";
-    std::string integrator = "rk4";
+    std::string integrator;  // empty: the engine's default
     double dt = 1e-3;
   };
   auto arguments = std::make_shared<Arguments>();
@@ -150,18 +150,25 @@ void add_check_model_command(CLI::App& app) {
                       "Name of the prismatic cart joint (default: found by structure)");
   command->add_option("--pole-joint", arguments->options.pole_joint_name,
                       "Name of the revolute/continuous pole joint (default: found by structure)");
-  command->add_option("--engine", arguments->engine, "Plant engine whose settings are audited")
-      ->check(CLI::IsMember(engine_registry().names()))
+  command->add_option("--engine", arguments->engine, "Plant engine whose settings are audited (cartpole list engines)")
       ->capture_default_str();
-  command->add_option("--integrator", arguments->integrator, "Integrator the audit assumes")
-      ->capture_default_str();
+  command->add_option("--integrator", arguments->integrator, "Integrator the audit assumes (default: the engine's)");
   command->add_option("--dt", arguments->dt, "Physics step [s] the audit assumes")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->callback([arguments] {
     const ModelDescription model = load_model(arguments->urdf_path, arguments->options);
     const PlantEngine& engine = engine_registry().get(arguments->engine, "--engine");
-    const auto recipe = engine.configure({{"integrator", arguments->integrator, "--integrator"}});
+    // --integrator goes to engines that have the setting; for the others it must stay unset.
+    std::vector<Parameter> parameters;
+    const bool has_integrator = std::any_of(engine.fields.begin(), engine.fields.end(),
+                                            [](const FieldInfo& f) { return f.name == "integrator"; });
+    if (has_integrator && !arguments->integrator.empty()) {
+      parameters.push_back({"integrator", arguments->integrator, "--integrator"});
+    } else if (!arguments->integrator.empty()) {
+      throw Error("--integrator: engine '" + engine.name + "' has no integrator setting");
+    }
+    const auto recipe = engine.configure(parameters);
     PlantSettings settings;
     settings.dt = arguments->dt;
     print_model_audit(model, std::cout, *recipe, settings);

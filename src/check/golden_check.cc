@@ -1,5 +1,7 @@
 #include "cartpole/check/golden_check.h"
 
+#include "cartpole/io/json_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -155,17 +157,6 @@ CheckReport check_against_golden(const Golden& golden, const Json& metrics_docum
   return report;
 }
 
-Json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (expected a JSON file)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
-    throw Error(path + ": not valid JSON: " + e.what());
-  }
-}
 
 std::optional<std::string> run_scenario_name(const std::string& run_directory) {
   const std::filesystem::path run_file = std::filesystem::path(run_directory) / "run.json";

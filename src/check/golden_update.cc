@@ -8,6 +8,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/io/atomic_file.h"
+#include "cartpole/io/json_file.h"
 
 namespace cartpole {
 namespace {

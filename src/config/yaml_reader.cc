@@ -6,6 +6,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 
@@ -177,8 +178,7 @@ std::string YamlReader::text(const std::string& key, std::optional<std::string> 
 
 std::string YamlReader::choice(const std::string& key, const std::vector<std::string>& choices,
                                std::optional<std::string> default_value) {
-  std::string list;
-  for (const std::string& c : choices) list += (list.empty() ? "" : " | ") + c;
+  const std::string list = join(choices, " | ");
   const YAML::Node value = lookup(key);
   if (!value.IsDefined() && !default_value) fail(key, "required: expected one of " + list + ", got nothing");
   if (value.IsDefined() && !value.IsScalar()) {
@@ -294,8 +294,7 @@ void YamlReader::require_known_keys(const std::vector<std::string>& keys) const 
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    std::string known;
-    for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
+    const std::string known = join(keys, ", ");
     const std::string full = full_key(key);
     const std::string location = source_->command_line_keys.count(full) != 0
                                      ? source_->file + ": --set " + full
@@ -316,8 +315,7 @@ void YamlReader::finish() const {
     } else {
       out << source_->file << ":" << entry.first.Mark().line + 1 << ": " << full;
     }
-    std::string known;
-    for (const std::string& k : *known_keys_) known += (known.empty() ? "" : ", ") + k;
+    const std::string known = join(*known_keys_, ", ");
     out << ": unknown key" << did_you_mean(key, *known_keys_) << "; known keys here: " << known;
     throw Error(out.str());
   }

@@ -1,5 +1,7 @@
 #include "cartpole/io/run_model_files.h"
 
+#include "cartpole/io/json_file.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,23 +15,12 @@ namespace cartpole {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
+using Json = nlohmann::ordered_json;
 
 nlohmann::ordered_json copied_file_json(const CopiedFile& copied) {
   return {{"file", copied.file}, {"sha256", copied.sha256}};
 }
 
-Json read_run_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (expected the run.json of a run directory)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
-    throw Error(path + ": not valid JSON: " + e.what());
-  }
-}
 
 // A recorded file must lie inside the run directory: relative, and never stepping out with "..".
 bool inside_run_directory(const std::string& file) {
@@ -100,7 +91,7 @@ void verify_run_model_files(const std::string& run_directory) {
   const fs::path dir(run_directory);
   const std::string run_json_path = (dir / "run.json").string();
   if (!fs::exists(run_json_path)) return;
-  const Json run = read_run_json(run_json_path);
+  const Json run = read_json_file(run_json_path, "the run.json of a run directory");
   if (!run.is_object() || !run.contains("model")) return;
   verify_file(recorded_file(run.at("model"), "model", run_json_path), dir, run_json_path);
   if (!run.contains("meshes")) return;

@@ -12,6 +12,7 @@
 #include "src/model/urdf_source_checks.h"
 #include "src/model/urdf_source_map.h"
 #include "src/model/urdfdom_parse.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 namespace {
@@ -43,12 +44,6 @@ std::string format_number(double value) {
 
 std::string format_vector(const Eigen::Vector3d& v) {
   return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
-}
-
-std::string join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
-  return out;
 }
 
 // urdfdom's messages name elements in brackets ("joint [slide]", "Link [cart]"): the first such

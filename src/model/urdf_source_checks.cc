@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 namespace {
@@ -38,11 +39,7 @@ std::string describe(const SourceEntity& entity) {
   return entity.tag + " '" + entity.name + "': ";
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out.empty() ? "none" : out;
-}
+std::string names_or_none(const std::vector<std::string>& names) { return names.empty() ? "none" : join(names); }
 
 void check_names(const UrdfSourceMap& source) {
   std::map<std::string, int> first_line;  // "tag name" -> line of its first definition
@@ -103,11 +100,11 @@ void check_joints(const UrdfSourceMap& source) {
       const SourceElement* element = joint.find_child(role);
       const std::string* link = element ? element->attribute("link") : nullptr;
       if (link == nullptr) {
-        throw Error(at + "missing <" + role + " link=\"...\"> (links: " + join(link_names) + ")");
+        throw Error(at + "missing <" + role + " link=\"...\"> (links: " + names_or_none(link_names) + ")");
       }
       if (links.count(*link) == 0) {
         throw Error(source.location(element->line) + describe(joint) + role + " link '" + *link +
-                    "' is not defined (links: " + join(link_names) + ")");
+                    "' is not defined (links: " + names_or_none(link_names) + ")");
       }
     }
     if (*type == "prismatic" || *type == "revolute") {

@@ -16,6 +16,7 @@ namespace cartpole {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 std::string audit_of(const std::string& path) {
@@ -135,6 +136,24 @@ TEST(CheckModelCommand, MissingArgumentKeepsCli11ExitCode) {
   const CommandResult r = run_cartpole("check-model");
   EXPECT_EQ(r.exit_code, static_cast<int>(CLI::ExitCodes::RequiredError));
   EXPECT_THAT(r.err, HasSubstr("file is required"));
+}
+
+// The engine section comes from the engine registry: any registered engine, its own settings
+// checked, a misspelled name answered with the registered ones.
+TEST(CheckModelCommand, AuditsTheChosenEngine) {
+  const CommandResult analytic = run_cartpole("check-model models/cartpole.urdf --engine analytic");
+  EXPECT_EQ(analytic.exit_code, 0) << analytic.err;
+  EXPECT_THAT(analytic.out, HasSubstr("Closed-form plant: Lagrange's equations"));
+  EXPECT_THAT(analytic.out, Not(HasSubstr("Engine defaults overridden")));
+  const CommandResult semi = run_cartpole("check-model models/cartpole.urdf --integrator semi_implicit");
+  EXPECT_THAT(semi.out, HasSubstr("plant dt 0.001 s, semi_implicit)"));
+  const CommandResult misspelled = run_cartpole("check-model models/cartpole.urdf --engine bulet");
+  EXPECT_EQ(misspelled.exit_code, 1);
+  EXPECT_THAT(misspelled.err, HasSubstr("--engine: unknown plant engine 'bulet' (did you mean 'bullet'?); "
+                                        "registered: bullet, analytic"));
+  const CommandResult bad = run_cartpole("check-model models/cartpole.urdf --engine analytic --integrator semi_implicit");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_THAT(bad.err, HasSubstr("--integrator: expected one of rk4, got 'semi_implicit'"));
 }
 
 }  // namespace

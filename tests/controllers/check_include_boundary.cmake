@@ -24,7 +24,7 @@ set(standard_headers
   typeindex typeinfo unordered_map unordered_set utility valarray variant vector version)
 set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "cartpole/core/demand.h"
   "cartpole/core/number_format.h"
-  "cartpole/core/did_you_mean.h" "cartpole/core/parameters.h" "cartpole/core/registry.h"
+  "cartpole/core/did_you_mean.h" "cartpole/core/parameters.h" "cartpole/core/registry.h" "cartpole/core/text.h"
   # The plugin ABI: a pure C header with no dependencies (controllers/plugin/).
   "cartpole/controller_plugin.h")
 # System headers beyond the standard library. dlfcn.h: controllers/plugin/ loads controller plugins

@@ -12,6 +12,7 @@
 
 #include "cartpole/io/file_digest.h"
 #include "cartpole/run/scenario_run.h"
+#include "tests/support/temp_files.h"
 
 namespace cartpole {
 namespace {
@@ -21,24 +22,9 @@ using ::testing::ElementsAre;
 using ::testing::Field;
 using ::testing::HasSubstr;
 
-fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("run_directory_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write(const fs::path& path, const std::string& bytes) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path fresh_directory(const std::string& name) { return testing::fresh_directory("run_directory_" + name); }
+void write(const fs::path& path, const std::string& bytes) { testing::write_file(path, bytes); }
+std::string read(const fs::path& path) { return testing::read_file(path); }
 
 Visual mesh_visual(const std::string& filename) {
   Visual visual;

@@ -1,5 +1,5 @@
 // A golden file: the expected outcome of one scenario run, each metric with an explicit tolerance
-// and the reason for it (architecture.md, example 8). Format (JSON):
+// and the reason for it. Format (JSON):
 //   {"scenario": "paper_case1_analytic",          // must equal run.json's "scenario"
 //    "status": "completed",                       // must equal metrics.json's "status"
 //    "source": "free text: where the expected values come from",

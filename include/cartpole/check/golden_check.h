@@ -50,7 +50,4 @@ std::string format_check_table(const CheckReport& report);
 // run.json's "scenario" in RUN_DIR, or nullopt when the run has no run.json.
 std::optional<std::string> run_scenario_name(const std::string& run_directory);
 
-// Reads a JSON file; throws cartpole::Error naming it.
-nlohmann::ordered_json read_json_file(const std::string& path);
-
 }  // namespace cartpole

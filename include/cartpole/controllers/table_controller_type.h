@@ -14,6 +14,7 @@
 #include "cartpole/controllers/controller_registry.h"
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 
@@ -90,8 +91,7 @@ ControllerType table_controller_type(std::string name, std::string description,
         if (preset.name == p.text) chosen = &preset;
       }
       if (chosen == nullptr) {
-        std::string listed;
-        for (const std::string& n : preset_names) listed += (listed.empty() ? "" : " | ") + n;
+        const std::string listed = join(preset_names, " | ");
         throw Error(p.where + ": expected " + listed + ", got '" + p.text + "'" + did_you_mean(p.text, preset_names));
       }
       config = chosen->config;
@@ -103,8 +103,7 @@ ControllerType table_controller_type(std::string name, std::string description,
         throw Error(p.where + ": the control period is set by controller.rate_hz, not by a parameter");
       }
       if (std::find(names.begin(), names.end(), p.name) == names.end()) {
-        std::string known;
-        for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+        const std::string known = join(names, ", ");
         std::vector<std::string> candidates = names;
         candidates.insert(candidates.end(), {"type", "rate_hz", "preset"});
         throw Error(p.where + ": unknown parameter" + did_you_mean(p.name, candidates) + "; known: type, rate_hz, " +

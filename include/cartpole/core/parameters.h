@@ -8,6 +8,7 @@
 
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 
@@ -43,8 +44,7 @@ inline std::string choice_parameter(const std::vector<Parameter>& parameters, co
   for (const std::string& c : choices) {
     if (c == p->text) return c;
   }
-  std::string listed;
-  for (const std::string& c : choices) listed += (listed.empty() ? "" : " | ") + c;
+  const std::string listed = join(choices, " | ");
   throw Error(p->where + ": expected one of " + listed + ", got '" + p->text + "'" + did_you_mean(p->text, choices));
 }
 

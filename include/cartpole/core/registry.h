@@ -8,8 +8,18 @@
 
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
+
+// Names of extensions and telemetry channels: a lowercase ASCII letter, then a-z, 0-9 or '_'.
+inline bool is_snake_case_ascii(const std::string& name) {
+  if (name.empty() || name[0] < 'a' || name[0] > 'z') return false;
+  for (char c : name) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
 
 template <class Entry>
 class Registry {
@@ -19,7 +29,7 @@ class Registry {
 
   // Throws cartpole::Error if the name is not snake_case ASCII or is taken.
   void add(Entry entry) {
-    if (!is_snake_case(entry.name)) {
+    if (!is_snake_case_ascii(entry.name)) {
       throw Error(kind_ + " registry: names must be snake_case ASCII (a-z, 0-9, _), got '" + entry.name + "'");
     }
     if (find(entry.name) != nullptr) {
@@ -38,10 +48,8 @@ class Registry {
   // Throws "<where>: unknown <kind> 'x' (did you mean 'y'?); registered: a, b" when absent.
   const Entry& get(const std::string& name, const std::string& where) const {
     if (const Entry* entry = find(name)) return *entry;
-    std::string known;
-    for (const std::string& n : names()) known += (known.empty() ? "" : ", ") + n;
     throw Error(where + ": unknown " + kind_ + " '" + name + "'" + did_you_mean(name, names()) +
-                "; registered: " + known);
+                "; registered: " + join(names()));
   }
 
   std::vector<std::string> names() const {
@@ -52,14 +60,6 @@ class Registry {
   const std::vector<Entry>& entries() const { return entries_; }
 
  private:
-  static bool is_snake_case(const std::string& name) {
-    if (name.empty() || name[0] < 'a' || name[0] > 'z') return false;
-    for (char c : name) {
-      if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
-    }
-    return true;
-  }
-
   std::string kind_;
   std::vector<Entry> entries_;
 };

@@ -1,4 +1,4 @@
-// Balance metrics: pure functions of the tape (architecture.md, example 8). The per-run scalars
+// Balance metrics: pure functions of the tape. The per-run scalars
 // are the entries of metric_registry() (metric_registry.h: name, unit, definition, computation);
 // the per-window metrics and the controller's final channel values are computed here:
 //   windows     per disturbance window [a, b): peak |θ| in it, and the recovery time after b until

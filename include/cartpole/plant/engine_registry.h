@@ -46,7 +46,8 @@ struct PlantEngine {
   std::string name;
   std::string description;
   std::vector<FieldInfo> fields;
-  // `where_prefix` is "file:line: plant" (or "--set plant"); errors name "<where>.<field>".
+  // Each parameter's `where` is "file:line: plant.<key>" (or "--set plant.<key>"); errors name it.
+  // Keys outside `fields` never reach configure: the scenario reader refuses them first.
   std::function<std::shared_ptr<const PlantRecipe>(const std::vector<Parameter>&)> configure;
 };
 

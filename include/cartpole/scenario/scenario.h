@@ -1,4 +1,4 @@
-// A scenario: everything a run needs, as data (architecture.md, example 1). load_scenario() reads
+// A scenario: everything a run needs, as data (docs/data-flow.md). load_scenario() reads
 // and validates a YAML file (with --set overrides) and resolves every field, defaults included;
 // `resolved` is the YAML written beside a run's outputs so the run can be reproduced exactly.
 #pragma once

@@ -1,6 +1,6 @@
 // The simulator owns the clock: a fixed physics step dt, a control period that is an integer
 // multiple of it, zero-order hold on the command, actuation and disturbances re-applied every
-// physics step (architecture.md, examples 6). It sees the plant's true state; the controller
+// physics step (docs/data-flow.md). It sees the plant's true state; the controller
 // sees only what the sensors make of it.
 #pragma once
 

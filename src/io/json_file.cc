@@ -1,0 +1,22 @@
+#include "cartpole/io/json_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "cartpole/core/error.h"
+
+namespace cartpole {
+
+nlohmann::ordered_json read_json_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open (expected " + what + ")");
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::ordered_json::parse(text.str());
+  } catch (const nlohmann::ordered_json::parse_error& e) {
+    throw Error(path + ": not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace cartpole
