@@ -12,7 +12,7 @@ AnalyticPlant::AnalyticPlant(const ModelDescription& model, const AnalyticPlantC
       config_(config),
       cart_link_(model.cart_link),
       pole_link_(model.pole_link),
-      model_(&model) {}
+      model_(model) {}
 
 void AnalyticPlant::set_state(const JointState& state) {
   state_ = state;
@@ -98,7 +98,7 @@ void AnalyticPlant::step(const PlantInput& input) {
 Eigen::Isometry3d AnalyticPlant::link_pose(int link) const {
   if (link == cart_link_) return geometry_.X_W_cart(state_.x);
   if (link == pole_link_) return geometry_.X_W_pole(state_.x, state_.theta);
-  if (model_ != nullptr) return link_pose_in_world(*model_, link, state_);
+  if (model_) return link_pose_in_world(*model_, link, state_);
   return Eigen::Isometry3d::Identity();
 }
 

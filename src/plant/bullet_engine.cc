@@ -11,6 +11,8 @@
 namespace cartpole {
 namespace {
 
+constexpr const char* kDefaultIntegrator = "rk4";  // the field table and the reader both use it
+
 std::string vector3(const Eigen::Vector3d& v) {
   return format_audit_number(v.x()) + " " + format_audit_number(v.y()) + " " + format_audit_number(v.z());
 }
@@ -75,10 +77,10 @@ PlantEngine bullet_engine() {
   PlantEngine engine;
   engine.name = "bullet";
   engine.description = "Bullet btMultiBody (Featherstone), double precision: the true plant";
-  engine.fields = {{"integrator", "", "rk4",
+  engine.fields = {{"integrator", "", kDefaultIntegrator,
                     "semi_implicit (Bullet's default, first order) | rk4 (btMultiBody RK4 on the joint coordinates)"}};
   engine.configure = [](const std::vector<Parameter>& parameters) -> std::shared_ptr<const PlantRecipe> {
-    const std::string integrator = choice_parameter(parameters, "integrator", {"semi_implicit", "rk4"}, "rk4");
+    const std::string integrator = choice_parameter(parameters, "integrator", {"semi_implicit", "rk4"}, kDefaultIntegrator);
     return std::make_shared<BulletRecipe>(integrator == "rk4" ? BulletIntegrator::rk4 : BulletIntegrator::semi_implicit);
   };
   return engine;

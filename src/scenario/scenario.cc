@@ -87,20 +87,20 @@ std::string apply_override(YAML::Node root, const std::string& file, const std::
 SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular) {
   SensorChannelConfig c;
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
-  c.noise_std = r.number("noise_std", 0.0, Domain::non_negative, unit);
-  c.bias = r.number("bias", 0.0, Domain::any, unit);
+  c.noise_std = r.number("noise_std", c.noise_std, Domain::non_negative, unit);
+  c.bias = r.number("bias", c.bias, Domain::any, unit);
   if (angular && !velocity && r.has("counts_per_revolution")) {
     const long long counts = r.integer("counts_per_revolution", std::nullopt, 1);
     c.resolution = 2.0 * M_PI / static_cast<double>(counts);
   }
   c.resolution = r.number("resolution", c.resolution, Domain::non_negative, unit + " per count");
-  c.delay = r.number("delay", 0.0, Domain::non_negative, "s");
-  c.rate_hz = r.number("rate_hz", 0.0, Domain::non_negative, "Hz");
+  c.delay = r.number("delay", c.delay, Domain::non_negative, "s");
+  c.rate_hz = r.number("rate_hz", c.rate_hz, Domain::non_negative, "Hz");
   if (velocity) {
     c.source = r.choice("source", {"measured", "finite_difference"}, "measured") == "measured"
                    ? VelocitySource::measured
                    : VelocitySource::finite_difference;
-    c.filter_time_constant = r.number("filter_time_constant", 0.0, Domain::non_negative, "s");
+    c.filter_time_constant = r.number("filter_time_constant", c.filter_time_constant, Domain::non_negative, "s");
     // Settings that the chosen source would ignore are errors, not silent no-ops.
     if (c.source == VelocitySource::finite_difference) {
       const std::pair<const char*, double> measured_only[] = {
@@ -162,7 +162,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
                         "initial_state", "duration", "seed", "controller", "sensors", "actuator",
                         "disturbances", "termination", "metrics", "outputs"});
   s.name = r.text("name", fs::path(path).stem().string());
-  s.description = r.text("description", "");
+  s.description = r.text("description", s.description);
 
   const std::string model = r.text("model", std::nullopt);
   const fs::path model_path = fs::path(model).is_absolute() ? fs::path(model) : fs::path(path).parent_path() / model;
@@ -171,15 +171,15 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   s.model_path = fs::absolute(model_path).lexically_normal().string();
   s.resolved["model"] = s.model_path;
-  s.cart_joint = r.text("cart_joint", "");
-  s.pole_joint = r.text("pole_joint", "");
+  s.cart_joint = r.text("cart_joint", s.cart_joint);
+  s.pole_joint = r.text("pole_joint", s.pole_joint);
 
   {
     YamlReader p = r.mapping("plant");
     const EngineRegistry& engines = engine_registry();
-    s.engine = p.choice("engine", engines.names(), "bullet");
+    s.engine = p.choice("engine", engines.names(), s.engine);
     const PlantEngine& engine = engines.get(s.engine, p.where("engine"));
-    s.dt = p.number("dt", 1e-3, Domain::positive, "s");
+    s.dt = p.number("dt", s.dt, Domain::positive, "s");
     // The rest of the section is the engine's own settings, named by its field table.
     std::vector<std::string> known = {"engine", "dt"};
     for (const FieldInfo& field : engine.fields) known.push_back(field.name);
@@ -192,13 +192,13 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     s.plant = engine.configure(parameters);
     for (const auto& [name, value] : s.plant->resolved_fields()) p.set_resolved(name, YAML::Node(value));
   }
-  s.gravity = r.number("gravity", 9.8, Domain::non_negative, "m/s^2");
+  s.gravity = r.number("gravity", s.gravity, Domain::non_negative, "m/s^2");
   {
     YamlReader q = r.mapping("initial_state");
-    s.initial_state.x = q.number("x", 0.0, Domain::any, "m");
-    s.initial_state.x_dot = q.number("x_dot", 0.0, Domain::any, "m/s");
-    s.initial_state.theta = q.number("theta", 0.0, Domain::any, "rad");
-    s.initial_state.theta_dot = q.number("theta_dot", 0.0, Domain::any, "rad/s");
+    s.initial_state.x = q.number("x", s.initial_state.x, Domain::any, "m");
+    s.initial_state.x_dot = q.number("x_dot", s.initial_state.x_dot, Domain::any, "m/s");
+    s.initial_state.theta = q.number("theta", s.initial_state.theta, Domain::any, "rad");
+    s.initial_state.theta_dot = q.number("theta_dot", s.initial_state.theta_dot, Domain::any, "rad/s");
     q.finish();
   }
   s.duration = r.number("duration", std::nullopt, Domain::positive, "s");
@@ -208,7 +208,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     YamlReader c = r.mapping("controller");
     const ControllerRegistry& registry = controller_registry();
     s.controller_type = c.choice("type", registry.names(), std::nullopt);
-    s.control_rate_hz = c.number("rate_hz", 1000.0, Domain::positive, "Hz");
+    s.control_rate_hz = c.number("rate_hz", s.control_rate_hz, Domain::positive, "Hz");
     const double steps = 1.0 / (s.control_rate_hz * s.dt);
     const double rounded = std::round(steps);
     if (rounded < 1.0 || std::abs(steps - rounded) > 1e-9 * steps) {
@@ -241,8 +241,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   {
     YamlReader a = r.mapping("actuator");
-    s.actuator.force_limit = a.number("force_limit", std::numeric_limits<double>::infinity(), Domain::positive, "N");
-    s.actuator.rate_limit = a.number("rate_limit", std::numeric_limits<double>::infinity(), Domain::positive, "N/s");
+    s.actuator.force_limit = a.number("force_limit", s.actuator.force_limit, Domain::positive, "N");
+    s.actuator.rate_limit = a.number("rate_limit", s.actuator.rate_limit, Domain::positive, "N/s");
     a.finish();
   }
   {
@@ -251,30 +251,30 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   {
     YamlReader t = r.mapping("termination");
-    s.fall_angle = t.number("fall_angle", 1.5, Domain::positive, "rad");
-    s.track_margin = t.number("track_margin", 5e-3, Domain::non_negative, "m");
+    s.fall_angle = t.number("fall_angle", s.fall_angle, Domain::positive, "rad");
+    s.track_margin = t.number("track_margin", s.track_margin, Domain::non_negative, "m");
     t.finish();
   }
   {
     YamlReader m = r.mapping("metrics");
-    s.metrics.settling_band = m.number("settling_band", 0.01, Domain::positive, "rad");
+    s.metrics.settling_band = m.number("settling_band", s.metrics.settling_band, Domain::positive, "rad");
     m.finish();
   }
   {
     YamlReader o = r.mapping("outputs");
-    s.outputs.telemetry_decimation = static_cast<int>(o.integer("telemetry_decimation", 1, 1));
+    s.outputs.telemetry_decimation = static_cast<int>(o.integer("telemetry_decimation", s.outputs.telemetry_decimation, 1));
     YamlReader v = o.mapping("video");
     VideoSettings& video = s.outputs.video;
-    video.enabled = v.boolean("enabled", false);
-    video.format = v.choice("format", {"mp4", "png"}, "mp4");
-    video.fps = v.number("fps", 30.0, Domain::positive, "Hz");
-    video.width = static_cast<int>(v.integer("width", 640, 1));
-    video.height = static_cast<int>(v.integer("height", 480, 1));
-    video.camera = v.choice("camera", {"follow", "fixed"}, "follow");
-    video.fov_deg = v.number("fov_deg", 45.0, Domain::positive, "deg");
-    video.distance = v.number("distance", 3.0, Domain::positive, "m");
-    video.crf = static_cast<int>(v.integer("crf", 23, 0));
-    video.preset = v.text("preset", "veryfast");
+    video.enabled = v.boolean("enabled", video.enabled);
+    video.format = v.choice("format", {"mp4", "png"}, video.format);
+    video.fps = v.number("fps", video.fps, Domain::positive, "Hz");
+    video.width = static_cast<int>(v.integer("width", video.width, 1));
+    video.height = static_cast<int>(v.integer("height", video.height, 1));
+    video.camera = v.choice("camera", {"follow", "fixed"}, video.camera);
+    video.fov_deg = v.number("fov_deg", video.fov_deg, Domain::positive, "deg");
+    video.distance = v.number("distance", video.distance, Domain::positive, "m");
+    video.crf = static_cast<int>(v.integer("crf", video.crf, 0));
+    video.preset = v.text("preset", video.preset);
     v.finish();
     o.finish();
   }

@@ -117,6 +117,20 @@ TEST(DisturbanceRegistry, FieldTablesMatchWhatEachKindReads) {
     std::set<std::string> listed;
     for (const FieldInfo& f : kind.fields) listed.insert(f.name);
     EXPECT_EQ(read, listed) << kind.name;
+    // ... and a default the table states is the default the reader applies.
+    for (const FieldInfo& f : kind.fields) {
+      if (!f.default_text) continue;
+      const YAML::Node stated = YAML::Load(*f.default_text), applied = resolved[f.name];
+      ASSERT_EQ(stated.IsSequence(), applied.IsSequence()) << kind.name << "." << f.name;
+      if (stated.IsSequence()) {
+        ASSERT_EQ(stated.size(), applied.size()) << kind.name << "." << f.name;
+        for (size_t i = 0; i < stated.size(); ++i) {
+          EXPECT_EQ(stated[i].as<double>(), applied[i].as<double>()) << kind.name << "." << f.name;
+        }
+      } else {
+        EXPECT_EQ(stated.Scalar(), applied.Scalar()) << kind.name << "." << f.name;
+      }
+    }
   }
 }
 

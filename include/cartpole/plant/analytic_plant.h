@@ -10,6 +10,8 @@
 // Q_θ = τ_joint + m g·w + Σ a·(s_i × f_i) + Σ a·τ_i for point forces f_i at s_i from the pivot.
 #pragma once
 
+#include <optional>
+
 #include "cartpole/model/cart_pole_geometry.h"
 #include "cartpole/plant/plant.h"
 
@@ -48,7 +50,9 @@ class AnalyticPlant final : public Plant {
   AnalyticPlantConfig config_;
   int cart_link_ = 1;  // link indices used by PointForce/LinkTorque
   int pole_link_ = 2;
-  const ModelDescription* model_ = nullptr;  // for link_pose of base-chain links; may be null
+  // Its own copy (the ownership rule: what needs the model after construction keeps a copy), for
+  // link_pose of base-chain links; empty when built from a geometry alone.
+  std::optional<ModelDescription> model_;
   JointState state_{};
   double time_ = 0.0;
 };

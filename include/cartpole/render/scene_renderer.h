@@ -75,7 +75,7 @@ class SceneRenderer {
   void draw_overlays(const FrameState& state);
   void draw_hud(const FrameState& state);
 
-  const ModelDescription& model_;
+  ModelDescription model_;  // its own copy (what needs the model after construction keeps a copy)
   std::vector<DisturbanceDrawing> disturbances_;
   OverlayScales scales_;
   VideoSettings settings_;

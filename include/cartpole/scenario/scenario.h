@@ -30,6 +30,8 @@ struct OutputSettings {
   VideoSettings video;
 };
 
+// The member initializers are the scenario defaults: load_scenario() takes every default it
+// writes into the resolved scenario from a default-constructed Scenario, so each lives here only.
 struct Scenario {
   std::string file;  // the scenario file as given
   std::string name;
@@ -38,13 +40,13 @@ struct Scenario {
   std::string cart_joint;  // empty: found by structure
   std::string pole_joint;
 
-  std::string engine;  // a name in engine_registry()
+  std::string engine = "bullet";  // a name in engine_registry()
   std::shared_ptr<const PlantRecipe> plant;  // the engine with its own settings, validated at load
   double dt = 1e-3;          // s, physics step
   double gravity = 9.8;      // m/s², along −z of the world
   JointState initial_state;
-  double duration = 20.0;    // s
-  std::uint64_t seed = 0;
+  double duration = 0.0;     // s; required in a scenario file (no default)
+  std::uint64_t seed = 0;    // required in a scenario file (no default)
 
   std::string controller_type;  // a name in controller_registry()
   double control_rate_hz = 1000.0;

@@ -23,13 +23,13 @@ struct PointOnLink {
     auto frame = [&r](const std::string& key, const std::string& default_frame) {
       return r.choice(key, {"world", "link"}, default_frame) == "world" ? Frame::world : Frame::link;
     };
-    PointOnLink p;
+    PointOnLink p;  // its initializers are the defaults, as fields() states them
     p.link_name = r.text("link", std::nullopt);
     p.where = r.where("link");
-    p.point = r.vector3("point", Eigen::Vector3d::Zero(), "m");
-    p.point_frame = frame("point_frame", "link");
+    p.point = r.vector3("point", p.point, "m");
+    p.point_frame = frame("point_frame", p.point_frame == Frame::world ? "world" : "link");
     p.vector = r.vector3(vector_key, std::nullopt, unit);
-    p.vector_frame = frame(vector_key + "_frame", "world");
+    p.vector_frame = frame(vector_key + "_frame", p.vector_frame == Frame::world ? "world" : "link");
     return p;
   }
 
