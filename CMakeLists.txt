@@ -37,6 +37,20 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
+# libFuzzer targets of the input readers (tests/fuzz/, run by scripts/fuzz.sh in its own clang
+# build directory). Every cartpole library is instrumented for coverage and checked by ASan and
+# UBSan; the Debian dependencies are not (their bugs are not ours to find here).
+option(CARTPOLE_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(CARTPOLE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CARTPOLE_BUILD_FUZZERS needs clang (configure with CC=clang CXX=clang++), "
+      "got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(controllers)
 add_subdirectory(src)
 if(CARTPOLE_WITH_RENDER)
@@ -49,6 +63,10 @@ if(CARTPOLE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(CARTPOLE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(CARTPOLE_BUILD_BENCH)

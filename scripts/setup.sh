@@ -21,6 +21,9 @@ packages=(
   libplplot-dev plplot-driver-cairo
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (scripts/fuzz.sh): clang and its runtimes (libFuzzer, ASan, UBSan), which clang only
+  # recommends and --no-install-recommends would leave out
+  clang libclang-rt-14-dev
   # scripts/bench_report.sh composes its report with the standard library's json
   python3-minimal
 )

@@ -1,5 +1,5 @@
 // The cartpole command-line tool. Each subcommand lives in its own *_command.cc and registers
-// itself here; bad user input surfaces as cartpole::Error: "error: <message>", exit code 1.
+// itself here; bad user input (a usage error, or a cartpole::Error: "error: <message>") exits 1.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -21,7 +21,15 @@ int main(int argc, char** argv) {
   cartpole::add_render_command(app);
   cartpole::add_run_command(app);
   try {
-    CLI11_PARSE(app, argc, argv);  // parse errors keep CLI11's exit codes
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand's verdict: 2 golden check failed, 3 run ended early
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help: prints it, exit 0
+  } catch (const CLI::ParseError& e) {
+    // A usage error is bad input like any other: CLI11's message, and exit 1 (README, exit codes).
+    app.exit(e);
+    return 1;
   } catch (const cartpole::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

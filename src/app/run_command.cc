@@ -81,6 +81,11 @@ void execute(const RunOptions& options) {
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
   write_run_outputs(run, options.out);
   if (!options.quiet) print_summary(run, options.out);
+  if (options.quiet && run.result.status != RunStatus::completed) {
+    // Quiet, yet an early end is never silent: one line on stderr (metrics.json has it too).
+    std::fprintf(stderr, "%s: %s at t = %.6g s: %s\n", options.scenario.c_str(), to_string(run.result.status).c_str(),
+                 run.result.t_end, run.result.message.c_str());
+  }
 #if CARTPOLE_WITH_PLOTS
   if (options.plots) {
     const std::vector<std::string> plots =

@@ -116,6 +116,9 @@ Golden parse_golden(const std::string& text, const std::string& file) {
     golden.document = Json::parse(text);
   } catch (const Json::parse_error& e) {
     throw Error(file + ": not valid JSON: " + e.what());
+  } catch (const Json::out_of_range& e) {
+    // Valid JSON, but a number beyond a double's range (e.g. 1e400): nlohmann reports it apart.
+    throw Error(file + ": a number does not fit a double (|x| < 1.8e308): " + e.what());
   }
   const Json& document = golden.document;
   if (!document.is_object()) throw Error(file + ": expected a JSON object at the top, got " + type_name(document));

@@ -20,6 +20,51 @@ YAML::Node yaml_number(double v) {
 }
 }  // namespace
 
+namespace {
+
+constexpr long long kMaxNodesWalked = 1'000'000;
+
+std::optional<DuplicateKey> find_duplicate(const YAML::Node& node, const std::string& file,
+                                           const std::string& path, long long& walked) {
+  if (++walked > kMaxNodesWalked) {
+    throw Error(file + ": the YAML expands to more than " + std::to_string(kMaxNodesWalked) +
+                " nodes (anchors and aliases?); a scenario is a few hundred");
+  }
+  const auto line_of = [](const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; };
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      if (auto found = find_duplicate(node[i], file, path + "[" + std::to_string(i) + "]", walked)) return found;
+    }
+  } else if (node.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;  // key text, line; mappings are small
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : YAML::Dump(entry.first);
+      const std::string full = path.empty() ? key : path + "." + key;
+      for (const auto& [other, other_line] : seen) {
+        if (other == key) return DuplicateKey{full, key, line_of(entry.first), other_line};
+      }
+      seen.emplace_back(key, line_of(entry.first));
+      if (auto found = find_duplicate(entry.second, file, full, walked)) return found;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& node, const std::string& file,
+                                               const std::string& path) {
+  long long walked = 0;
+  return find_duplicate(node, file, path, walked);
+}
+
+void require_unique_keys(const YAML::Node& node, const std::string& file) {
+  const std::optional<DuplicateKey> d = find_duplicate_key(node, file);
+  if (!d) return;
+  throw Error(file + (d->line > 0 ? ":" + std::to_string(d->line) : std::string()) + ": " + d->path +
+              ": duplicate key '" + d->key + "' (first at line " + std::to_string(d->first_line) + ")");
+}
+
 std::string describe_yaml(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsMap()) return "a mapping";
@@ -123,12 +168,18 @@ double YamlReader::number(const std::string& key, std::optional<double> default_
 }
 
 long long YamlReader::integer(const std::string& key, std::optional<long long> default_value,
-                              long long min_value) {
+                              long long min_value, long long max_value) {
   const YAML::Node value = lookup(key);
-  const std::string expected =
-      "an integer" + (min_value == std::numeric_limits<long long>::min()
-                          ? std::string()
-                          : " >= " + std::to_string(min_value));
+  const bool has_min = min_value != std::numeric_limits<long long>::min();
+  const bool has_max = max_value != std::numeric_limits<long long>::max();
+  std::string expected = "an integer";
+  if (has_min && has_max) {
+    expected += " from " + std::to_string(min_value) + " to " + std::to_string(max_value);
+  } else if (has_min) {
+    expected += " >= " + std::to_string(min_value);
+  } else if (has_max) {
+    expected += " <= " + std::to_string(max_value);
+  }
   long long v = 0;
   if (!value.IsDefined()) {
     if (!default_value) fail(key, "required: expected " + expected + ", got nothing");
@@ -139,7 +190,7 @@ long long YamlReader::integer(const std::string& key, std::optional<long long> d
     } catch (const YAML::Exception&) {
       fail(key, "expected " + expected + ", got " + describe_yaml(value));
     }
-    if (v < min_value) fail(key, "expected " + expected + ", got " + describe_yaml(value));
+    if (v < min_value || v > max_value) fail(key, "expected " + expected + ", got " + describe_yaml(value));
   }
   resolved_[key] = v;
   return v;

@@ -107,6 +107,12 @@ void check_joints(const UrdfSourceMap& source) {
                     "' is not defined (links: " + names_or_none(link_names) + ")");
       }
     }
+    // urdfdom would report this only as "two root links" (and leaks while doing so).
+    const std::string& parent = *joint.find_child("parent")->attribute("link");
+    if (parent == *joint.find_child("child")->attribute("link")) {
+      throw Error(source.location(joint.find_child("child")->line) + describe(joint) + "child link '" + parent +
+                  "' is also its parent (a joint connects two different links)");
+    }
     if (*type == "prismatic" || *type == "revolute") {
       const SourceElement* limit = joint.find_child("limit");
       const std::string unit = *type == "prismatic" ? "m" : "rad";

@@ -1,8 +1,12 @@
 #include "cartpole/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "cartpole/core/error.h"
@@ -14,93 +18,172 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
-std::vector<std::string> split_key_path(const std::string& key) {
-  std::vector<std::string> parts;
-  std::string current;
-  for (char c : key) {
-    if (c == '.' || c == '[') {
-      if (!current.empty()) parts.push_back(current);
-      current = c == '[' ? "[" : "";
+// One step of a --set key path: a mapping key ("plant") or a list index ("[2]").
+struct KeyPart {
+  bool is_index = false;
+  std::string name;   // the key, or the index as written ("[2]")
+  size_t index = 0;   // SIZE_MAX when the digits overflow: no list has that entry
+};
+
+// Splits "a.b[2].c" into {a, b, [2], c}; `fail` throws for a malformed path (empty keys, an index
+// that is not a whole number, brackets that do not pair).
+template <typename Fail>
+std::vector<KeyPart> split_key_path(const std::string& key, const Fail& fail) {
+  std::vector<KeyPart> parts;
+  bool need_name = true;  // at the start and after '.'
+  size_t i = 0;
+  while (i < key.size()) {
+    const char c = key[i];
+    if (c == '[') {
+      if (parts.empty()) fail("the key path starts with an index; the top level is a mapping of keys");
+      if (need_name) fail("empty key name before '[' in the key path");
+      const size_t close = key.find(']', i);
+      if (close == std::string::npos) fail("'[' without a closing ']' in the key path");
+      const std::string digits = key.substr(i + 1, close - i - 1);
+      if (digits.empty()) fail("empty index []: expected a list index such as [0]");
+      if (!std::all_of(digits.begin(), digits.end(), [](char d) { return d >= '0' && d <= '9'; })) {
+        fail("index [" + digits + "] is not a whole number >= 0");
+      }
+      KeyPart part{true, "[" + digits + "]", 0};
+      for (char d : digits) {
+        const size_t digit = static_cast<size_t>(d - '0');
+        if (part.index > (SIZE_MAX - digit) / 10) {
+          part.index = SIZE_MAX;
+          break;
+        }
+        part.index = part.index * 10 + digit;
+      }
+      parts.push_back(part);
+      i = close + 1;
+      if (i < key.size() && key[i] != '.' && key[i] != '[') {
+        fail("expected '.' or '[' after '" + key.substr(0, i) + "' in the key path");
+      }
+      need_name = false;
+    } else if (c == '.') {
+      if (need_name) fail("empty key name in the key path");
+      need_name = true;
+      ++i;
     } else if (c == ']') {
-      parts.push_back(current + "]");
-      current.clear();
+      fail("']' without an opening '[' in the key path");
     } else {
-      current += c;
+      const size_t stop = std::min(key.find_first_of(".[]", i), key.size());
+      parts.push_back({false, key.substr(i, stop - i), 0});
+      i = stop;
+      need_name = false;
     }
   }
-  if (!current.empty()) parts.push_back(current);
+  if (need_name) fail("empty key name in the key path");
   return parts;
 }
 
 // Applies one --set override "key.path=value" to the tree; returns the normalized key path.
+// Every malformed override is an Error naming it as "--set <assignment>".
 std::string apply_override(YAML::Node root, const std::string& file, const std::string& assignment) {
+  const auto fail = [&](const std::string& message) {
+    throw Error(file + ": --set " + assignment + ": " + message);
+  };
   const size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw Error(file + ": --set '" + assignment + "': expected key.path=value");
-  }
+  if (eq == std::string::npos) fail("expected key.path=value, got no '='");
+  if (eq == 0) fail("expected key.path=value, got an empty key path");
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  // An empty value would load as null, which a scenario reads as "not given": the key would fall
+  // back to its default without a word. Say so instead.
+  if (text.find_first_not_of(" \t") == std::string::npos) {
+    fail("expected key.path=value, got an empty value (for an empty string write " + key + "=\"\")");
+  }
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception&) {
     value = YAML::Node(text);  // not YAML: take it as a plain string
   }
-  const std::vector<std::string> parts = split_key_path(key);
-  std::vector<YAML::Node> chain{root};
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node parent = chain.back();
-    const std::string& part = parts[i];
-    if (part.front() == '[') {
-      const size_t index = std::stoul(part.substr(1, part.size() - 2));
-      if (!parent.IsSequence() || index >= parent.size()) {
-        throw Error(file + ": --set " + key + ": there is no entry " + part + " to set");
-      }
-      chain.push_back(parent[index]);
-    } else {
-      if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap()) {
-        throw Error(file + ": --set " + key + ": '" + part + "' is not inside a mapping");
-      }
-      if (!parent[part].IsDefined() || parent[part].IsNull()) parent[part] = YAML::Node(YAML::NodeType::Map);
-      chain.push_back(parent[part]);
-    }
+  if (const std::optional<DuplicateKey> d = find_duplicate_key(value, file + ": --set " + assignment)) {
+    fail("duplicate key '" + d->key + "' in the value");
   }
-  YAML::Node parent = chain.back();
-  const std::string& last = parts.back();
-  if (last.front() == '[') {
-    const size_t index = std::stoul(last.substr(1, last.size() - 2));
-    if (!parent.IsSequence() || index >= parent.size()) {
-      throw Error(file + ": --set " + key + ": there is no entry " + last + " to set");
+  const std::vector<KeyPart> parts = split_key_path(key, fail);
+  // Nodes are kept by copy construction: assigning one YAML::Node to another would overwrite the
+  // node it refers to.
+  std::vector<YAML::Node> chain{root};
+  std::string path;  // normalized, up to the parent
+  for (size_t i = 0; i < parts.size(); ++i) {
+    YAML::Node parent = chain.back();
+    const KeyPart& part = parts[i];
+    const bool last = i + 1 == parts.size();
+    const bool absent = !parent.IsDefined() || parent.IsNull();
+    if (part.is_index) {
+      if (parent.IsMap()) fail(path + " is a mapping of keys, not a list: " + part.name + " cannot select an entry");
+      if (absent) fail("there is no list " + path + " to select entry " + part.name + " from");
+      if (!parent.IsSequence()) fail(path + " is a value (" + describe_yaml(parent) + "), not a list");
+      if (part.index >= parent.size()) {
+        fail("there is no entry " + part.name + " to set: " + path + " has " + std::to_string(parent.size()) +
+             (parent.size() == 1 ? " entry" : " entries"));
+      }
+      if (last) {
+        parent[part.index] = value;
+        break;
+      }
+      chain.push_back(parent[part.index]);
+    } else {
+      if (parent.IsSequence()) {
+        fail(path + " is a list: select an entry by index, e.g. " + path + "[0]." + part.name);
+      }
+      if (!absent && !parent.IsMap()) {
+        fail(path + " is a value (" + describe_yaml(parent) + "), not a mapping: '" + part.name +
+             "' cannot be set inside it");
+      }
+      if (last) {
+        parent[part.name] = value;
+        break;
+      }
+      if (!parent[part.name].IsDefined() || parent[part.name].IsNull()) {
+        // A missing mapping is created; a missing list is not (there is no entry to set).
+        if (parts[i + 1].is_index) {
+          fail("there is no entry " + parts[i + 1].name + " to set: " + (path.empty() ? "" : path + ".") + part.name +
+               " is not in the scenario");
+        }
+        parent[part.name] = YAML::Node(YAML::NodeType::Map);
+      }
+      chain.push_back(parent[part.name]);
     }
-    parent[index] = value;
-  } else {
-    parent[last] = value;
+    path += (path.empty() || part.is_index) ? part.name : "." + part.name;
   }
   std::string normalized;
-  for (const std::string& part : parts) {
-    normalized += (normalized.empty() || part.front() == '[') ? part : "." + part;
+  for (const KeyPart& part : parts) {
+    normalized += (normalized.empty() || part.is_index) ? part.name : "." + part.name;
   }
   return normalized;
 }
 
-SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular) {
+// A number that must also be finite (Domain admits .inf, which means "unlimited" for some keys).
+double finite_number(YamlReader& r, const std::string& key, double default_value, Domain domain,
+                     const std::string& unit) {
+  const double v = r.number(key, default_value, domain, unit);
+  if (!std::isfinite(v)) r.fail(key, "expected a finite number [" + unit + "], got '" + (v > 0 ? ".inf" : "-.inf") + "'");
+  return v;
+}
+
+SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, double duration) {
   SensorChannelConfig c;
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
-  c.noise_std = r.number("noise_std", c.noise_std, Domain::non_negative, unit);
-  c.bias = r.number("bias", c.bias, Domain::any, unit);
+  c.noise_std = finite_number(r, "noise_std", c.noise_std, Domain::non_negative, unit);
+  c.bias = finite_number(r, "bias", c.bias, Domain::any, unit);
   if (angular && !velocity && r.has("counts_per_revolution")) {
     const long long counts = r.integer("counts_per_revolution", std::nullopt, 1);
     c.resolution = 2.0 * M_PI / static_cast<double>(counts);
   }
-  c.resolution = r.number("resolution", c.resolution, Domain::non_negative, unit + " per count");
-  c.delay = r.number("delay", c.delay, Domain::non_negative, "s");
-  c.rate_hz = r.number("rate_hz", c.rate_hz, Domain::non_negative, "Hz");
+  c.resolution = finite_number(r, "resolution", c.resolution, Domain::non_negative, unit + " per count");
+  c.delay = finite_number(r, "delay", c.delay, Domain::non_negative, "s");
+  if (c.delay >= duration) {
+    r.fail("delay", "a delay of " + format_double(c.delay) + " s is not shorter than the run (duration = " +
+                        format_double(duration) + " s): the channel would only ever report the initial state");
+  }
+  c.rate_hz = finite_number(r, "rate_hz", c.rate_hz, Domain::non_negative, "Hz");
   if (velocity) {
     c.source = r.choice("source", {"measured", "finite_difference"}, "measured") == "measured"
                    ? VelocitySource::measured
                    : VelocitySource::finite_difference;
-    c.filter_time_constant = r.number("filter_time_constant", c.filter_time_constant, Domain::non_negative, "s");
+    c.filter_time_constant = finite_number(r, "filter_time_constant", c.filter_time_constant, Domain::non_negative, "s");
     // Settings that the chosen source would ignore are errors, not silent no-ops.
     if (c.source == VelocitySource::finite_difference) {
       const std::pair<const char*, double> measured_only[] = {
@@ -120,6 +203,80 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular) {
   return c;
 }
 
+// A disturbance that could only act after the run has ended is a mistake, not a no-op, when the
+// file gives both its time and the duration. A run shortened with --set duration cuts the schedule
+// instead: windows past the end are dropped from the schedule and from the resolved scenario, so
+// that the run directory's scenario.yaml reloads and reproduces the run. An impulse has no
+// schedule to cut: one past the end is an error either way.
+void fit_schedule_to_run(const YamlReader& entry, DisturbanceSpec& spec, YAML::Node resolved, double duration,
+                         bool shortened_on_command_line) {
+  const std::string end = " s, at or after the end of the run (duration = " + format_double(duration) + " s" +
+                          (shortened_on_command_line ? ", from --set duration" : "") + "), so it would never act";
+  if (!disturbance_registry().get(spec.kind, entry.where("kind")).scheduled) {
+    const YAML::Node time = static_cast<const YAML::Node&>(resolved)["time"];  // const: adds no key
+    if (time.IsDefined() && time.IsScalar() && time.as<double>() >= duration) entry.fail("time", "delivered at " + time.Scalar() + end);
+    return;
+  }
+  std::vector<Schedule::Window>& windows = spec.schedule.windows;
+  if (!shortened_on_command_line) {
+    if (entry.has("pulse_train") && windows.empty()) {
+      entry.fail("pulse_train", "the first pulse starts at " + resolved["pulse_train"]["start"].Scalar() + end);
+    }
+    for (size_t i = 0; i < windows.size(); ++i) {
+      if (windows[i].start >= duration) {
+        entry.fail("windows[" + std::to_string(i) + "]", "the window [" + format_double(windows[i].start) + ", " +
+                                                             format_double(windows[i].end) + "] starts at " +
+                                                             format_double(windows[i].start) + end);
+      }
+    }
+    return;
+  }
+  const bool from_pulse_train = entry.has("pulse_train");
+  if (from_pulse_train && !windows.empty()) return;  // reloads to the same expansion
+  if (!from_pulse_train && !entry.has("windows")) return;  // always: true
+  windows.erase(std::remove_if(windows.begin(), windows.end(),
+                               [&](const Schedule::Window& w) { return w.start >= duration; }),
+                windows.end());
+  YAML::Node kept(YAML::NodeType::Sequence);
+  for (const Schedule::Window& w : windows) {
+    YAML::Node pair(YAML::NodeType::Sequence);
+    pair.SetStyle(YAML::EmitterStyle::Flow);
+    pair.push_back(format_double(w.start));
+    pair.push_back(format_double(w.end));
+    kept.push_back(pair);
+  }
+  if (from_pulse_train) resolved.remove("pulse_train");
+  resolved["windows"] = kept;
+}
+
+// A pulse train is expanded into its windows when the entry is read: bound the number of pulses
+// by the run's physics steps first (a pulse per step is the most a run can show), so that a tiny
+// period or a huge count is an error, not an exhausted memory or a count that wraps.
+void require_pulse_train_fits(const YamlReader& entry, const YAML::Node& node, double duration, double dt) {
+  const YAML::Node train = node["pulse_train"];
+  if (!train.IsDefined() || !train.IsMap()) return;  // read_disturbance reports what is wrong with it
+  double start = 0.0;
+  double period = 0.0;
+  long long count = 0;
+  try {
+    if (train["start"].IsDefined() && !train["start"].IsNull()) start = train["start"].as<double>();
+    period = train["period"].as<double>();
+    if (train["count"].IsDefined() && !train["count"].IsNull()) count = train["count"].as<long long>();
+  } catch (const YAML::Exception&) {
+    return;
+  }
+  if (!(period > 0.0) || !(start >= 0.0) || count < 0) return;
+  const double steps = std::round(duration / dt);
+  const double pulses = count > 0 ? static_cast<double>(count) : std::ceil((duration - start) / period);
+  if (pulses > steps) {
+    std::ostringstream msg;
+    msg << std::fixed << std::setprecision(0) << "a pulse train of " << pulses << " pulses"
+        << (count > 0 ? "" : " (period " + format_double(period) + " s over the run)") << " is more than the run's "
+        << steps << " physics steps: lengthen the period or give a smaller count";
+    entry.fail("pulse_train", msg.str());
+  }
+}
+
 std::string scalar_text(const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
   // Sequences become the controller tables' text form: rows ';', entries ','.
@@ -134,6 +291,11 @@ std::string scalar_text(const YAML::Node& node) {
 }
 
 }  // namespace
+
+size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channels) {
+  return sizeof(double) + sizeof(JointState) + sizeof(SensedState) + 2 * sizeof(double) + sizeof(unsigned char) +
+         sizeof(double) * (disturbance_columns + controller_channels);
+}
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   auto source = std::make_shared<YamlSource>();
@@ -150,6 +312,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
                 ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw Error(path + ": expected a mapping of scenario keys at the top, got " + describe_yaml(root));
+  require_unique_keys(root, path);
   for (const std::string& assignment : overrides) {
     source->command_line_keys.insert(apply_override(root, path, assignment));
   }
@@ -174,12 +337,14 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   s.cart_joint = r.text("cart_joint", s.cart_joint);
   s.pole_joint = r.text("pole_joint", s.pole_joint);
 
+  std::string dt_where;  // "file:line: plant.dt", for checks against the duration
   {
     YamlReader p = r.mapping("plant");
     const EngineRegistry& engines = engine_registry();
     s.engine = p.choice("engine", engines.names(), s.engine);
     const PlantEngine& engine = engines.get(s.engine, p.where("engine"));
     s.dt = p.number("dt", s.dt, Domain::positive, "s");
+    dt_where = p.where("dt");
     // The rest of the section is the engine's own settings, named by its field table.
     std::vector<std::string> known = {"engine", "dt"};
     for (const FieldInfo& field : engine.fields) known.push_back(field.name);
@@ -202,6 +367,11 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     q.finish();
   }
   s.duration = r.number("duration", std::nullopt, Domain::positive, "s");
+  if (!std::isfinite(s.duration)) r.fail("duration", "expected a finite positive number [s], got '.inf'");
+  if (s.dt > s.duration) {
+    throw Error(dt_where + ": the physics step " + format_double(s.dt) + " s is longer than the run (duration = " +
+                format_double(s.duration) + " s)");
+  }
   s.seed = static_cast<std::uint64_t>(r.integer("seed", std::nullopt, 0));
 
   {
@@ -232,11 +402,34 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     c.finish();
   }
   {
+    // The tape holds every physics step in memory: refuse a run whose tape cannot fit before
+    // anything is allocated (disturbance schedules included), rather than exhausting memory or
+    // overflowing a step count.
+    const YAML::Node listed = root["disturbances"];
+    const size_t disturbance_columns = listed.IsSequence() ? listed.size() : 0;
+    const size_t bytes_per_step =
+        tape_bytes_per_step(disturbance_columns, s.controller->make()->channel_names().size());
+    const double steps = std::round(s.duration / s.dt);
+    const double bytes = (steps + 1.0) * static_cast<double>(bytes_per_step);  // rows: steps + the end state
+    if (!(bytes <= static_cast<double>(kMaxTapeBytes))) {
+      std::ostringstream msg;
+      msg << "duration = " << format_double(s.duration) << " s at plant.dt = " << format_double(s.dt) << " s is "
+          << std::fixed << std::setprecision(0) << steps << " physics steps; the tape would need "
+          << std::setprecision(1) << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB (" << bytes_per_step
+          << " bytes per step), more than the " << kMaxTapeBytes / (1024 * 1024 * 1024)
+          << " GiB bound on a run's tape: shorten the duration or lengthen plant.dt";
+      // Name the key the user changed last: plant.dt when only it came from --set.
+      const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
+                                        source->command_line_keys.count("duration") == 0;
+      throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": " + msg.str());
+    }
+  }
+  {
     YamlReader sensors = r.mapping("sensors");
-    s.sensors.x = read_channel(sensors.mapping("x"), false, false);
-    s.sensors.x_dot = read_channel(sensors.mapping("x_dot"), true, false);
-    s.sensors.theta = read_channel(sensors.mapping("theta"), false, true);
-    s.sensors.theta_dot = read_channel(sensors.mapping("theta_dot"), true, true);
+    s.sensors.x = read_channel(sensors.mapping("x"), false, false, s.duration);
+    s.sensors.x_dot = read_channel(sensors.mapping("x_dot"), true, false, s.duration);
+    s.sensors.theta = read_channel(sensors.mapping("theta"), false, true, s.duration);
+    s.sensors.theta_dot = read_channel(sensors.mapping("theta_dot"), true, true, s.duration);
     sensors.finish();
   }
   {
@@ -247,7 +440,18 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   {
     std::vector<YamlReader> entries = r.sequence_of_mappings("disturbances");
-    for (size_t i = 0; i < entries.size(); ++i) s.disturbances.push_back(read_disturbance(entries[i], i, s.duration));
+    for (size_t i = 0; i < entries.size(); ++i) {
+      require_pulse_train_fits(entries[i], static_cast<const YAML::Node&>(root)["disturbances"][i], s.duration, s.dt);
+      s.disturbances.push_back(read_disturbance(entries[i], i, s.duration));
+      fit_schedule_to_run(entries[i], s.disturbances.back(), s.resolved["disturbances"][i], s.duration,
+                          source->command_line_keys.count("duration") != 0);
+      for (size_t j = 0; j < i; ++j) {
+        if (s.disturbances[j].label == s.disturbances[i].label) {
+          entries[i].fail("label", "'" + s.disturbances[i].label + "' is already the label of disturbances[" +
+                                       std::to_string(j) + "] (each names its own telemetry column)");
+        }
+      }
+    }
   }
   {
     YamlReader t = r.mapping("termination");
@@ -262,18 +466,21 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   {
     YamlReader o = r.mapping("outputs");
-    s.outputs.telemetry_decimation = static_cast<int>(o.integer("telemetry_decimation", s.outputs.telemetry_decimation, 1));
+    constexpr long long kMaxInt = std::numeric_limits<int>::max();
+    s.outputs.telemetry_decimation =
+        static_cast<int>(o.integer("telemetry_decimation", s.outputs.telemetry_decimation, 1, kMaxInt));
     YamlReader v = o.mapping("video");
     VideoSettings& video = s.outputs.video;
     video.enabled = v.boolean("enabled", video.enabled);
     video.format = v.choice("format", {"mp4", "png"}, video.format);
     video.fps = v.number("fps", video.fps, Domain::positive, "Hz");
-    video.width = static_cast<int>(v.integer("width", video.width, 1));
-    video.height = static_cast<int>(v.integer("height", video.height, 1));
+    // Bounded here only so that the cast cannot wrap; the renderer checks its own size range.
+    video.width = static_cast<int>(v.integer("width", video.width, 1, kMaxInt));
+    video.height = static_cast<int>(v.integer("height", video.height, 1, kMaxInt));
     video.camera = v.choice("camera", {"follow", "fixed"}, video.camera);
     video.fov_deg = v.number("fov_deg", video.fov_deg, Domain::positive, "deg");
     video.distance = v.number("distance", video.distance, Domain::positive, "m");
-    video.crf = static_cast<int>(v.integer("crf", video.crf, 0));
+    video.crf = static_cast<int>(v.integer("crf", video.crf, 0, 51));  // x264's range
     video.preset = v.text("preset", video.preset);
     v.finish();
     o.finish();

@@ -1,6 +1,7 @@
 #include "cartpole/sim/disturbances.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "cartpole/core/error.h"
@@ -70,6 +71,13 @@ DisturbanceSpec read_disturbance(YamlReader r, size_t index, double duration) {
   spec.kind = r.choice("kind", registry.names(), std::nullopt);
   const DisturbanceKind& kind = registry.get(spec.kind, r.where("kind"));
   spec.label = r.text("label", spec.kind + std::to_string(index));
+  // The label becomes a telemetry column name (dist_<label>): a comma, quote or newline would
+  // break the CSV that render and plot read back.
+  const bool plain = !spec.label.empty() && std::all_of(spec.label.begin(), spec.label.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+  });
+  if (!plain) r.fail("label", "expected letters, digits, '_', '-' or '.' (it names the telemetry column dist_<label>), got '" +
+                                  spec.label + "'");
   spec.unit = kind.unit;
   spec.recipe = kind.read(r);
   if (kind.scheduled) spec.schedule = read_schedule(r, duration);

@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
+
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 
 namespace cartpole {
 namespace {
@@ -25,7 +30,15 @@ Sensors::Sensors(const SensorsConfig& config, double physics_dt, std::uint64_t s
   for (int i = 0; i < 4; ++i) {
     Channel& c = channels_[i];
     c.config = *configs[i];
-    c.delay_steps = static_cast<int>(std::lround(c.config.delay / physics_dt_));
+    // Checked before the cast: a delay of many steps would wrap around the int (load_scenario
+    // refuses a delay not shorter than the run; this guards callers that build a config directly).
+    const double steps = std::round(c.config.delay / physics_dt_);
+    if (!(steps >= 0.0 && steps <= static_cast<double>(std::numeric_limits<int>::max()))) {
+      throw Error("sensors: a delay of " + format_double(c.config.delay) + " s at a physics step of " +
+                  format_double(physics_dt_) + " s is " + format_double(steps) +
+                  " steps, outside the delay line's range of 0 to " + std::to_string(std::numeric_limits<int>::max()));
+    }
+    c.delay_steps = static_cast<int>(steps);
     max_delay_steps_ = std::max(max_delay_steps_, c.delay_steps);
   }
   reset();

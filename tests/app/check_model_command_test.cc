@@ -132,10 +132,18 @@ TEST(CheckModelCommand, JointFlagsSelectAndRefuse) {
                                    "cart_slide (prismatic), pole_hinge (continuous))"));
 }
 
-TEST(CheckModelCommand, MissingArgumentKeepsCli11ExitCode) {
+// Usage errors are bad input: CLI11's message, exit 1 as the README says (not CLI11's 100+ codes).
+TEST(CheckModelCommand, UsageErrorsExitOneWithCli11sMessage) {
   const CommandResult r = run_cartpole("check-model");
-  EXPECT_EQ(r.exit_code, static_cast<int>(CLI::ExitCodes::RequiredError));
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("file is required"));
+  const CommandResult range = run_cartpole("check-model models/cartpole.urdf --dt -1");
+  EXPECT_EQ(range.exit_code, 1);
+  const CommandResult unknown = run_cartpole("runn scenarios/paper_case1.yaml");
+  EXPECT_EQ(unknown.exit_code, 1);
+  const CommandResult help = run_cartpole("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.out, HasSubstr("check-model"));
 }
 
 // The engine section comes from the engine registry: any registered engine, its own settings

@@ -72,6 +72,19 @@ TEST(GoldenTest, MalformedGoldensNameFileAndKey) {
               HasSubstr("bad.json: key 'metrics.a': a null expectation takes no tolerance"));
 }
 
+// Found by tests/fuzz/golden_reader_fuzz: a number beyond a double's range is valid JSON that
+// nlohmann rejects with out_of_range, which escaped load_golden() uncaught.
+TEST(GoldenTest, NumberBeyondDoubleRangeIsAnError) {
+  try {
+    load_golden("tests/data/goldens/number_beyond_double_range.json");
+    FAIL() << "expected cartpole::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("tests/data/goldens/number_beyond_double_range.json: a number does not fit a "
+                                    "double (|x| < 1.8e308)"));
+    EXPECT_THAT(e.what(), HasSubstr("number overflow parsing '1e400'"));
+  }
+}
+
 TEST(GoldenTest, MissingFileIsAnError) {
   EXPECT_THROW(load_golden("tests/golden/no_such_golden.json"), Error);
 }

@@ -347,6 +347,9 @@ const FixtureCase kFixtureCases[] = {
     {"pole_not_on_cart", "<parent link=\"base\"/>", "<joint name=\"hinge\"",
      {"joint 'hinge': ", "parent must be the cart link 'cart'", "found link 'base'"}},
     {"duplicate_link", "<link name=\"cart\"/>", "", {"link 'cart': ", "defined twice"}},
+    // Found by tests/fuzz/urdf_loader_fuzz (urdfdom said only "Two root links found").
+    {"joint_child_is_its_parent", "<child link=\"cart\"/>", "<joint name=\"hinge\"",
+     {"joint 'hinge': ", "child link 'cart' is also its parent", "a joint connects two different links"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(BadUrdf, UrdfFixture, ::testing::ValuesIn(kFixtureCases),

@@ -34,11 +34,11 @@ Visual mesh_visual(const std::string& filename) {
 }
 
 TEST(CopyModelIntoRunDirectory, CopiesTheUrdfAndTheMeshesItsVisualsReferenceRelatively) {
-  // robot/urdf/robot.urdf with robot/urdf/meshes/cart.stl and robot/shared/pole.stl beside it.
+  // robot/urdf/robot.urdf with robot/urdf/meshes/cart.stl and robot/common/pole.stl beside it.
   const fs::path source = fresh_directory("mesh_source");
   write(source / "robot" / "urdf" / "robot.urdf", "<robot name=\"r\"/>\n");
   write(source / "robot" / "urdf" / "meshes" / "cart.stl", "solid cart\nendsolid cart\n");
-  write(source / "robot" / "shared" / "pole.stl", "solid pole\nendsolid pole\n");
+  write(source / "robot" / "common" / "pole.stl", "solid pole\nendsolid pole\n");
   ModelDescription model;
   model.source_path = (source / "robot" / "urdf" / "robot.urdf").string();
   Link cart;
@@ -46,7 +46,7 @@ TEST(CopyModelIntoRunDirectory, CopiesTheUrdfAndTheMeshesItsVisualsReferenceRela
   cart.visuals = {mesh_visual("meshes/cart.stl"), mesh_visual("./meshes/cart.stl"), mesh_visual("meshes/cart.stl")};
   Link pole;
   pole.name = "pole";
-  pole.visuals = {mesh_visual("../shared/pole.stl"), mesh_visual("package://robot/meshes/tip.stl"),
+  pole.visuals = {mesh_visual("../common/pole.stl"), mesh_visual("package://robot/meshes/tip.stl"),
                   mesh_visual("/opt/robot/tip.stl"), mesh_visual("meshes/missing.stl"),
                   mesh_visual("../../outside.stl"), mesh_visual("../beside.stl")};
   Visual box;  // primitives carry no file
@@ -61,9 +61,9 @@ TEST(CopyModelIntoRunDirectory, CopiesTheUrdfAndTheMeshesItsVisualsReferenceRela
   EXPECT_EQ(files.model.sha256, sha256_hex("<robot name=\"r\"/>\n"));
   // Each at the same place relative to the copied URDF as to the original; one copy per file.
   EXPECT_THAT(files.meshes, ElementsAre(Field(&CopiedFile::file, "model/meshes/cart.stl"),
-                                        Field(&CopiedFile::file, "shared/pole.stl")));
+                                        Field(&CopiedFile::file, "common/pole.stl")));
   EXPECT_EQ(read(run / "model" / "meshes" / "cart.stl"), "solid cart\nendsolid cart\n");
-  EXPECT_EQ(read(run / "shared" / "pole.stl"), "solid pole\nendsolid pole\n");
+  EXPECT_EQ(read(run / "common" / "pole.stl"), "solid pole\nendsolid pole\n");
   EXPECT_EQ(files.meshes.at(1).sha256, sha256_hex("solid pole\nendsolid pole\n"));
 
   ASSERT_EQ(files.meshes_not_copied.size(), 5u);

@@ -4,7 +4,10 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace cartpole {
@@ -65,6 +68,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"malformed_yaml.yaml", {"malformed YAML"}},
         BadScenario{"unknown_engine.yaml", {"plant.engine", "bullet | analytic", "did you mean 'bullet'"}},
         BadScenario{"unknown_disturbance_kind.yaml", {"disturbances[0].kind", "did you mean 'pole_torque'"}},
+        BadScenario{"disturbance_label_with_comma.yaml",
+                    {":6: disturbances[0].label", "expected letters, digits", "got 'push, big'"}},
+        BadScenario{"disturbance_label_used_twice.yaml",
+                    {":7: disturbances[1].label", "'push' is already the label of disturbances[0]"}},
+        BadScenario{"controller_field_out_of_range.yaml", {":6: controller.cart_mass", "> 0 [kg]", "got -1"}},
+        BadScenario{"parameter_of_another_controller_type.yaml",
+                    {":6: controller.r1", "unknown parameter of controller type 'lqr'", "known: type, rate_hz"}},
         BadScenario{"window_end_before_start.yaml", {"disturbances[0].windows[0]", "start < end", "[2.0, 1.0]"}},
         BadScenario{"disturbance_without_schedule.yaml", {"disturbances[0]", "exactly one schedule", "got 0"}},
         BadScenario{"unknown_disturbance_link.yaml", {"disturbances[0].link", "'polee'", "did you mean 'pole'"}},
@@ -75,10 +85,142 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"unknown_velocity_source.yaml", {"sensors.theta_dot.source", "measured | finite_difference"}},
         BadScenario{"noise_on_finite_difference_velocity.yaml",
                     {"sensors.theta_dot.noise_std", "applies only to source: measured"}},
-        BadScenario{"not_a_mapping.yaml", {"expected a mapping of scenario keys", "a sequence"}}),
+        BadScenario{"not_a_mapping.yaml", {"expected a mapping of scenario keys", "a sequence"}},
+        BadScenario{"duplicate_key.yaml", {":4: duration: duplicate key 'duration' (first at line 2)"}},
+        BadScenario{"duplicate_nested_key.yaml", {":7: controller.rate_hz: duplicate key 'rate_hz' (first at line 6)"}},
+        BadScenario{"duplicate_key_in_list_entry.yaml",
+                    {":6: disturbances[0].torque: duplicate key 'torque' (first at line 6)"}},
+        BadScenario{"duration_infinite.yaml", {":2: duration", "expected a finite positive number [s]", "got '.inf'"}},
+        BadScenario{"duration_exceeds_tape_bound.yaml",
+                    {":2: duration", "1000000000000 physics steps", "bytes per step", "8 GiB bound"}},
+        BadScenario{"dt_too_small_for_tape_bound.yaml",
+                    {":3: duration", "plant.dt = 1e-08 s", "2000000000 physics steps", "8 GiB bound"}},
+        BadScenario{"dt_longer_than_run.yaml",
+                    {":2: plant.dt", "physics step 0.5 s is longer than the run (duration = 0.1 s)"}},
+        BadScenario{"sensor_delay_longer_than_run.yaml",
+                    {":5: sensors.theta.delay", "1e+09 s is not shorter than the run (duration = 0.1 s)"}},
+        BadScenario{"sensor_bias_infinite.yaml", {":5: sensors.x.bias", "expected a finite number [m]", "got '.inf'"}},
+        BadScenario{"telemetry_decimation_above_int.yaml",
+                    {":5: outputs.telemetry_decimation", "from 1 to 2147483647", "got '4294967297'"}},
+        BadScenario{"video_width_above_bound.yaml", {":5: outputs.video.width", "from 1 to 2147483647", "got '4294967296'"}},
+        BadScenario{"video_height_above_bound.yaml", {":5: outputs.video.height", "from 1 to 2147483647", "got '2147483648'"}},
+        BadScenario{"video_crf_above_bound.yaml", {":5: outputs.video.crf", "from 0 to 51", "got '60'"}},
+        BadScenario{"window_after_end_of_run.yaml",
+                    {":6: disturbances[0].windows[1]", "[2, 3] starts at 2 s", "after the end of the run (duration = 1 s)"}},
+        BadScenario{"pulse_train_after_end_of_run.yaml",
+                    {":6: disturbances[0].pulse_train", "first pulse starts at 5 s", "after the end of the run"}},
+        BadScenario{"pulse_train_period_below_step.yaml",
+                    {":6: disturbances[0].pulse_train", "1000000000000 pulses", "more than the run's 1000 physics steps"}},
+        BadScenario{"pulse_train_count_above_steps.yaml",
+                    {":6: disturbances[0].pulse_train", "4294967297 pulses", "more than the run's 1000 physics steps"}},
+        BadScenario{"alias_expansion_bomb.yaml", {"expands to more than 1000000 nodes (anchors and aliases?)"}},
+        BadScenario{"impulse_after_end_of_run.yaml",
+                    {":6: disturbances[0].time", "delivered at 1 s", "after the end of the run (duration = 1 s)"}}),
     [](const ::testing::TestParamInfo<BadScenario>& param) {
       return param.param.file.substr(0, param.param.file.size() - 5);
     });
+
+// The catalogue of bad --set overrides, each applied to a good scenario: exit 1 with a message that
+// names the override as given ("--set <text>") and what is wrong with it, never a crash.
+struct BadOverride {
+  std::string name;  // of the test case: the defect
+  std::string scenario;
+  std::string assignment;  // passed as one argument, single-quoted
+  std::vector<std::string> message_parts;
+};
+void PrintTo(const BadOverride& c, std::ostream* os) { *os << c.assignment; }
+
+class BadOverrideTest : public ::testing::TestWithParam<BadOverride> {};
+
+TEST_P(BadOverrideTest, ExitsWithAClearMessage) {
+  const BadOverride& c = GetParam();
+  const std::string out_dir = ::testing::TempDir() + "bad_override_" + c.name;
+  const CommandResult r =
+      run_cartpole("run " + c.scenario + " --out " + out_dir + " --quiet --set '" + c.assignment + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("error: " + c.scenario + ": --set "), std::string::npos) << r.output;
+  for (const std::string& part : c.message_parts) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << "missing '" << part << "' in: " << r.output;
+  }
+  EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+  EXPECT_NE(std::system(("test -e " + out_dir).c_str()), 0) << "a bad override must not create " << out_dir;
+}
+
+const std::string kNoDisturbances = "scenarios/paper_case1.yaml";
+const std::string kOneDisturbance = "scenarios/paper_case2.yaml";
+
+INSTANTIATE_TEST_SUITE_P(
+    Catalogue, BadOverrideTest,
+    ::testing::Values(
+        BadOverride{"index_not_a_number", kOneDisturbance, "disturbances[x].phi=1",
+                    {"--set disturbances[x].phi=1: index [x] is not a whole number >= 0"}},
+        BadOverride{"index_negative", kOneDisturbance, "disturbances[-1].phi=1",
+                    {"--set disturbances[-1].phi=1: index [-1] is not a whole number >= 0"}},
+        BadOverride{"empty_index", kOneDisturbance, "disturbances[].phi=1",
+                    {"--set disturbances[].phi=1: empty index []"}},
+        BadOverride{"index_of_20_digits", kOneDisturbance, "disturbances[99999999999999999999].phi=1",
+                    {"--set disturbances[99999999999999999999].phi=1: there is no entry [99999999999999999999]",
+                     "disturbances has 1 entry"}},
+        BadOverride{"index_past_the_end", kOneDisturbance, "disturbances[1].phi=1",
+                    {"--set disturbances[1].phi=1: there is no entry [1] to set: disturbances has 1 entry"}},
+        BadOverride{"index_into_an_absent_list", kNoDisturbances, "disturbances[0].phi=1",
+                    {"--set disturbances[0].phi=1: there is no entry [0] to set: disturbances is not in the scenario"}},
+        BadOverride{"unclosed_bracket", kOneDisturbance, "disturbances[0.phi=1", {"'[' without a closing ']'"}},
+        BadOverride{"stray_closing_bracket", kOneDisturbance, "disturbances]0.phi=1", {"']' without an opening '['"}},
+        BadOverride{"key_glued_to_index", kOneDisturbance, "disturbances[0]phi=1",
+                    {"expected '.' or '[' after 'disturbances[0]'"}},
+        BadOverride{"only_a_dot", kNoDisturbances, ".=1", {"--set .=1: empty key name in the key path"}},
+        BadOverride{"empty_part_between_dots", kNoDisturbances, "a..b=1", {"--set a..b=1: empty key name"}},
+        BadOverride{"trailing_dot", kNoDisturbances, "plant.=1", {"--set plant.=1: empty key name"}},
+        BadOverride{"empty_key", kNoDisturbances, "=1", {"--set =1: expected key.path=value, got an empty key path"}},
+        BadOverride{"no_equals_sign", kNoDisturbances, "duration", {"--set duration: expected key.path=value"}},
+        BadOverride{"index_at_the_top", kNoDisturbances, "[0]=1",
+                    {"--set [0]=1: the key path starts with an index; the top level is a mapping of keys"}},
+        BadOverride{"index_on_a_mapping", kNoDisturbances, "controller[0]=1",
+                    {"--set controller[0]=1: controller is a mapping of keys, not a list: [0] cannot select an entry"}},
+        BadOverride{"index_on_a_nested_mapping", kNoDisturbances, "plant[0].dt=1",
+                    {"--set plant[0].dt=1: plant is a mapping of keys, not a list"}},
+        BadOverride{"key_on_a_list", kOneDisturbance, "disturbances.phi=1",
+                    {"--set disturbances.phi=1: disturbances is a list: select an entry by index, e.g. "
+                     "disturbances[0].phi"}},
+        BadOverride{"key_on_a_list_inside", kOneDisturbance, "disturbances[0].windows.start=1",
+                    {"disturbances[0].windows is a list: select an entry by index"}},
+        BadOverride{"key_inside_a_value", kNoDisturbances, "duration.x=1",
+                    {"--set duration.x=1: duration is a value ('20.0'), not a mapping: 'x' cannot be set inside it"}},
+        BadOverride{"index_on_a_value", kNoDisturbances, "duration[0]=1",
+                    {"--set duration[0]=1: duration is a value ('20.0'), not a list"}},
+        BadOverride{"empty_value", kNoDisturbances, "controller.k1=",
+                    {"--set controller.k1=: expected key.path=value, got an empty value",
+                     "for an empty string write controller.k1=\"\""}},
+        BadOverride{"blank_value", kNoDisturbances, "duration=  ", {"--set duration=  : ", "got an empty value"}},
+        BadOverride{"duplicate_key_in_the_value", kNoDisturbances, "initial_state={x: 0, x: 1}",
+                    {"--set initial_state={x: 0, x: 1}: duplicate key 'x' in the value"}},
+        BadOverride{"infinite_duration", kNoDisturbances, "duration=.inf",
+                    {"--set duration: expected a finite positive number [s], got '.inf'"}},
+        BadOverride{"duration_beyond_the_tape_bound", kNoDisturbances, "duration=1e9",
+                    {"--set duration: ", "1000000000000 physics steps", "8 GiB bound"}},
+        BadOverride{"dt_beyond_the_tape_bound", kNoDisturbances, "plant.dt=1e-8",
+                    {"--set plant.dt: duration = 20 s at plant.dt = 1e-08 s is 2000000000 physics steps",
+                     "8 GiB bound"}},
+        BadOverride{"dt_longer_than_the_run", kNoDisturbances, "plant.dt=30",
+                    {"--set plant.dt: the physics step 30 s is longer than the run (duration = 20 s)"}},
+        BadOverride{"sensor_delay_of_1e9_s", kNoDisturbances, "sensors.x.delay=1e9",
+                    {"--set sensors.x.delay: a delay of 1e+09 s is not shorter than the run"}},
+        BadOverride{"decimation_above_int", kNoDisturbances, "outputs.telemetry_decimation=2147483648",
+                    {"--set outputs.telemetry_decimation: expected an integer from 1 to 2147483647"}},
+        BadOverride{"video_width_above_bound", kNoDisturbances, "outputs.video.width=2147483648",
+                    {"--set outputs.video.width: expected an integer from 1 to 2147483647, got '2147483648'"}}),
+    [](const ::testing::TestParamInfo<BadOverride>& param) { return param.param.name; });
+
+TEST(RunCommand, ShorteningARunOnTheCommandLineCutsItsSchedule) {
+  // paper_case2's second window starts at 12.5 s: past the end of a 0.01 s run, which is what
+  // --set duration asks for, so it is not an error there (in the file it would be).
+  const std::string out = ::testing::TempDir() + "shortened_run";
+  std::filesystem::remove_all(out);
+  const CommandResult r =
+      run_cartpole("run scenarios/paper_case2_analytic.yaml --out " + out + " --quiet --set duration=0.01");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
 
 TEST(RunCommand, MissingScenarioFileIsAnError) {
   const CommandResult r = run_cartpole("run tests/data/scenarios/does_not_exist.yaml --out " +

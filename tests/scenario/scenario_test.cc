@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "cartpole/core/error.h"
 
@@ -63,6 +65,48 @@ TEST(Scenario, OverrideToUnknownKeyIsNamedAsCommandLine) {
     EXPECT_NE(m.find("--set plant.dtt"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean 'dt'"), std::string::npos) << m;
   }
+}
+
+TEST(Scenario, MalformedOverridePathsAreErrorsNamingTheOverride) {
+  for (const std::string assignment : {"disturbances[x].phi=1", "disturbances[].phi=1",
+                                       "disturbances[99999999999999999999].phi=1", ".=1", "a..b=1", "=1",
+                                       "[0]=1", "controller[0]=1", "disturbances.phi=1", "controller.k1="}) {
+    try {
+      load_scenario("scenarios/paper_case2.yaml", {assignment});
+      ADD_FAILURE() << "expected an error for --set " << assignment;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("scenarios/paper_case2.yaml: --set " + assignment + ": "), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(Scenario, DuplicateKeysAreFoundAnywhereInTheTree) {
+  EXPECT_FALSE(find_duplicate_key(YAML::Load("{a: 1, b: {c: 1, d: [1, {e: 1}]}}"), "f"));
+  const std::optional<DuplicateKey> d = find_duplicate_key(YAML::Load("a: 1\nb:\n  - {c: 1}\n  - {c: 1, c: 2}\n"), "f");
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->path, "b[1].c");
+  EXPECT_EQ(d->key, "c");
+  EXPECT_EQ(d->line, 4);
+  EXPECT_EQ(d->first_line, 4);
+}
+
+TEST(Scenario, ShorteningTheRunOnTheCommandLineCutsTheSchedule) {
+  // paper_case2's windows are [2.5, 7.5] and [12.5, 17.5]: a 5 s run keeps the first, and its
+  // resolved scenario lists only that one, so the run directory reloads as the same run.
+  const Scenario s = load_scenario("scenarios/paper_case2.yaml", {"duration=5"});
+  ASSERT_EQ(s.disturbances[0].schedule.windows.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].schedule.windows[0].start, 2.5);
+  ASSERT_EQ(s.resolved["disturbances"][0]["windows"].size(), 1u);
+  EXPECT_EQ(s.resolved["disturbances"][0]["windows"][0][0].Scalar(), "2.5");
+  const Scenario none = load_scenario("scenarios/paper_case2.yaml", {"duration=1"});
+  EXPECT_TRUE(none.disturbances[0].schedule.windows.empty());
+  EXPECT_EQ(none.resolved["disturbances"][0]["windows"].size(), 0u);
+}
+
+TEST(Scenario, TapeBoundCountsEveryColumn) {
+  EXPECT_EQ(tape_bytes_per_step(0, 0), 8 + 32 + 40 + 16 + 1u);
+  EXPECT_EQ(tape_bytes_per_step(2, 3), tape_bytes_per_step(0, 0) + 5 * 8);
 }
 
 TEST(Scenario, SensorEncoderCountsBecomeAResolution) {

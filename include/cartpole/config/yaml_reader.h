@@ -38,8 +38,10 @@ class YamlReader {
 
   double number(const std::string& key, std::optional<double> default_value,
                 Domain domain = Domain::any, const std::string& unit = "");
+  // An integer in [min_value, max_value]; callers that store it in an int pass an int bound.
   long long integer(const std::string& key, std::optional<long long> default_value,
-                    long long min_value = std::numeric_limits<long long>::min());
+                    long long min_value = std::numeric_limits<long long>::min(),
+                    long long max_value = std::numeric_limits<long long>::max());
   bool boolean(const std::string& key, std::optional<bool> default_value);
   std::string text(const std::string& key, std::optional<std::string> default_value);
   // A string that must be one of `choices`.
@@ -87,6 +89,22 @@ class YamlReader {
   std::shared_ptr<std::set<std::string>> read_keys_;
   std::shared_ptr<std::vector<std::string>> known_keys_;
 };
+
+// A key that appears twice in one mapping. yaml-cpp keeps both entries and a lookup returns the
+// first, so a later value would be silently ignored: loaders refuse the file instead.
+struct DuplicateKey {
+  std::string path;  // full key path of the repeated key: "controller.k1", "disturbances[0].phi"
+  std::string key;   // the key as written
+  int line = 0;      // 1-based line of the repeat (0 when the node has no mark)
+  int first_line = 0;
+};
+// The first duplicate key anywhere in the tree under `node` (`path` is its own key path), in file
+// order. Throws cartpole::Error naming `file` when anchors and aliases expand the tree beyond a
+// million nodes (a scenario has a few hundred; the limit keeps an alias bomb from running forever).
+std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& node, const std::string& file,
+                                               const std::string& path = "");
+// Throws cartpole::Error "file:line: path: duplicate key 'x' (first at line N)" for the first one.
+void require_unique_keys(const YAML::Node& node, const std::string& file);
 
 // Describes a YAML scalar for messages: "'abc'", "a mapping", "a sequence", "nothing".
 std::string describe_yaml(const YAML::Node& node);

@@ -106,8 +106,8 @@ ControllerType table_controller_type(std::string name, std::string description,
         const std::string known = join(names, ", ");
         std::vector<std::string> candidates = names;
         candidates.insert(candidates.end(), {"type", "rate_hz", "preset"});
-        throw Error(p.where + ": unknown parameter" + did_you_mean(p.name, candidates) + "; known: type, rate_hz, " +
-                    known);
+        throw Error(p.where + ": unknown parameter of controller type '" + name + "'" + did_you_mean(p.name, candidates) +
+                    "; known: type, rate_hz, " + known);
       }
       try {
         set_config_field(fields, config, p.name, p.text);
@@ -121,7 +121,15 @@ ControllerType table_controller_type(std::string name, std::string description,
     try {
       Impl probe(config);
     } catch (const Error& e) {
-      throw Error(context.scenario_file + ": " + e.what());
+      // The message starts "controller.<field>: ...": point at that field's line when the
+      // scenario set it, else say the value is the default.
+      const std::string what = e.what();
+      for (const ControllerParameter& p : parameters) {
+        const std::string prefix = std::string(kControllerFieldPrefix) + p.name + ":";
+        if (what.rfind(prefix, 0) == 0) throw Error(p.where.substr(0, p.where.rfind(": ")) + ": " + what);
+      }
+      throw Error(context.scenario_file + ": " + what + " (a field the scenario leaves at its default, or a " +
+                  "combination of fields; `cartpole list controllers` shows the defaults)");
     }
     return std::make_shared<TableControllerRecipe<Config, Impl>>(config, fields, preset_name);
   };

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -64,6 +65,13 @@ struct Scenario {
 
   YAML::Node resolved;  // every field, defaults included
 };
+
+// load_scenario() bounds every count it stores in an int to the int range, and the tape's memory
+// before the run starts: the tape keeps every physics step in memory, so
+// (duration/dt + 1) × tape_bytes_per_step() must not exceed kMaxTapeBytes.
+inline constexpr size_t kMaxTapeBytes = size_t{8} << 30;  // 8 GiB
+// Bytes one physics step takes in the tape (cartpole/core/tape.h).
+size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channels);
 
 // Reads and validates a scenario. `overrides` are "dotted.key=value" strings from --set, applied
 // before validation (value parsed as YAML). Throws cartpole::Error naming the file, the key, what

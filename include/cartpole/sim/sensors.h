@@ -69,7 +69,6 @@ class Sensors {
   double corrupt(Channel& channel, double value);
   double delayed(int channel_index, int delay_steps) const;
   void sample_position(Channel& channel, int index, double t);
-  void sample_velocity(Channel& velocity, Channel& position, int index, int position_index, double t);
 
   double physics_dt_;
   std::uint64_t seed_;

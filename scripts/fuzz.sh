@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz/) with clang, ASan and UBSan in build/fuzz, and runs
+# each on a copy of its seed corpus (tests/fuzz/corpus/<target>/). Exits non-zero on any finding
+# (a crash, an exception other than cartpole::Error, a sanitizer report, a leak, a timeout); the
+# input that caused it is saved to <build dir>/findings/. Usage:
+#   scripts/fuzz.sh            smoke: 2000 executions per target (the README's test command)
+#   scripts/fuzz.sh 1000000    that many executions per target
+#   scripts/fuzz.sh 600s       that many seconds per target
+# Further arguments go to every libFuzzer run (e.g. -max_len=8192). CARTPOLE_FUZZ_BUILD_DIR
+# overrides the build directory.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+top=$(pwd)
+budget=${1:-2000}
+shift || true
+if [[ $budget =~ ^[0-9]+s$ ]]; then
+  limit=(-max_total_time="${budget%s}")
+elif [[ $budget =~ ^[0-9]+$ ]]; then
+  limit=(-runs="$budget")
+else
+  echo "fuzz.sh: expected a number of executions (2000) or of seconds (60s), got '$budget'" >&2
+  exit 1
+fi
+
+targets=(urdf_loader scenario_loader telemetry_reader golden_reader)
+build=${CARTPOLE_FUZZ_BUILD_DIR:-build/fuzz}
+# -O1 and line tables only: the build is most of the smoke's time, and stack traces need no more.
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+  -DCARTPOLE_BUILD_FUZZERS=ON -DCARTPOLE_BUILD_TESTS=OFF -DCARTPOLE_BUILD_BENCH=OFF \
+  -DCARTPOLE_WITH_RENDER=OFF -DCARTPOLE_WITH_PLOTS=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]/%/_fuzz}"
+
+# The targets write each input to a file (the readers take paths): a RAM disk when there is one.
+scratch_root=${TMPDIR:-/tmp}
+[ -d /dev/shm ] && [ -w /dev/shm ] && scratch_root=/dev/shm
+work=$(mktemp -d "$scratch_root/cartpole_fuzz.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+findings=$build/findings
+mkdir -p "$findings"
+export LSAN_OPTIONS="suppressions=$top/tests/fuzz/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1"
+
+failed=()
+for target in "${targets[@]}"; do
+  # libFuzzer adds what it learns to the first corpus directory: a copy, so the seeds stay as
+  # committed.
+  mkdir -p "$work/corpus/$target"
+  cp tests/fuzz/corpus/"$target"/* "$work/corpus/$target/"
+  log=$work/$target.log
+  echo "fuzz: $target (${limit[*]})"
+  if TMPDIR=$work "$build/tests/fuzz/${target}_fuzz" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
+      -artifact_prefix="$findings/$target-" "$@" "$work/corpus/$target" >"$log" 2>&1; then
+    grep -E '^Done [0-9]+ runs' "$log" | sed "s/^/fuzz: $target: /"
+  else
+    cat "$log" >&2
+    failed+=("$target")
+  fi
+done
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: FINDINGS in ${failed[*]}; the inputs are in $findings/" >&2
+  exit 1
+fi
+echo "fuzz: no findings in ${targets[*]}"

@@ -1,0 +1,5 @@
+model: ../../../models/cartpole.urdf
+duration: 0.1
+seed: 1
+plant: {dt: 0.001}
+controller: {type: pd, rate_hz: 1500}

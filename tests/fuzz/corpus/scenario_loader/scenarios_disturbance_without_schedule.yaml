@@ -1,0 +1,6 @@
+model: ../../../models/cartpole.urdf
+duration: 0.1
+seed: 1
+controller: {type: pd}
+disturbances:
+  - {kind: pole_torque, torque: 0.1}

@@ -1,0 +1,4 @@
+model: ../../../models/cartpole.urdf
+duration: 0.1
+seed: 1
+controller: {type: pct_rbfn, ghat_min: -1}

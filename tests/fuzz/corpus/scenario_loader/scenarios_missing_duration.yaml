@@ -1,0 +1,3 @@
+model: ../../../models/cartpole.urdf
+seed: 1
+controller: {type: pd}

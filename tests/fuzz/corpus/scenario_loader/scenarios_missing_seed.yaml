@@ -1,0 +1,3 @@
+model: ../../../models/cartpole.urdf
+duration: 0.1
+controller: {type: pd}

@@ -1,0 +1,31 @@
+# Paper Section 4, case 2 (disturbed, eq. 31): Table 1 plant, gains (30), 20 s, the canonical defaults of
+# docs/controller.md, on the Bullet plant (RK4 at 1 ms: see README for why).
+name: paper_case2
+description: PCT-RBFN balancing the Table 1 cart-pole from theta0 = 0.2 rad against phi = 10 rad/s^2 on 2.5-7.5 s and 12.5-17.5 s
+model: ../models/cartpole.urdf
+plant:
+  engine: bullet
+  integrator: rk4
+  dt: 0.001            # s
+gravity: 9.8           # m/s^2
+initial_state: {x: 0.0, x_dot: 0.0, theta: 0.2, theta_dot: 0.0}
+duration: 20.0         # s
+seed: 1
+controller:
+  type: pct_rbfn
+  rate_hz: 1000        # zero-order hold between updates
+  r1: 10
+  r2: 5
+  r3: 4
+  k1: 12
+  k2: 9
+  k3: 6
+  robust_term: tanh
+  epsilon: 0.05
+  ghat_min: 1.0
+disturbances:
+  # eq. (31): the paper's angular-acceleration disturbance, applied as the equivalent pole torque
+  - kind: paper_phi
+    label: phi
+    phi: 10.0          # rad/s^2 (= 0.5238 N*m on the Table 1 plant)
+    windows: [[2.5, 7.5], [12.5, 17.5]]
