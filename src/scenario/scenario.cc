@@ -329,10 +329,19 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
   const std::string model = r.text("model", std::nullopt);
   const fs::path model_path = fs::path(model).is_absolute() ? fs::path(model) : fs::path(path).parent_path() / model;
-  if (!fs::is_regular_file(model_path)) {
+  // The error_code overloads: a path the file system cannot even look up (a name too long, a
+  // component that is not a directory) is bad input, not an exception.
+  std::error_code lookup;
+  const fs::file_status status = fs::status(model_path, lookup);
+  if (lookup && lookup != std::errc::no_such_file_or_directory) {
+    r.fail("model", "cannot look up '" + model_path.string() + "': " + lookup.message());
+  }
+  if (!fs::is_regular_file(status)) {
     r.fail("model", "model file not found: '" + model_path.string() + "' (paths are relative to the scenario file)");
   }
-  s.model_path = fs::absolute(model_path).lexically_normal().string();
+  const fs::path absolute_model = fs::absolute(model_path, lookup);
+  if (lookup) r.fail("model", "cannot resolve '" + model_path.string() + "': " + lookup.message());
+  s.model_path = absolute_model.lexically_normal().string();
   s.resolved["model"] = s.model_path;
   s.cart_joint = r.text("cart_joint", s.cart_joint);
   s.pole_joint = r.text("pole_joint", s.pole_joint);

@@ -68,6 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"malformed_yaml.yaml", {"malformed YAML"}},
         BadScenario{"unknown_engine.yaml", {"plant.engine", "bullet | analytic", "did you mean 'bullet'"}},
         BadScenario{"unknown_disturbance_kind.yaml", {"disturbances[0].kind", "did you mean 'pole_torque'"}},
+        BadScenario{"model_path_component_too_long.yaml", {":5: model: cannot look up", "File name too long"}},
         BadScenario{"disturbance_label_with_comma.yaml",
                     {":6: disturbances[0].label", "expected letters, digits", "got 'push, big'"}},
         BadScenario{"disturbance_label_used_twice.yaml",
