@@ -14,8 +14,8 @@
 
 #include "cartpole/controllers/controller_registry.h"
 #include "cartpole/core/signals.h"
-#include "cartpole/plant/engine_registry.h"
 #include "cartpole/core/video_settings.h"
+#include "cartpole/plant/engine_registry.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbances.h"
 #include "cartpole/sim/sensors.h"
@@ -37,7 +37,7 @@ struct Scenario {
   std::string file;  // the scenario file as given
   std::string name;
   std::string description;
-  std::string model_path;  // resolved: relative to the scenario file's directory
+  std::string model_path;  // absolute; the file names it relative to the scenario file's directory
   std::string cart_joint;  // empty: found by structure
   std::string pole_joint;
 
