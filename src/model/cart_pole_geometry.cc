@@ -76,25 +76,31 @@ CartPoleGeometry geometry_from_model(const ModelDescription& model) {
   CARTPOLE_DEMAND(model.cart_joint >= 0 && model.pole_joint >= 0);
   const Joint& cart_joint = model.cart_joint_description();
   const Joint& pole_joint = model.pole_joint_description();
-  const JointState zero{};
-  const Eigen::Isometry3d X_W_cart0 = link_pose_in_world(model, model.cart_link, zero);
-  const Eigen::Isometry3d X_W_pole0 = link_pose_in_world(model, model.pole_link, zero);
+  // θ = 0 is upright: the pole frame there, and the axis signed so that +θ leans toward +e_W.
+  const JointState upright{};
+  const Eigen::Isometry3d X_W_cart0 = link_pose_in_world(model, model.cart_link, upright);
+  const Eigen::Isometry3d X_W_pole0 = link_pose_in_world(model, model.pole_link, upright);
   // The prismatic axis is expressed in the joint frame, which is the cart frame.
   CartPoleGeometry g;
-  g.cart_mass = model.cart().inertial->mass;
-  g.pole_mass = model.pole().inertial->mass;
+  g.cart_mass = model.cart_body.mass;
+  g.pole_mass = model.pole_body.mass;
   g.R_W_cart = X_W_cart0.linear();
   g.p_W_cart0 = X_W_cart0.translation();
   g.e_W = (g.R_W_cart * cart_joint.axis).normalized();
   g.R_W_pole0 = X_W_pole0.linear();
   g.p_W_pivot0 = X_W_pole0.translation();
-  g.a_W = (g.R_W_pole0 * pole_joint.axis).normalized();
-  g.p_P_com = model.pole().inertial->com;
-  g.I_P_com = model.pole().inertial->inertia_com;
+  g.a_W = model.pole_angle.theta_sign * (g.R_W_pole0 * pole_joint.axis).normalized();
+  g.p_P_com = model.pole_body.com;
+  g.I_P_com = model.pole_body.inertia_com;
   return g;
 }
 
 Eigen::Isometry3d link_pose_in_world(const ModelDescription& model, int link, const JointState& q) {
+  return link_pose_at_joint_positions(model, link, q.x, model.pole_angle.joint_angle(q.theta));
+}
+
+Eigen::Isometry3d link_pose_at_joint_positions(const ModelDescription& model, int link,
+                                               double cart_position, double pole_joint_angle) {
   std::vector<int> chain;  // joints from this link up to the root
   for (int j = parent_joint_of(model, link); j >= 0;
        j = parent_joint_of(model, model.joints[static_cast<size_t>(j)].parent)) {
@@ -102,7 +108,9 @@ Eigen::Isometry3d link_pose_in_world(const ModelDescription& model, int link, co
   }
   Eigen::Isometry3d X_W_L = Eigen::Isometry3d::Identity();
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    const double coordinate = *it == model.cart_joint ? q.x : *it == model.pole_joint ? q.theta : 0.0;
+    const double coordinate = *it == model.cart_joint   ? cart_position
+                              : *it == model.pole_joint ? pole_joint_angle
+                                                        : 0.0;
     X_W_L = X_W_L * joint_transform(model.joints[static_cast<size_t>(*it)], coordinate);
   }
   return X_W_L;

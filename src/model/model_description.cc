@@ -19,4 +19,16 @@ int ModelDescription::find_link(const std::string& link_name) const {
   return -1;
 }
 
+int ModelDescription::body_of_link(int link) const {
+  for (;;) {
+    if (link == cart_link || link == pole_link || link == base_link) return link;
+    int parent = -1;
+    for (const Joint& joint : joints) {
+      if (joint.child == link) parent = joint.parent;
+    }
+    if (parent < 0) return base_link;
+    link = parent;
+  }
+}
+
 }  // namespace cartpole

@@ -123,6 +123,7 @@ class ModelBuilder {
     }
     resolve_structure(options);
     check_moving_link_inertials();
+    derive_cart_pole(model_);
     return model_;
   }
 
@@ -160,8 +161,8 @@ class ModelBuilder {
     return link;
   }
 
-  // Mass must be >= 0 here (0 is a massless link, allowed on the base only, checked later);
-  // with mass, the inertia must be physical.
+  // Mass must be >= 0 (0 is a massless link: a frame, a sensor, a tip); with mass, the inertia
+  // must be physical. Zero inertia is physical: a point mass, or a link that only slides.
   Inertial build_inertial(const std::string& name, const urdf::Inertial& urdf_inertial) const {
     const double mass = urdf_inertial.mass;
     if (!(mass >= 0.0)) {
@@ -189,9 +190,10 @@ class ModelBuilder {
                               format_number(I(0, 1)) + " ixz=" + format_number(I(0, 2)) +
                               " iyy=" + format_number(I(1, 1)) + " iyz=" + format_number(I(1, 2)) +
                               " izz=" + format_number(I(2, 2));
-    if (!(moments(0) > 0.0)) {
+    const double largest = std::max(std::abs(moments(2)), 1e-300);
+    if (!I.allFinite() || !(moments(0) >= -kTriangleInequalityRelativeTolerance * largest)) {
       throw Error(at_link(name, "inertial/inertia") +
-                  "inertia must be symmetric positive definite (got " + found + ")");
+                  "inertia must be symmetric positive semi-definite (got " + found + ")");
     }
     // Ascending order: only the largest moment can exceed the sum of the other two.
     if (moments(0) + moments(1) < moments(2) * (1.0 - kTriangleInequalityRelativeTolerance)) {
@@ -249,12 +251,12 @@ class ModelBuilder {
     if (urdf_joint->dynamics) {
       joint.damping = urdf_joint->dynamics->damping;
       joint.friction = urdf_joint->dynamics->friction;
+      const char* unit = joint.type == JointType::prismatic ? " (N·s/m and N)" : " (N·m·s/rad and N·m)";
       for (const auto& [field, value] :
            {std::pair{"damping", joint.damping}, std::pair{"friction", joint.friction}}) {
-        if (value != 0.0) {
+        if (!(value >= 0.0) || !std::isfinite(value)) {
           throw Error(at_joint(name, "dynamics") + "<dynamics " + field +
-                      "> must be 0: the plants model no joint damping or friction (got " +
-                      format_number(value) + ")");
+                      "> must be a finite number >= 0" + unit + " (got " + format_number(value) + ")");
         }
       }
     }
@@ -366,24 +368,17 @@ class ModelBuilder {
                   link_name(model_.base_link) + "' or a link fixed to it), found link '" +
                   link_name(cart_joint.parent) + "'");
     }
-    if (pole_joint.parent != model_.cart_link) {
+    // The pole may hang from a link welded to the cart (a mount, a bracket).
+    int pole_parent_carrier = pole_joint.parent;
+    while (pole_parent_carrier != model_.cart_link && !in_base[static_cast<size_t>(pole_parent_carrier)] &&
+           parent_joint_of(pole_parent_carrier) >= 0 &&
+           joint(parent_joint_of(pole_parent_carrier)).type == JointType::fixed) {
+      pole_parent_carrier = joint(parent_joint_of(pole_parent_carrier)).parent;
+    }
+    if (pole_parent_carrier != model_.cart_link) {
       throw Error(at_joint(pole_joint.name, "parent") + "the pole joint's parent must be the cart link '" +
                   link_name(model_.cart_link) + "' (child of cart joint '" + cart_joint.name +
-                  "'), found link '" + link_name(pole_joint.parent) + "'");
-    }
-    for (size_t l = 0; l < model_.links.size(); ++l) {
-      const int link = static_cast<int>(l);
-      if (in_base[l] || link == model_.cart_link || link == model_.pole_link) continue;
-      // Only fixed joints remain: walk up to the moving link this one rides on.
-      int carrier = link;
-      std::string via = model_.joints[static_cast<size_t>(parent_joint_of(link))].name;
-      while (carrier != model_.cart_link && carrier != model_.pole_link) {
-        carrier = joint(parent_joint_of(carrier)).parent;
-      }
-      throw Error(at_link(model_.links[l].name) + "attached by fixed joint '" + via + "' to the " +
-                  (carrier == model_.cart_link ? "cart" : "pole") + " link '" + link_name(carrier) +
-                  "'; links on the cart or pole are not supported (merge its mass into that "
-                  "link's <inertial>)");
+                  "') or a link welded to it, found link '" + link_name(pole_joint.parent) + "'");
     }
     // A massless <inertial> on the base is the same as none.
     for (size_t l = 0; l < model_.links.size(); ++l) {
@@ -392,17 +387,23 @@ class ModelBuilder {
     }
   }
 
+  // Every link on the cart or the pole (the moving link and the links welded to it) may be
+  // massless, but the body as a whole needs mass given somewhere: there is no default mass.
   void check_moving_link_inertials() const {
     for (const int index : {model_.cart_link, model_.pole_link}) {
-      const Link& link = model_.links.at(static_cast<size_t>(index));
-      if (!link.inertial) {
-        throw Error(at_link(link.name) + "a moving link needs an <inertial> with a positive "
-                    "mass and an inertia (found no <inertial>; there is no default mass)");
+      bool has_inertial = false;
+      std::vector<int> body{index};
+      for (size_t next = 0; next < body.size(); ++next) {
+        const Link& link = model_.links.at(static_cast<size_t>(body[next]));
+        has_inertial = has_inertial || link.inertial.has_value();
+        for (const Joint& j : model_.joints) {
+          if (j.type == JointType::fixed && j.parent == body[next]) body.push_back(j.child);
+        }
       }
-      if (!(link.inertial->mass > 0.0)) {
-        throw Error(at_link(link.name, "inertial/mass") +
-                    "mass must be positive on a moving link (got " +
-                    format_number(link.inertial->mass) + " kg)");
+      const Link& link = model_.links.at(static_cast<size_t>(index));
+      if (!has_inertial) {
+        throw Error(at_link(link.name) + "a moving link needs an <inertial> with its mass (found no "
+                    "<inertial> on it or on a link welded to it; there is no default mass)");
       }
     }
   }

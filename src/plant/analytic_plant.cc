@@ -45,26 +45,42 @@ Eigen::Vector2d AnalyticPlant::generalized_forces(const JointState& state,
   double Q_theta = input.pole_joint_torque + g.pole_mass * gravity.dot(w);
 
   const Eigen::Isometry3d X_W_pole = g.X_W_pole(state.x, state.theta);
-  const Eigen::Matrix3d& R_W_cart = g.R_W_cart;
   for (const PointForce& pf : input.point_forces) {
-    if (pf.link == pole_link_) {
-      const Eigen::Vector3d f_W = pf.force_frame == Frame::world ? pf.force : X_W_pole.linear() * pf.force;
-      const Eigen::Vector3d p_W = pf.point_frame == Frame::world ? pf.point : X_W_pole * pf.point;
+    const int body = body_of(pf.link);
+    if (body == pole_link_) {
+      const Eigen::Isometry3d X_W_link = X_W_pole * X_body_link(pf.link);
+      const Eigen::Vector3d f_W = pf.force_frame == Frame::world ? pf.force : X_W_link.linear() * pf.force;
+      const Eigen::Vector3d p_W = pf.point_frame == Frame::world ? pf.point : X_W_link * pf.point;
       const Eigen::Vector3d s_W = p_W - X_W_pole.translation();
       Q_x += g.e_W.dot(f_W);
       Q_theta += g.a_W.dot(s_W.cross(f_W));
-    } else if (pf.link == cart_link_) {
-      const Eigen::Vector3d f_W = pf.force_frame == Frame::world ? pf.force : R_W_cart * pf.force;
+    } else if (body == cart_link_) {
+      const Eigen::Matrix3d R_W_link = g.R_W_cart * X_body_link(pf.link).linear();
+      const Eigen::Vector3d f_W = pf.force_frame == Frame::world ? pf.force : R_W_link * pf.force;
       Q_x += g.e_W.dot(f_W);  // the rail takes every other component
     }
   }
   for (const LinkTorque& lt : input.link_torques) {
-    if (lt.link == pole_link_) {
-      const Eigen::Vector3d t_W = lt.frame == Frame::world ? lt.torque : X_W_pole.linear() * lt.torque;
+    if (body_of(lt.link) == pole_link_) {
+      const Eigen::Matrix3d R_W_link = X_W_pole.linear() * X_body_link(lt.link).linear();
+      const Eigen::Vector3d t_W = lt.frame == Frame::world ? lt.torque : R_W_link * lt.torque;
       Q_theta += g.a_W.dot(t_W);
     }
   }
   return {Q_x, Q_theta};
+}
+
+int AnalyticPlant::body_of(int link) const {
+  if (link == cart_link_ || link == pole_link_ || !model_) return link;
+  if (link < 0 || static_cast<size_t>(link) >= model_->links.size()) return -1;
+  return model_->body_of_link(link);
+}
+
+Eigen::Isometry3d AnalyticPlant::X_body_link(int link) const {
+  const int body = body_of(link);
+  if (link == body || !model_) return Eigen::Isometry3d::Identity();
+  return link_pose_at_joint_positions(*model_, body, 0.0, 0.0).inverse() *
+         link_pose_at_joint_positions(*model_, link, 0.0, 0.0);
 }
 
 Eigen::Vector2d AnalyticPlant::accelerations_of(const JointState& state,

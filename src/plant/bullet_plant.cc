@@ -107,6 +107,8 @@ struct BulletPlant::Impl {
   // -1 for links of the fixed base, throws for an index that is not a link of the model.
   int multibody_link(int model_link, const char* what) const;
   Eigen::Isometry3d X_W_link(int multibody_link) const;  // URDF link frame in world
+  // Any model link riding on that multibody link (itself or a link welded to it), in world.
+  Eigen::Isometry3d X_W_model_link(int model_link, int multibody_link) const;
   void apply_input(const PlantInput& input);
   void apply_gravity();  // as btMultiBodyDynamicsWorld does inside stepSimulation
   Eigen::Vector2d articulated_body_accelerations();
@@ -147,6 +149,7 @@ BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletP
   X_LB = {layout.cart.X_LB, layout.pole.X_LB};
   build_multibody();
   apply_engine_settings();
+  write_state(JointState{});  // potential energy is zero upright, at x = 0
   for (int link = 0; link < kNumLinks; ++link) {
     com0_W[static_cast<size_t>(link)] = to_eigen(multibody->localPosToWorld(link, btVector3(0, 0, 0)));
   }
@@ -303,27 +306,40 @@ std::vector<BulletPlant::Impl::SettingRow> BulletPlant::Impl::engine_rows() cons
   };
 }
 
+// Bullet stores the URDF joint angle q; the plant's state is θ from upright (the model's
+// PoleAngleConvention: q = upright + sign·θ, exact for the paper's model where it is q = θ).
 void BulletPlant::Impl::write_state(const JointState& q) {
   multibody->setJointPos(kCartLink, q.x);
   multibody->setJointVel(kCartLink, q.x_dot);
-  multibody->setJointPos(kPoleLink, q.theta);
-  multibody->setJointVel(kPoleLink, q.theta_dot);
+  multibody->setJointPos(kPoleLink, model.pole_angle.joint_angle(q.theta));
+  multibody->setJointVel(kPoleLink, model.pole_angle.theta_sign * q.theta_dot);
 }
 
 JointState BulletPlant::Impl::read_state() const {
   return JointState{multibody->getJointPos(kCartLink), multibody->getJointVel(kCartLink),
-                    multibody->getJointPos(kPoleLink), multibody->getJointVel(kPoleLink)};
+                    model.pole_angle.theta(multibody->getJointPos(kPoleLink)),
+                    model.pole_angle.theta_sign * multibody->getJointVel(kPoleLink)};
 }
 
 int BulletPlant::Impl::multibody_link(int model_link, const char* what) const {
-  if (model_link == model.cart_link) return kCartLink;
-  if (model_link == model.pole_link) return kPoleLink;
   if (model_link < 0 || static_cast<size_t>(model_link) >= model.links.size()) {
     throw Error(std::string(what) + ": link index " + std::to_string(model_link) +
                 " is not a link of model '" + model.name + "' (it has " +
                 std::to_string(model.links.size()) + " links)");
   }
+  const int body = model.body_of_link(model_link);
+  if (body == model.cart_link) return kCartLink;
+  if (body == model.pole_link) return kPoleLink;
   return -1;
+}
+
+Eigen::Isometry3d BulletPlant::Impl::X_W_model_link(int model_link, int multibody_link) const {
+  const Eigen::Isometry3d X_W_body = X_W_link(multibody_link);
+  const int body = multibody_link == kCartLink ? model.cart_link : model.pole_link;
+  if (model_link == body) return X_W_body;
+  // A link welded to the cart or pole: a constant offset from it.
+  return X_W_body * link_pose_at_joint_positions(model, body, 0.0, 0.0).inverse() *
+         link_pose_at_joint_positions(model, model_link, 0.0, 0.0);
 }
 
 Eigen::Isometry3d BulletPlant::Impl::X_W_link(int link) const {
@@ -335,11 +351,11 @@ Eigen::Isometry3d BulletPlant::Impl::X_W_link(int link) const {
 
 void BulletPlant::Impl::apply_input(const PlantInput& input) {
   multibody->addJointTorque(kCartLink, input.cart_force);  // generalized force on the prismatic joint
-  multibody->addJointTorque(kPoleLink, input.pole_joint_torque);
+  multibody->addJointTorque(kPoleLink, model.pole_angle.theta_sign * input.pole_joint_torque);
   for (const PointForce& point_force : input.point_forces) {
     const int link = multibody_link(point_force.link, "PlantInput.point_forces");
     if (link < 0) continue;  // on the fixed base: the world takes it
-    const Eigen::Isometry3d X_WL = X_W_link(link);
+    const Eigen::Isometry3d X_WL = X_W_model_link(point_force.link, link);
     const Eigen::Vector3d f_W =
         point_force.force_frame == Frame::world ? point_force.force : X_WL.linear() * point_force.force;
     const Eigen::Vector3d p_W =
@@ -352,8 +368,9 @@ void BulletPlant::Impl::apply_input(const PlantInput& input) {
   for (const LinkTorque& link_torque : input.link_torques) {
     const int link = multibody_link(link_torque.link, "PlantInput.link_torques");
     if (link < 0) continue;
-    const Eigen::Vector3d t_W =
-        link_torque.frame == Frame::world ? link_torque.torque : X_W_link(link).linear() * link_torque.torque;
+    const Eigen::Vector3d t_W = link_torque.frame == Frame::world
+                                    ? link_torque.torque
+                                    : X_W_model_link(link_torque.link, link).linear() * link_torque.torque;
     multibody->addLinkTorque(link, to_bullet(t_W));
   }
 }
@@ -412,7 +429,8 @@ Eigen::Vector2d BulletPlant::accelerations(const JointState& state, const PlantI
   impl_->write_state(state);
   impl_->apply_gravity();
   impl_->apply_input(input);
-  const Eigen::Vector2d acceleration = impl_->articulated_body_accelerations();
+  Eigen::Vector2d acceleration = impl_->articulated_body_accelerations();
+  acceleration[1] *= impl_->model.pole_angle.theta_sign;
   impl_->multibody->clearForcesAndTorques();
   impl_->write_state(saved);
   return acceleration;
@@ -434,13 +452,15 @@ Eigen::Matrix2d BulletPlant::mass_matrix(const JointState& state) {
   }
   impl_->multibody->clearForcesAndTorques();
   impl_->write_state(saved);
+  // In (x, θ): M_θ = S M_q S with S = diag(1, sign).
   const Eigen::Matrix2d mass = inverse_mass.inverse();
-  return 0.5 * (mass + mass.transpose());
+  const Eigen::Matrix2d sign = Eigen::Vector2d(1.0, impl_->model.pole_angle.theta_sign).asDiagonal();
+  return sign * (0.5 * (mass + mass.transpose())) * sign;
 }
 
 Eigen::Isometry3d BulletPlant::link_pose(int link) const {
   const int multibody_link = impl_->multibody_link(link, "BulletPlant::link_pose");
-  if (multibody_link >= 0) return impl_->X_W_link(multibody_link);
+  if (multibody_link >= 0) return impl_->X_W_model_link(link, multibody_link);
   return link_pose_in_world(impl_->model, link, impl_->read_state());
 }
 

@@ -38,8 +38,8 @@ void check_index(const ModelDescription& model, int index, size_t count, const c
   }
 }
 
-// The multibody has exactly two moving bodies; extra links welded to the cart or pole would be
-// dropped by both plants, so refuse them instead of simulating a different rigid body.
+// The multibody has exactly two moving bodies: the cart and the pole, each with the links welded
+// to it (their mass is in ModelDescription::cart_body / pole_body).
 void check_topology(const ModelDescription& model) {
   check_index(model, model.base_link, model.links.size(), "base_link");
   check_index(model, model.cart_link, model.links.size(), "cart_link");
@@ -59,20 +59,13 @@ void check_topology(const ModelDescription& model) {
     fail_joint(model, cart_joint, "expected child link '" + model.cart().name +
                                       "' and a parent on the fixed base");
   }
-  if (pole_joint.child != model.pole_link || pole_joint.parent != model.cart_link) {
-    fail_joint(model, pole_joint, "expected parent '" + model.cart().name + "' and child '" +
-                                      model.pole().name + "'");
+  if (pole_joint.child != model.pole_link) {
+    fail_joint(model, pole_joint, "expected child '" + model.pole().name + "'");
   }
   for (const Joint& joint : model.joints) {
     if (&joint == &cart_joint || &joint == &pole_joint) continue;
     if (joint.type != JointType::fixed) {
       fail_joint(model, joint, "only the cart and pole joints may move; expected a fixed joint");
-    }
-    if (joint.parent == model.cart_link || joint.parent == model.pole_link) {
-      fail_joint(model, joint,
-                 "welds a link to the moving link '" +
-                     model.links.at(static_cast<size_t>(joint.parent)).name +
-                     "'; only the fixed base may carry extra links (the plants model two bodies)");
     }
   }
 }
@@ -83,11 +76,10 @@ void check_unit_axis(const ModelDescription& model, const Joint& joint) {
   }
 }
 
-const Inertial& checked_inertial(const ModelDescription& model, const Link& link) {
-  if (!link.inertial) fail_link(model, link, "a moving link needs an <inertial> (none given)");
-  const Inertial& inertial = *link.inertial;
-  if (!std::isfinite(inertial.mass) || inertial.mass <= 0.0) {
-    fail_link(model, link, "mass must be finite and > 0 kg (got " + std::to_string(inertial.mass) + ")");
+const Inertial& checked_inertial(const ModelDescription& model, const Link& link, const Inertial& inertial) {
+  if (!std::isfinite(inertial.mass) || inertial.mass < 0.0) {
+    fail_link(model, link, "mass (with the links welded to it) must be finite and >= 0 kg (got " +
+                               std::to_string(inertial.mass) + ")");
   }
   if (!inertial.com.allFinite()) fail_link(model, link, "COM must be finite (got " + str(inertial.com) + ")");
   const Eigen::Matrix3d& I = inertial.inertia_com;
@@ -135,13 +127,13 @@ FeatherstoneLayout featherstone_layout(const ModelDescription& model) {
   const Joint& pole_joint = model.pole_joint_description();
   check_unit_axis(model, cart_joint);
   check_unit_axis(model, pole_joint);
-  const Inertial& cart_inertial = checked_inertial(model, model.cart());
-  const Inertial& pole_inertial = checked_inertial(model, model.pole());
+  const Inertial& cart_inertial = checked_inertial(model, model.cart(), model.cart_body);
+  const Inertial& pole_inertial = checked_inertial(model, model.pole(), model.pole_body);
 
-  // Link frames at the reference configuration (joint frame = child link frame at q = 0).
-  const JointState zero{};
-  const Eigen::Isometry3d X_W_cart = link_pose_in_world(model, model.cart_link, zero);
-  const Eigen::Isometry3d X_W_pole = link_pose_in_world(model, model.pole_link, zero);
+  // Link frames at the reference configuration (joint frame = child link frame at q = 0): Bullet's
+  // joint coordinates are the URDF's, not θ from upright.
+  const Eigen::Isometry3d X_W_cart = link_pose_at_joint_positions(model, model.cart_link, 0.0, 0.0);
+  const Eigen::Isometry3d X_W_pole = link_pose_at_joint_positions(model, model.pole_link, 0.0, 0.0);
   const PrincipalFrame cart_frame = principal_frame(cart_inertial);
   const PrincipalFrame pole_frame = principal_frame(pole_inertial);
   const Eigen::Isometry3d X_W_cartB = X_W_cart * cart_frame.X_LB;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -94,15 +95,18 @@ TEST_P(BulletVsAnalytic, AccelerationsLeaveThePlantStateAlone) {
   BulletPlant bullet(model, BulletPlantConfig{});
   const JointState q{0.1, -0.2, 0.3, 0.4};
   bullet.set_state(q);
+  // θ from upright goes through the joint angle Bullet stores: compare with what it read back.
+  const JointState before = bullet.state();
+  EXPECT_NEAR(before.theta, q.theta, 1e-15);
   std::mt19937_64 rng(7);
   const RandomCase c = random_case(rng, model);
   bullet.accelerations(c.state, c.input);
   bullet.mass_matrix(c.state);
   const JointState after = bullet.state();
-  EXPECT_EQ(after.x, q.x);
-  EXPECT_EQ(after.x_dot, q.x_dot);
-  EXPECT_EQ(after.theta, q.theta);
-  EXPECT_EQ(after.theta_dot, q.theta_dot);
+  EXPECT_EQ(after.x, before.x);
+  EXPECT_EQ(after.x_dot, before.x_dot);
+  EXPECT_EQ(after.theta, before.theta);
+  EXPECT_EQ(after.theta_dot, before.theta_dot);
   // And no force is left over for the next step: one step equals a step of a fresh plant.
   BulletPlant fresh(model, BulletPlantConfig{});
   fresh.set_state(q);
@@ -218,7 +222,9 @@ TEST(BulletPlantTrajectory, Rk4At1msFollowsTheClosedFormPlant) {
 TEST(BulletPlantTrajectory, Rk4At1msFollowsTheClosedFormPlantOnTheVariant) {
   const ModelDescription model = test::variant_model();
   EXPECT_LE(theta_deviation_from_reference(model, rk4_config(), kFreeSwingStart, {}, kFreeSwingDuration), 1e-8);
-  EXPECT_LE(theta_deviation_from_reference(model, rk4_config(), JointState{}, push_1N(), kPushDuration), 1e-8);
+  // Pushed from hanging (from upright, the tilted variant falls chaotically: round-off decides).
+  const JointState hanging{0.0, 0.0, std::numbers::pi, 0.0};
+  EXPECT_LE(theta_deviation_from_reference(model, rk4_config(), hanging, push_1N(), kPushDuration), 1e-8);
 }
 
 TEST(BulletPlantTrajectory, SemiImplicitEulerConvergesAtFirstOrder) {
@@ -502,8 +508,9 @@ TEST(BulletPlantConfigValidation, RejectsInputsOnLinksThatDoNotExist) {
 
 TEST(BulletPlantConfigValidation, RejectsAModelTheMultibodyCannotRepresent) {
   ModelDescription model = test::table1_model();
-  model.links[2].inertial->mass = -0.2;
-  expect_error([&] { BulletPlant(model, BulletPlantConfig{}); }, "link 'pole': mass must be finite and > 0 kg");
+  model.pole_body.mass = -0.2;
+  expect_error([&] { BulletPlant(model, BulletPlantConfig{}); },
+               "link 'pole': mass (with the links welded to it) must be finite and >= 0 kg");
 }
 
 }  // namespace

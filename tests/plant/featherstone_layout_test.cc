@@ -36,10 +36,12 @@ TEST(FeatherstoneLayout, ReproducesTheModelKinematicsAtTheReferenceConfiguration
   const Eigen::Matrix3d R_W_poleB = R_W_cartB * layout.pole.rot_parent_to_this.toRotationMatrix().transpose();
   const Eigen::Vector3d p_W_pole_com =
       p_W_cart_com + R_W_cartB * layout.pole.parent_com_to_pivot + R_W_poleB * layout.pole.pivot_to_com_B;
-  const Eigen::Vector3d expected_pole_com = geometry.p_W_pivot0 + geometry.r_W_com(0.0);
+  // Bullet's reference configuration is joint angle 0, which is θ = theta(0) from upright.
+  const Eigen::Vector3d expected_pole_com =
+      geometry.p_W_pivot0 + geometry.r_W_com(model.pole_angle.theta(0.0));
   EXPECT_LT((p_W_pole_com - expected_pole_com).norm(), 1e-14);
   EXPECT_LT((R_W_cartB * layout.cart.joint_axis_B - geometry.e_W).norm(), 1e-14);
-  EXPECT_LT((R_W_poleB * layout.pole.joint_axis_B - geometry.a_W).norm(), 1e-14);
+  EXPECT_LT((model.pole_angle.theta_sign * R_W_poleB * layout.pole.joint_axis_B - geometry.a_W).norm(), 1e-14);
   EXPECT_DOUBLE_EQ(layout.cart.mass, 1.1);
   EXPECT_DOUBLE_EQ(layout.pole.mass, 0.35);
   EXPECT_FALSE(layout.track_limits.has_value());
@@ -65,24 +67,26 @@ void expect_layout_error(const ModelDescription& model, const std::string& fragm
 TEST(FeatherstoneLayout, RejectsWhatTheMultibodyCannotRepresent) {
   {
     ModelDescription model = test::table1_model();
-    model.links[1].inertial.reset();
-    expect_layout_error(model, "model 'table1_in_code': link 'cart': a moving link needs an <inertial>");
+    model.cart_body.mass = -1.0;
+    expect_layout_error(model, "model 'table1_in_code': link 'cart': mass (with the links welded to it) "
+                               "must be finite and >= 0 kg (got -1.000000)");
   }
   {
     ModelDescription model = test::table1_model();
     model.source_path = "models/x.urdf";
     model.links[2].source_line = 23;
-    model.links[2].inertial->mass = 0.0;
-    expect_layout_error(model, "models/x.urdf:23: link 'pole': mass must be finite and > 0 kg (got 0.000000)");
+    model.pole_body.mass = -1.0;
+    expect_layout_error(model, "models/x.urdf:23: link 'pole': mass (with the links welded to it) must be "
+                               "finite and >= 0 kg (got -1.000000)");
   }
   {
     ModelDescription model = test::table1_model();
-    model.links[2].inertial->inertia_com(0, 0) = -1.0;
+    model.pole_body.inertia_com(0, 0) = -1.0;
     expect_layout_error(model, "link 'pole': inertia must be positive semi-definite");
   }
   {
     ModelDescription model = test::table1_model();
-    model.links[2].inertial->inertia_com(0, 1) = 0.1;
+    model.pole_body.inertia_com(0, 1) = 0.1;
     expect_layout_error(model, "link 'pole': inertia must be a finite symmetric matrix");
   }
   {
@@ -99,19 +103,6 @@ TEST(FeatherstoneLayout, RejectsWhatTheMultibodyCannotRepresent) {
     ModelDescription model = test::track_2m_model();
     model.joints[0].limits->lower = 3.0;
     expect_layout_error(model, "joint 'slider': limit lower must be < upper");
-  }
-  {
-    ModelDescription model = test::table1_model();
-    Link tip;
-    tip.name = "tip_mass";
-    model.links.push_back(tip);
-    Joint weld;
-    weld.name = "tip_weld";
-    weld.type = JointType::fixed;
-    weld.parent = model.pole_link;
-    weld.child = 3;
-    model.joints.push_back(weld);
-    expect_layout_error(model, "joint 'tip_weld': welds a link to the moving link 'pole'");
   }
   {
     ModelDescription model = test::table1_model();

@@ -66,6 +66,7 @@ ModelDescription table1_model() {
   model.pole_link = 2;
   model.cart_joint = 0;
   model.pole_joint = 1;
+  derive_cart_pole(model);
   return model;
 }
 
@@ -97,6 +98,7 @@ ModelDescription variant_model() {
   model.pole_link = 3;
   model.cart_joint = 1;
   model.pole_joint = 2;
+  derive_cart_pole(model);
   return model;
 }
 
@@ -104,6 +106,7 @@ ModelDescription track_2m_model() {
   ModelDescription model = table1_model();
   model.name = "track_2m_in_code";
   model.joints[0].limits = JointLimits{-2.0, 2.0, 100.0, 100.0};
+  derive_cart_pole(model);
   return model;
 }
 
@@ -112,6 +115,7 @@ ModelDescription pole_limited_model() {
   model.name = "pole_limited_in_code";
   model.joints[1].type = JointType::revolute;
   model.joints[1].limits = JointLimits{-0.5, 0.5, 100.0, 100.0};
+  derive_cart_pole(model);
   return model;
 }
 

@@ -3,8 +3,9 @@
 // use these; nothing here depends on a physics engine.
 //
 // World frame W = the base link's frame. The cart translates along the unit direction e_W; the
-// pole rotates about the unit axis a_W through its pivot. theta is the pole joint coordinate and x
-// the cart joint coordinate, both zero at the URDF's reference configuration.
+// pole rotates about the unit axis a_W through its pivot. x is the cart joint coordinate (zero at
+// the URDF's reference configuration); theta is the pole angle from upright (the model's
+// PoleAngleConvention), and a_W is signed so that +theta leans the pole toward +e_W.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -22,7 +23,7 @@ struct CartPoleGeometry {
   Eigen::Vector3d p_W_pivot0 = Eigen::Vector3d::Zero();    // pivot at x = 0, m
   Eigen::Matrix3d R_W_cart = Eigen::Matrix3d::Identity();  // cart frame orientation (constant)
   Eigen::Vector3d p_W_cart0 = Eigen::Vector3d::Zero();     // cart frame origin at x = 0, m
-  Eigen::Matrix3d R_W_pole0 = Eigen::Matrix3d::Identity(); // pole frame orientation at theta = 0
+  Eigen::Matrix3d R_W_pole0 = Eigen::Matrix3d::Identity(); // pole frame orientation at theta = 0 (upright)
   Eigen::Vector3d p_P_com = Eigen::Vector3d::Zero();       // pole COM in the pole frame, m
   Eigen::Matrix3d I_P_com = Eigen::Matrix3d::Zero();       // pole inertia about its COM, pole axes
 
@@ -46,8 +47,11 @@ struct CartPoleGeometry {
 // Reduces a validated model description to its cart-pole geometry.
 CartPoleGeometry geometry_from_model(const ModelDescription& model);
 
-// Pose of any link of the model at a joint state: base-chain links are fixed, the cart and pole
-// move. Used by the renderer and for telemetry of link poses.
+// Pose of any link of the model at a joint state (theta from upright): base-chain links are fixed,
+// the cart and pole (and the links welded to them) move. Used by the renderer and the plants.
 Eigen::Isometry3d link_pose_in_world(const ModelDescription& model, int link, const JointState& q);
+// The same at the joints' own coordinates (the URDF's q, as an engine stores them).
+Eigen::Isometry3d link_pose_at_joint_positions(const ModelDescription& model, int link,
+                                               double cart_position, double pole_joint_angle);
 
 }  // namespace cartpole

@@ -50,7 +50,7 @@ struct Visual {
 
 struct Link {
   std::string name;
-  std::optional<Inertial> inertial;  // absent on massless links (only allowed on the fixed base)
+  std::optional<Inertial> inertial;  // absent on massless links
   std::vector<Visual> visuals;
   int source_line = 0;  // line of <link> in the URDF, 0 if unknown
 };
@@ -79,13 +79,28 @@ struct Joint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // unit, in the joint frame
   Eigen::Vector3d axis_in_file = Eigen::Vector3d::UnitX();  // <axis xyz> as written (not normalized)
   std::optional<JointLimits> limits;  // position limits are enforced for prismatic/revolute
-  double damping = 0.0;   // URDF <dynamics damping>; recorded, must be 0 (the plants model none)
-  double friction = 0.0;  // URDF <dynamics friction>; recorded, must be 0
+  // URDF <dynamics>: viscous damping (N·s/m or N·m·s/rad) and Coulomb friction (N or N·m) of the
+  // joint, both >= 0; scenario model_overrides may replace them.
+  double damping = 0.0;
+  double friction = 0.0;
   int source_line = 0;
 };
 
+// How θ, the pole angle from upright, maps to the pole joint's own coordinate q:
+//   q = upright_joint_angle + theta_sign * θ.
+// Upright is the joint angle at which the pole's COM is straight above the pivot (world +z up,
+// gravity along -z); θ > 0 leans the pole toward the cart joint's +direction. Computed from the
+// model by derive_cart_pole(); for the paper's model it is q = θ exactly.
+struct PoleAngleConvention {
+  double upright_joint_angle = 0.0;  // rad, in the joint's coordinate
+  int theta_sign = 1;                // +1 or -1
+  double joint_angle(double theta) const { return upright_joint_angle + theta_sign * theta; }
+  double theta(double joint_angle) const { return theta_sign * (joint_angle - upright_joint_angle); }
+};
+
 // A cart-pole: a fixed base (one link or a chain of links joined by fixed joints), a cart on a
-// prismatic joint, and a pole on a revolute or continuous joint attached to the cart.
+// prismatic joint, and a pole on a revolute or continuous joint attached to the cart. Links welded
+// (by fixed joints) to the cart or pole ride with it: their mass is part of that body.
 struct ModelDescription {
   std::string source_path;  // the URDF file it was loaded from
   std::string name;         // <robot name>
@@ -98,6 +113,11 @@ struct ModelDescription {
   int cart_joint = -1;  // prismatic
   int pole_joint = -1;  // revolute or continuous
 
+  // Derived by derive_cart_pole() from the links and joints above (never edited by hand):
+  Inertial cart_body;  // the cart link and every link welded to it, in the cart link's frame
+  Inertial pole_body;  // the pole link and every link welded to it, in the pole link's frame
+  PoleAngleConvention pole_angle;
+
   const Link& base() const { return links.at(static_cast<size_t>(base_link)); }
   const Link& cart() const { return links.at(static_cast<size_t>(cart_link)); }
   const Link& pole() const { return links.at(static_cast<size_t>(pole_link)); }
@@ -105,6 +125,15 @@ struct ModelDescription {
   const Joint& pole_joint_description() const { return joints.at(static_cast<size_t>(pole_joint)); }
   // Index of the link with this name, or -1.
   int find_link(const std::string& link_name) const;
+  // The body a link moves with: cart_link, pole_link, or base_link for the fixed base chain.
+  int body_of_link(int link) const;
 };
+
+// Fills cart_body, pole_body and pole_angle from the links and joints, after loading and after
+// every change to masses or frames (model_overrides). Throws cartpole::Error, naming the file,
+// link or joint and the reason, for a model that is not a physical, controllable cart-pole: a
+// massless pole, a pole axis along gravity, a COM on the pole axis (no upright), a pole swinging
+// across the cart's travel, joint limits that exclude upright, a mass matrix singular at some θ.
+void derive_cart_pole(ModelDescription& model);
 
 }  // namespace cartpole

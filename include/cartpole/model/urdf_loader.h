@@ -17,11 +17,14 @@ struct ModelLoadOptions {
 
 // Supported: a fixed base (the root link, massless or not, plus links fixed to it), one prismatic
 // cart joint whose parent is in the base, one revolute/continuous pole joint whose parent is the
-// cart. Joint origins and inertial origins may carry offsets and rotations (the inertia is
-// rotated into the link frame); axes are normalized. Refused: anything else (extra moving joints,
-// links fixed to the cart or pole, moving links without <inertial>, non-positive masses, inertias
-// that are not positive definite or break the triangle inequality, zero axes, joint damping or
-// friction, which the plants do not model).
+// cart or a link welded to it, and any links welded (fixed joints) to the cart or pole, massless
+// or not: their mass joins that body. Joint origins and inertial origins may carry offsets and
+// rotations (the inertia is rotated into the link frame); axes are normalized; zero inertia (a
+// point mass, a sliding-only cart) is accepted; <dynamics damping friction> are the joint's
+// viscous damping and Coulomb friction. Refused: extra moving joints, a cart or pole body with no
+// <inertial> anywhere, negative masses, inertias that are not positive semi-definite or break the
+// triangle inequality, zero axes, negative damping or friction, and whatever derive_cart_pole()
+// finds unphysical (no upright, a pole the cart cannot move, a singular mass matrix).
 ModelDescription load_model(const std::string& urdf_path, const ModelLoadOptions& options = {});
 
 }  // namespace cartpole

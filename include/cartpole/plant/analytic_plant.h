@@ -45,6 +45,10 @@ class AnalyticPlant final : public Plant {
   Eigen::Vector2d generalized_forces(const JointState& state, const PlantInput& input) const;
   Eigen::Vector2d accelerations_of(const JointState& state, const PlantInput& input) const;
   Eigen::Matrix2d mass_matrix_of(const JointState& state) const;
+  // The moving body (cart_link_ or pole_link_) a model link rides on, or the base.
+  int body_of(int link) const;
+  // A link's frame in the frame of the body it rides on (identity for the body itself).
+  Eigen::Isometry3d X_body_link(int link) const;
 
   CartPoleGeometry geometry_;
   AnalyticPlantConfig config_;

@@ -1,10 +1,10 @@
 <?xml version="1.0"?>
-<!-- Defect: a tip mass fixed to the pole (links on the cart or pole are not supported). -->
+<!-- Physical: a massless cart (the pole has inertia, so the mass matrix is regular everywhere). -->
 <robot name="fixture">
   <link name="base"/>
   <link name="cart">
     <inertial>
-      <mass value="0.5"/>
+      <mass value="0"/>
       <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.005"/>
     </inertial>
   </link>
@@ -25,16 +25,5 @@
     <parent link="cart"/>
     <child link="pole"/>
     <axis xyz="0 1 0"/>
-  </joint>
-  <link name="tip_mass">
-    <inertial>
-      <mass value="0.05"/>
-      <inertia ixx="0.00001" ixy="0" ixz="0" iyy="0.00001" iyz="0" izz="0.00001"/>
-    </inertial>
-  </link>
-  <joint name="tip_weld" type="fixed">
-    <parent link="pole"/>
-    <child link="tip_mass"/>
-    <origin xyz="0 0 1" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -1,18 +1,18 @@
 <?xml version="1.0"?>
-<!-- Defect: joint damping, which the plants do not model. -->
+<!-- Defect: a massless cart carrying a point-mass pole: no force accelerates it when the pole lies along the track. -->
 <robot name="fixture">
   <link name="base"/>
   <link name="cart">
     <inertial>
-      <mass value="0.5"/>
-      <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.005"/>
+      <mass value="0"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
   </link>
   <link name="pole">
     <inertial>
       <origin xyz="0 0 0.5" rpy="0 0 0"/>
       <mass value="0.2"/>
-      <inertia ixx="0.0166667" ixy="0" ixz="0" iyy="0.0166667" iyz="0" izz="0.00001"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
   </link>
   <joint name="slide" type="prismatic">
@@ -25,6 +25,5 @@
     <parent link="cart"/>
     <child link="pole"/>
     <axis xyz="0 1 0"/>
-    <dynamics damping="0.1" friction="0"/>
   </joint>
 </robot>

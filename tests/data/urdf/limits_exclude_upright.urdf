@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Defect: joint friction, which the plants do not model. -->
+<!-- Defect: the pole hangs at q = 0 and its joint limits keep it within 0.5 rad of hanging. -->
 <robot name="fixture">
   <link name="base"/>
   <link name="cart">
@@ -10,7 +10,7 @@
   </link>
   <link name="pole">
     <inertial>
-      <origin xyz="0 0 0.5" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.5" rpy="0 0 0"/>
       <mass value="0.2"/>
       <inertia ixx="0.0166667" ixy="0" ixz="0" iyy="0.0166667" iyz="0" izz="0.00001"/>
     </inertial>
@@ -21,10 +21,10 @@
     <axis xyz="1 0 0"/>
     <limit lower="-1e6" upper="1e6" effort="1e6" velocity="1e6"/>
   </joint>
-  <joint name="hinge" type="continuous">
+  <joint name="hinge" type="revolute">
     <parent link="cart"/>
     <child link="pole"/>
     <axis xyz="0 1 0"/>
-    <dynamics damping="0" friction="0.05"/>
+    <limit lower="-0.5" upper="0.5" effort="10" velocity="10"/>
   </joint>
 </robot>

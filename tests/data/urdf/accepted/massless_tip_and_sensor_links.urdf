@@ -1,10 +1,10 @@
 <?xml version="1.0"?>
-<!-- Defect: the moving link cart has zero mass. -->
+<!-- Physical: massless frame links welded to the pole (a tip) and to the cart (a sensor), and the pole hung from a massless mount on the cart. -->
 <robot name="fixture">
   <link name="base"/>
   <link name="cart">
     <inertial>
-      <mass value="0"/>
+      <mass value="0.5"/>
       <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.005"/>
     </inertial>
   </link>
@@ -25,5 +25,22 @@
     <parent link="cart"/>
     <child link="pole"/>
     <axis xyz="0 1 0"/>
+  </joint>
+  <link name="pole_tip"/>
+  <joint name="tip_frame" type="fixed">
+    <parent link="pole"/>
+    <child link="pole_tip"/>
+    <origin xyz="0 0 1" rpy="0 0 0"/>
+  </joint>
+  <link name="encoder">
+    <inertial>
+      <mass value="0"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+    </inertial>
+  </link>
+  <joint name="encoder_mount" type="fixed">
+    <parent link="cart"/>
+    <child link="encoder"/>
+    <origin xyz="0.1 0 0.05" rpy="0 0 0"/>
   </joint>
 </robot>
