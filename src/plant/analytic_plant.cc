@@ -12,11 +12,18 @@ AnalyticPlant::AnalyticPlant(const ModelDescription& model, const AnalyticPlantC
       config_(config),
       cart_link_(model.cart_link),
       pole_link_(model.pole_link),
-      model_(model) {}
+      model_(model),
+      stepper_(joint_dynamics_of(model)) {}
 
 void AnalyticPlant::set_state(const JointState& state) {
   state_ = state;
   time_ = 0.0;
+  joint_forces_ = JointDynamicsForces{};
+  if (stepper_.dynamics().any()) {
+    joint_forces_ = stepper_.forces_at(state_, [this](const JointState& q, const Eigen::Vector2d& extra) -> Eigen::Vector2d {
+      return mass_matrix_of(q).partialPivLu().solve(generalized_forces(q, PlantInput{}) + extra);
+    });
+  }
 }
 
 Eigen::Matrix2d AnalyticPlant::mass_matrix(const JointState& state) { return mass_matrix_of(state); }
@@ -93,6 +100,13 @@ Eigen::Vector2d AnalyticPlant::accelerations(const JointState& state, const Plan
 }
 
 void AnalyticPlant::step(const PlantInput& input) {
+  if (stepper_.dynamics().any()) {
+    joint_forces_ = stepper_.step(state_, config_.dt, [&](const JointState& q, const Eigen::Vector2d& extra) -> Eigen::Vector2d {
+      return mass_matrix_of(q).partialPivLu().solve(generalized_forces(q, input) + extra);
+    });
+    time_ += config_.dt;
+    return;
+  }
   // Classical RK4 on (x, θ, ẋ, θ̇) with the input held over the step.
   using Vec4 = Eigen::Vector4d;
   auto derivative = [&](const Vec4& s) {

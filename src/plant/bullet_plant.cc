@@ -8,9 +8,11 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <array>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -67,6 +69,37 @@ std::string format_activation_state(int state) {
   }
 }
 
+// Bullet's world, with one addition: after its own RK4 pass over the applied forces (which holds
+// them over the step), the plant may replace the step's velocity and position increments with
+// those of FrictionalStepper, which evaluates joint damping at every stage and handles stick-slip.
+// The rest of Bullet's pipeline (the constraint solver for joint limits, the position update,
+// the caches) runs unchanged on the result.
+class JointDynamicsWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+
+  struct Replacement {
+    btMultiBody* body = nullptr;
+    std::array<double, kNumLinks> velocity{};         // joint velocities at the end of the step
+    std::array<double, kNumLinks> position_change{};  // joint coordinate increments over the step
+  };
+  std::optional<Replacement> replacement;
+
+  void solveExternalForces(btContactSolverInfo& solver_info) override {
+    btMultiBodyDynamicsWorld::solveExternalForces(solver_info);
+    if (!replacement) return;
+    btMultiBody& body = *replacement->body;
+    // Where btMultiBodyDynamicsWorld's RK4 leaves its position increments (base dofs first).
+    btScalar* position_change = const_cast<btScalar*>(body.getVelocityVector()) + 6 +
+                                body.getNumDofs() + body.getNumDofs() * body.getNumDofs();
+    for (int link = 0; link < kNumLinks; ++link) {
+      body.setJointVel(link, replacement->velocity[static_cast<size_t>(link)]);
+      position_change[6 + link] = replacement->position_change[static_cast<size_t>(link)];
+    }
+    replacement.reset();
+  }
+};
+
 }  // namespace
 
 void validate(const BulletPlantConfig& config) {
@@ -112,6 +145,10 @@ struct BulletPlant::Impl {
   void apply_input(const PlantInput& input);
   void apply_gravity();  // as btMultiBodyDynamicsWorld does inside stepSimulation
   Eigen::Vector2d articulated_body_accelerations();
+  // Accelerations (ẍ, θ̈) at a state under an input plus generalized forces `extra` on (x, θ);
+  // the multibody's own state is restored.
+  Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input, const Eigen::Vector2d& extra);
+  void step_with_joint_dynamics(const PlantInput& input);
   void update_collider_transforms();
 
   const ModelDescription model;
@@ -130,7 +167,14 @@ struct BulletPlant::Impl {
   std::array<std::unique_ptr<btMultiBodyLinkCollider>, kNumLinks> colliders;
   std::unique_ptr<btMultiBodyJointLimitConstraint> track_limit;  // null for an unbounded rail
   std::unique_ptr<btMultiBodyJointLimitConstraint> pole_limit;   // null for a continuous joint
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  // Semi-implicit Euler: Coulomb friction as Bullet's velocity motor (target 0, impulse bounded by
+  // friction·dt), solved with the limits; null for a joint without friction.
+  std::array<std::unique_ptr<btMultiBodyJointMotor>, kNumLinks> friction_motors;
+  std::unique_ptr<JointDynamicsWorld> world;
+
+  JointDynamics dynamics;
+  FrictionalStepper stepper{JointDynamics{}};
+  JointDynamicsForces joint_forces;
 
   btAlignedObjectArray<btScalar> scratch_r;
   btAlignedObjectArray<btVector3> scratch_v;
@@ -143,7 +187,10 @@ struct BulletPlant::Impl {
 };
 
 BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletPlantConfig& plant_config)
-    : model(model_description), config(plant_config) {
+    : model(model_description),
+      config(plant_config),
+      dynamics(joint_dynamics_of(model_description)),
+      stepper(dynamics) {
   validate(config);
   layout = featherstone_layout(model);
   X_LB = {layout.cart.X_LB, layout.pole.X_LB};
@@ -158,6 +205,9 @@ BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletP
 BulletPlant::Impl::~Impl() {
   if (track_limit) world->removeMultiBodyConstraint(track_limit.get());
   if (pole_limit) world->removeMultiBodyConstraint(pole_limit.get());
+  for (auto& motor : friction_motors) {
+    if (motor) world->removeMultiBodyConstraint(motor.get());
+  }
   for (auto& collider : colliders) world->removeCollisionObject(collider.get());
   world->removeMultiBody(multibody.get());
 }
@@ -167,8 +217,8 @@ void BulletPlant::Impl::build_multibody() {
   dispatcher = std::make_unique<btCollisionDispatcher>(collision_configuration.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
   solver = std::make_unique<btMultiBodyConstraintSolver>();
-  world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
-                                                     collision_configuration.get());
+  world = std::make_unique<JointDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
+                                               collision_configuration.get());
 
   // Fixed base: the model's base link, whose frame is the world frame. Its mass plays no role.
   multibody = std::make_unique<btMultiBody>(kNumLinks, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true,
@@ -210,6 +260,15 @@ void BulletPlant::Impl::build_multibody() {
     pole_limit = std::make_unique<btMultiBodyJointLimitConstraint>(
         multibody.get(), kPoleLink, layout.pole_limits->lower, layout.pole_limits->upper);
     world->addMultiBodyConstraint(pole_limit.get());
+  }
+  if (config.integrator == BulletIntegrator::semi_implicit) {
+    for (int link = 0; link < kNumLinks; ++link) {
+      const double friction = dynamics.friction[link];
+      if (friction == 0.0) continue;
+      auto motor = std::make_unique<btMultiBodyJointMotor>(multibody.get(), link, 0.0, friction * config.dt);
+      world->addMultiBodyConstraint(motor.get());
+      friction_motors[static_cast<size_t>(link)] = std::move(motor);
+    }
   }
 }
 
@@ -392,6 +451,63 @@ Eigen::Vector2d BulletPlant::Impl::articulated_body_accelerations() {
   return {scratch_r[joint_accelerations + kCartLink], scratch_r[joint_accelerations + kPoleLink]};
 }
 
+Eigen::Vector2d BulletPlant::Impl::accelerations(const JointState& state, const PlantInput& input,
+                                                 const Eigen::Vector2d& extra) {
+  const JointState saved = read_state();
+  multibody->clearForcesAndTorques();
+  write_state(state);
+  apply_gravity();
+  apply_input(input);
+  multibody->addJointTorque(kCartLink, extra[0]);
+  multibody->addJointTorque(kPoleLink, model.pole_angle.theta_sign * extra[1]);
+  Eigen::Vector2d acceleration = articulated_body_accelerations();
+  acceleration[1] *= model.pole_angle.theta_sign;
+  multibody->clearForcesAndTorques();
+  write_state(saved);
+  return acceleration;
+}
+
+void BulletPlant::Impl::step_with_joint_dynamics(const PlantInput& input) {
+  const int sign = model.pole_angle.theta_sign;
+  if (config.integrator == BulletIntegrator::rk4) {
+    // The step's result from FrictionalStepper over Bullet's own articulated-body accelerations,
+    // then Bullet's step, which takes it in place of its RK4 increments (JointDynamicsWorld).
+    const JointState start = read_state();
+    JointState end = start;
+    joint_forces = stepper.step(end, config.dt, [&](const JointState& q, const Eigen::Vector2d& extra) -> Eigen::Vector2d {
+      return accelerations(q, input, extra);
+    });
+    JointDynamicsWorld::Replacement replacement;
+    replacement.body = multibody.get();
+    replacement.velocity = {end.x_dot, sign * end.theta_dot};
+    replacement.position_change = {end.x - start.x, sign * (end.theta - start.theta)};
+    world->replacement = replacement;
+    apply_input(input);
+    last_substeps = world->stepSimulation(config.dt, setting::kMaxSubSteps);
+    world->replacement.reset();
+    return;
+  }
+  // Semi-implicit Euler: damping from the velocity at the start of the step (explicit), friction
+  // by the velocity motors inside Bullet's constraint solve.
+  const JointState start = read_state();
+  const Eigen::Vector2d damping = -dynamics.damping.cwiseProduct(Eigen::Vector2d(start.x_dot, start.theta_dot));
+  multibody->addJointTorque(kCartLink, damping[0]);
+  multibody->addJointTorque(kPoleLink, sign * damping[1]);
+  apply_input(input);
+  last_substeps = world->stepSimulation(config.dt, setting::kMaxSubSteps);
+  joint_forces = JointDynamicsForces{};
+  joint_forces.damping = damping;
+  for (int link = 0; link < kNumLinks; ++link) {
+    const auto& motor = friction_motors[static_cast<size_t>(link)];
+    if (!motor) continue;
+    const double impulse = motor->getAppliedImpulse(0);
+    joint_forces.friction[link] = (link == kPoleLink ? sign : 1) * impulse / config.dt;
+    // Below its bound, the motor held the joint: stuck.
+    joint_forces.stuck[static_cast<size_t>(link)] =
+        std::abs(impulse) < dynamics.friction[link] * config.dt * (1.0 - 1e-9);
+  }
+}
+
 void BulletPlant::Impl::update_collider_transforms() {
   scratch_world_to_local.resize(kNumLinks + 1);
   scratch_local_origin.resize(kNumLinks + 1);
@@ -413,27 +529,27 @@ void BulletPlant::set_state(const JointState& state) {
   impl_->write_state(state);
   impl_->update_collider_transforms();
   impl_->time = 0.0;
+  impl_->joint_forces = JointDynamicsForces{};
+  impl_->joint_forces.damping =
+      -impl_->dynamics.damping.cwiseProduct(Eigen::Vector2d(state.x_dot, state.theta_dot));
 }
 
 JointState BulletPlant::state() const { return impl_->read_state(); }
 
 void BulletPlant::step(const PlantInput& input) {
-  impl_->apply_input(input);  // gravity is added by the world inside stepSimulation
-  impl_->last_substeps = impl_->world->stepSimulation(impl_->config.dt, setting::kMaxSubSteps);
+  if (impl_->dynamics.any()) {
+    impl_->step_with_joint_dynamics(input);
+  } else {
+    impl_->apply_input(input);  // gravity is added by the world inside stepSimulation
+    impl_->last_substeps = impl_->world->stepSimulation(impl_->config.dt, setting::kMaxSubSteps);
+  }
   impl_->time += impl_->config.dt;
 }
 
+JointDynamicsForces BulletPlant::joint_dynamics_forces() const { return impl_->joint_forces; }
+
 Eigen::Vector2d BulletPlant::accelerations(const JointState& state, const PlantInput& input) {
-  const JointState saved = impl_->read_state();
-  impl_->multibody->clearForcesAndTorques();
-  impl_->write_state(state);
-  impl_->apply_gravity();
-  impl_->apply_input(input);
-  Eigen::Vector2d acceleration = impl_->articulated_body_accelerations();
-  acceleration[1] *= impl_->model.pole_angle.theta_sign;
-  impl_->multibody->clearForcesAndTorques();
-  impl_->write_state(saved);
-  return acceleration;
+  return impl_->accelerations(state, input, Eigen::Vector2d::Zero());
 }
 
 Eigen::Matrix2d BulletPlant::mass_matrix(const JointState& state) {

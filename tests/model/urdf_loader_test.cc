@@ -371,8 +371,9 @@ TEST(UrdfLoader, EveryFixtureFileHasACase) {
   for (const auto& entry : std::filesystem::directory_iterator("tests/data/urdf")) {
     if (entry.path().extension() == ".urdf") ++files;
   }
-  // minimal_valid.urdf is loaded by MinimalValidFixtureLoads.
-  EXPECT_EQ(files, std::size(kFixtureCases) + 1);
+  // minimal_valid.urdf is loaded by MinimalValidFixtureLoads, mesh_visuals.urdf by the mesh tests
+  // (tests/model/mesh_uri_test.cc, tests/render/); physical variants live in accepted/.
+  EXPECT_EQ(files, std::size(kFixtureCases) + 2);
 }
 
 }  // namespace

@@ -6,3 +6,5 @@ cartpole_add_test(NAME featherstone_layout_test SOURCES featherstone_layout_test
   LIBS cartpole::plant LABELS unit)
 cartpole_add_test(NAME plant_comparison_test SOURCES plant_comparison_test.cc test_models.cc
   LIBS cartpole::plant LABELS unit)
+cartpole_add_test(NAME joint_dynamics_test SOURCES joint_dynamics_test.cc
+  LIBS cartpole::plant LABELS unit)

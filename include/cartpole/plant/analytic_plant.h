@@ -8,6 +8,8 @@
 //   m (e·w) ẍ + (J + m|r⊥|²) θ̈ = Q_θ
 // where J is the pole inertia about the axis through its COM, Q_x = F + (M+m) g·e + Σ e·f_i and
 // Q_θ = τ_joint + m g·w + Σ a·(s_i × f_i) + Σ a·τ_i for point forces f_i at s_i from the pivot.
+// Joint damping and Coulomb friction, when the model has them, add −b q̇ and the friction force
+// through FrictionalStepper (joint_dynamics.h); without them the step is plain RK4.
 #pragma once
 
 #include <optional>
@@ -35,6 +37,7 @@ class AnalyticPlant final : public Plant {
   JointState state() const override { return state_; }
   void step(const PlantInput& input) override;
   Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input) override;
+  JointDynamicsForces joint_dynamics_forces() const override { return joint_forces_; }
   Eigen::Matrix2d mass_matrix(const JointState& state) override;
   Eigen::Isometry3d link_pose(int link) const override;
   double total_energy() const override;
@@ -57,6 +60,9 @@ class AnalyticPlant final : public Plant {
   // Its own copy (the ownership rule: what needs the model after construction keeps a copy), for
   // link_pose of base-chain links; empty when built from a geometry alone.
   std::optional<ModelDescription> model_;
+  // The model's joint damping and friction (none when built from a geometry alone).
+  FrictionalStepper stepper_{JointDynamics{}};
+  JointDynamicsForces joint_forces_;
   JointState state_{};
   double time_ = 0.0;
 };

@@ -61,6 +61,7 @@ class BulletPlant final : public Plant {
   // Articulated-body accelerations at a state, the plant's own state left untouched. Joint-limit
   // constraints act only inside step(): these are the unconstrained accelerations.
   Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input) override;
+  JointDynamicsForces joint_dynamics_forces() const override;
   Eigen::Matrix2d mass_matrix(const JointState& state) override;
   Eigen::Isometry3d link_pose(int link) const override;
   // From Bullet's link velocities and COM positions (not from the closed-form equations).

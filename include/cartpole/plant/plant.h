@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cartpole/core/signals.h"
+#include "cartpole/plant/joint_dynamics.h"
 
 namespace cartpole {
 
@@ -52,13 +53,18 @@ class Plant {
   // Advances by dt() with the input held constant over the step.
   virtual void step(const PlantInput& input) = 0;
 
-  // Generalized accelerations (x_ddot, theta_ddot) at a state under an input, without stepping.
+  // Generalized accelerations (x_ddot, theta_ddot) at a state under an input, without stepping:
+  // the rigid body alone (no joint damping or friction, no limits).
   virtual Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input) = 0;
+  // The joints' damping and friction forces and stuck flags at the current state (all zero for a
+  // model without <dynamics>). Inputs, not these, are what PlantInput carries.
+  virtual JointDynamicsForces joint_dynamics_forces() const = 0;
   // Joint-space mass matrix at a state, coordinates (x, theta).
   virtual Eigen::Matrix2d mass_matrix(const JointState& state) = 0;
   // Pose of a link in the world frame at the current state.
   virtual Eigen::Isometry3d link_pose(int link) const = 0;
   // Kinetic plus potential energy at the current state (potential zero at x = 0, theta = 0), J.
+  // Joint damping and friction dissipate it.
   virtual double total_energy() const = 0;
 };
 
