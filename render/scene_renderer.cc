@@ -6,14 +6,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 #include <numbers>
 
 #include "render/gl_program.h"
 #include "render/hud_text.h"
 #include "cartpole/render/osmesa_context.h"
+#include "render/mesh_loader.h"
 #include "render/primitive_meshes.h"
 #include "cartpole/core/error.h"
 #include "cartpole/model/cart_pole_geometry.h"
+#include "cartpole/model/mesh_uri.h"
 
 namespace cartpole {
 namespace {
@@ -81,24 +85,58 @@ const Eigen::Vector4d ground_color{0.58, 0.63, 0.55, 1.0};
 constexpr double track_offset = 0.28;  // m toward the camera from the cart's line
 constexpr double camera_elevation = 14.0 * std::numbers::pi / 180.0;
 
-// The corners of a visual's bounding shape in its link frame (enough for extents).
-std::vector<Eigen::Vector3d> visual_points(const Visual& v) {
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+// The corners of a visual's bounding box in its link frame (enough for extents); `mesh` is the
+// loaded file of a mesh visual.
+std::vector<Eigen::Vector3d> visual_points(const Visual& v, const MeshData* mesh) {
+  Eigen::AlignedBox3d box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   switch (v.geometry.type) {
-    case Geometry::Type::box: half = v.geometry.box_size / 2.0; break;
-    case Geometry::Type::cylinder:
-      half = Eigen::Vector3d(v.geometry.radius, v.geometry.radius, v.geometry.length / 2.0);
+    case Geometry::Type::box: box = {-v.geometry.box_size / 2.0, v.geometry.box_size / 2.0}; break;
+    case Geometry::Type::cylinder: {
+      const Eigen::Vector3d half(v.geometry.radius, v.geometry.radius, v.geometry.length / 2.0);
+      box = {-half, half};
       break;
-    case Geometry::Type::sphere: half = Eigen::Vector3d::Constant(v.geometry.radius); break;
-    case Geometry::Type::mesh: break;
+    }
+    case Geometry::Type::sphere:
+      box = {Eigen::Vector3d::Constant(-v.geometry.radius), Eigen::Vector3d::Constant(v.geometry.radius)};
+      break;
+    case Geometry::Type::mesh: box = mesh->bounds; break;
   }
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d corner((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
-                                 (i & 4) ? half.z() : -half.z());
-    points.push_back(v.origin.isometry() * corner);
+    points.push_back(v.origin.isometry() * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
   }
   return points;
+}
+
+// Each visual's mesh file, read through `cache`: [link][visual], null for primitives. Throws
+// cartpole::Error reading "link 'pole' (line 23), visual 1: mesh 'REF' (in FILE.urdf): why".
+std::vector<std::vector<const MeshData*>> load_visual_meshes(const ModelDescription& model,
+                                                             const std::vector<std::string>& package_paths,
+                                                             MeshCache& cache) {
+  std::vector<std::vector<const MeshData*>> meshes(model.links.size());
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    const Link& link = model.links[i];
+    for (size_t j = 0; j < link.visuals.size(); ++j) {
+      const Geometry& geometry = link.visuals[j].geometry;
+      meshes[i].push_back(nullptr);
+      if (geometry.type != Geometry::Type::mesh) continue;
+      const std::string where = "link '" + link.name + "'" +
+                                (link.source_line > 0 ? " (line " + std::to_string(link.source_line) + ")" : "") +
+                                ", visual " + std::to_string(j + 1) + ": ";
+      std::filesystem::path file;
+      try {
+        file = resolve_mesh_uri(geometry.mesh_filename, model.source_path, package_paths);
+      } catch (const Error& e) {
+        throw Error(where + e.what());
+      }
+      try {
+        meshes[i].back() = &cache.get(file, geometry.mesh_scale);
+      } catch (const Error& e) {
+        throw Error(where + "mesh '" + geometry.mesh_filename + "' (in " + model.source_path + "): " + e.what());
+      }
+    }
+  }
+  return meshes;
 }
 
 // The frame's axes for things laid along the track: x along the cart direction, y away from
@@ -133,16 +171,18 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
       fixed_camera_(settings.camera == "fixed"),
       width_(settings.width),
       height_(settings.height) {
-  for (const Link& link : model.links) {
-    for (const Visual& visual : link.visuals) {
-      if (visual.geometry.type == Geometry::Type::mesh) {
-        throw Error(model.source_path + ":" + std::to_string(link.source_line) + ": link '" + link.name +
-                    "': mesh visual '" + visual.geometry.mesh_filename +
-                    "' cannot be rendered (mesh files need assimp, which is not a dependency); use box, "
-                    "cylinder or sphere visuals");
-      }
+  // Mesh files first (before any GL set-up, so a missing one fails fast), kept on the CPU until
+  // uploaded below.
+  MeshCache mesh_cache;
+  const std::vector<std::vector<const MeshData*>> mesh_data =
+      load_visual_meshes(model, settings.package_paths, mesh_cache);
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    visual_points_.emplace_back();
+    for (size_t j = 0; j < model.links[i].visuals.size(); ++j) {
+      visual_points_.back().push_back(visual_points(model.links[i].visuals[j], mesh_data[i][j]));
     }
   }
+
   if (scales_.disturbance_references.size() != disturbances_.size()) {
     scales_.disturbance_references.assign(disturbances_.size(), 1.0);
   }
@@ -153,7 +193,21 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
   // Pole tip: the visual point farthest from the pivot (the pole frame's origin, on the axis).
   p_P_tip_ = 2.0 * geometry.p_P_com;
   double farthest = p_P_tip_.norm();
-  for (const Visual& visual : model.pole().visuals) {
+  const std::vector<const MeshData*>& pole_meshes = mesh_data[static_cast<size_t>(model.pole_link)];
+  for (size_t j = 0; j < model.pole().visuals.size(); ++j) {
+    const Visual& visual = model.pole().visuals[j];
+    if (const MeshData* mesh = pole_meshes[j]) {
+      // A mesh's farthest vertex (its shape has no axis to follow).
+      const Eigen::Isometry3d X_PV = visual.origin.isometry();
+      for (size_t k = 0; k < 3 * mesh->triangle_count(); ++k) {
+        const Eigen::Vector3d p = X_PV * mesh->position(k);
+        if (p.norm() > farthest) {
+          farthest = p.norm();
+          p_P_tip_ = p;
+        }
+      }
+      continue;
+    }
     const Eigen::Vector3d centre = visual.origin.translation;
     // The far end along the visual's own axis through its centre (rod tip, not a rim corner).
     const Eigen::Vector3d axis = visual.origin.rotation.col(2);
@@ -179,8 +233,8 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
   const JointState zero;
   for (size_t i = 0; i < model.links.size(); ++i) {
     const Eigen::Isometry3d X_WL = link_pose_in_world(model, static_cast<int>(i), zero);
-    for (const Visual& visual : model.links[i].visuals) {
-      for (const Eigen::Vector3d& p : visual_points(visual)) {
+    for (const std::vector<Eigen::Vector3d>& points : visual_points_[i]) {
+      for (const Eigen::Vector3d& p : points) {
         const double z = (X_WL * p).dot(up_W);
         lowest = any ? std::min(lowest, z) : z;
         any = true;
@@ -195,6 +249,22 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
   cylinder_ = std::make_unique<GpuMesh>(unit_cylinder_vertices(32));
   sphere_ = std::make_unique<GpuMesh>(unit_sphere_vertices(16, 32));
   cone_ = std::make_unique<GpuMesh>(unit_cone_vertices(24));
+  std::map<const MeshData*, const GpuMesh*> uploaded;  // a file several visuals share goes up once
+  for (const std::vector<const MeshData*>& link_meshes : mesh_data) {
+    visual_meshes_.emplace_back();
+    for (const MeshData* data : link_meshes) {
+      const GpuMesh* mesh = nullptr;
+      if (data != nullptr) {
+        const GpuMesh*& upload = uploaded[data];
+        if (upload == nullptr) {
+          mesh_files_.push_back(std::make_unique<GpuMesh>(data->vertices));
+          upload = mesh_files_.back().get();
+        }
+        mesh = upload;
+      }
+      visual_meshes_.back().push_back(mesh);
+    }
+  }
   grid_program_ = std::make_unique<GlProgram>("ground grid", grid_vertex_shader, grid_fragment_shader);
   std::vector<float> grid;
   for (int i = -grid_half_extent; i <= grid_half_extent; ++i) {
@@ -218,6 +288,7 @@ SceneRenderer::~SceneRenderer() {
   // GL objects go before the context.
   label_font_.reset();
   hud_font_.reset();
+  mesh_files_.clear();
   cone_.reset();
   sphere_.reset();
   cylinder_.reset();
@@ -416,7 +487,7 @@ void SceneRenderer::draw_overlays(const FrameState& state) {
   double cart_half_length = 0.05;
   if (!model_.cart().visuals.empty()) {
     cart_centre = X_W_cart * model_.cart().visuals.front().origin.translation;
-    for (const Eigen::Vector3d& p : visual_points(model_.cart().visuals.front())) {
+    for (const Eigen::Vector3d& p : visual_points_[static_cast<size_t>(model_.cart_link)].front()) {
       cart_half_length = std::max(cart_half_length, std::abs((X_W_cart * p - cart_centre).dot(e_W_)));
     }
   }
@@ -506,7 +577,8 @@ void SceneRenderer::render(const FrameState& state) {
 
   for (size_t i = 0; i < model_.links.size(); ++i) {
     const Eigen::Isometry3d X_WL = link_pose_in_world(model_, static_cast<int>(i), state.q);
-    for (const Visual& visual : model_.links[i].visuals) {
+    for (size_t j = 0; j < model_.links[i].visuals.size(); ++j) {
+      const Visual& visual = model_.links[i].visuals[j];
       const Eigen::Isometry3d X_WV = X_WL * visual.origin.isometry();
       Eigen::Affine3d X = Eigen::Affine3d::Identity();
       X.translate(X_WV.translation());
@@ -522,7 +594,10 @@ void SceneRenderer::render(const FrameState& state) {
           mesh = sphere_.get();
           size = Eigen::Vector3d::Constant(visual.geometry.radius);
           break;
-        case Geometry::Type::mesh: continue;  // refused in the constructor
+        case Geometry::Type::mesh:  // scaled when loaded: drawn at its visual frame as is
+          mesh = visual_meshes_[i][j];
+          size = Eigen::Vector3d::Ones();
+          break;
       }
       X.linear() = X_WV.linear() * size.asDiagonal();
       draw_mesh(*mesh, X, visual.material.rgba);

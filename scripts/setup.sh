@@ -17,6 +17,8 @@ packages=(
   # rendering and video
   libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  # mesh visuals (STL, OBJ, COLLADA) in videos; physics never reads meshes
+  libassimp-dev
   # plots
   libplplot-dev plplot-driver-cairo
   # tests and benchmarks

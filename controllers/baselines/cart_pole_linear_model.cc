@@ -2,7 +2,23 @@
 
 #include <Eigen/LU>
 
+#include "cartpole/controllers/config_field.h"
+
 namespace cartpole {
+
+void validate_nominal(const NominalCartPole& p) {
+  require_non_negative("cart_mass", p.cart_mass, "kg");
+  require_positive("pole_mass", p.pole_mass, "kg");
+  require_positive("pole_com_distance", p.pole_com_distance, "m");
+  require_non_negative("pole_inertia_com", p.pole_inertia_com, "kg m^2");
+  require_non_negative("gravity", p.gravity, "m/s^2");
+  // det [M+m, m l; m l, I + m l^2] = M (I + m l^2) + m I: zero only for a massless cart carrying a
+  // point-mass pole, which no force can accelerate consistently.
+  if (!(p.cart_mass > 0.0 || p.pole_inertia_com > 0.0)) {
+    throw_field_error("cart_mass", "a massless nominal cart (0 kg) with a point-mass nominal pole "
+                                   "(pole_inertia_com = 0) has a singular mass matrix: give one of them a value > 0");
+  }
+}
 
 LinearCartPole linearize_upright(const NominalCartPole& p) {
   const double M = p.cart_mass, m = p.pole_mass, l = p.pole_com_distance;

@@ -31,11 +31,7 @@ std::string to_string(LqrDesign design) {
 
 void LqrConfig::validate() const {
   require_positive("dt", dt, "s");
-  require_positive("cart_mass", nominal.cart_mass, "kg");
-  require_positive("pole_mass", nominal.pole_mass, "kg");
-  require_positive("pole_com_distance", nominal.pole_com_distance, "m");
-  require_non_negative("pole_inertia_com", nominal.pole_inertia_com, "kg m^2");
-  require_positive("gravity", nominal.gravity, "m/s^2");
+  validate_nominal(nominal);
   require_non_negative("q_x", q_x, "1/m^2");
   require_non_negative("q_x_dot", q_x_dot, "s^2/m^2");
   require_non_negative("q_theta", q_theta, "1/rad^2");
@@ -45,27 +41,11 @@ void LqrConfig::validate() const {
 
 const std::vector<ConfigField<LqrConfig>>& lqr_config_fields() {
   using C = LqrConfig;
-  auto nominal_field = [](std::string name, std::string unit, std::string description,
-                          double NominalCartPole::*member) {
-    std::string key = name;
-    return ConfigField<C>{std::move(name), std::move(unit), std::move(description),
-                          [key, member](C& c, std::string_view text) {
-                            c.nominal.*member = parse_real_field(key, text);
-                          },
-                          [member](const C& c) { return format_real(c.nominal.*member); }};
-  };
   static const std::vector<ConfigField<C>> fields = {
       real_field<C>("dt", "s", "control period; the discrete design is made at it", &C::dt),
       {"design", "", "continuous (CARE) or discrete (DARE at dt, zero-order hold)",
        [](C& c, std::string_view text) { c.design = lqr_design_from_string(text); },
        [](const C& c) { return to_string(c.design); }},
-      nominal_field("cart_mass", "kg", "nominal cart mass M", &NominalCartPole::cart_mass),
-      nominal_field("pole_mass", "kg", "nominal pole mass m", &NominalCartPole::pole_mass),
-      nominal_field("pole_com_distance", "m", "nominal l: pivot to pole COM (half-length of a rod)",
-                    &NominalCartPole::pole_com_distance),
-      nominal_field("pole_inertia_com", "kg m^2", "nominal pole inertia about its COM (rod: m (2l)^2/12)",
-                    &NominalCartPole::pole_inertia_com),
-      nominal_field("gravity", "m/s^2", "nominal g0", &NominalCartPole::gravity),
       real_field<C>("q_x", "1/m^2", "state cost on x", &C::q_x),
       real_field<C>("q_x_dot", "s^2/m^2", "state cost on x_dot", &C::q_x_dot),
       real_field<C>("q_theta", "1/rad^2", "state cost on theta", &C::q_theta),
@@ -138,7 +118,8 @@ Eigen::Vector4cd LqrController::closed_loop_eigenvalues() const {
 
 ControllerType lqr_controller_type() {
   return table_controller_type<LqrConfig, LqrController>(
-      "lqr", "LQR full-state feedback on the cart-pole linearized about upright", lqr_config_fields());
+      "lqr", "LQR full-state feedback on the cart-pole linearized about upright", lqr_config_fields(), {},
+      &LqrConfig::nominal);
 }
 
 }  // namespace cartpole

@@ -1,7 +1,7 @@
 // A sliding-mode balancing controller written outside cartpole, against its installed headers only.
 //
 // Sliding surface on the pole: s = theta_dot + lambda theta; on s = 0 the angle decays as
-// exp(-lambda t). Linearized about upright from the controller's own nominal parameters
+// exp(-lambda t). Linearized about upright from its nominal (the scenario's model by default)
 // (cartpole::linearize_upright), theta_ddot = a theta - b F with a, b > 0 (F > 0 pushes the pole
 // back toward -x), so s_dot = a theta + lambda theta_dot - b F. Asking for the reaching law
 // s_dot = -k s - eta sat(s / phi) gives
@@ -34,7 +34,9 @@ struct SlidingModeConfig {
   double boundary_layer = 0.1;  // phi, rad/s
   double k_x = 1.5;             // N/m
   double k_x_dot = 4.0;         // N s/m
-  cartpole::NominalCartPole nominal;  // Table 1 of the paper, like models/cartpole.urdf
+  // The nominal plant: in a scenario, the scenario's model unless controller.nominal says
+  // otherwise (table_controller_type's last argument opts in; docs/models.md). Table 1 by default.
+  cartpole::NominalCartPole nominal;
 
   // Throws cartpole::Error naming the field, its unit and the value found.
   void validate() const {
@@ -44,11 +46,7 @@ struct SlidingModeConfig {
     cartpole::require_positive("boundary_layer", boundary_layer, "rad/s");
     cartpole::require_finite("k_x", k_x, "N/m");
     cartpole::require_finite("k_x_dot", k_x_dot, "N s/m");
-    cartpole::require_positive("cart_mass", nominal.cart_mass, "kg");
-    cartpole::require_positive("pole_mass", nominal.pole_mass, "kg");
-    cartpole::require_positive("pole_com_distance", nominal.pole_com_distance, "m");
-    cartpole::require_non_negative("pole_inertia_com", nominal.pole_inertia_com, "kg m^2");
-    cartpole::require_positive("gravity", nominal.gravity, "m/s^2");
+    cartpole::validate_nominal(nominal);
   }
 };
 
@@ -56,15 +54,6 @@ struct SlidingModeConfig {
 inline const std::vector<cartpole::ConfigField<SlidingModeConfig>>& sliding_mode_config_fields() {
   using C = SlidingModeConfig;
   using cartpole::real_field;
-  // Nominal-model fields live in a nested struct, so they get their own setters.
-  auto nominal_field = [](std::string name, std::string unit, std::string description,
-                          double cartpole::NominalCartPole::*member) {
-    const std::string key = name;
-    return cartpole::ConfigField<C>{
-        std::move(name), std::move(unit), std::move(description),
-        [key, member](C& c, std::string_view text) { c.nominal.*member = cartpole::parse_real_field(key, text); },
-        [member](const C& c) { return cartpole::format_real(c.nominal.*member); }};
-  };
   static const std::vector<cartpole::ConfigField<C>> fields = {
       real_field<C>("lambda", "1/s", "slope of the sliding surface s = theta_dot + lambda theta", &C::lambda),
       real_field<C>("reaching_gain", "1/s", "k: linear part of the reaching law s_dot = -k s - eta sat(s/phi)",
@@ -74,13 +63,6 @@ inline const std::vector<cartpole::ConfigField<SlidingModeConfig>>& sliding_mode
                     &C::boundary_layer),
       real_field<C>("k_x", "N/m", "weak cart position term", &C::k_x),
       real_field<C>("k_x_dot", "N s/m", "weak cart velocity term", &C::k_x_dot),
-      nominal_field("cart_mass", "kg", "nominal cart mass M", &cartpole::NominalCartPole::cart_mass),
-      nominal_field("pole_mass", "kg", "nominal pole mass m", &cartpole::NominalCartPole::pole_mass),
-      nominal_field("pole_com_distance", "m", "nominal pivot-to-COM distance l",
-                    &cartpole::NominalCartPole::pole_com_distance),
-      nominal_field("pole_inertia_com", "kg m^2", "nominal pole inertia about its COM",
-                    &cartpole::NominalCartPole::pole_inertia_com),
-      nominal_field("gravity", "m/s^2", "nominal gravity", &cartpole::NominalCartPole::gravity),
   };
   return fields;
 }
@@ -138,7 +120,7 @@ class SlidingModeController final : public cartpole::Controller {
 inline cartpole::ControllerType sliding_mode_controller_type() {
   return cartpole::table_controller_type<SlidingModeConfig, SlidingModeController>(
       "sliding_mode", "sliding-mode balancing with a boundary layer and a weak cart term (example)",
-      sliding_mode_config_fields());
+      sliding_mode_config_fields(), {}, &SlidingModeConfig::nominal);
 }
 
 }  // namespace example

@@ -112,14 +112,30 @@ void print_reduction_and_signs(const ModelDescription& model, std::ostream& out)
       << "  pole COM distance from the axis   " << number(g.com_distance_from_axis()) << " m\n"
       << "  pole inertia about the axis (COM) " << number(g.pole_inertia_about_axis_at_com())
       << " kg·m²\n";
-  // d(p_W_com)/d(theta) at theta = 0 is a_W x r_W_com(0); its x component says which way +theta
-  // leans the pole.
-  const double com_x_rate = g.a_W.cross(g.r_W_com(0.0)).x();
-  out << "Sign convention:\n"
-      << "  +theta moves the pole COM toward world +x: " << (com_x_rate > 0.0 ? "yes" : "NO")
-      << " (d(COM x)/d(theta) = " << number(com_x_rate) << " m/rad at theta = 0)\n"
-      << "  +F moves the cart along world +x:          " << (g.e_W.x() > 0.0 ? "yes" : "NO")
-      << " (e_W . x = " << number(g.e_W.x()) << ")\n";
+  // Both signs against the cart's own direction e_W, not a world axis: d(COM)/dθ = a_W × r.
+  const double lean_rate = g.e_W.dot(g.a_W.cross(g.r_W_com(0.0)));
+  const PoleAngleConvention& c = model.pole_angle;
+  const Joint& cart_joint = model.cart_joint_description();
+  const Joint& pole_joint = model.pole_joint_description();
+  out << "Conventions (computed from the model; world +z up, gravity along -z):\n"
+      << "  x      the cart joint '" << cart_joint.name << "' coordinate along e_W, m\n"
+      << "  theta  the pole angle from upright, rad: pole joint angle q = "
+      << number(c.upright_joint_angle) << (c.theta_sign > 0 ? " + theta" : " - theta") << "\n"
+      << "  upright at pole joint angle        " << number(c.upright_joint_angle)
+      << " rad (the pole COM straight above the pivot)\n"
+      << "  +F pushes the cart along           +e_W = " << vector3(g.e_W) << "\n"
+      << "  +theta leans the pole toward       +e_W (d(COM . e_W)/d(theta) = " << number(lean_rate)
+      << " m/rad at upright)\n"
+      << "  u of the paper                     -F\n"
+      << "Joint dynamics (both plants; the controller is not told):\n"
+      << "  cart joint '" << cart_joint.name << "'  damping " << number(cart_joint.damping)
+      << " N·s/m, Coulomb friction " << number(cart_joint.friction) << " N\n"
+      << "  pole joint '" << pole_joint.name << "'  damping " << number(pole_joint.damping)
+      << " N·m·s/rad, Coulomb friction " << number(pole_joint.friction) << " N·m\n";
+  if (cart_joint.limits && cart_joint.limits->effort > 0.0) {
+    out << "Actuator: the cart joint's <limit effort> " << number(cart_joint.limits->effort)
+        << " N is the default force limit (a scenario's actuator.force_limit replaces it)\n";
+  }
 }
 
 }  // namespace

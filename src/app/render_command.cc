@@ -38,6 +38,8 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
   apply(overrides.distance, settings.distance);
   apply(overrides.crf, settings.crf);
   apply(overrides.preset, settings.preset);
+  settings.package_paths.insert(settings.package_paths.end(), overrides.package_paths.begin(),
+                                overrides.package_paths.end());
   validate_video_settings(settings);  // before the slow part
 
   RenderedRun rendered;
@@ -63,6 +65,8 @@ void add_render_command(CLI::App& app) {
   render->add_option("--distance", o.distance, "Camera distance to its target, m");
   render->add_option("--crf", o.crf, "x264 constant rate factor, 0-51");
   render->add_option("--preset", o.preset, "x264 preset, e.g. veryfast");
+  render->add_option("--package-path", o.package_paths,
+                     "Directory holding packages for package://NAME/... meshes, or a package root (repeatable)");
   render->callback([options] {
 #if CARTPOLE_WITH_RENDER
     const RenderedRun rendered = render_saved_run(options->run_directory, options->out, options->overrides);

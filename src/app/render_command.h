@@ -1,12 +1,14 @@
 // `cartpole render RUN_DIR [--out PATH] [--fps F] [--width W] [--height H] [--camera follow|fixed]
-// [--format mp4|png] ...`: re-renders a finished run's video from its telemetry.csv and
-// scenario.yaml (and the model that names), without re-simulating. Settings default to the run's
-// outputs.video; flags override them. Exit 1 with a message on bad input.
+// [--format mp4|png] [--package-path DIR ...] ...`: re-renders a finished run's video from its
+// telemetry.csv and scenario.yaml (and the model that names), without re-simulating. Settings
+// default to the run's outputs.video; flags override them (--package-path adds to its package
+// paths). Exit 1 with a message on bad input.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #if CARTPOLE_WITH_RENDER
 #include "cartpole/render/run_video.h"
@@ -24,6 +26,7 @@ struct RenderOverrides {
   std::optional<double> distance;
   std::optional<int> crf;
   std::optional<std::string> preset;
+  std::vector<std::string> package_paths;  // --package-path: searched after the run's own
 };
 
 #if CARTPOLE_WITH_RENDER

@@ -31,6 +31,7 @@ struct RunOptions {
   std::string scenario;
   std::string out;
   std::vector<std::string> overrides;
+  std::vector<std::string> package_paths;  // --package-path: for the video's package:// meshes
   bool quiet = false;
   std::string check_golden;   // --check: check the run against this golden
   std::string update_golden;  // --update-golden: rewrite this golden from the run
@@ -56,6 +57,8 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
 
 void execute(const RunOptions& options) {
   Scenario scenario = load_scenario(options.scenario, options.overrides);
+  std::vector<std::string>& package_paths = scenario.outputs.video.package_paths;
+  package_paths.insert(package_paths.end(), options.package_paths.begin(), options.package_paths.end());
   const bool video = options.video || scenario.outputs.video.enabled;
   // Fail before simulating.
 #if CARTPOLE_WITH_RENDER
@@ -120,6 +123,9 @@ void add_run_command(CLI::App& app) {
   run->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
   run->add_option("--out,-o", options->out, "Output directory (created if missing)")->required();
   run->add_option("--set", options->overrides, "Override a scenario value: key.path=value (repeatable)");
+  run->add_option("--package-path", options->package_paths,
+                  "Directory holding packages for the video's package://NAME/... meshes, or a package root "
+                  "(repeatable)");
   run->add_flag("--quiet,-q", options->quiet, "No progress line and no summary");
   run->add_option("--check", options->check_golden, "Check the run against a golden file (exit 2 on a failure)");
   run->add_option("--update-golden", options->update_golden,

@@ -10,11 +10,20 @@
 
 namespace cartpole {
 
+namespace {
+
+// Joint damping and friction (generalized forces) and the stuck flags, after the inputs.
+constexpr const char* kJointLoadColumns =
+    "cart_damping [N],cart_friction [N],cart_stuck [1],pole_damping [N*m],pole_friction [N*m],pole_stuck [1]";
+
+}  // namespace
+
 std::string telemetry_csv(const Tape& tape, int decimation) {
   std::string out;
   out += "t [s],x [m],x_dot [m/s],theta [rad],theta_dot [rad/s],"
          "sensed_x [m],sensed_x_dot [m/s],sensed_theta [rad],sensed_theta_dot [rad/s],"
-         "force_command [N],force_applied [N],actuator_limiting [1]";
+         "force_command [N],force_applied [N],actuator_limiting [1]," +
+         std::string(kJointLoadColumns);
   for (const std::string& column : tape.disturbance_columns) out += "," + column;
   for (const std::string& channel : tape.controller_channels) out += ",ctrl_" + channel;
   out += '\n';
@@ -35,6 +44,11 @@ std::string telemetry_csv(const Tape& tape, int decimation) {
     add(s.x), add(s.x_dot), add(s.theta), add(s.theta_dot);
     add(tape.force_command[k]), add(tape.force_applied[k]);
     out += tape.actuator_limiting[k] != 0 ? ",1" : ",0";
+    const JointLoads loads = k < tape.joint_loads.size() ? tape.joint_loads[k] : JointLoads{};
+    add(loads.cart_damping), add(loads.cart_friction);
+    out += loads.cart_stuck ? ",1" : ",0";
+    add(loads.pole_damping), add(loads.pole_friction);
+    out += loads.pole_stuck ? ",1" : ",0";
     for (size_t d = 0; d < tape.disturbance_columns.size(); ++d) add(tape.disturbance(k, d));
     for (size_t c = 0; c < tape.controller_channels.size(); ++c) add(tape.controller(k, c));
     out += '\n';
@@ -44,7 +58,8 @@ std::string telemetry_csv(const Tape& tape, int decimation) {
 
 namespace {
 
-constexpr int kFixedColumns = 12;  // t .. actuator_limiting, in the order written above
+constexpr size_t kInputColumns = 12;      // t .. actuator_limiting, in the order written above
+constexpr size_t kJointLoadColumnCount = 6;  // cart_damping .. pole_stuck (files before them: none)
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
@@ -63,12 +78,15 @@ Tape read_telemetry_csv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw Error(path + ":1: empty telemetry file, expected a header row");
   const std::vector<std::string> header = split_csv_line(line);
-  if (header.size() < kFixedColumns || header[0] != "t [s]" || header[3] != "theta [rad]") {
+  if (header.size() < kInputColumns || header[0] != "t [s]" || header[3] != "theta [rad]") {
     throw Error(path + ":1: not a cartpole telemetry header (expected 't [s],x [m],...', got '" +
                 line.substr(0, 60) + "')");
   }
+  const bool has_joint_loads = header.size() >= kInputColumns + kJointLoadColumnCount &&
+                               header[kInputColumns] == "cart_damping [N]";
+  const size_t fixed_columns = kInputColumns + (has_joint_loads ? kJointLoadColumnCount : 0);
   Tape tape;
-  for (size_t c = kFixedColumns; c < header.size(); ++c) {
+  for (size_t c = fixed_columns; c < header.size(); ++c) {
     if (header[c].rfind("dist_", 0) == 0) {
       tape.disturbance_columns.push_back(header[c]);
     } else if (header[c].rfind("ctrl_", 0) == 0) {
@@ -98,10 +116,13 @@ Tape read_telemetry_csv(const std::string& path) {
     tape.force_command.push_back(row[9]);
     tape.force_applied.push_back(row[10]);
     tape.actuator_limiting.push_back(row[11] != 0.0 ? 1 : 0);
+    if (has_joint_loads) {
+      tape.joint_loads.push_back(JointLoads{row[12], row[13], row[15], row[16], row[14] != 0.0, row[17] != 0.0});
+    }
     const size_t n_dist = tape.disturbance_columns.size();
-    for (size_t d = 0; d < n_dist; ++d) tape.disturbance_values.push_back(row[kFixedColumns + d]);
+    for (size_t d = 0; d < n_dist; ++d) tape.disturbance_values.push_back(row[fixed_columns + d]);
     for (size_t c = 0; c < tape.controller_channels.size(); ++c) {
-      tape.controller_values.push_back(row[kFixedColumns + n_dist + c]);
+      tape.controller_values.push_back(row[fixed_columns + n_dist + c]);
     }
   }
   if (tape.rows() == 0) throw Error(path + ": telemetry file has a header but no rows");

@@ -99,6 +99,7 @@ PoleAngleConvention find_pole_angle_convention(const ModelDescription& model) {
   }
   PoleAngleConvention convention;
   convention.upright_joint_angle = angle_about(a, com_perp, up_perp);
+  if (convention.upright_joint_angle == -std::numbers::pi) convention.upright_joint_angle = std::numbers::pi;
   const Eigen::Vector3d com_up = Eigen::AngleAxisd(convention.upright_joint_angle, a) * com_perp;
   const double lean_toward_cart = e.dot(a.cross(com_up)) / com_up.norm();  // dx_com/dq per m of COM
   if (std::abs(lean_toward_cart) < 1e-6) {

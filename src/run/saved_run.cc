@@ -21,7 +21,7 @@ SavedRun load_saved_run(const std::string& run_directory) {
   verify_run_model_files(run_directory);  // never use a model other than the one that ran
   SavedRun saved{load_scenario((dir / "scenario.yaml").string()), {}, {}, {}};
   const Scenario& s = saved.scenario;
-  saved.model = load_model(s.model_path, {s.cart_joint, s.pole_joint});
+  saved.model = s.model;  // the run's copy of the model, with the scenario's model_overrides
   saved.tape = read_telemetry_csv((dir / "telemetry.csv").string());
   const Disturbances disturbances(s.disturbances, saved.model, Eigen::Vector3d(0.0, 0.0, -s.gravity));
   if (saved.tape.disturbance_columns.size() != disturbances.size()) {

@@ -7,6 +7,7 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/io/atomic_file.h"
+#include "cartpole/io/model_conventions_json.h"
 #include "cartpole/io/run_report.h"
 #include "cartpole/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
@@ -25,7 +26,9 @@ ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress) {
   ScenarioRun run;
-  run.model = load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint});
+  // The scenario's model (model_overrides applied); a hand-built Scenario may leave it empty.
+  run.model = scenario.model.links.empty() ? load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint})
+                                           : scenario.model;
   const Eigen::Vector3d gravity_W(0.0, 0.0, -scenario.gravity);
 
   PlantSettings plant_settings;
@@ -102,6 +105,13 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   provenance.wall_time = run.wall_time;
   nlohmann::ordered_json run_json = provenance_json(provenance);
   record_run_model_files(model_files, run_json);
+  record_model_conventions(run.model, run_json);
+  if (run.scenario.nominal.used) {
+    // Which nominal the controller designed on, and how it differs from the plant.
+    run_json["controller_nominal"] = {{"source", run.scenario.nominal.source},
+                                      {"matches_plant", run.scenario.nominal.matches_plant()},
+                                      {"parameters", run.scenario.nominal.summary_lines()}};
+  }
   write_file_atomically((dir / "run.json").string(), json_text(run_json));
 }
 

@@ -1,3 +1,3 @@
 cartpole_add_library(scenario
-  SOURCES scenario.cc
+  SOURCES controller_nominal.cc scenario.cc
   PUBLIC cartpole::sim cartpole::config yaml-cpp Eigen3::Eigen)

@@ -10,8 +10,11 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/tape.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/config/yaml_reader.h"
+#include "cartpole/core/text.h"
+#include "cartpole/model/urdf_loader.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -290,10 +293,138 @@ std::string scalar_text(const YAML::Node& node) {
   return out;
 }
 
+
+// A number that must be finite, read only when given (the caller checks has()).
+double given_finite_number(YamlReader& r, const std::string& key, Domain domain, const std::string& unit) {
+  const double v = r.number(key, std::nullopt, domain, unit);
+  if (!std::isfinite(v)) {
+    r.fail(key, "expected a finite number [" + unit + "], got '" + (v > 0 ? ".inf" : "-.inf") + "'");
+  }
+  return v;
+}
+
+// model_overrides: {links: {<link>: {mass, com, inertia: {ixx ...}}}, joints: {<joint>: {damping,
+// friction}}}. Reads and records; apply_model_overrides() validates against the model.
+ModelOverrides read_model_overrides(YamlReader& root) {
+  ModelOverrides overrides;
+  overrides.where = root.where("model_overrides");
+  YamlReader section = root.mapping("model_overrides");
+  section.require_known_keys({"links", "joints"});
+  if (section.has("links")) {
+    YamlReader links = section.mapping("links");
+    for (const auto& entry : links.take_remaining()) {
+      const std::string& name = entry.first;
+      YamlReader l = links.mapping(name);
+      l.require_known_keys({"mass", "com", "inertia"});
+      LinkOverride o;
+      o.link = name;
+      o.where = links.where(name);
+      if (l.has("mass")) {
+        o.mass = given_finite_number(l, "mass", Domain::non_negative, "kg");
+        o.mass_where = l.where("mass");
+      }
+      if (l.has("com")) {
+        o.com = l.vector3("com", std::nullopt, "m");
+        o.com_where = l.where("com");
+      }
+      if (l.has("inertia")) {
+        YamlReader inertia = l.mapping("inertia");
+        const std::vector<std::string> entries = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+        inertia.require_known_keys(entries);
+        for (const std::string& key : entries) {
+          if (!inertia.has(key)) continue;
+          o.inertia.push_back({key, given_finite_number(inertia, key, Domain::any, "kg m^2"), inertia.where(key)});
+        }
+        if (o.inertia.empty()) l.fail("inertia", "expected at least one of ixx, ixy, ixz, iyy, iyz, izz");
+      }
+      if (!o.mass && !o.com && o.inertia.empty()) links.fail(name, "expected at least one of mass, com, inertia");
+      overrides.links.push_back(o);
+    }
+  }
+  if (section.has("joints")) {
+    YamlReader joints = section.mapping("joints");
+    for (const auto& entry : joints.take_remaining()) {
+      const std::string& name = entry.first;
+      YamlReader j = joints.mapping(name);
+      j.require_known_keys({"damping", "friction"});
+      JointOverride o;
+      o.joint = name;
+      o.where = joints.where(name);
+      if (j.has("damping")) {
+        o.damping = given_finite_number(j, "damping", Domain::non_negative, "N s/m or N m s/rad");
+        o.damping_where = j.where("damping");
+      }
+      if (j.has("friction")) {
+        o.friction = given_finite_number(j, "friction", Domain::non_negative, "N or N m");
+        o.friction_where = j.where("friction");
+      }
+      if (!o.damping && !o.friction) joints.fail(name, "expected at least one of damping, friction");
+      overrides.joints.push_back(o);
+    }
+  }
+  if (overrides.empty()) root.fail("model_overrides", "expected links and/or joints to override, got none");
+  return overrides;
+}
+
+// The nominal of a model-based controller: controller.nominal (values, urdf, a recorded source)
+// and the flat keys controller.cart_mass etc. (the same values, for scenarios written before the
+// block), resolved by resolve_controller_nominal(). The resolved scenario states the nominal used
+// as controller.nominal {source, the five values}, which reloads to the same nominal and source.
+NominalReport read_controller_nominal(YamlReader& c, YAML::Node resolved_controller, const ModelDescription& model,
+                                      double gravity, const std::string& scenario_path) {
+  NominalRequest request;
+  request.where = c.where("nominal");
+  std::vector<std::string> flat_keys;
+  for (const NominalParameter& p : nominal_parameters()) {
+    if (!c.has(p.name)) continue;
+    request.values.push_back({p.name, given_finite_number(c, p.name, Domain::any, p.unit), c.where(p.name)});
+    flat_keys.push_back(p.name);
+  }
+  if (c.has("nominal")) {
+    YamlReader n = c.mapping("nominal");
+    std::vector<std::string> known = {"urdf", "source"};
+    for (const NominalParameter& p : nominal_parameters()) known.push_back(p.name);
+    n.require_known_keys(known);
+    if (n.has("urdf")) {
+      const std::string urdf = n.text("urdf", std::nullopt);
+      const fs::path given = fs::path(urdf).is_absolute() ? fs::path(urdf) : fs::path(scenario_path).parent_path() / urdf;
+      std::error_code lookup;
+      if (!fs::is_regular_file(fs::status(given, lookup))) {
+        n.fail("urdf", "nominal URDF not found: '" + given.string() + "' (paths are relative to the scenario file)");
+      }
+      const fs::path absolute = fs::absolute(given, lookup);
+      if (lookup) n.fail("urdf", "cannot resolve '" + given.string() + "': " + lookup.message());
+      request.urdf = absolute.lexically_normal().string();
+      request.urdf_where = n.where("urdf");
+    }
+    if (n.has("source")) {
+      request.recorded_source = n.text("source", std::nullopt);
+      request.source_where = n.where("source");
+    }
+    for (const NominalParameter& p : nominal_parameters()) {
+      if (!n.has(p.name)) continue;
+      for (const NominalRequest::Value& v : request.values) {
+        if (v.name == p.name) {
+          n.fail(p.name, "also given as " + v.where.substr(v.where.rfind(": ") + 2) + " (" +
+                             v.where.substr(0, v.where.rfind(": ")) + "): give it once, preferably here");
+        }
+      }
+      request.values.push_back({p.name, given_finite_number(n, p.name, Domain::any, p.unit), n.where(p.name)});
+    }
+  }
+  NominalReport report = resolve_controller_nominal(model, gravity, request);
+  YAML::Node stated(YAML::NodeType::Map);
+  stated["source"] = report.source;
+  for (const NominalParameter& p : nominal_parameters()) stated[p.name] = format_double(report.nominal.*p.member);
+  c.set_resolved("nominal", stated);
+  for (const std::string& key : flat_keys) resolved_controller.remove(key);
+  return report;
+}
 }  // namespace
 
 size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channels) {
   return sizeof(double) + sizeof(JointState) + sizeof(SensedState) + 2 * sizeof(double) + sizeof(unsigned char) +
+         sizeof(JointLoads) +
          sizeof(double) * (disturbance_columns + controller_channels);
 }
 
@@ -321,7 +452,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   s.file = path;
   s.resolved = YAML::Node(YAML::NodeType::Map);
   YamlReader r(root, "", source, s.resolved);
-  r.require_known_keys({"name", "description", "model", "cart_joint", "pole_joint", "plant", "gravity",
+  r.require_known_keys({"name", "description", "model", "cart_joint", "pole_joint", "model_overrides", "plant", "gravity",
                         "initial_state", "duration", "seed", "controller", "sensors", "actuator",
                         "disturbances", "termination", "metrics", "outputs"});
   s.name = r.text("name", fs::path(path).stem().string());
@@ -345,6 +476,17 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   s.resolved["model"] = s.model_path;
   s.cart_joint = r.text("cart_joint", s.cart_joint);
   s.pole_joint = r.text("pole_joint", s.pole_joint);
+  try {
+    s.model = load_model(s.model_path, {s.cart_joint, s.pole_joint});
+  } catch (const Error& e) {
+    throw Error(r.where("model") + ": " + e.what());
+  }
+  if (r.has("model_overrides")) {
+    s.model_overrides = read_model_overrides(r);
+    s.model_override_changes = apply_model_overrides(s.model, s.model_overrides);
+  } else {
+    r.raw("model_overrides");  // "model_overrides:" with nothing: none
+  }
 
   std::string dt_where;  // "file:line: plant.dt", for checks against the duration
   {
@@ -397,16 +539,29 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
       c.fail("rate_hz", msg.str());
     }
     s.control_steps = static_cast<int>(rounded);
+    const ControllerType& type = registry.get(s.controller_type, c.where("type"));
+    ControllerContext context;
+    if (type.uses_nominal) {
+      s.nominal = read_controller_nominal(c, s.resolved["controller"], s.model, s.gravity, path);
+      context.nominal = s.nominal.nominal;
+    } else if (c.has("nominal") && std::none_of(type.fields.begin(), type.fields.end(),
+                                                 [](const FieldInfo& f) { return f.name == "nominal"; })) {
+      std::vector<std::string> model_based;
+      for (const ControllerType& t : registry.entries()) {
+        if (t.uses_nominal) model_based.push_back(t.name);
+      }
+      c.fail("nominal", "controller type '" + s.controller_type + "' designs on no nominal model; controller.nominal " +
+                            "applies to " + join(model_based, ", "));
+    }
     std::vector<ControllerParameter> parameters;
     for (const auto& [key, node] : c.take_remaining()) {
       if (node.IsMap()) c.fail(key, "expected a value, got a mapping");
       parameters.push_back({key, scalar_text(node), c.where(key)});
     }
-    ControllerContext context;
     context.control_period = 1.0 / s.control_rate_hz;
     context.scenario_file = path;
     context.scenario_directory = fs::absolute(fs::path(path)).parent_path().string();
-    s.controller = registry.get(s.controller_type, c.where("type")).configure(parameters, context);
+    s.controller = type.configure(parameters, context);
     for (const auto& [name, value] : s.controller->resolved_fields()) c.set_resolved(name, YAML::Node(value));
     c.finish();
   }
@@ -443,6 +598,12 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   {
     YamlReader a = r.mapping("actuator");
+    // The cart joint's <limit effort> is the actuator's force limit unless the scenario sets one
+    // (effort 0, which urdfdom also gives for a missing attribute, means none).
+    const Joint& cart_joint = s.model.cart_joint_description();
+    if (cart_joint.limits && cart_joint.limits->effort > 0.0 && std::isfinite(cart_joint.limits->effort)) {
+      s.actuator.force_limit = cart_joint.limits->effort;
+    }
     s.actuator.force_limit = a.number("force_limit", s.actuator.force_limit, Domain::positive, "N");
     s.actuator.rate_limit = a.number("rate_limit", s.actuator.rate_limit, Domain::positive, "N/s");
     a.finish();

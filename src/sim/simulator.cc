@@ -43,6 +43,7 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   tape.force_command.reserve(reserve);
   tape.force_applied.reserve(reserve);
   tape.actuator_limiting.reserve(reserve);
+  tape.joint_loads.reserve(reserve);
   tape.disturbance_values.reserve(reserve * tape.disturbance_columns.size());
   tape.controller_values.reserve(reserve * tape.controller_channels.size());
 
@@ -61,6 +62,9 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     tape.force_command.push_back(command);
     tape.force_applied.push_back(applied);
     tape.actuator_limiting.push_back(actuator_.limiting() ? 1 : 0);
+    const JointDynamicsForces joint = plant_.joint_dynamics_forces();
+    tape.joint_loads.push_back(JointLoads{joint.damping[0], joint.friction[0], joint.damping[1],
+                                          joint.friction[1], joint.stuck[0], joint.stuck[1]});
     tape.disturbance_values.insert(tape.disturbance_values.end(), magnitudes.begin(), magnitudes.end());
     tape.controller_values.insert(tape.controller_values.end(), channels.begin(), channels.end());
   };

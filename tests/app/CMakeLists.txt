@@ -35,3 +35,17 @@ add_test(NAME app.registry_docs
 set_tests_properties(app.registry_docs PROPERTIES LABELS unit)
 add_test(NAME app.list_unknown_kind COMMAND $<TARGET_FILE:cartpole> list controlers)
 set_tests_properties(app.list_unknown_kind PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# Mesh visuals: the run never reads meshes, its video draws them, and a package:// mesh needs a
+# package path.
+if(CARTPOLE_WITH_RENDER)
+  set(mesh_scenario tests/data/scenarios/mesh_visuals_in_a_package.yaml)
+  add_test(NAME app.mesh_video_with_package_path
+    COMMAND $<TARGET_FILE:cartpole> run ${mesh_scenario} --out ${CMAKE_CURRENT_BINARY_DIR}/mesh_run --quiet
+      --video --package-path tests/data/meshes/packages
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.mesh_video_with_package_path PROPERTIES LABELS unit)
+  cartpole_add_refusal(mesh_video_without_package_path
+    "link 'pole' (line 27), visual 1: mesh 'package://demo_description/meshes/pole.stl'"
+    "run ${mesh_scenario} --out ${CMAKE_CURRENT_BINARY_DIR}/mesh_run_refused --quiet --video")
+endif()

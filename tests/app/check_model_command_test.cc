@@ -37,8 +37,11 @@ TEST(CheckModelAudit, PaperModelReportsMassesRolesAndSigns) {
   EXPECT_THAT(audit, HasSubstr("cart_slide  prismatic  rail -> cart  [cart joint]"));
   EXPECT_THAT(audit, HasSubstr("pole_hinge  continuous  cart -> pole  [pole joint]"));
   EXPECT_THAT(audit, HasSubstr("limits     -1000000 .. 1000000 m"));
-  EXPECT_THAT(audit, HasSubstr("+theta moves the pole COM toward world +x: yes"));
-  EXPECT_THAT(audit, HasSubstr("+F moves the cart along world +x:          yes"));
+  EXPECT_THAT(audit, HasSubstr("theta  the pole angle from upright, rad: pole joint angle q = 0 + theta"));
+  EXPECT_THAT(audit, HasSubstr("+F pushes the cart along           +e_W = 1 0 0"));
+  EXPECT_THAT(audit, HasSubstr("+theta leans the pole toward       +e_W (d(COM . e_W)/d(theta) = 0.5 m/rad"));
+  EXPECT_THAT(audit, HasSubstr("cart joint 'cart_slide'  damping 0 N·s/m, Coulomb friction 0 N"));
+  EXPECT_THAT(audit, HasSubstr("Actuator: the cart joint's <limit effort> 1000000 N is the default force limit"));
   EXPECT_THAT(audit, ::testing::Not(HasSubstr("normalized from")));
 }
 
@@ -61,7 +64,20 @@ TEST(CheckModelAudit, VariantReportsNormalizedAxesAndRotatedOrigins) {
   EXPECT_THAT(audit, HasSubstr("track  [fixed base (fixed to the root)]"));
   EXPECT_THAT(audit, HasSubstr("pivot at x = 0                    0.22 -0.07 0.36 m"));
   EXPECT_THAT(audit, HasSubstr("limits     -1.5 .. 1.5 rad"));
-  EXPECT_THAT(audit, HasSubstr("+theta moves the pole COM toward world +x: yes"));
+  EXPECT_THAT(audit, HasSubstr("+theta leans the pole toward       +e_W (d(COM . e_W)/d(theta) = 0.4 m/rad"));
+}
+
+TEST(CheckModelAudit, SignsAreAgainstTheCartsOwnDirectionAndUprightIsComputed) {
+  // A cart along +y with a pole about +x: +q leans toward -y, so theta = -q.
+  const std::string along_y = audit_of("tests/data/urdf/accepted/cart_along_y_pole_about_x.urdf");
+  EXPECT_THAT(along_y, HasSubstr("pole joint angle q = 0 - theta"));
+  EXPECT_THAT(along_y, HasSubstr("+F pushes the cart along           +e_W = 0 1 0"));
+  EXPECT_THAT(along_y, HasSubstr("(d(COM . e_W)/d(theta) = 0.5 m/rad at upright)"));
+  const std::string hanging = audit_of("tests/data/urdf/accepted/hanging_at_joint_zero.urdf");
+  EXPECT_THAT(hanging, HasSubstr("upright at pole joint angle        3.14159265 rad"));
+  const std::string damped = audit_of("tests/data/urdf/accepted/joint_damping_friction.urdf");
+  EXPECT_THAT(damped, HasSubstr("cart joint 'slide'  damping 0.5 N·s/m, Coulomb friction 0.2 N"));
+  EXPECT_THAT(damped, HasSubstr("pole joint 'hinge'  damping 0.002 N·m·s/rad, Coulomb friction 0.001 N·m"));
 }
 
 struct CommandResult {

@@ -13,3 +13,5 @@ cartpole_add_test(NAME urdfdom_parse_test SOURCES urdfdom_parse_test.cc
   LIBS cartpole::model urdfdom::urdfdom_model LABELS unit)
 cartpole_add_test(NAME derive_cart_pole_test SOURCES derive_cart_pole_test.cc
   LIBS cartpole::model LABELS unit)
+cartpole_add_test(NAME model_overrides_test SOURCES model_overrides_test.cc
+  LIBS cartpole::model LABELS unit)

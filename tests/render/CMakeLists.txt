@@ -3,6 +3,9 @@ pkg_check_modules(LIBAV_PROBE REQUIRED IMPORTED_TARGET libavcodec libavformat li
 
 cartpole_add_test(NAME scene_renderer_test SOURCES scene_renderer_test.cc
   LIBS cartpole::render cartpole::model LABELS render)
+# Tests the private mesh loader (render/mesh_loader.h) directly.
+cartpole_add_test(NAME mesh_loader_test SOURCES mesh_loader_test.cc
+  LIBS cartpole::render LABELS render)
 cartpole_add_test(NAME frame_sampler_test SOURCES frame_sampler_test.cc
   LIBS cartpole::render LABELS render)
 cartpole_add_test(NAME video_encoder_test SOURCES video_encoder_test.cc mp4_probe.cc

@@ -4,6 +4,7 @@
 // rasterization and lighting details do not matter (no golden image).
 #include "cartpole/render/scene_renderer.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,9 @@
 
 namespace cartpole {
 namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
 
 struct Rgb {
   int r, g, b;
@@ -129,20 +133,84 @@ TEST_F(SceneRendererTest, ArrowsShowTheAppliedForceAndTheDisturbance) {
   EXPECT_FALSE(near_projection(renderer, tip - 0.25 * tangent, 1, red));
 }
 
-TEST_F(SceneRendererTest, MeshVisualsAreRefusedNamingTheLinkAndFile) {
-  ModelDescription with_mesh = model_;
-  Visual& visual = with_mesh.links[static_cast<size_t>(with_mesh.cart_link)].visuals.front();
-  visual.geometry.type = Geometry::Type::mesh;
-  visual.geometry.mesh_filename = "meshes/cart.stl";
-  try {
-    SceneRenderer renderer(with_mesh, {}, OverlayScales{}, settings_, "unit", 0.0);
-    FAIL() << "a mesh visual was accepted";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("link 'cart'"), std::string::npos) << message;
-    EXPECT_NE(message.find("meshes/cart.stl"), std::string::npos) << message;
-    EXPECT_NE(message.find("assimp"), std::string::npos) << message;
+// tests/data/urdf/mesh_visuals.urdf: the cart a box STL relative to the URDF, the pole a
+// 0.04 x 0.04 x 1 m rod STL in the package tests/data/meshes/packages/demo_description.
+class MeshSceneTest : public SceneRendererTest {
+ protected:
+  MeshSceneTest() : mesh_model_(load_model("tests/data/urdf/mesh_visuals.urdf")) {
+    settings_.package_paths = {"tests/data/meshes/packages"};
   }
+
+  std::string construction_error(const ModelDescription& model) const {
+    try {
+      SceneRenderer renderer(model, {}, OverlayScales{}, settings_, "unit", 0.0);
+      ADD_FAILURE() << "the renderer was built";
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  Visual& visual_of(ModelDescription& model, int link) {
+    return model.links[static_cast<size_t>(link)].visuals.front();
+  }
+
+  ModelDescription mesh_model_;
+};
+
+TEST_F(MeshSceneTest, MeshVisualsAreDrawnInTheirMaterialsWhereTheirLinksAre) {
+  SceneRenderer renderer(mesh_model_, {}, OverlayScales{}, settings_, "unit", 0.0);
+  renderer.render(state_);
+  const Eigen::Isometry3d X_W_pole = link_pose_in_world(mesh_model_, mesh_model_.pole_link, state_.q);
+  const Eigen::Isometry3d X_W_cart = link_pose_in_world(mesh_model_, mesh_model_.cart_link, state_.q);
+  const Eigen::Vector3d near_tip = X_W_pole * Eigen::Vector3d(0, 0, 0.97);
+  const Eigen::Vector3d mid_pole = X_W_pole * Eigen::Vector3d(0, 0, 0.5);
+  EXPECT_TRUE(near_projection(renderer, near_tip, 1, orange));
+  EXPECT_TRUE(near_projection(renderer, mid_pole, 0, orange));
+  EXPECT_TRUE(near_projection(renderer, X_W_cart * Eigen::Vector3d(0, 0, -0.05), 0, blue));
+  // The tip is the rod's farthest vertex: 1 m up, at a corner of its 4 cm square end.
+  EXPECT_NEAR(renderer.pole_tip_in_pole_frame().z(), 1.0, 1e-6);
+  EXPECT_NEAR(renderer.pole_tip_in_pole_frame().head<2>().norm(), std::sqrt(2.0) * 0.02, 1e-6);
+
+  // Without the pole's visual the same pixels show no pole.
+  ModelDescription without_pole = mesh_model_;
+  without_pole.links[static_cast<size_t>(without_pole.pole_link)].visuals.clear();
+  SceneRenderer bare(without_pole, {}, OverlayScales{}, settings_, "unit", 0.0);
+  bare.render(state_);
+  EXPECT_FALSE(near_projection(bare, near_tip, 1, orange));
+  EXPECT_FALSE(near_projection(bare, mid_pole, 1, orange));
+}
+
+TEST_F(MeshSceneTest, TheMeshScaleSizesTheDrawingAndThePoleTip) {
+  visual_of(mesh_model_, mesh_model_.pole_link).geometry.mesh_scale = {1.0, 1.0, 1.4};
+  SceneRenderer renderer(mesh_model_, {}, OverlayScales{}, settings_, "unit", 0.0);
+  renderer.render(state_);
+  EXPECT_NEAR(renderer.pole_tip_in_pole_frame().z(), 1.4, 1e-6);
+  const Eigen::Isometry3d X_W_pole = link_pose_in_world(mesh_model_, mesh_model_.pole_link, state_.q);
+  EXPECT_TRUE(near_projection(renderer, X_W_pole * Eigen::Vector3d(0, 0, 1.35), 1, orange));  // past 1 m
+  EXPECT_FALSE(near_projection(renderer, X_W_pole * Eigen::Vector3d(0, 0, 1.5), 1, orange));
+}
+
+TEST_F(MeshSceneTest, AMeshThatCannotBeFoundNamesTheLinkTheVisualTheReferenceAndWhy) {
+  settings_.package_paths.clear();
+  EXPECT_THAT(construction_error(mesh_model_),
+              AllOf(HasSubstr("link 'pole'"), HasSubstr("visual 1"),
+                    HasSubstr("mesh 'package://demo_description/meshes/pole.stl'"),
+                    HasSubstr("tests/data/urdf/mesh_visuals.urdf"), HasSubstr("no package paths given"),
+                    HasSubstr("--package-path")));
+
+  settings_.package_paths = {"tests/data/meshes/packages"};
+  visual_of(mesh_model_, mesh_model_.cart_link).geometry.mesh_filename = "../meshes/absent.stl";
+  EXPECT_THAT(construction_error(mesh_model_),
+              AllOf(HasSubstr("link 'cart'"), HasSubstr("visual 1"), HasSubstr("mesh '../meshes/absent.stl'"),
+                    HasSubstr("tried tests/data/meshes/absent.stl")));
+}
+
+TEST_F(MeshSceneTest, AMeshThatCannotBeReadNamesTheLinkTheFileAndAssimpsReason) {
+  visual_of(mesh_model_, mesh_model_.cart_link).geometry.mesh_filename = "../meshes/truncated.stl";
+  EXPECT_THAT(construction_error(mesh_model_),
+              AllOf(HasSubstr("link 'cart'"), HasSubstr("mesh '../meshes/truncated.stl'"),
+                    HasSubstr("tests/data/meshes/truncated.stl: cannot read the mesh (assimp: ")));
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ INSTANTIATE_TEST_SUITE_P(
                     {":6: disturbances[0].label", "expected letters, digits", "got 'push, big'"}},
         BadScenario{"disturbance_label_used_twice.yaml",
                     {":7: disturbances[1].label", "'push' is already the label of disturbances[0]"}},
-        BadScenario{"controller_field_out_of_range.yaml", {":6: controller.cart_mass", "> 0 [kg]", "got -1"}},
+        BadScenario{"controller_field_out_of_range.yaml", {":6: controller.cart_mass", ">= 0 [kg]", "got -1"}},
         BadScenario{"parameter_of_another_controller_type.yaml",
                     {":6: controller.r1", "unknown parameter of controller type 'lqr'", "known: type, rate_hz"}},
         BadScenario{"window_end_before_start.yaml", {"disturbances[0].windows[0]", "start < end", "[2.0, 1.0]"}},

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/tape.h"
 
 namespace cartpole {
 namespace {
@@ -28,7 +29,8 @@ TEST(Scenario, PaperCase2ResolvesEveryField) {
   EXPECT_DOUBLE_EQ(d.schedule.windows[1].start, 12.5);
   // Defaults are written into the resolved tree, so a run can be reproduced from it.
   EXPECT_EQ(s.resolved["sensors"]["theta"]["noise_std"].as<double>(), 0.0);
-  EXPECT_EQ(s.resolved["actuator"]["force_limit"].as<std::string>(), ".inf");
+  // The model's cart <limit effort> is the default force limit.
+  EXPECT_EQ(s.resolved["actuator"]["force_limit"].as<double>(), 1e6);
   EXPECT_EQ(s.resolved["gravity"].Scalar(), "9.8");
 }
 
@@ -105,7 +107,7 @@ TEST(Scenario, ShorteningTheRunOnTheCommandLineCutsTheSchedule) {
 }
 
 TEST(Scenario, TapeBoundCountsEveryColumn) {
-  EXPECT_EQ(tape_bytes_per_step(0, 0), 8 + 32 + 40 + 16 + 1u);
+  EXPECT_EQ(tape_bytes_per_step(0, 0), 8 + 32 + 40 + 16 + 1 + sizeof(JointLoads));
   EXPECT_EQ(tape_bytes_per_step(2, 3), tape_bytes_per_step(0, 0) + 5 * 8);
 }
 

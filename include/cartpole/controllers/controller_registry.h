@@ -11,10 +11,12 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "cartpole/controllers/baselines/cart_pole_linear_model.h"
 #include "cartpole/controllers/config_field.h"
 #include "cartpole/controllers/controller.h"
 #include "cartpole/core/parameters.h"
@@ -30,6 +32,13 @@ struct ControllerContext {
   double control_period = 1e-3;    // s, 1 / controller.rate_hz
   std::string scenario_file;       // for messages
   std::string scenario_directory;  // relative paths in parameters resolve against it
+  // The nominal plant a model-based controller (ControllerType::uses_nominal) designs on. A
+  // scenario always sets it, resolved in one place (resolve_controller_nominal(),
+  // cartpole/scenario/controller_nominal.h): from the scenario's model (with its model_overrides)
+  // and gravity unless controller.nominal says otherwise. Controllers never see the model itself
+  // (the include boundary): this is all they get of it. Unset (library use without a scenario):
+  // the controller's own default (Table 1).
+  std::optional<NominalCartPole> nominal;
 };
 
 // A validated controller configuration, made once per scenario load.
@@ -46,6 +55,10 @@ struct ControllerType {
   std::string name;         // what `controller.type` says
   std::string description;  // one line
   std::vector<FieldInfo> fields;
+  // True for a model-based controller: configure() takes its nominal plant from
+  // ControllerContext::nominal, and the scenario accepts controller.nominal (and the flat nominal
+  // keys controller.cart_mass, ...) for it. False: those keys are the controller's own business.
+  bool uses_nominal = false;
   // Throws cartpole::Error naming the parameter's `where` for a bad or unknown parameter.
   std::function<std::shared_ptr<const ControllerRecipe>(const std::vector<ControllerParameter>&,
                                                         const ControllerContext&)>

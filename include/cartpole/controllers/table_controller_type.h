@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -49,16 +50,33 @@ class TableControllerRecipe final : public ControllerRecipe {
   std::string preset_;  // as the scenario named it; empty when not given
 };
 
+// The field a model-based controller's nominal plant is published under (ControllerType::fields):
+// a mapping the scenario resolves (cartpole/scenario/controller_nominal.h, docs/models.md).
+inline FieldInfo nominal_field_info() {
+  return {"nominal", "", "model",
+          "nominal plant of the design: cart_mass [kg], pole_mass [kg], pole_com_distance [m], "
+          "pole_inertia_com [kg m^2], gravity [m/s^2], each from the scenario's model and gravity unless "
+          "given here or in a nominal `urdf`; controller.<key> alone is the same as controller.nominal.<key> "
+          "(docs/models.md)"};
+}
+
 // `fields` must outlive the registry (the controllers' tables are function-local statics).
 // `presets`: the first is the default configuration; empty means Config{}.
+// `nominal`: for a model-based controller, the member holding its NominalCartPole. The type then
+// declares uses_nominal, publishes the `nominal` field, and configure() sets the member from
+// ControllerContext::nominal (when set); the nominal is never one of
+// `fields` (the scenario resolves it, in one place).
 template <class Config, class Impl>
 ControllerType table_controller_type(std::string name, std::string description,
                                      const std::vector<ConfigField<Config>>& fields,
-                                     std::vector<ControllerPreset<Config>> presets = {}) {
+                                     std::vector<ControllerPreset<Config>> presets = {},
+                                     NominalCartPole Config::*nominal = nullptr) {
   if (presets.empty()) presets.push_back({"", Config{}});
   ControllerType type;
   type.name = name;
   type.description = std::move(description);
+  type.uses_nominal = nominal != nullptr;
+  if (nominal != nullptr) type.fields.push_back(nominal_field_info());
   if (presets.size() > 1) {
     std::string names;
     for (const auto& preset : presets) names += (names.empty() ? "" : " | ") + preset.name;
@@ -72,9 +90,13 @@ ControllerType table_controller_type(std::string name, std::string description,
     }
     type.fields.push_back({field.name, field.unit, field.get(presets.front().config), field.description});
   }
-  type.configure = [name, &fields, presets, has_period_field](const std::vector<ControllerParameter>& parameters,
-                                                            const ControllerContext& context)
-      -> std::shared_ptr<const ControllerRecipe> {
+  // Through a std::function: a null member pointer dereferenced in a dead branch still trips
+  // GCC's -Warray-bounds for configs without a nominal.
+  std::function<void(Config&, const NominalCartPole&)> set_nominal;
+  if (nominal != nullptr) set_nominal = [nominal](Config& c, const NominalCartPole& n) { c.*nominal = n; };
+  type.configure = [name, &fields, presets, has_period_field, set_nominal](
+                       const std::vector<ControllerParameter>& parameters,
+                       const ControllerContext& context) -> std::shared_ptr<const ControllerRecipe> {
     std::vector<std::string> names;
     for (const ConfigField<Config>& field : fields) {
       if (field.name != "dt") names.push_back(field.name);
@@ -116,6 +138,7 @@ ControllerType table_controller_type(std::string name, std::string description,
       }
     }
     if (has_period_field) set_config_field(fields, config, "dt", format_real(context.control_period));
+    if (set_nominal && context.nominal) set_nominal(config, *context.nominal);
     // Validate now, at load time: the constructor checks ranges (and LQR solves its Riccati
     // equation), so a scenario that loads can always build its controller.
     try {

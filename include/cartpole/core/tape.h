@@ -12,6 +12,18 @@
 
 namespace cartpole {
 
+// The joints' own forces at a state (the plant's damping and Coulomb friction), generalized
+// forces on x (N) and θ (N·m). External inputs are not in here: they are force_applied and the
+// disturbance columns.
+struct JointLoads {
+  double cart_damping = 0.0;
+  double cart_friction = 0.0;
+  double pole_damping = 0.0;
+  double pole_friction = 0.0;
+  bool cart_stuck = false;
+  bool pole_stuck = false;
+};
+
 struct Tape {
   std::vector<double> t;                 // s
   std::vector<JointState> true_state;
@@ -19,6 +31,7 @@ struct Tape {
   std::vector<double> force_command;     // N, the controller's output (held between updates)
   std::vector<double> force_applied;     // N, after the actuator's limits
   std::vector<unsigned char> actuator_limiting;  // 1 when saturation or rate limit acted
+  std::vector<JointLoads> joint_loads;           // at the row's state
 
   std::vector<std::string> disturbance_columns;  // names with units
   std::vector<Schedule> disturbance_schedules;   // for per-window metrics

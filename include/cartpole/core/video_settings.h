@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace cartpole {
 
@@ -16,6 +17,10 @@ struct VideoSettings {
   double distance = 3.0;         // m from the camera to its target
   int crf = 23;                  // x264 constant rate factor (0-51)
   std::string preset = "veryfast";  // x264 preset
+  // Directories searched for package://NAME/... mesh references (cartpole/model/mesh_uri.h), in
+  // order: each a package's parent directory, or a package root itself. From the scenario's
+  // top-level package_paths and `--package-path`; only rendering reads meshes.
+  std::vector<std::string> package_paths;
 };
 
 }  // namespace cartpole

@@ -1,5 +1,5 @@
-// Draws one frame of a cart-pole run: the URDF's visuals (box, cylinder, sphere) with their
-// materials at the poses of the model's own kinematics (link_pose_in_world), a ground with a
+// Draws one frame of a cart-pole run: the URDF's visuals (box, cylinder, sphere, mesh files) with
+// their materials at the poses of the model's own kinematics (link_pose_in_world), a ground with a
 // 1 m grid, a distance-marked track (a tick every 1 m, labelled every 5 m) so travel stays
 // visible when the camera follows the cart, the applied cart force and the active disturbances
 // as arrows, and a HUD (scenario, t, theta, x, F). Input is the model and a FrameState sampled
@@ -41,8 +41,10 @@ struct OverlayScales {
 
 class SceneRenderer {
  public:
-  // `disturbances` resolved against `model` (link indices set). Throws cartpole::Error for a mesh
-  // visual (naming the link and file), or when OSMesa/GL cannot be set up.
+  // `disturbances` resolved against `model` (link indices set). Mesh visuals are resolved through
+  // `settings.package_paths` (cartpole/model/mesh_uri.h), read once each and uploaded once. Throws
+  // cartpole::Error for a mesh that cannot be found or read (naming the link, the visual, the
+  // reference and why), or when OSMesa/GL cannot be set up.
   SceneRenderer(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances, OverlayScales scales,
                 const VideoSettings& settings, std::string scenario_name, double fixed_camera_x);
   ~SceneRenderer();
@@ -92,6 +94,11 @@ class SceneRenderer {
   std::unique_ptr<OsmesaContext> context_;
   std::unique_ptr<GlProgram> lit_program_;
   std::unique_ptr<GpuMesh> box_, cylinder_, sphere_, cone_;
+  std::vector<std::unique_ptr<GpuMesh>> mesh_files_;  // one per mesh file (and scale) drawn
+  // [link][visual]: a mesh visual's uploaded file (null for primitives), and every visual's
+  // bounding-box corners in the link frame (ground height, cart size).
+  std::vector<std::vector<const GpuMesh*>> visual_meshes_;
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> visual_points_;
   std::unique_ptr<GlProgram> grid_program_;
   unsigned grid_vertex_array_ = 0;
   unsigned grid_vertex_buffer_ = 0;

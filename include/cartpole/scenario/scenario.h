@@ -15,7 +15,10 @@
 #include "cartpole/controllers/controller_registry.h"
 #include "cartpole/core/signals.h"
 #include "cartpole/core/video_settings.h"
+#include "cartpole/model/model_description.h"
+#include "cartpole/model/model_overrides.h"
 #include "cartpole/plant/engine_registry.h"
+#include "cartpole/scenario/controller_nominal.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbances.h"
 #include "cartpole/sim/sensors.h"
@@ -40,6 +43,14 @@ struct Scenario {
   std::string model_path;  // absolute; the file names it relative to the scenario file's directory
   std::string cart_joint;  // empty: found by structure
   std::string pole_joint;
+  // The model every part of the run uses: model_path loaded (with cart_joint/pole_joint), then
+  // model_overrides applied and the cart-pole derived again. Empty in a hand-built Scenario (the
+  // run then loads model_path itself).
+  ModelDescription model;
+  ModelOverrides model_overrides;  // as the scenario gives them (empty: none)
+  // What the overrides changed, in order; model_override_audit_lines() formats them
+  // ("link 'pole' mass 0.2 -> 0.3 kg (model_overrides)").
+  std::vector<ModelOverrideChange> model_override_changes;
 
   std::string engine = "bullet";  // a name in engine_registry()
   std::shared_ptr<const PlantRecipe> plant;  // the engine with its own settings, validated at load
@@ -54,6 +65,9 @@ struct Scenario {
   int control_steps = 1;        // physics steps per control period (1/(rate·dt), checked integral)
   // Validated at load time; builds a fresh controller for each run.
   std::shared_ptr<const ControllerRecipe> controller;
+  // The nominal plant of a model-based controller (used = false for the others): which, from
+  // where, and how it differs from the plant (cartpole/scenario/controller_nominal.h).
+  NominalReport nominal;
 
   SensorsConfig sensors;
   ActuatorConfig actuator;

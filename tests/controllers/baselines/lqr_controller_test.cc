@@ -87,17 +87,46 @@ TEST(LqrController, BadConfigNamesTheField) {
   EXPECT_THAT(error([](LqrConfig& c) { c.nominal.pole_com_distance = 0.0; }), HasSubstr("controller.pole_com_distance"));
   EXPECT_THAT(error([](LqrConfig& c) { c.nominal.gravity = std::nan(""); }), HasSubstr("controller.gravity"));
   EXPECT_THAT(error([](LqrConfig& c) { c.dt = -1.0; }), HasSubstr("controller.dt"));
+  EXPECT_THAT(error([](LqrConfig& c) { c.nominal.cart_mass = -0.1; }), HasSubstr("controller.cart_mass: must be finite and >= 0"));
+  EXPECT_THAT(error([](LqrConfig& c) {
+                c.nominal.cart_mass = 0.0;
+                c.nominal.pole_inertia_com = 0.0;
+              }),
+              HasSubstr("singular mass matrix"));
+}
+
+TEST(LqrController, MasslessNominalCartWithAPoleInertiaIsRegular) {
+  LqrConfig c;
+  c.nominal.cart_mass = 0.0;
+  EXPECT_NO_THROW(LqrController{c});
+}
+
+TEST(LqrController, TypeTakesItsNominalFromTheContext) {
+  const ControllerType type = lqr_controller_type();
+  EXPECT_TRUE(type.uses_nominal);
+  ASSERT_FALSE(type.fields.empty());
+  EXPECT_EQ(type.fields.front().name, "nominal");
+  ControllerContext context;
+  NominalCartPole heavier;
+  heavier.pole_mass = 0.4;
+  context.nominal = heavier;
+  const auto recipe = type.configure({}, context);
+  const auto default_recipe = type.configure({}, ControllerContext{});
+  std::unique_ptr<Controller> a = recipe->make(), b = default_recipe->make();
+  EXPECT_EQ(dynamic_cast<LqrController&>(*a).config().nominal.pole_mass, 0.4);
+  EXPECT_EQ(dynamic_cast<LqrController&>(*b).config().nominal.pole_mass, 0.2);
+  for (const auto& [name, value] : recipe->resolved_fields()) EXPECT_NE(name, "pole_mass");
 }
 
 TEST(LqrController, FieldsByName) {
   LqrConfig c;
   set_config_field(lqr_config_fields(), c, "design", "discrete");
-  set_config_field(lqr_config_fields(), c, "pole_mass", "0.3");
   set_config_field(lqr_config_fields(), c, "q_x", "2");
   EXPECT_EQ(c.design, LqrDesign::discrete);
-  EXPECT_EQ(c.nominal.pole_mass, 0.3);
   EXPECT_EQ(c.q_x, 2.0);
   EXPECT_THROW(set_config_field(lqr_config_fields(), c, "design", "hybrid"), Error);
+  // The nominal is not a field of the table: the scenario resolves it (controller_nominal.h).
+  EXPECT_THROW(set_config_field(lqr_config_fields(), c, "pole_mass", "0.3"), Error);
   for (const auto& field : lqr_config_fields()) EXPECT_EQ(field.get(c), field.get(c));
 }
 
