@@ -159,6 +159,11 @@ Eigen::Affine3d placed(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, 
 
 }  // namespace
 
+void check_mesh_visuals(const ModelDescription& model, const std::vector<std::string>& package_paths) {
+  MeshCache cache;
+  load_visual_meshes(model, package_paths, cache);
+}
+
 SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
                              OverlayScales scales, const VideoSettings& settings, std::string scenario_name,
                              double fixed_camera_x)

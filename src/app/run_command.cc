@@ -18,6 +18,7 @@
 #endif
 #if CARTPOLE_WITH_RENDER
 #include "cartpole/render/run_video.h"
+#include "cartpole/render/scene_renderer.h"
 #endif
 
 namespace cartpole {
@@ -62,7 +63,10 @@ void execute(const RunOptions& options) {
   const bool video = options.video || scenario.outputs.video.enabled;
   // Fail before simulating.
 #if CARTPOLE_WITH_RENDER
-  if (video) validate_video_settings(scenario.outputs.video);
+  if (video) {
+    validate_video_settings(scenario.outputs.video);
+    check_mesh_visuals(scenario.model, scenario.outputs.video.package_paths);
+  }
 #else
   if (video) {
     throw Error((options.video ? std::string("--video") : scenario.file + ": outputs.video.enabled") + ": " +

@@ -428,6 +428,47 @@ size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channel
          sizeof(double) * (disturbance_columns + controller_channels);
 }
 
+namespace {
+
+// package_paths: directories that hold ROS-style packages, for package:// mesh references (only
+// the video reads meshes). A list (or one string), each relative to the scenario file's directory,
+// each an existing directory; resolved to absolute paths.
+std::vector<std::string> read_package_paths(YamlReader& r, const std::string& scenario_path) {
+  const YAML::Node node = r.raw("package_paths");
+  std::vector<std::string> paths;
+  if (!node.IsDefined() || node.IsNull()) {
+    r.set_resolved("package_paths", YAML::Node(YAML::NodeType::Sequence));
+    return paths;
+  }
+  std::vector<YAML::Node> entries;
+  if (node.IsScalar()) {
+    entries.push_back(node);
+  } else if (node.IsSequence()) {
+    for (const YAML::Node& entry : node) entries.push_back(entry);
+  } else {
+    r.fail("package_paths", "expected a directory or a list of directories, got " + describe_yaml(node));
+  }
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  for (const YAML::Node& entry : entries) {
+    if (!entry.IsScalar() || entry.Scalar().empty()) {
+      r.fail("package_paths", "expected directory names, got " + describe_yaml(entry));
+    }
+    const fs::path given(entry.Scalar());
+    const fs::path directory = given.is_absolute() ? given : fs::path(scenario_path).parent_path() / given;
+    std::error_code error;
+    if (!fs::is_directory(directory, error)) {
+      r.fail("package_paths", "'" + entry.Scalar() + "' is not a directory (looked for " +
+                                  directory.lexically_normal().string() + ")");
+    }
+    paths.push_back(fs::absolute(directory).lexically_normal().string());
+    resolved.push_back(paths.back());
+  }
+  r.set_resolved("package_paths", resolved);
+  return paths;
+}
+
+}  // namespace
+
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   auto source = std::make_shared<YamlSource>();
   source->file = path;
@@ -452,7 +493,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   s.file = path;
   s.resolved = YAML::Node(YAML::NodeType::Map);
   YamlReader r(root, "", source, s.resolved);
-  r.require_known_keys({"name", "description", "model", "cart_joint", "pole_joint", "model_overrides", "plant", "gravity",
+  r.require_known_keys({"name", "description", "model", "package_paths", "cart_joint", "pole_joint", "model_overrides", "plant", "gravity",
                         "initial_state", "duration", "seed", "controller", "sensors", "actuator",
                         "disturbances", "termination", "metrics", "outputs"});
   s.name = r.text("name", fs::path(path).stem().string());
@@ -474,6 +515,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   if (lookup) r.fail("model", "cannot resolve '" + model_path.string() + "': " + lookup.message());
   s.model_path = absolute_model.lexically_normal().string();
   s.resolved["model"] = s.model_path;
+  s.outputs.video.package_paths = read_package_paths(r, path);
   s.cart_joint = r.text("cart_joint", s.cart_joint);
   s.pole_joint = r.text("pole_joint", s.pole_joint);
   try {

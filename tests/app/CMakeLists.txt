@@ -45,7 +45,13 @@ if(CARTPOLE_WITH_RENDER)
       --video --package-path tests/data/meshes/packages
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(app.mesh_video_with_package_path PROPERTIES LABELS unit)
+  # Refused before simulating: nothing is written.
   cartpole_add_refusal(mesh_video_without_package_path
     "link 'pole' (line 27), visual 1: mesh 'package://demo_description/meshes/pole.stl'"
     "run ${mesh_scenario} --out ${CMAKE_CURRENT_BINARY_DIR}/mesh_run_refused --quiet --video")
+  add_test(NAME app.mesh_video_with_scenario_package_paths
+    COMMAND $<TARGET_FILE:cartpole> run tests/data/scenarios/mesh_visuals_with_package_paths.yaml
+      --out ${CMAKE_CURRENT_BINARY_DIR}/mesh_run_scenario_paths --quiet --video
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.mesh_video_with_scenario_package_paths PROPERTIES LABELS unit)
 endif()

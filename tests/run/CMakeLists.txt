@@ -9,4 +9,4 @@ add_test(NAME run.moved_run_directory
     -P ${CMAKE_CURRENT_SOURCE_DIR}/moved_run_directory.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(run.moved_run_directory PROPERTIES LABELS integration TIMEOUT 120)
-cartpole_add_test(NAME collected_models_test SOURCES collected_models_test.cc LIBS cartpole::run LABELS integration)
+cartpole_add_test(NAME model_collection_test SOURCES model_collection_test.cc LIBS cartpole::run LABELS integration)

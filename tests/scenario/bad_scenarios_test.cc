@@ -116,7 +116,11 @@ INSTANTIATE_TEST_SUITE_P(
                     {":6: disturbances[0].pulse_train", "4294967297 pulses", "more than the run's 1000 physics steps"}},
         BadScenario{"alias_expansion_bomb.yaml", {"expands to more than 1000000 nodes (anchors and aliases?)"}},
         BadScenario{"impulse_after_end_of_run.yaml",
-                    {":6: disturbances[0].time", "delivered at 1 s", "after the end of the run (duration = 1 s)"}}),
+                    {":6: disturbances[0].time", "delivered at 1 s", "after the end of the run (duration = 1 s)"}},
+        BadScenario{"package_path_not_a_directory.yaml",
+                    {":2: package_paths", "'no_such_directory' is not a directory (looked for ", "tests/data/scenarios/no_such_directory)"}},
+        BadScenario{"package_paths_a_mapping.yaml",
+                    {":2: package_paths", "expected a directory or a list of directories, got a mapping"}}),
     [](const ::testing::TestParamInfo<BadScenario>& param) {
       return param.param.file.substr(0, param.param.file.size() - 5);
     });

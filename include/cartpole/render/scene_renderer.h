@@ -39,6 +39,10 @@ struct OverlayScales {
   double max_arrow_length = 0.6;                  // m
 };
 
+// Resolves and reads every mesh visual of the model as the renderer would, so a run that will
+// make a video can fail before simulating. Throws the renderer's cartpole::Error.
+void check_mesh_visuals(const ModelDescription& model, const std::vector<std::string>& package_paths);
+
 class SceneRenderer {
  public:
   // `disturbances` resolved against `model` (link indices set). Mesh visuals are resolved through

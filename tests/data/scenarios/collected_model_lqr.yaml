@@ -1,5 +1,5 @@
 # LQR from theta0 = 0.05 rad on a model given with --set model=<urdf>; the nominal the controller
-# designs on comes from that model (no parameters copied by hand). tests/run/collected_models_test.
+# designs on comes from that model (no parameters copied by hand). tests/run/model_collection_test.
 name: collected_model_lqr
 description: LQR balance from 0.05 rad on a collected URDF, nominal from the model
 model: ../../../models/cartpole.urdf

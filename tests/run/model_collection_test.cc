@@ -1,6 +1,7 @@
-// The cart-pole URDFs collected from other projects (tests/data/urdf/collected/README.md): each
-// loads and balances with LQR from θ0 = 0.05 rad on the default nominal (taken from the model,
-// nothing copied by hand), on Bullet and on the closed form, or is refused with its reason.
+// The cart-pole URDFs collected from other projects (tests/data/urdf/collected/README.md) and the
+// physical variants of tests/data/urdf/accepted/: each loads and balances with LQR from θ0 = 0.05
+// rad on the default nominal (taken from the model, nothing copied by hand), on Bullet and on the
+// closed form, or is refused with its reason.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -20,23 +21,40 @@ using ::testing::HasSubstr;
 const std::string kDirectory = "tests/data/urdf/collected/";
 const std::string kTemplate = "tests/data/scenarios/collected_model_lqr.yaml";
 
-std::vector<std::string> overrides_for(const std::string& file, const std::string& engine) {
-  return {"model=" + std::filesystem::absolute(kDirectory + file).string(), "plant.engine=" + engine};
+std::vector<std::string> overrides_for(const std::string& path, const std::string& engine) {
+  return {"model=" + std::filesystem::absolute(path).string(), "plant.engine=" + engine};
+}
+
+void expect_lqr_balances(const std::string& path, double final_theta_tolerance, double final_rate_tolerance) {
+  for (const std::string engine : {"bullet", "analytic"}) {
+    SCOPED_TRACE(engine);
+    const ScenarioRun run = run_scenario(load_scenario(kTemplate, overrides_for(path, engine)));
+    EXPECT_EQ(run.result.status, RunStatus::completed) << run.result.message;
+    const JointState end = run.result.tape.true_state.back();
+    EXPECT_LT(std::abs(end.theta), final_theta_tolerance);
+    EXPECT_LT(std::abs(end.theta_dot), final_rate_tolerance);
+    // It recovers toward upright, not away: the peak is the start.
+    EXPECT_LE(run.metrics.value("theta_peak_abs"), 0.05 + 1e-9);
+  }
 }
 
 class BalancingModel : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BalancingModel, BalancesWithLqrOnTheNominalFromTheModel) {
-  for (const std::string engine : {"bullet", "analytic"}) {
-    SCOPED_TRACE(engine);
-    const ScenarioRun run = run_scenario(load_scenario(kTemplate, overrides_for(GetParam(), engine)));
-    EXPECT_EQ(run.result.status, RunStatus::completed) << run.result.message;
-    const JointState end = run.result.tape.true_state.back();
-    EXPECT_LT(std::abs(end.theta), 1e-3);
-    EXPECT_LT(std::abs(end.theta_dot), 1e-2);
-    // It recovers toward upright, not away: the peak is the start.
-    EXPECT_LE(run.metrics.value("theta_peak_abs"), 0.05 + 1e-9);
+  expect_lqr_balances(kDirectory + GetParam(), 1e-3, 1e-2);
+}
+
+// Every hand-written physical variant balances too. With Coulomb friction, LQR (no integral action)
+// ends in a small stick-slip limit cycle around upright (0.02 rad/s measured on the damped fixture),
+// hence the looser end tolerances for all of them.
+TEST(AcceptedModels, EveryOneBalancesWithLqrOnTheNominalFromTheModel) {
+  size_t count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("tests/data/urdf/accepted")) {
+    SCOPED_TRACE(entry.path().string());
+    expect_lqr_balances(entry.path().string(), 1e-2, 0.1);
+    ++count;
   }
+  EXPECT_GE(count, 8u);
 }
 
 const char* const kBalancing[] = {
@@ -61,7 +79,7 @@ class RefusedModel : public ::testing::TestWithParam<Refusal> {};
 
 TEST_P(RefusedModel, IsRefusedWithItsReason) {
   try {
-    load_scenario(kTemplate, overrides_for(GetParam().file, "bullet"));
+    load_scenario(kTemplate, overrides_for(kDirectory + GetParam().file, "bullet"));
     ADD_FAILURE() << GetParam().file << " loaded";
   } catch (const Error& e) {
     for (const std::string& fragment : GetParam().fragments) EXPECT_THAT(e.what(), HasSubstr(fragment));
