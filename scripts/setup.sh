@@ -14,6 +14,8 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev
   # SHA-256 of the model files a run directory carries (OpenSSL's libcrypto)
   libssl-dev
+  # campaign results database
+  libsqlite3-dev
   # rendering and video
   libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg

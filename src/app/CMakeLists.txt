@@ -1,6 +1,7 @@
 # The subcommands, one *_command.cc each, in a library so tests can call them in-process.
 add_library(cartpole_commands
   check_command.cc
+  campaign_command.cc
   check_model_command.cc
   list_command.cc
   plot_command.cc
@@ -9,7 +10,7 @@ add_library(cartpole_commands
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands
-  PUBLIC cartpole::model cartpole::run cartpole::check CLI11::CLI11
+  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check CLI11::CLI11
   PRIVATE cartpole_warnings)
 # Built without render/ or src/plot/, the commands that need them stop with a message
 # (src/app/optional_modules.h); the definitions are 1 or 0.

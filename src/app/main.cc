@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "src/app/campaign_command.h"
 #include "src/app/check_command.h"
 #include "src/app/check_model_command.h"
 #include "src/app/list_command.h"
@@ -14,6 +15,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
   app.require_subcommand(1);
+  cartpole::add_campaign_command(app);
   cartpole::add_check_command(app);
   cartpole::add_check_model_command(app);
   cartpole::add_list_command(app);

@@ -1,0 +1,70 @@
+// The campaign's results in an embedded SQLite database (DIR/campaign.sqlite): one row per run
+// and configuration, committed on its own, so a killed campaign loses at most the runs in flight
+// and never counts one twice. Table `runs`: run_index, configuration ("base" or "compare"), seed,
+// one column per varied key (its value as YAML text), status, passed, wall_time_s, message, and
+// one REAL column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the
+// resolved campaign text and its digest, which resuming and merging check.
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cartpole/campaign/campaign_file.h"
+
+struct sqlite3;
+
+namespace cartpole {
+
+struct RunRecord {
+  long long index = 0;
+  std::string configuration = "base";  // "base" or "compare"
+  std::uint64_t seed = 0;
+  std::vector<std::pair<std::string, std::string>> values;  // axis key, YAML text
+  std::string status;
+  bool passed = false;
+  double wall_time = 0.0;  // s
+  std::string message;
+  std::vector<std::pair<std::string, std::optional<double>>> metrics;  // registry order
+
+  bool operator==(const RunRecord& other) const;
+};
+
+class CampaignDatabase {
+ public:
+  // Opens DIR/campaign.sqlite, creating it for `campaign` if it does not exist. Throws
+  // cartpole::Error if it holds a different campaign (another digest) or is not a campaign database.
+  static CampaignDatabase open_for(const Campaign& campaign, const std::string& directory);
+  // Opens an existing database for reading or merging.
+  static CampaignDatabase open_existing(const std::string& directory);
+  ~CampaignDatabase();
+  CampaignDatabase(CampaignDatabase&& other) noexcept;
+  CampaignDatabase& operator=(CampaignDatabase&&) = delete;
+  CampaignDatabase(const CampaignDatabase&) = delete;
+
+  // Commits one row (its own transaction). A row already there with the same key is an error.
+  void insert(const RunRecord& record);
+  // (run_index, configuration) of every committed row.
+  std::set<std::pair<long long, std::string>> finished() const;
+  // Every row, ordered by run_index then configuration.
+  std::vector<RunRecord> records() const;
+  std::string meta(const std::string& key) const;
+  const std::string& path() const { return path_; }
+
+  // Adds every row of `source` (same campaign digest) that this one lacks; a row present in both
+  // must be identical (else cartpole::Error naming it). Returns the number of rows added.
+  long long merge_from(const CampaignDatabase& source);
+
+ private:
+  CampaignDatabase(sqlite3* db, std::string path);
+  void execute(const std::string& sql) const;
+
+  sqlite3* db_ = nullptr;
+  std::string path_;
+  std::vector<std::string> axis_keys_;
+  std::vector<std::string> metric_names_;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,57 @@
+// A validation campaign (campaigns/*.yaml): a base scenario, the keys to vary (grid axes and/or
+// random draws), the criteria a run must meet, and optionally a second controller to run on the
+// same draws. load_campaign() validates everything up front with file:line errors, including
+// that every varied key is one the base scenario accepts.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cartpole {
+
+enum class AxisKind { values, uniform, normal, lognormal, choice };
+
+// One varied scenario key. Grid axes (values, linspace, logspace) list their values; random axes
+// draw one value per run.
+struct CampaignAxis {
+  std::string key;    // a scenario key path, as `--set` takes it ("model_overrides.links.pole.mass")
+  std::string where;  // "file:line" of the axis, for messages
+  AxisKind kind = AxisKind::values;
+  std::vector<std::string> values;  // grid values / choices, each as YAML text (scalars or mappings)
+  double a = 0.0, b = 0.0;  // uniform: low, high; normal: mean, std; lognormal: mu, sigma (of ln x)
+  bool grid() const { return kind == AxisKind::values; }
+};
+
+// A bound on a metric (by its registered name): the run passes when min <= value <= max.
+struct MetricBound {
+  std::string metric;
+  std::optional<double> min, max;
+  std::string where;
+};
+
+struct Campaign {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::string base;    // the base scenario, absolute path
+  std::uint64_t seed = 0;
+  std::vector<CampaignAxis> axes;  // in file order
+  long long samples = 0;           // random draws per grid point; 0: one run per grid point
+  std::vector<std::string> pass_statuses{"completed"};
+  std::vector<MetricBound> pass;
+  // compare: overrides (key, YAML text) that make the second configuration of each paired run.
+  std::vector<std::pair<std::string, std::string>> compare;
+  std::string resolved_text;  // the resolved campaign, YAML; its digest identifies the campaign
+  std::string digest;         // SHA-256 of resolved_text
+
+  long long grid_points() const;  // product of the grid axes' sizes (1 with none)
+  long long runs() const;         // per configuration: grid_points × max(samples, 1)
+  bool has_compare() const { return !compare.empty(); }
+};
+
+// Throws cartpole::Error "file:line: key: what was expected, what was found" for every mistake.
+Campaign load_campaign(const std::string& path);
+
+}  // namespace cartpole

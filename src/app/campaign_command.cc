@@ -1,0 +1,178 @@
+#include "src/app/campaign_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cartpole/campaign/campaign_runner.h"
+#include "cartpole/campaign/campaign_summary.h"
+#include "cartpole/core/error.h"
+
+namespace cartpole {
+namespace {
+
+std::atomic<bool> g_campaign_interrupted{false};
+extern "C" void on_campaign_signal(int) { g_campaign_interrupted.store(true); }
+
+struct CampaignOptions {
+  std::string file;
+  std::string out;
+  int workers = 0;
+  std::string shard = "1/1";
+  std::string keep = "failures";
+  bool quiet = false;
+};
+
+void parse_shard(const std::string& text, int& shard, int& shards) {
+  const size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no /");
+    size_t used = 0;
+    shard = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("trailing");
+    const std::string n = text.substr(slash + 1);
+    shards = std::stoi(n, &used);
+    if (used != n.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw Error("--shard: expected K/N (e.g. 2/4), got '" + text + "'");
+  }
+  if (shards < 1 || shard < 1 || shard > shards) {
+    throw Error("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+  }
+}
+
+std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long long s = std::llround(seconds);
+  char buffer[32];
+  if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%lldh%02lldm", s / 3600, s / 60 % 60);
+  else if (s >= 60) std::snprintf(buffer, sizeof buffer, "%lldm%02llds", s / 60, s % 60);
+  else std::snprintf(buffer, sizeof buffer, "%llds", s);
+  return buffer;
+}
+
+void execute_campaign(const CampaignOptions& o) {
+  const Campaign campaign = load_campaign(o.file);
+  CampaignRunOptions options;
+  options.out = o.out;
+  options.workers = o.workers;
+  parse_shard(o.shard, options.shard, options.shards);
+  options.keep = keep_telemetry_from_string(o.keep);
+  options.interrupt = &g_campaign_interrupted;
+  const bool bar = !o.quiet && ::isatty(STDERR_FILENO) != 0;
+  if (bar) {
+    options.progress = [](const CampaignProgress& p) {
+      const double rate = p.done > 0 ? 100.0 * static_cast<double>(p.passed) / static_cast<double>(p.done) : 0.0;
+      const double eta = p.done > 0 ? p.elapsed / static_cast<double>(p.done) * static_cast<double>(p.total - p.done) : NAN;
+      std::fprintf(stderr, "\r  campaign  %lld/%lld runs  pass %.1f%%  ETA %s   ", p.done, p.total, rate,
+                   duration_text(eta).c_str());
+    };
+  }
+  g_campaign_interrupted.store(false);
+  auto previous_int = std::signal(SIGINT, on_campaign_signal);
+  auto previous_term = std::signal(SIGTERM, on_campaign_signal);
+  CampaignRunReport report;
+  try {
+    report = run_campaign(campaign, options);
+  } catch (...) {
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+    throw;
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  if (bar) std::fprintf(stderr, "\n");
+  const CampaignDatabase database = CampaignDatabase::open_existing(o.out);
+  write_campaign_summary(database, o.out);
+  if (!o.quiet) {
+    const nlohmann::ordered_json summary = campaign_summary(database);
+    const auto& base = summary["base"];
+    std::printf("campaign   %s: %lld runs now, %lld already done (shard %s)\n", campaign.name.c_str(), report.ran,
+                report.skipped, o.shard.c_str());
+    std::printf("pass rate  %.4g (%lld of %lld finished; 95%% Wilson %.3g..%.3g)\n", base["pass_rate"].get<double>(),
+                base["passed"].get<long long>(), base["runs"].get<long long>(),
+                base["pass_rate_95_wilson"][0].get<double>(), base["pass_rate_95_wilson"][1].get<double>());
+    std::printf("outputs    %s/{campaign.sqlite, summary.json}\n", o.out.c_str());
+  }
+  if (report.interrupted) {
+    std::fprintf(stderr, "interrupted: %lld runs done; rerun the same command to resume\n", report.ran);
+    throw CLI::RuntimeError(3);
+  }
+}
+
+}  // namespace
+
+void add_campaign_command(CLI::App& app) {
+  auto options = std::make_shared<CampaignOptions>();
+  CLI::App* campaign = app.add_subcommand("campaign", "Run a validation campaign (parameter sweeps, Monte Carlo)");
+  campaign->add_option("campaign", options->file, "Campaign file (YAML)");
+  campaign->add_option("--out,-o", options->out, "Output directory (created if missing; rerun to resume)");
+  campaign->add_option("--workers,-j", options->workers, "Worker threads (default: the machine's cores)")
+      ->check(CLI::PositiveNumber);
+  campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
+  campaign->add_option("--keep-telemetry", options->keep, "Run directories to keep: none, failures (default), all")
+      ->check(CLI::IsMember({"none", "failures", "all"}));
+  campaign->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
+
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_inputs = std::make_shared<std::vector<std::string>>();
+  CLI::App* merge = campaign->add_subcommand("merge", "Combine shard databases of one campaign into --out");
+  merge->add_option("--out,-o", *merge_out, "Directory of the merged database")->required();
+  merge->add_option("shards", *merge_inputs, "Shard output directories")->required();
+  merge->callback([merge_out, merge_inputs] {
+    std::optional<CampaignDatabase> target;
+    long long added = 0;
+    for (const std::string& input : *merge_inputs) {
+      CampaignDatabase source = CampaignDatabase::open_existing(input);
+      if (!target) {
+        std::error_code error;
+        std::filesystem::create_directories(*merge_out, error);
+        if (std::filesystem::exists(std::filesystem::path(*merge_out) / "campaign.sqlite")) {
+          target.emplace(CampaignDatabase::open_existing(*merge_out));
+        } else {
+          // A fresh database with the first shard's schema and campaign: copy, then add the rest.
+          std::filesystem::copy_file(source.path(), std::filesystem::path(*merge_out) / "campaign.sqlite");
+          target.emplace(CampaignDatabase::open_existing(*merge_out));
+          continue;
+        }
+      }
+      added += target->merge_from(source);
+    }
+    write_campaign_summary(*target, *merge_out);
+    std::printf("merged     %zu databases into %s/campaign.sqlite (%lld rows added after the first)\n",
+                merge_inputs->size(), merge_out->c_str(), added);
+  });
+
+  auto show_dir = std::make_shared<std::string>();
+  auto show_run = std::make_shared<long long>(-1);
+  auto show_compare = std::make_shared<bool>(false);
+  CLI::App* show = campaign->add_subcommand("show", "Print a run's fully resolved scenario (cartpole run reproduces it)");
+  show->add_option("directory", *show_dir, "Campaign output directory")->required();
+  show->add_option("--run", *show_run, "Run index")->required();
+  show->add_flag("--compare", *show_compare, "The compare configuration of that run");
+  show->callback([show_dir, show_run, show_compare] {
+    const CampaignDatabase database = CampaignDatabase::open_existing(*show_dir);
+    const std::string file = database.meta("file");
+    const Campaign ran = load_campaign(file);
+    if (ran.digest != database.meta("digest")) {
+      throw Error(*show_dir + ": the campaign file " + file + " changed since the campaign ran; its runs cannot be "
+                  "reproduced from it");
+    }
+    std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare);
+  });
+
+  campaign->callback([campaign, options] {
+    if (!campaign->get_subcommands().empty()) return;  // merge or show ran
+    if (options->file.empty()) throw CLI::RequiredError("campaign FILE");
+    if (options->out.empty()) throw CLI::RequiredError("--out");
+    execute_campaign(*options);
+  });
+}
+
+}  // namespace cartpole

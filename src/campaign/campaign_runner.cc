@@ -1,0 +1,160 @@
+#include "cartpole/campaign/campaign_runner.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "cartpole/core/error.h"
+#include "cartpole/run/scenario_run.h"
+
+namespace cartpole {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kBase = "base";
+constexpr const char* kCompare = "compare";
+
+bool passes(const Campaign& campaign, const RunRecord& r) {
+  if (std::find(campaign.pass_statuses.begin(), campaign.pass_statuses.end(), r.status) == campaign.pass_statuses.end()) {
+    return false;
+  }
+  for (const MetricBound& bound : campaign.pass) {
+    std::optional<double> value;
+    for (const auto& [name, v] : r.metrics) {
+      if (name == bound.metric) value = v;
+    }
+    if (!value) return false;  // no value (never settled): the criterion is not met
+    if (bound.min && !(*value >= *bound.min)) return false;
+    if (bound.max && !(*value <= *bound.max)) return false;
+  }
+  return true;
+}
+
+Scenario scenario_of_run(const Campaign& campaign, const PlannedRun& plan, bool compare) {
+  Scenario scenario = load_scenario(campaign.base, plan.overrides(campaign, compare));
+  scenario.outputs.video.enabled = false;  // a campaign renders nothing; `campaign show` + `run --video` does
+  return scenario;
+}
+
+}  // namespace
+
+KeepTelemetry keep_telemetry_from_string(const std::string& text) {
+  if (text == "none") return KeepTelemetry::none;
+  if (text == "failures") return KeepTelemetry::failures;
+  if (text == "all") return KeepTelemetry::all;
+  throw Error("--keep-telemetry: expected none, failures or all, got '" + text + "'");
+}
+
+RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool compare,
+                       const std::atomic<bool>* interrupt, const std::string& keep_directory, KeepTelemetry keep) {
+  RunRecord record;
+  record.index = plan.index;
+  record.configuration = compare ? kCompare : kBase;
+  record.seed = plan.seed;
+  record.values = plan.values;
+  const auto start = std::chrono::steady_clock::now();
+  Scenario scenario;
+  try {
+    scenario = scenario_of_run(campaign, plan, compare);
+  } catch (const Error& e) {
+    record.status = "invalid";
+    record.message = e.what();
+    return record;
+  }
+  const ScenarioRun run = run_scenario(std::move(scenario), interrupt);
+  record.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.status = to_string(run.result.status);
+  record.message = run.result.message;
+  record.metrics = run.metrics.values;
+  record.passed = passes(campaign, record);
+  const bool kept = keep == KeepTelemetry::all || (keep == KeepTelemetry::failures && !record.passed);
+  if (kept && !keep_directory.empty() && run.result.status != RunStatus::interrupted) {
+    write_run_outputs(run, keep_directory);
+  }
+  return record;
+}
+
+std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare) {
+  const Scenario scenario = load_scenario(campaign.base, plan_run(campaign, index).overrides(campaign, compare));
+  YAML::Emitter out;
+  out << scenario.resolved;
+  return "# Run " + std::to_string(index) + (compare ? " (compare)" : "") + " of campaign '" + campaign.name +
+         "' (" + campaign.file + "), fully resolved.\n# Reproduce it with: cartpole run THIS_FILE --out DIR\n" +
+         out.c_str() + "\n";
+}
+
+CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOptions& options) {
+  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards) {
+    throw Error("--shard: expected K/N with 1 <= K <= N, got " + std::to_string(options.shard) + "/" +
+                std::to_string(options.shards));
+  }
+  if (options.workers < 0) throw Error("--workers: expected a positive number, got " + std::to_string(options.workers));
+  CampaignDatabase database = CampaignDatabase::open_for(campaign, options.out);
+  const auto finished = database.finished();
+  struct Task {
+    long long index;
+    bool compare;
+  };
+  std::vector<Task> tasks;
+  CampaignRunReport report;
+  for (long long i = options.shard - 1; i < campaign.runs(); i += options.shards) {
+    for (const bool compare : {false, true}) {
+      if (compare && !campaign.has_compare()) continue;
+      if (finished.count({i, compare ? kCompare : kBase}) != 0) {
+        ++report.skipped;
+      } else {
+        tasks.push_back({i, compare});
+      }
+    }
+  }
+  const int workers = options.workers > 0 ? options.workers
+                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // the database and the progress callback
+  CampaignProgress progress;
+  progress.total = static_cast<long long>(tasks.size());
+  const auto start = std::chrono::steady_clock::now();
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (;;) {
+      if (stop.load() || (options.interrupt && options.interrupt->load())) return;
+      const size_t t = next.fetch_add(1);
+      if (t >= tasks.size()) return;
+      const Task task = tasks[t];
+      try {
+        const PlannedRun plan = plan_run(campaign, task.index);
+        const std::string keep_directory =
+            (fs::path(options.out) / "runs" / (std::to_string(task.index) + (task.compare ? "_compare" : ""))).string();
+        const RunRecord record = evaluate_run(campaign, plan, task.compare, options.interrupt, keep_directory, options.keep);
+        if (record.status == "interrupted") return;  // not finished: a rerun does it again
+        const std::lock_guard<std::mutex> lock(mutex);
+        database.insert(record);
+        ++progress.done;
+        if (record.passed) ++progress.passed;
+        progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (options.progress) options.progress(progress);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        stop.store(true);
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < std::min<long long>(workers, static_cast<long long>(tasks.size())); ++w) threads.emplace_back(work);
+  work();
+  for (std::thread& thread : threads) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  report.ran = progress.done;
+  report.interrupted = progress.done < progress.total;
+  return report;
+}
+
+}  // namespace cartpole

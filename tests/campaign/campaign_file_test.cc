@@ -1,0 +1,74 @@
+#include "cartpole/campaign/campaign_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cartpole/core/error.h"
+
+namespace cartpole {
+namespace {
+
+using ::testing::HasSubstr;
+const std::string kDir = "tests/data/campaigns/";
+
+std::string load_error(const std::string& file) {
+  try {
+    load_campaign(kDir + file);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << file << " loaded";
+  return "";
+}
+
+TEST(CampaignFile, ReadsGridAxesDrawsCriteriaAndCompare) {
+  const Campaign c = load_campaign(kDir + "grid_and_draws.yaml");
+  EXPECT_EQ(c.name, "grid_and_draws");
+  ASSERT_EQ(c.axes.size(), 4u);
+  EXPECT_EQ(c.axes[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3"}));
+  EXPECT_TRUE(c.axes[1].grid());
+  EXPECT_EQ(c.axes[2].kind, AxisKind::uniform);
+  EXPECT_EQ(c.axes[3].kind, AxisKind::choice);
+  EXPECT_EQ(c.grid_points(), 6);
+  EXPECT_EQ(c.runs(), 24);
+  ASSERT_EQ(c.pass.size(), 1u);
+  EXPECT_EQ(c.pass[0].metric, "theta_peak_abs");
+  EXPECT_EQ(*c.pass[0].max, 0.5);
+  ASSERT_TRUE(c.has_compare());
+  EXPECT_EQ(c.compare[0].first, "controller");
+  EXPECT_EQ(c.digest.size(), 64u);
+  EXPECT_EQ(load_campaign(kDir + "grid_and_draws.yaml").digest, c.digest);
+}
+
+TEST(CampaignFile, LogspaceEndsAreExactAndGeometric) {
+  const Campaign c = load_campaign("campaigns/mismatch_pole.yaml");
+  const std::vector<std::string>& mass = c.axes[0].values;
+  ASSERT_EQ(mass.size(), 11u);
+  EXPECT_EQ(mass.front(), "0.1");
+  EXPECT_EQ(mass.back(), "0.4");
+  EXPECT_NEAR(std::stod(mass[5]), 0.2, 1e-15);  // the geometric middle of 0.1 and 0.4
+}
+
+TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
+  EXPECT_THAT(load_error("bad_unknown_key.yaml"),
+              HasSubstr("bad_unknown_key.yaml:3: sampels: unknown key (did you mean 'samples'?)"));
+  const std::string axis = load_error("bad_axis_not_in_scenario.yaml");
+  EXPECT_THAT(axis, HasSubstr("bad_axis_not_in_scenario.yaml:4: vary[0].key: vary 'controller.q_thetaa' = 1"));
+  EXPECT_THAT(axis, HasSubstr("unknown parameter of controller type 'lqr' (did you mean 'q_theta'?)"));
+  EXPECT_THAT(load_error("bad_empty_values.yaml"),
+              HasSubstr(":5: vary[0].values: expected a non-empty list of values, got an empty list"));
+  EXPECT_THAT(load_error("bad_linspace_count.yaml"),
+              HasSubstr(":5: vary[0].linspace.count: expected an integer from 1 to 1000000, got '0'"));
+  EXPECT_THAT(load_error("bad_draws_without_samples.yaml"),
+              HasSubstr(":4: vary[0].key: axis 'initial_state.theta' draws random values: the campaign needs samples"));
+  EXPECT_THAT(load_error("bad_unknown_metric.yaml"),
+              HasSubstr(":5: pass.metrics.theta_peak: pass.metrics: unknown metric 'theta_peak'"));
+  EXPECT_THAT(load_error("bad_unknown_status.yaml"),
+              HasSubstr(":4: pass.status: unknown run status 'complete' (did you mean 'completed'?)"));
+  EXPECT_THAT(load_error("bad_two_kinds.yaml"), HasSubstr("needs exactly one of values, linspace"));
+  EXPECT_THAT(load_error("bad_missing_base.yaml"), HasSubstr(":1: base: no scenario file at"));
+  EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
+}
+
+}  // namespace
+}  // namespace cartpole

@@ -1,0 +1,32 @@
+#include "cartpole/campaign/campaign_summary.h"
+
+#include <gtest/gtest.h>
+
+namespace cartpole {
+namespace {
+
+TEST(WilsonInterval, MatchesTheClosedForm) {
+  // 8 of 10: the textbook 95 % Wilson interval is [0.4902, 0.9433].
+  const WilsonInterval ci = wilson_interval(8, 10);
+  EXPECT_NEAR(ci.low, 0.4902, 5e-5);
+  EXPECT_NEAR(ci.high, 0.9433, 5e-5);
+  // All pass: the upper end is 1, the lower end n / (n + z²).
+  const WilsonInterval all = wilson_interval(121, 121);
+  EXPECT_DOUBLE_EQ(all.high, 1.0);
+  EXPECT_NEAR(all.low, 121.0 / (121.0 + 1.959963984540054 * 1.959963984540054), 1e-12);
+  const WilsonInterval none = wilson_interval(0, 0);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_EQ(none.high, 1.0);
+}
+
+TEST(Quantile, InterpolatesBetweenOrderStatistics) {
+  const std::vector<double> v{1.0, 2.0, 3.0, 4.0};
+  EXPECT_EQ(quantile(v, 0.0), 1.0);
+  EXPECT_EQ(quantile(v, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.25), 1.75);
+  EXPECT_EQ(quantile({7.0}, 0.9), 7.0);
+}
+
+}  // namespace
+}  // namespace cartpole

@@ -1,0 +1,3 @@
+base: short_lqr_scenario.yaml
+seed: 1
+sampels: 10
