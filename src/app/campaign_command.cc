@@ -12,6 +12,7 @@
 
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
+#include "cartpole/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {
@@ -27,6 +28,9 @@ struct CampaignOptions {
   std::string shard = "1/1";
   std::string keep = "failures";
   bool quiet = false;
+  bool slurm = false;
+  bool dry_run = false;
+  SlurmOptions slurm_options;
 };
 
 void parse_shard(const std::string& text, int& shard, int& shards) {
@@ -57,8 +61,33 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
+// --slurm: write the array and merge scripts, and submit them unless --dry-run.
+void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
+  SlurmOptions slurm = o.slurm_options;
+  slurm.cpus_per_task = o.workers > 0 ? o.workers : 1;
+  slurm.keep_telemetry = o.keep;
+  std::error_code error;
+  slurm.cartpole_binary = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  const SlurmScripts scripts = write_slurm_scripts(campaign, o.out, slurm);
+  std::printf("slurm      %s (array of %d shards)\n           %s (merge, after the array)\n",
+              scripts.shard_script.c_str(), slurm.array, scripts.merge_script.c_str());
+  if (o.dry_run) {
+    std::printf("dry run    submit with: jobid=$(sbatch --parsable %s) && sbatch --dependency=afterok:$jobid %s\n",
+                scripts.shard_script.c_str(), scripts.merge_script.c_str());
+    return;
+  }
+  const SlurmSubmission submission = submit_slurm_scripts(scripts);
+  std::printf("submitted  array job %s, merge job %s; results in %s/campaign.sqlite when the merge ends\n",
+              submission.array_job_id.c_str(), submission.merge_job_id.c_str(), o.out.c_str());
+}
+
 void execute_campaign(const CampaignOptions& o) {
   const Campaign campaign = load_campaign(o.file);
+  if (o.slurm) {
+    submit_campaign(campaign, o);
+    return;
+  }
+  if (o.dry_run) throw Error("--dry-run: only with --slurm");
   CampaignRunOptions options;
   options.out = o.out;
   options.workers = o.workers;
@@ -119,6 +148,12 @@ void add_campaign_command(CLI::App& app) {
   campaign->add_option("--keep-telemetry", options->keep, "Run directories to keep: none, failures (default), all")
       ->check(CLI::IsMember({"none", "failures", "all"}));
   campaign->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
+  campaign->add_flag("--slurm", options->slurm, "Submit to Slurm: a job array of shards and a dependent merge job");
+  campaign->add_option("--array", options->slurm_options.array, "With --slurm: array tasks (shards), default 4")
+      ->check(CLI::Range(1, 1000000));
+  campaign->add_option("--partition", options->slurm_options.partition, "With --slurm: the partition");
+  campaign->add_option("--time", options->slurm_options.time_limit, "With --slurm: time limit per task (e.g. 1:00:00)");
+  campaign->add_flag("--dry-run", options->dry_run, "With --slurm: write the batch scripts, do not submit");
 
   auto merge_out = std::make_shared<std::string>();
   auto merge_inputs = std::make_shared<std::vector<std::string>>();

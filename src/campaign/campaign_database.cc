@@ -139,7 +139,8 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
   db.execute("BEGIN; CREATE TABLE campaign (key TEXT PRIMARY KEY, value TEXT NOT NULL); CREATE TABLE runs (" +
              columns + ", PRIMARY KEY (run_index, configuration));");
   const std::vector<std::pair<std::string, std::string>> meta = {
-      {"name", campaign.name},          {"file", campaign.file},
+      {"name", campaign.name},
+      {"file", fs::absolute(campaign.file).lexically_normal().string()},
       {"digest", campaign.digest},      {"resolved", campaign.resolved_text},
       {"runs", std::to_string(campaign.runs())},
       {"description", campaign.description},

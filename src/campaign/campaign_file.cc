@@ -222,7 +222,15 @@ Campaign load_campaign(const std::string& path) {
                 std::to_string(kMaxRuns) + ")");
   }
   for (const CampaignAxis& axis : c.axes) {
-    const std::string value = axis.grid() || axis.kind == AxisKind::choice ? axis.values.front() : format_double(axis.a);
+    // A value the axis can take: its first listed value, else the distribution's centre.
+    std::string value;
+    switch (axis.kind) {
+      case AxisKind::values:
+      case AxisKind::choice: value = axis.values.front(); break;
+      case AxisKind::uniform: value = format_double(0.5 * (axis.a + axis.b)); break;
+      case AxisKind::normal: value = format_double(axis.a); break;
+      case AxisKind::lognormal: value = format_double(std::exp(axis.a)); break;
+    }
     try {
       load_scenario(c.base, {axis.key + "=" + value});
     } catch (const Error& e) {

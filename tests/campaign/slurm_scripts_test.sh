@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The batch scripts `cartpole campaign --slurm --dry-run` writes, run by hand as Slurm would run
+# them (array tasks in a scrambled order, then the merge): the merged result equals a one-process
+# run of the same campaign. (tests/slurm/ runs the same on a real one-node Slurm cluster.)
+# Usage: slurm_scripts_test.sh CARTPOLE_BINARY WORK_DIR
+set -euo pipefail
+cartpole=$1
+work=$2
+campaign=tests/data/campaigns/grid_and_draws.yaml
+rm -rf "$work"
+mkdir -p "$work"
+"$cartpole" campaign "$campaign" --out "$work/local" --workers 2 --keep-telemetry none --quiet
+"$cartpole" campaign "$campaign" --out "$work/cluster" --slurm --array 3 --keep-telemetry none --dry-run > "$work/dry_run.txt"
+grep -q "submit with: jobid=\$(sbatch --parsable" "$work/dry_run.txt"
+for task in 3 1 2; do
+  SLURM_ARRAY_TASK_ID=$task bash "$work/cluster/slurm/shards.sbatch"
+done
+bash "$work/cluster/slurm/merge.sbatch" > "$work/merge.txt"
+if ! cmp "$work/local/summary.json" "$work/cluster/summary.json"; then
+  diff "$work/local/summary.json" "$work/cluster/summary.json" | head -20
+  echo "FAIL: the merged shards differ from the one-process run" >&2
+  exit 1
+fi
+echo "ok: 3 shards merged = one process ($(grep -c '"run"' "$work/local/summary.json") worst-run entries compared)"
