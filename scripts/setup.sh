@@ -30,6 +30,12 @@ packages=(
   clang libclang-rt-14-dev
   # scripts/bench_report.sh composes its report with the standard library's json
   python3-minimal
+  # the one-node Slurm cluster of tests/slurm (scripts/slurm_test_cluster.sh): slurm-wlm brings
+  # slurmctld, slurmd and the client tools (sbatch, squeue, scontrol, sinfo, scancel), munge the
+  # munged/mungekey/munge/unmunge that its auth/munge plugin talks to. The harness runs its own
+  # daemons in a temporary directory; the system services these packages ship are not started
+  # at install (see policy-rc.d below) and are not used.
+  slurm-wlm munge
 )
 
 missing=()
@@ -54,5 +60,14 @@ fi
 echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -q
+# Package scripts start their services through invoke-rc.d / deb-systemd-invoke (munge's; and
+# slurmd's and slurmctld's, which have no /etc/slurm/slurm.conf to run with). Where no
+# policy-rc.d forbids that already (Docker images ship one; a plain Debian host does not), one
+# that answers "denied" (101) is in place during the install, so no daemon is left running.
+policy=/usr/sbin/policy-rc.d
+if [ ! -e "$policy" ]; then
+  "${sudo[@]}" sh -c "printf '#!/bin/sh\\nexit 101\\n' > $policy && chmod 0755 $policy"
+  trap '"${sudo[@]}" rm -f "$policy"' EXIT
+fi
 "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 echo "setup: done"

@@ -161,27 +161,32 @@ void add_campaign_command(CLI::App& app) {
   merge->add_option("--out,-o", *merge_out, "Directory of the merged database")->required();
   merge->add_option("shards", *merge_inputs, "Shard output directories")->required();
   merge->callback([merge_out, merge_inputs] {
-    std::optional<CampaignDatabase> target;
-    long long added = 0;
+    // Every input is opened and checked (one campaign) before anything is written.
+    std::vector<CampaignDatabase> sources;
     for (const std::string& input : *merge_inputs) {
-      CampaignDatabase source = CampaignDatabase::open_existing(input);
-      if (!target) {
-        std::error_code error;
-        std::filesystem::create_directories(*merge_out, error);
-        if (std::filesystem::exists(std::filesystem::path(*merge_out) / "campaign.sqlite")) {
-          target.emplace(CampaignDatabase::open_existing(*merge_out));
-        } else {
-          // A fresh database with the first shard's schema and campaign: copy, then add the rest.
-          std::filesystem::copy_file(source.path(), std::filesystem::path(*merge_out) / "campaign.sqlite");
-          target.emplace(CampaignDatabase::open_existing(*merge_out));
-          continue;
-        }
+      sources.push_back(CampaignDatabase::open_existing(input));
+      if (sources.back().meta("digest") != sources.front().meta("digest")) {
+        throw Error(sources.back().path() + ": holds another campaign than " + sources.front().path() + " ('" +
+                    sources.back().meta("name") + "' vs '" + sources.front().meta("name") +
+                    "'): only shards of one campaign merge");
       }
-      added += target->merge_from(source);
     }
-    write_campaign_summary(*target, *merge_out);
-    std::printf("merged     %zu databases into %s/campaign.sqlite (%lld rows added after the first)\n",
-                merge_inputs->size(), merge_out->c_str(), added);
+    const std::filesystem::path target_file = std::filesystem::path(*merge_out) / "campaign.sqlite";
+    if (std::filesystem::exists(target_file)) {
+      const CampaignDatabase existing = CampaignDatabase::open_existing(*merge_out);
+      if (existing.meta("digest") != sources.front().meta("digest")) {
+        throw Error(existing.path() + ": holds another campaign ('" + existing.meta("name") + "') than the shards ('" +
+                    sources.front().meta("name") + "')");
+      }
+    } else {
+      sources.front().copy_to(*merge_out);
+    }
+    CampaignDatabase target = CampaignDatabase::open_existing(*merge_out);
+    long long added = 0;
+    for (const CampaignDatabase& source : sources) added += target.merge_from(source);
+    write_campaign_summary(target, *merge_out);
+    std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", sources.size(),
+                target.path().c_str(), added);
   });
 
   auto show_dir = std::make_shared<std::string>();

@@ -250,6 +250,17 @@ std::vector<RunRecord> CampaignDatabase::records() const {
   return records;
 }
 
+void CampaignDatabase::copy_to(const std::string& directory) const {
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error) throw Error(directory + ": cannot create the campaign directory: " + error.message());
+  const std::string target = (fs::path(directory) / kFileName).string();
+  if (fs::exists(target)) throw Error(target + ": already exists");
+  Statement s(db_, "VACUUM INTO ?", path_);
+  s.bind(1, target);
+  s.step(path_);
+}
+
 long long CampaignDatabase::merge_from(const CampaignDatabase& source) {
   if (source.meta("digest") != meta("digest")) {
     throw Error(source.path() + ": holds another campaign than " + path_ + " ('" + source.meta("name") + "' vs '" +

@@ -56,6 +56,9 @@ class CampaignDatabase {
   // Adds every row of `source` (same campaign digest) that this one lacks; a row present in both
   // must be identical (else cartpole::Error naming it). Returns the number of rows added.
   long long merge_from(const CampaignDatabase& source);
+  // Writes a consistent copy of this database to DIR/campaign.sqlite (SQLite's VACUUM INTO), which
+  // must not exist yet.
+  void copy_to(const std::string& directory) const;
 
  private:
   CampaignDatabase(sqlite3* db, std::string path);
