@@ -12,9 +12,9 @@
   Signs: a positive pole angle theta (a rotation about +y) leans the pole toward +x. The cart force
   F acts along +x. The paper's control input u is -F.
   Rail: effectively unbounded (the cart travels about 524 m in one scenario); urdfdom requires
-  <limit> on a prismatic joint, hence +-1e6 m. effort/velocity are not used as limits by the
-  plants (force limits belong to the actuator, not to this file).
-  No joint damping or friction (the plants model none; the loader refuses non-zero <dynamics>).
+  <limit> on a prismatic joint, hence +-1e6 m. The cart joint's effort (1e6 N) is the actuator's
+  default force limit, so in effect none; a scenario's actuator.force_limit replaces it.
+  No joint damping or friction: the paper's plant has none (<dynamics> would add them).
 -->
 <robot name="cartpole">
   <material name="rail_grey">

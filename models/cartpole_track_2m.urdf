@@ -12,9 +12,8 @@
   Signs: a positive pole angle theta (a rotation about +y) leans the pole toward +x. The cart force
   F acts along +x. The paper's control input u is -F.
   DIFFERENCE from cartpole.urdf: a finite track. The cart joint's <limit> is -2 .. +2 m and the
-  plants enforce it. effort/velocity are not used as limits by the plants (force limits belong to
-  the actuator, not to this file). Everything else is identical.
-  No joint damping or friction (the plants model none; the loader refuses non-zero <dynamics>).
+  plants enforce it. The cart joint's effort (1e6 N) is the actuator's default force limit, so in
+  effect none. Everything else is identical: no joint damping or friction.
 -->
 <robot name="cartpole_track_2m">
   <material name="rail_grey">

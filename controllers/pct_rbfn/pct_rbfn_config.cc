@@ -128,6 +128,17 @@ void PctRbfnConfig::validate() const {
   require_non_negative("initial_eta_hat", initial_eta_hat, "rad/s^2");
   require_positive("epsilon", epsilon, "rad/s");
   require_positive("ghat_min", ghat_min, "N^-1 rad/s^2");
+  require_non_negative("outer_kx", outer_kx, "rad/m");
+  require_non_negative("outer_kv", outer_kv, "rad s/m");
+  require_positive("outer_theta_limit", outer_theta_limit, "rad");
+  require_non_negative("eta_dead_zone", eta_dead_zone, "rad/s");
+  require_non_negative("eta_leakage", eta_leakage, "1/s");
+  if (!(eta_max > 0.0)) throw_field_error("eta_max", "must be > 0 [rad/s^2] (inf: no bound) (got " + format_real(eta_max) + ")");
+  if (initial_eta_hat > eta_max) {
+    throw_field_error("initial_eta_hat", "must not exceed eta_max (got " + format_real(initial_eta_hat) + " > " +
+                                             format_real(eta_max) + ")");
+  }
+  require_non_negative("weight_leakage", weight_leakage, "1/s");
 }
 
 const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {
@@ -178,6 +189,18 @@ const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {
       bool_field<C>("ghat_clamp", "divide by max(g_hat, ghat_min) in eq. (29)", &C::ghat_clamp),
       bool_field<C>("ghat_projection", "project each T_hat update so g_hat stays >= ghat_min",
                     &C::ghat_projection),
+      bool_field<C>("outer_loop", "cart regulation: track theta_d = sat(-(outer_kx x + outer_kv x_dot))",
+                    &C::outer_loop),
+      real_field<C>("outer_kx", "rad/m", "outer loop: angle reference per metre of cart position", &C::outer_kx),
+      real_field<C>("outer_kv", "rad s/m", "outer loop: angle reference per m/s of cart velocity", &C::outer_kv),
+      real_field<C>("outer_theta_limit", "rad", "outer loop: bound on |theta_d|", &C::outer_theta_limit),
+      real_field<C>("eta_dead_zone", "rad/s", "no eta_hat adaptation while |sigma3| <= this (0: off)",
+                    &C::eta_dead_zone),
+      real_field<C>("eta_leakage", "1/s", "sigma-modification of eta_hat: d eta_hat/dt -= this * eta_hat (0: off)",
+                    &C::eta_leakage),
+      real_field<C>("eta_max", "rad/s^2", "projection of eta_hat onto [0, eta_max] (inf: off)", &C::eta_max),
+      real_field<C>("weight_leakage", "1/s", "sigma-modification of P_hat, T_hat toward their initial values (0: off)",
+                    &C::weight_leakage),
   };
   return fields;
 }

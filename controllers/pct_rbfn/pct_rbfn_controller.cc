@@ -52,8 +52,15 @@ double PctRbfnController::robust_term(double sigma3) const {
 
 double PctRbfnController::eta_hat_rate(double sigma3) const {
   // (23): the proof needs r3 |sigma3|; the printed law r3 sigma3 goes with the printed (26).
-  return config_.robust_term == RobustTerm::paper_printed ? config_.r3 * sigma3
-                                                          : config_.r3 * std::abs(sigma3);
+  double rate = config_.robust_term == RobustTerm::paper_printed ? config_.r3 * sigma3
+                                                                 : config_.r3 * std::abs(sigma3);
+  // Dead zone (Peterson & Narendra 1982; Ioannou & Sun 1996, sec. 8.5.4): noise keeps |sigma3|
+  // above zero, and r3 |sigma3| integrates it without bound; below the floor, do not adapt.
+  if (config_.eta_dead_zone > 0.0 && std::abs(sigma3) <= config_.eta_dead_zone) rate = 0.0;
+  // sigma-modification (Ioannou & Kokotovic 1983; Ioannou & Sun 1996, sec. 8.5.2): a leak that
+  // bounds eta_hat whatever sigma3 does, at the cost of a small bias.
+  if (config_.eta_leakage > 0.0) rate -= config_.eta_leakage * eta_hat_;
+  return rate;
 }
 
 void PctRbfnController::fault(const SensedState& sensed, const std::string& what) const {
@@ -68,8 +75,13 @@ double PctRbfnController::update(const SensedState& sensed) {
   const PctRbfnConfig& c = config_;
   PctRbfnSignals s;
 
-  // Errors (9) with zero references.
-  const double nu1 = zeta1_, nu2 = sensed.theta, nu3 = sensed.theta_dot;
+  // Errors (9). The paper's references are zero; the outer loop sets the angle reference theta_d
+  // from the cart state (its derivative is left out: the outer loop is ~10x slower than the
+  // cascade, docs/controller-extensions.md).
+  s.theta_ref = c.outer_loop ? outer_loop_reference(sensed) : 0.0;
+  const double nu1 = zeta1_;
+  const double nu2 = c.outer_loop ? sensed.theta - s.theta_ref : sensed.theta;
+  const double nu3 = sensed.theta_dot;
   // Cascade (10), (13), (16).
   s.zeta1 = zeta1_;
   s.sigma1 = nu1;
@@ -110,9 +122,14 @@ double PctRbfnController::update(const SensedState& sensed) {
   }
   s.force = -s.u;  // the paper's u is -F (controller.md, sign convention)
 
-  // Adaptive laws (23), forward Euler at the control period.
+  // Adaptive laws (23), forward Euler at the control period; with weight_leakage, each weight
+  // also decays toward its initial value (sigma-modification, Ioannou & Kokotovic 1983).
   p_hat_ += (c.dt * c.r1 * s.sigma3) * h;
   Eigen::VectorXd delta_t_hat = (c.dt * c.r2 * s.sigma3 * s.u) * h;
+  if (c.weight_leakage > 0.0) {
+    p_hat_ -= (c.dt * c.weight_leakage) * (p_hat_ - Eigen::VectorXd::Constant(p_hat_.size(), c.initial_p_weight));
+    delta_t_hat -= (c.dt * c.weight_leakage) * (t_hat_ - Eigen::VectorXd::Constant(t_hat_.size(), c.initial_t_weight));
+  }
   if (c.ghat_projection) {
     // Discrete projection: never let this update take g_hat (at the current z) below ghat_min.
     const double delta_g_hat = delta_t_hat.dot(h);
@@ -123,23 +140,43 @@ double PctRbfnController::update(const SensedState& sensed) {
   }
   t_hat_ += delta_t_hat;
   eta_hat_ += c.dt * eta_hat_rate(s.sigma3);
-  zeta1_ += c.dt * nu2;  // zeta1 = integral of theta, the controller's own virtual state
+  // Projection onto [0, eta_max] (Ioannou & Sun 1996, sec. 8.5.5): a hard bound on the gain.
+  if (eta_hat_ > c.eta_max) eta_hat_ = c.eta_max;
+  if (c.eta_leakage > 0.0 && eta_hat_ < 0.0) eta_hat_ = 0.0;  // the leak never makes the gain negative
+  zeta1_ += c.dt * nu2;  // zeta1 = integral of the angle error, the controller's own virtual state
 
   last_ = s;
   return s.force;
+}
+
+double PctRbfnController::outer_loop_reference(const SensedState& sensed) const {
+  const PctRbfnConfig& c = config_;
+  if (!std::isfinite(sensed.x) || !std::isfinite(sensed.x_dot)) {
+    fault(sensed, "outer loop: sensed x or x_dot is not finite (" + number(sensed.x) + ", " + number(sensed.x_dot) + ")");
+  }
+  return std::clamp(-(c.outer_kx * sensed.x + c.outer_kv * sensed.x_dot), -c.outer_theta_limit, c.outer_theta_limit);
 }
 
 const std::vector<std::string>& PctRbfnController::channel_names() const {
   static const std::vector<std::string> names = {
       "zeta1", "sigma1", "sigma2", "sigma3", "f_hat", "g_hat", "divisor", "u_r", "eta_hat", "u",
       "force", "clamp_active", "projection_active", "P_norm", "T_norm"};
-  return names;
+  // The outer loop's reference is a channel only when there is an outer loop, so the paper's
+  // telemetry keeps its columns.
+  static const std::vector<std::string> with_outer_loop = [] {
+    std::vector<std::string> all = names;
+    all.push_back("theta_ref");
+    return all;
+  }();
+  return config_.outer_loop ? with_outer_loop : names;
 }
 
 std::vector<double> PctRbfnController::channel_values() const {
   const PctRbfnSignals& s = last_;
-  return {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r, s.eta_hat, s.u,
-          s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm};
+  std::vector<double> values = {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r,
+                                s.eta_hat, s.u, s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm};
+  if (config_.outer_loop) values.push_back(s.theta_ref);
+  return values;
 }
 
 ControllerType pct_rbfn_controller_type() {

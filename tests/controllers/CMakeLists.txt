@@ -14,6 +14,8 @@ cartpole_add_test(NAME pct_rbfn_config_test SOURCES pct_rbfn/pct_rbfn_config_tes
   LIBS cartpole::controllers LABELS unit)
 cartpole_add_test(NAME pct_rbfn_controller_test SOURCES pct_rbfn/pct_rbfn_controller_test.cc
   LIBS cartpole_controllers_closed_loop LABELS unit)
+cartpole_add_test(NAME pct_rbfn_extensions_test SOURCES pct_rbfn/pct_rbfn_extensions_test.cc
+  LIBS cartpole_controllers_closed_loop LABELS unit)
 cartpole_add_test(NAME pct_rbfn_closed_loop_test SOURCES pct_rbfn/pct_rbfn_closed_loop_test.cc
   LIBS cartpole_controllers_closed_loop LABELS integration)
 cartpole_add_test(NAME cart_pole_linear_model_test SOURCES baselines/cart_pole_linear_model_test.cc

@@ -3,6 +3,7 @@
 // (`controller.<name>`). validate() throws cartpole::Error naming the field.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,24 @@ struct PctRbfnConfig {
   double ghat_min = 1.0;  // N^-1 rad/s^2, a known lower bound of the true g for |theta| <= 1.1
   bool ghat_clamp = true;
   bool ghat_projection = true;
+
+  // Extensions for a real rig (docs/controller-extensions.md), each off by default so the paper's
+  // behaviour and goldens stay as they are.
+  // Cart regulation: an outer loop that sets the angle reference the cascade tracks (the paper's
+  // ζ_d, zero there): θ_d = sat(−(outer_kx·x + outer_kv·ẋ), ±outer_theta_limit), from the sensed
+  // cart state. Holding the pole at θ_d accelerates the cart by about g·θ_d, so this is a PD loop
+  // on the cart with natural frequency sqrt(g·outer_kx) and damping outer_kv·g / (2·ωn).
+  bool outer_loop = false;
+  double outer_kx = 0.04;          // rad/m: ωn = sqrt(9.8·0.04) = 0.63 rad/s
+  double outer_kv = 0.13;          // rad·s/m: damping 0.13·9.8 / (2·0.63) = 1.0
+  double outer_theta_limit = 0.15; // rad
+  // Robust adaptation of η̂ (23): a dead zone (no adaptation while |σ3| <= eta_dead_zone),
+  // σ-modification (d η̂/dt gains −eta_leakage·η̂) and a projection onto [0, eta_max].
+  double eta_dead_zone = 0.0;      // rad/s; 0: off
+  double eta_leakage = 0.0;        // 1/s; 0: off
+  double eta_max = std::numeric_limits<double>::infinity();  // rad/s^2; inf: off
+  // σ-modification of the RBF weights toward their initial values (the same rate for P̂ and T̂).
+  double weight_leakage = 0.0;     // 1/s; 0: off
 
   // The paper as printed: robust term |sigma3| eta_hat with d eta_hat/dt = r3 sigma3, no clamp,
   // no projection. With it, g_hat crosses zero within a few ms at theta0 = 0.2 (the erratum).

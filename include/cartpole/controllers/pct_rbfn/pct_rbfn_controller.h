@@ -38,6 +38,7 @@ struct PctRbfnSignals {
   double projection_active = 0.0;  // 1 when the projection cut the T_hat update short
   double P_norm = 0.0;   // ||P_hat||
   double T_norm = 0.0;   // ||T_hat||
+  double theta_ref = 0.0;  // rad, the angle reference theta_d (0 without the outer loop)
 };
 
 class PctRbfnController final : public Controller {
@@ -64,7 +65,8 @@ class PctRbfnController final : public Controller {
 
  private:
   double robust_term(double sigma3) const;        // u_r of (26)
-  double eta_hat_rate(double sigma3) const;       // d eta_hat/dt of (23)
+  double eta_hat_rate(double sigma3) const;       // d eta_hat/dt of (23), with the robust options
+  double outer_loop_reference(const SensedState& sensed) const;  // theta_d of the outer loop
   [[noreturn]] void fault(const SensedState& sensed, const std::string& what) const;
 
   PctRbfnConfig config_;

@@ -1,0 +1,135 @@
+// The real-rig options of PCT-RBFN, each in isolation (docs/controller-extensions.md): the outer
+// loop, the dead zone, sigma-modification and the projection of eta_hat, weight leakage.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "cartpole/core/error.h"
+
+namespace cartpole {
+namespace {
+
+// A deterministic wandering input: the controller is fed the same samples in each comparison.
+std::vector<SensedState> samples(int n, double cart_offset = 0.0) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<SensedState> out;
+  for (int k = 0; k < n; ++k) {
+    const double t = 1e-3 * k;
+    out.push_back({t, cart_offset, 0.0, 0.2 * std::cos(3 * t) + noise(rng), -0.6 * std::sin(3 * t) + noise(rng)});
+  }
+  return out;
+}
+
+TEST(PctRbfnOuterLoop, LeavesTheInnerLoopUnchangedWithTheCartAtTheCentre) {
+  PctRbfnConfig with = PctRbfnConfig{};
+  with.outer_loop = true;
+  PctRbfnController paper(PctRbfnConfig{}), extended(with);
+  for (const SensedState& s : samples(2000)) {
+    ASSERT_EQ(paper.update(s), extended.update(s));  // bit for bit: theta_d = 0 exactly
+  }
+  EXPECT_EQ(extended.last_signals().theta_ref, 0.0);
+  EXPECT_EQ(extended.channel_names().back(), "theta_ref");
+  EXPECT_EQ(paper.channel_names().size() + 1, extended.channel_names().size());
+}
+
+TEST(PctRbfnOuterLoop, LeansThePoleTowardTheCentreWithinItsLimit) {
+  PctRbfnConfig c;
+  c.outer_loop = true;
+  PctRbfnController controller(c);
+  controller.update({0.0, 0.5, 0.0, 0.0, 0.0});  // cart 0.5 m right of centre, at rest
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, -c.outer_kx * 0.5);
+  controller.update({0.001, 0.5, 2.0, 0.0, 0.0});  // moving away fast: saturates
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, -c.outer_theta_limit);
+  controller.update({0.002, -10.0, 0.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, c.outer_theta_limit);
+  // The cascade regulates theta - theta_d: sigma2 = k1 zeta1 + (theta - theta_d).
+  PctRbfnController fresh(c);
+  fresh.update({0.0, 0.5, 0.0, 0.1, 0.0});
+  EXPECT_DOUBLE_EQ(fresh.last_signals().sigma2, 0.1 + c.outer_kx * 0.5);
+}
+
+TEST(PctRbfnEtaDeadZone, DoesNothingAboveTheFloorAndStopsAdaptationBelowIt) {
+  PctRbfnConfig dz;
+  dz.eta_dead_zone = 1e-3;
+  // Above the floor (|sigma3| of these samples is ~1): identical to the paper's law.
+  PctRbfnController paper(PctRbfnConfig{}), with(dz);
+  for (const SensedState& s : samples(200)) {
+    const double a = paper.update(s), b = with.update(s);
+    if (std::abs(paper.last_signals().sigma3) > dz.eta_dead_zone) {
+      ASSERT_EQ(a, b);
+    }
+  }
+  // Inside the floor: eta_hat does not move.
+  PctRbfnController still(dz);
+  for (int k = 0; k < 100; ++k) still.update({1e-3 * k, 0.0, 0.0, 0.0, 0.0});  // sigma3 = 0
+  still.update({0.1, 0.0, 0.0, 1e-5, 0.0});
+  EXPECT_LE(std::abs(still.last_signals().sigma3), dz.eta_dead_zone);
+  EXPECT_EQ(still.eta_hat(), 0.0);
+}
+
+TEST(PctRbfnEtaLeakage, DecaysEtaHatAtTheStatedRateWithSigmaZero) {
+  PctRbfnConfig c;
+  c.initial_eta_hat = 2.0;
+  c.eta_leakage = 0.5;  // 1/s
+  PctRbfnController controller(c);
+  const int steps = 2000;  // 2 s at dt = 1 ms
+  for (int k = 0; k < steps; ++k) controller.update({1e-3 * k, 0.0, 0.0, 0.0, 0.0});
+  // Forward Euler of d eta/dt = -0.5 eta: (1 - 0.5 dt)^n, within 1e-3 relative of e^{-1}.
+  EXPECT_NEAR(controller.eta_hat(), 2.0 * std::pow(1.0 - 0.5e-3, steps), 1e-12);
+  EXPECT_NEAR(controller.eta_hat(), 2.0 * std::exp(-1.0), 2e-3 * 2.0 * std::exp(-1.0));
+}
+
+TEST(PctRbfnEtaProjection, HoldsTheBound) {
+  PctRbfnConfig c;
+  c.eta_max = 0.3;
+  PctRbfnController controller(c);
+  for (const SensedState& s : samples(5000)) {
+    controller.update(s);
+    ASSERT_LE(controller.eta_hat(), 0.3);
+  }
+  EXPECT_EQ(controller.eta_hat(), 0.3);  // the paper's law would have passed it
+  PctRbfnController paper{PctRbfnConfig{}};
+  for (const SensedState& s : samples(5000)) paper.update(s);
+  EXPECT_GT(paper.eta_hat(), 0.3);
+}
+
+TEST(PctRbfnWeightLeakage, PullsTheWeightsBackTowardTheirInitialValues) {
+  PctRbfnConfig c;
+  c.weight_leakage = 2.0;
+  PctRbfnController leaky(c), paper{PctRbfnConfig{}};
+  for (const SensedState& s : samples(3000)) {
+    leaky.update(s);
+    paper.update(s);
+  }
+  EXPECT_LT(leaky.p_hat().norm(), paper.p_hat().norm());
+}
+
+TEST(PctRbfnExtensions, ConfigurationIsValidated) {
+  auto expect_error = [](PctRbfnConfig c, const std::string& field) {
+    try {
+      PctRbfnController controller(c);
+      ADD_FAILURE() << field;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  PctRbfnConfig c;
+  c.outer_theta_limit = 0.0;
+  expect_error(c, "outer_theta_limit");
+  c = PctRbfnConfig{};
+  c.eta_max = -1.0;
+  expect_error(c, "eta_max");
+  c = PctRbfnConfig{};
+  c.eta_max = 1.0;
+  c.initial_eta_hat = 2.0;
+  expect_error(c, "initial_eta_hat");
+  c = PctRbfnConfig{};
+  c.eta_dead_zone = -1.0;
+  expect_error(c, "eta_dead_zone");
+}
+
+}  // namespace
+}  // namespace cartpole
