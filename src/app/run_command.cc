@@ -12,6 +12,7 @@
 #include "src/app/check_command.h"
 #include "src/app/optional_modules.h"
 #include "cartpole/core/error.h"
+#include "cartpole/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
 #if CARTPOLE_WITH_PLOTS
 #include "cartpole/plot/run_plots.h"
@@ -27,6 +28,22 @@ namespace {
 std::atomic<bool> g_interrupted{false};  // set by SIGINT; polled by the simulator each step
 
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+// Catches SIGINT and SIGTERM for its lifetime.
+class SignalGuard {
+ public:
+  SignalGuard() : previous_int_(std::signal(SIGINT, on_sigint)), previous_term_(std::signal(SIGTERM, on_sigint)) {}
+  ~SignalGuard() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  void (*previous_int_)(int);
+  void (*previous_term_)(int);
+};
 
 struct RunOptions {
   std::string scenario;
@@ -81,12 +98,18 @@ void execute(const RunOptions& options) {
   if (show_progress) {
     progress = [](double fraction) { std::fprintf(stderr, "\r  running... %3.0f%%", 100.0 * fraction); };
   }
+  const DirectoryLock lock(options.out, "cartpole run " + options.scenario);
+  // SIGINT and SIGTERM stop the simulation at the next step, and stay caught until the outputs
+  // are written, so no phase is cut off half-way; plots and video are then skipped (exit 3).
   g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, on_sigint);
+  const SignalGuard signals;
   ScenarioRun run = run_scenario(std::move(scenario), &g_interrupted, progress);
-  std::signal(SIGINT, previous);
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
   write_run_outputs(run, options.out);
+  if (g_interrupted.load() && run.result.status == RunStatus::completed) {
+    std::fprintf(stderr, "interrupted after the run completed: its outputs are written; plots and video skipped\n");
+    throw CLI::RuntimeError(3);
+  }
   if (!options.quiet) print_summary(run, options.out);
   if (options.quiet && run.result.status != RunStatus::completed) {
     // Quiet, yet an early end is never silent: one line on stderr (metrics.json has it too).
@@ -117,6 +140,10 @@ void execute(const RunOptions& options) {
     return;
   }
   if (run.result.status != RunStatus::completed) throw CLI::RuntimeError(3);
+  if (g_interrupted.load()) {
+    std::fprintf(stderr, "interrupted while writing plots or video: the run's outputs are complete\n");
+    throw CLI::RuntimeError(3);
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
+#include "cartpole/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
 
 namespace cartpole {
@@ -94,6 +95,7 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
                 std::to_string(options.shards));
   }
   if (options.workers < 0) throw Error("--workers: expected a positive number, got " + std::to_string(options.workers));
+  const DirectoryLock directory_lock(options.out, "cartpole campaign " + campaign.file);
   CampaignDatabase database = CampaignDatabase::open_for(campaign, options.out);
   const auto finished = database.finished();
   struct Task {

@@ -55,3 +55,9 @@ if(CARTPOLE_WITH_RENDER)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(app.mesh_video_with_scenario_package_paths PROPERTIES LABELS unit)
 endif()
+
+# Signals during a run and a second writer into the same directory (issue 13).
+add_test(NAME app.interrupted_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_run_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.interrupted_run PROPERTIES LABELS integration TIMEOUT 120)
