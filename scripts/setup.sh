@@ -25,6 +25,9 @@ packages=(
   libplplot-dev plplot-driver-cairo
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # tests/report/ (label report) loads the report pages in a headless Chromium: /usr/bin/chromium
+  # --headless=new --no-sandbox, its DOM and a screenshot; without it that test fails
+  chromium
   # fuzzing (scripts/fuzz.sh): clang and its runtimes (libFuzzer, ASan, UBSan), which clang only
   # recommends and --no-install-recommends would leave out
   clang libclang-rt-14-dev

@@ -6,11 +6,12 @@ add_library(cartpole_commands
   list_command.cc
   plot_command.cc
   render_command.cc
+  report_command.cc
   run_command.cc
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands
-  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check CLI11::CLI11
+  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check cartpole::report CLI11::CLI11
   PRIVATE cartpole_warnings)
 # Built without render/ or src/plot/, the commands that need them stop with a message
 # (src/app/optional_modules.h); the definitions are 1 or 0.

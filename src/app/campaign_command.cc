@@ -14,6 +14,7 @@
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
+#include "src/app/report_command.h"
 
 namespace cartpole {
 namespace {
@@ -129,6 +130,7 @@ void execute_campaign(const CampaignOptions& o) {
                 base["pass_rate_95_wilson"][0].get<double>(), base["pass_rate_95_wilson"][1].get<double>());
     std::printf("outputs    %s/{campaign.sqlite, summary.json}\n", o.out.c_str());
   }
+  if (!report.interrupted && options.shards == 1) report_after_campaign(o.out, o.quiet);  // DIR/report.html
   if (report.interrupted) {
     std::fprintf(stderr, "interrupted: %lld runs done; rerun the same command to resume\n", report.ran);
     throw CLI::RuntimeError(3);
@@ -187,6 +189,7 @@ void add_campaign_command(CLI::App& app) {
     write_campaign_summary(target, *merge_out);
     std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", sources.size(),
                 target.path().c_str(), added);
+    report_after_campaign(*merge_out, false);  // DIR/report.html
   });
 
   auto show_dir = std::make_shared<std::string>();

@@ -4,10 +4,12 @@
 #include <iostream>
 #include <memory>
 
+#include "cartpole/check/check_record.h"
 #include "cartpole/check/golden.h"
 #include "cartpole/check/golden_check.h"
 #include "cartpole/check/golden_update.h"
 #include "cartpole/check/junit_xml.h"
+#include "cartpole/core/error.h"
 #include "cartpole/io/atomic_file.h"
 
 namespace cartpole {
@@ -27,6 +29,11 @@ bool check_run_against_golden(const std::string& run_directory, const std::strin
   const Golden golden = load_golden(golden_path);
   const CheckReport report = check_run_directory(golden, run_directory);
   std::cout << format_check_table(report);
+  try {
+    record_check_in_run_directory(report);  // RUN_DIR/golden_check.json, for `cartpole report`
+  } catch (const Error& e) {
+    std::cerr << "note: the check result is not kept in the run directory: " << e.what() << "\n";
+  }
   if (!junit_path.empty()) {
     write_file_atomically(junit_path, junit_xml(report, "golden." + std::filesystem::path(golden_path).stem().string()));
   }

@@ -9,6 +9,7 @@
 #include "src/app/list_command.h"
 #include "src/app/plot_command.h"
 #include "src/app/render_command.h"
+#include "src/app/report_command.h"
 #include "src/app/run_command.h"
 #include "cartpole/core/error.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   cartpole::add_list_command(app);
   cartpole::add_plot_command(app);
   cartpole::add_render_command(app);
+  cartpole::add_report_command(app);  // after campaign: adds `campaign report` and --no-report
   cartpole::add_run_command(app);
   try {
     app.parse(argc, argv);

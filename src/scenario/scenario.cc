@@ -430,6 +430,18 @@ size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channel
 
 namespace {
 
+// A count in full below 1e15, where every digit means something, in scientific notation above
+// (a 1e-300 s step is 1e+301 steps, not three hundred digits).
+std::string count_text(double value, int decimals = 0) {
+  std::ostringstream out;
+  if (std::abs(value) < 1e15) {
+    out << std::fixed << std::setprecision(decimals) << value;
+  } else {
+    out << std::setprecision(4) << value;
+  }
+  return out.str();
+}
+
 // package_paths: directories that hold ROS-style packages, for package:// mesh references (only
 // the video reads meshes). A list (or one string), each relative to the scenario file's directory,
 // each an existing directory; resolved to absolute paths.
@@ -551,12 +563,17 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     for (const auto& [name, value] : s.plant->resolved_fields()) p.set_resolved(name, YAML::Node(value));
   }
   s.gravity = r.number("gravity", s.gravity, Domain::non_negative, "m/s^2");
+  if (!std::isfinite(s.gravity)) r.fail("gravity", "expected a finite non-negative number [m/s^2], got '.inf'");
   {
     YamlReader q = r.mapping("initial_state");
     s.initial_state.x = q.number("x", s.initial_state.x, Domain::any, "m");
+    if (!std::isfinite(s.initial_state.x)) q.fail("x", "expected a finite number [m], got infinity");
     s.initial_state.x_dot = q.number("x_dot", s.initial_state.x_dot, Domain::any, "m/s");
+    if (!std::isfinite(s.initial_state.x_dot)) q.fail("x_dot", "expected a finite number [m/s], got infinity");
     s.initial_state.theta = q.number("theta", s.initial_state.theta, Domain::any, "rad");
+    if (!std::isfinite(s.initial_state.theta)) q.fail("theta", "expected a finite number [rad], got infinity");
     s.initial_state.theta_dot = q.number("theta_dot", s.initial_state.theta_dot, Domain::any, "rad/s");
+    if (!std::isfinite(s.initial_state.theta_dot)) q.fail("theta_dot", "expected a finite number [rad/s], got infinity");
     q.finish();
   }
   s.duration = r.number("duration", std::nullopt, Domain::positive, "s");
@@ -620,8 +637,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     if (!(bytes <= static_cast<double>(kMaxTapeBytes))) {
       std::ostringstream msg;
       msg << "duration = " << format_double(s.duration) << " s at plant.dt = " << format_double(s.dt) << " s is "
-          << std::fixed << std::setprecision(0) << steps << " physics steps; the tape would need "
-          << std::setprecision(1) << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB (" << bytes_per_step
+          << count_text(steps) << " physics steps; the tape would need "
+          << count_text(bytes / (1024.0 * 1024.0 * 1024.0), 1) << " GiB (" << bytes_per_step
           << " bytes per step), more than the " << kMaxTapeBytes / (1024 * 1024 * 1024)
           << " GiB bound on a run's tape: shorten the duration or lengthen plant.dt";
       // Name the key the user changed last: plant.dt when only it came from --set.
