@@ -21,3 +21,9 @@ endif()
 add_executable(closed_loop_bench closed_loop_bench.cc)
 target_link_libraries(closed_loop_bench PRIVATE cartpole::run benchmark::benchmark cartpole_warnings)
 target_compile_definitions(closed_loop_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Campaigns: per-run overhead of run_campaign over the simulator's own run cost, 2 workers vs 1,
+# peak memory of 50 vs 200 runs, and runs/s of the 1,000-run Monte Carlo of paper case 1.
+add_executable(campaign_bench campaign_bench.cc)
+target_link_libraries(campaign_bench PRIVATE cartpole::campaign cartpole_warnings)
+target_compile_definitions(campaign_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,8 @@
 #   - Bullet semi-implicit vs Bullet RK4 vs closed-form plant (per 1 ms step)
 #   - real-time factor of the 20 s paper scenario without video (cartpole run, Bullet and analytic)
 #   - in-process video generation vs the render -> ffmpeg-pipe method
+#   - campaigns: per-run overhead over the simulator's own run cost, 2 workers vs 1, runs/s of the
+#     1,000-run Monte Carlo of paper case 1 (bench/campaign_bench, --quick: shard 1/10 of it)
 # A benchmark that is missing, fails to build or fails to run is reported as "not measured".
 #
 # Usage: scripts/bench_report.sh [OUT_DIR]        (default bench/report)
@@ -68,7 +70,9 @@ for target in "${targets[@]}"; do
     fi
   else
     log "running $target (not a Google Benchmark: its output goes into the report's appendix)"
-    (cd "$top" && timeout 600 "$exe" >"$raw/$target.txt" 2>&1) || status_lines+=("$target RUN FAILED")
+    args=()
+    [ "$target" = campaign_bench ] && args=(--quick)  # the Monte Carlo on shard 1/10, extrapolated
+    (cd "$top" && timeout 600 "$exe" "${args[@]}" >"$raw/$target.txt" 2>&1) || status_lines+=("$target RUN FAILED")
   fi
 done
 
@@ -201,6 +205,32 @@ else:
         entry["value"] = None
         lines.append("| %s | not measured (no video benchmark output) |" % entry["title"])
     report["ratios"]["video_vs_ffmpeg_pipe"] = entry
+# bench/campaign_bench is a plain program too: its campaign ratios, read from its printed lines.
+campaign_text = open(os.path.join(raw, "campaign_bench.txt")).read() if os.path.exists(os.path.join(raw, "campaign_bench.txt")) else ""
+def campaign_ratio(key, title, pattern, section, fmt, meaning):
+    # `section`: the text after which the pattern is searched ("Bullet RK4:" or "closed form:").
+    text = campaign_text[campaign_text.find(section):] if section and section in campaign_text else campaign_text
+    match = re.search(pattern, text)
+    entry = {"title": title, "value": float(match.group(1)) if match else None}
+    report["ratios"][key] = entry
+    if match:
+        lines.append("| %s | %s — %s (campaign_bench) |" % (title, fmt % entry["value"], meaning))
+    else:
+        lines.append("| %s | not measured (no campaign_bench output) |" % title)
+campaign_ratio("campaign_overhead_bullet", "campaign per-run overhead, Bullet RK4 (1 worker)",
+               r"campaign overhead per run: ([-+0-9.]+) % wall", "Bullet RK4:", "%+.2f %%",
+               "wall time of run_campaign over run_scenario on the same pre-loaded runs; target <= 5 %")
+campaign_ratio("campaign_overhead_closed_form", "campaign per-run overhead, closed form (1 worker)",
+               r"campaign overhead per run: ([-+0-9.]+) % wall", "closed form:", "%+.2f %%",
+               "same, closed-form plant (shorter runs: the per-row SQLite commit weighs more); target <= 5 %")
+campaign_ratio("campaign_speedup_2_workers_bullet", "campaign 2 workers / 1 worker, Bullet",
+               r"Bullet +\d+ runs: .*speedup ([0-9.]+)x", None, "%.2fx", "target >= 1.85x on 2 cores")
+campaign_ratio("campaign_speedup_2_workers_closed_form", "campaign 2 workers / 1 worker, closed form",
+               r"closed +\d+ runs: .*speedup ([0-9.]+)x", None, "%.2fx", "target >= 1.85x on 2 cores")
+campaign_ratio("campaign_runs_per_s_bullet", "paper case 1 Monte Carlo, Bullet, 2 workers",
+               r"Bullet +\d+ runs.* with 2 workers in [0-9.]+ s: ([0-9.]+) runs/s", None, "%.2f runs/s", "20 s runs")
+campaign_ratio("campaign_runs_per_s_closed_form", "paper case 1 Monte Carlo, closed form, 2 workers",
+               r"closed +\d+ runs.* with 2 workers in [0-9.]+ s: ([0-9.]+) runs/s", None, "%.2f runs/s", "20 s runs")
 for scenario, entry in rtf.items():
     key = "real_time_factor_" + scenario
     if entry:

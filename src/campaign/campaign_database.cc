@@ -66,6 +66,7 @@ sqlite3* open_file(const std::string& path, int flags) {
     throw Error(path + ": cannot open the campaign database: " + message);
   }
   sqlite3_busy_timeout(db, kBusyTimeoutMs);
+  sqlite3_exec(db, "PRAGMA synchronous=NORMAL", nullptr, nullptr, nullptr);  // see open_for()
   return db;
 }
 
@@ -129,6 +130,9 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
     }
     return existing;
   }
+  // WAL with synchronous=NORMAL: a committed row survives the process being killed at any point;
+  // only an operating-system crash or power loss can lose the last rows (not their consistency).
+  // FULL would flush the disk once per run, a quarter of a closed-form run's time.
   db.execute("PRAGMA journal_mode=WAL");
   for (const CampaignAxis& axis : campaign.axes) db.axis_keys_.push_back(axis.key);
   db.metric_names_ = metric_names();

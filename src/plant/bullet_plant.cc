@@ -213,7 +213,13 @@ BulletPlant::Impl::~Impl() {
 }
 
 void BulletPlant::Impl::build_multibody() {
-  collision_configuration = std::make_unique<btDefaultCollisionConfiguration>();
+  // The colliders never pair (filter mask 0), so no contact manifold or collision algorithm is
+  // ever made: small pools instead of Bullet's default 4096 of each (about 7 MB allocated and
+  // cleared per plant, i.e. per campaign run). Bullet falls back to the heap past a pool's size.
+  btDefaultCollisionConstructionInfo collision_info;
+  collision_info.m_defaultMaxPersistentManifoldPoolSize = 16;
+  collision_info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+  collision_configuration = std::make_unique<btDefaultCollisionConfiguration>(collision_info);
   dispatcher = std::make_unique<btCollisionDispatcher>(collision_configuration.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
   solver = std::make_unique<btMultiBodyConstraintSolver>();
