@@ -150,6 +150,11 @@ struct BulletPlant::Impl {
   Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input, const Eigen::Vector2d& extra);
   void step_with_joint_dynamics(const PlantInput& input);
   void update_collider_transforms();
+  // One step of dt, either through the world (stepSimulation) or, when nothing but the multibody's
+  // own integration can happen in it, directly (direct_rk4_step). `replacement`: see
+  // JointDynamicsWorld.
+  void world_step(const std::optional<JointDynamicsWorld::Replacement>& replacement);
+  void direct_rk4_step(const std::optional<JointDynamicsWorld::Replacement>& replacement);
 
   const ModelDescription model;
   BulletPlantConfig config;
@@ -182,6 +187,13 @@ struct BulletPlant::Impl {
   btAlignedObjectArray<btQuaternion> scratch_world_to_local;
   btAlignedObjectArray<btVector3> scratch_local_origin;
 
+  // RK4 with no multibody constraint (no joint limit, no friction motor) and no joint feedback:
+  // the world's pipeline has nothing to do but the multibody's integration, which
+  // direct_rk4_step() then performs itself (see there).
+  bool direct = false;
+  // Bullet's RK4 buffers (btMultiBodyDynamicsWorld::solveExternalForces allocates them per step).
+  btAlignedObjectArray<btScalar> rk4_scratch;
+
   double time = 0.0;
   int last_substeps = -1;  // what the last stepSimulation call returned; -1 before the first
 };
@@ -196,6 +208,9 @@ BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletP
   X_LB = {layout.cart.X_LB, layout.pole.X_LB};
   build_multibody();
   apply_engine_settings();
+  direct = config.direct_stepping && config.integrator == BulletIntegrator::rk4 &&
+           world->getNumMultiBodyConstraints() == 0 &&
+           world->getNumConstraints() == 0 && !multibody->internalNeedsJointFeedback();
   write_state(JointState{});  // potential energy is zero upright, at x = 0
   for (int link = 0; link < kNumLinks; ++link) {
     com0_W[static_cast<size_t>(link)] = to_eigen(multibody->localPosToWorld(link, btVector3(0, 0, 0)));
@@ -214,7 +229,7 @@ BulletPlant::Impl::~Impl() {
 
 void BulletPlant::Impl::build_multibody() {
   // The colliders never pair (filter mask 0), so no contact manifold or collision algorithm is
-  // ever made: small pools instead of Bullet's default 4096 of each (about 7 MB allocated and
+  // ever made: small pools instead of Bullet's default 4096 of each (megabytes allocated and
   // cleared per plant, i.e. per campaign run). Bullet falls back to the heap past a pool's size.
   btDefaultCollisionConstructionInfo collision_info;
   collision_info.m_defaultMaxPersistentManifoldPoolSize = 16;
@@ -487,10 +502,8 @@ void BulletPlant::Impl::step_with_joint_dynamics(const PlantInput& input) {
     replacement.body = multibody.get();
     replacement.velocity = {end.x_dot, sign * end.theta_dot};
     replacement.position_change = {end.x - start.x, sign * (end.theta - start.theta)};
-    world->replacement = replacement;
     apply_input(input);
-    last_substeps = world->stepSimulation(config.dt, setting::kMaxSubSteps);
-    world->replacement.reset();
+    world_step(replacement);
     return;
   }
   // Semi-implicit Euler: damping from the velocity at the start of the step (explicit), friction
@@ -500,7 +513,7 @@ void BulletPlant::Impl::step_with_joint_dynamics(const PlantInput& input) {
   multibody->addJointTorque(kCartLink, damping[0]);
   multibody->addJointTorque(kPoleLink, sign * damping[1]);
   apply_input(input);
-  last_substeps = world->stepSimulation(config.dt, setting::kMaxSubSteps);
+  world_step(std::nullopt);
   joint_forces = JointDynamicsForces{};
   joint_forces.damping = damping;
   for (int link = 0; link < kNumLinks; ++link) {
@@ -512,6 +525,133 @@ void BulletPlant::Impl::step_with_joint_dynamics(const PlantInput& input) {
     joint_forces.stuck[static_cast<size_t>(link)] =
         std::abs(impulse) < dynamics.friction[link] * config.dt * (1.0 - 1e-9);
   }
+}
+
+void BulletPlant::Impl::world_step(const std::optional<JointDynamicsWorld::Replacement>& replacement) {
+  if (direct) {
+    direct_rk4_step(replacement);
+    last_substeps = 1;  // what stepSimulation(dt, 0) returns
+    return;
+  }
+  world->replacement = replacement;
+  last_substeps = world->stepSimulation(config.dt, setting::kMaxSubSteps);
+  world->replacement.reset();
+}
+
+// What stepSimulation(dt, 0) does to this world when it holds one awake multibody (RK4, fixed base,
+// no joint feedback), no multibody constraint and colliders that never pair — the same Bullet
+// calls on the multibody in the same order, so the state after the step is the same to the bit
+// (tests/golden/output_digests.txt), without the parts that have nothing to act on:
+//  - predictUnconstraintMotion: only the interpolation transforms used by continuous collision;
+//  - createPredictiveContacts, performDiscreteCollisionDetection (AABBs, broadphase, dispatch):
+//    no collider pair can form (filter mask 0), so no manifold exists;
+//  - calculateSimulationIslands, the island callback and the constraint solver: with no contact
+//    and no constraint, solveMultiBodyGroup has no row to solve and leaves every deltaV zero;
+//  - the last articulated-body pass of btMultiBodyDynamicsWorld's RK4 ("ugly hack which resets
+//    the cached data to t0 (needed for constraint solver)"): its results are read only by the
+//    constraint solver; the position update below recomputes every link cache from the new
+//    joint positions;
+//  - the world's per-step heap allocations of its RK4 buffers (kept here in rk4_scratch).
+void BulletPlant::Impl::direct_rk4_step(const std::optional<JointDynamicsWorld::Replacement>& replacement) {
+  btMultiBody& body = *multibody;
+  const btScalar h = config.dt;
+  // btMultiBodyDynamicsWorld::solveExternalForces, in its order.
+  body.forwardKinematics(scratch_world_to_local, scratch_local_origin);
+  body.clearConstraintForces();
+  const btVector3 gravity = world->getGravity();
+  body.addBaseForce(gravity * body.getBaseMass());
+  for (int j = 0; j < body.getNumLinks(); ++j) body.addLinkForce(j, gravity * body.getLinkMass(j));
+
+  const int num_dofs = body.getNumDofs() + 6;
+  const int num_pos_vars = body.getNumPosVars() + 7;
+  rk4_scratch.resize(2 * num_pos_vars + 8 * num_dofs + 2 * num_dofs);
+  btScalar* memory = &rk4_scratch[0];
+  btScalar* q0 = memory;
+  btScalar* qx = q0 + num_pos_vars;
+  btScalar* qd0 = qx + num_pos_vars;
+  btScalar* qd1 = qd0 + num_dofs;
+  btScalar* qd2 = qd1 + num_dofs;
+  btScalar* qd3 = qd2 + num_dofs;
+  btScalar* qdd0 = qd3 + num_dofs;
+  btScalar* qdd1 = qdd0 + num_dofs;
+  btScalar* qdd2 = qdd1 + num_dofs;
+  btScalar* qdd3 = qdd2 + num_dofs;
+  btScalar* delta_q = qdd3 + num_dofs;
+  btScalar* delta_qd = delta_q + num_dofs;
+
+  q0[0] = body.getWorldToBaseRot().x();
+  q0[1] = body.getWorldToBaseRot().y();
+  q0[2] = body.getWorldToBaseRot().z();
+  q0[3] = body.getWorldToBaseRot().w();
+  q0[4] = body.getBasePos().x();
+  q0[5] = body.getBasePos().y();
+  q0[6] = body.getBasePos().z();
+  for (int link = 0; link < body.getNumLinks(); ++link) {
+    for (int dof = 0; dof < body.getLink(link).m_posVarCount; ++dof) {
+      q0[7 + body.getLink(link).m_cfgOffset + dof] = body.getLink(link).m_jointPos[dof];
+    }
+  }
+  for (int dof = 0; dof < num_dofs; ++dof) qd0[dof] = body.getVelocityVector()[dof];
+
+  auto reset_qx = [&] {
+    for (int i = 0; i < num_pos_vars; ++i) qx[i] = q0[i];
+  };
+  auto euler = [](btScalar dt, const btScalar* derivative, const btScalar* current, btScalar* value, int size) {
+    for (int i = 0; i < size; ++i) value[i] = current[i] + dt * derivative[i];
+  };
+  auto set_velocities = [&](const btScalar* data) {
+    btScalar* velocity = const_cast<btScalar*>(body.getVelocityVector());
+    for (int i = 0; i < num_dofs; ++i) velocity[i] = data[i];
+  };
+  auto accelerations_into = [&](btScalar* qdd) {
+    body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0., scratch_r, scratch_v, scratch_m,
+                                                             /*isConstraintPass=*/false,
+                                                             world->getSolverInfo().m_jointFeedbackInWorldSpace,
+                                                             world->getSolverInfo().m_jointFeedbackInJointFrame);
+    const btScalar* output = &scratch_r[body.getNumDofs()];
+    for (int i = 0; i < num_dofs; ++i) qdd[i] = output[i];
+  };
+
+  accelerations_into(qdd0);
+  reset_qx();
+  body.stepPositionsMultiDof(btScalar(.5) * h, qx, qd0);
+  euler(btScalar(.5) * h, qdd0, qd0, qd1, num_dofs);
+  set_velocities(qd1);
+  accelerations_into(qdd1);
+  reset_qx();
+  body.stepPositionsMultiDof(btScalar(.5) * h, qx, qd1);
+  euler(btScalar(.5) * h, qdd1, qd0, qd2, num_dofs);
+  set_velocities(qd2);
+  accelerations_into(qdd2);
+  reset_qx();
+  body.stepPositionsMultiDof(h, qx, qd2);
+  euler(h, qdd2, qd0, qd3, num_dofs);
+  set_velocities(qd3);
+  accelerations_into(qdd3);
+  for (int i = 0; i < num_dofs; ++i) {
+    delta_q[i] = h / btScalar(6.) * (qd0[i] + 2 * qd1[i] + 2 * qd2[i] + qd3[i]);
+    delta_qd[i] = h / btScalar(6.) * (qdd0[i] + 2 * qdd1[i] + 2 * qdd2[i] + qdd3[i]);
+  }
+  set_velocities(qd0);
+  body.applyDeltaVeeMultiDof(delta_qd, 1);
+  // Where the world's RK4 leaves its position increments, read by the position update below.
+  btScalar* position_change = const_cast<btScalar*>(body.getVelocityVector()) + 6 + body.getNumDofs() +
+                              body.getNumDofs() * body.getNumDofs();
+  for (int i = 0; i < num_dofs; ++i) position_change[i] = delta_q[i];
+  body.clearForcesAndTorques();
+  if (replacement) {  // JointDynamicsWorld::solveExternalForces
+    for (int link = 0; link < kNumLinks; ++link) {
+      body.setJointVel(link, replacement->velocity[static_cast<size_t>(link)]);
+      position_change[6 + link] = replacement->position_change[static_cast<size_t>(link)];
+    }
+  }
+  // btMultiBodyDynamicsWorld::solveInternalConstraints: the (zero) solver impulses.
+  body.processDeltaVeeMultiDof2();
+  // integrateMultiBodyTransforms.
+  body.stepPositionsMultiDof(1, nullptr, position_change);
+  update_collider_transforms();
+  // updateActivationState (can_sleep = false: stays awake).
+  body.checkMotionAndSleepIfRequired(h);
 }
 
 void BulletPlant::Impl::update_collider_transforms() {
@@ -547,7 +687,7 @@ void BulletPlant::step(const PlantInput& input) {
     impl_->step_with_joint_dynamics(input);
   } else {
     impl_->apply_input(input);  // gravity is added by the world inside stepSimulation
-    impl_->last_substeps = impl_->world->stepSimulation(impl_->config.dt, setting::kMaxSubSteps);
+    impl_->world_step(std::nullopt);
   }
   impl_->time += impl_->config.dt;
 }

@@ -515,3 +515,44 @@ TEST(BulletPlantConfigValidation, RejectsAModelTheMultibodyCannotRepresent) {
 
 }  // namespace
 }  // namespace cartpole
+
+namespace cartpole {
+namespace {
+
+// The direct RK4 step (no constraint can act) must be the world pipeline to the bit: same states,
+// same link poses, step after step, under actuation, point forces, link torques and joint dynamics.
+TEST(BulletPlantDirectStep, IsBitIdenticalToTheWorldPipeline) {
+  std::vector<ModelDescription> models = {test::table1_model(),
+                                          load_model("tests/data/urdf/accepted/joint_damping_friction.urdf"),
+                                          load_model("tests/data/urdf/accepted/cart_along_y_pole_about_x.urdf")};
+  for (const ModelDescription& model : models) {
+    SCOPED_TRACE(model.name + " " + model.source_path);
+    BulletPlantConfig direct_config = rk4_config(), world_config = rk4_config();
+    world_config.direct_stepping = false;
+    BulletPlant direct(model, direct_config), world(model, world_config);
+    const JointState start{0.1, -0.2, 0.3, 0.5};
+    direct.set_state(start);
+    world.set_state(start);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 3000; ++k) {
+      PlantInput input;
+      input.cart_force = 3.0 * u(rng);
+      input.pole_joint_torque = 0.1 * u(rng);
+      if (k % 7 == 0) input.point_forces.push_back({model.pole_link, {u(rng), 0.0, u(rng)}, Frame::world, {0, 0, 0.4}, Frame::link});
+      if (k % 11 == 0) input.link_torques.push_back({model.pole_link, {0.0, 0.05 * u(rng), 0.0}, Frame::world});
+      direct.step(input);
+      world.step(input);
+      const JointState a = direct.state(), b = world.state();
+      ASSERT_EQ(a.x, b.x) << "step " << k;
+      ASSERT_EQ(a.x_dot, b.x_dot) << "step " << k;
+      ASSERT_EQ(a.theta, b.theta) << "step " << k;
+      ASSERT_EQ(a.theta_dot, b.theta_dot) << "step " << k;
+    }
+    EXPECT_TRUE(direct.link_pose(model.pole_link).matrix() == world.link_pose(model.pole_link).matrix());
+    EXPECT_EQ(direct.total_energy(), world.total_energy());
+  }
+}
+
+}  // namespace
+}  // namespace cartpole

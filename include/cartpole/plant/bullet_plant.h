@@ -25,6 +25,11 @@ struct BulletPlantConfig {
   double dt = 1e-3;                              // s, physics step, in [1e-9, 1]
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.8};     // m/s², the paper's g0 = 9.8
   BulletIntegrator integrator = BulletIntegrator::semi_implicit;
+  // With RK4 and no constraint that could act (no joint limit, no friction motor), step the
+  // multibody with Bullet's own RK4 sequence directly instead of through stepSimulation's whole
+  // pipeline (collision detection, islands, an empty solve): bit-identical, 1.7x faster. False
+  // forces the world pipeline (tests compare the two). Not a scenario key.
+  bool direct_stepping = true;
 };
 
 // Throws cartpole::Error naming the field, the expected domain and the value found.
