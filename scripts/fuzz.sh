@@ -22,7 +22,7 @@ else
   exit 1
 fi
 
-targets=(urdf_loader scenario_loader telemetry_reader golden_reader)
+targets=(urdf_loader scenario_loader telemetry_reader golden_reader campaign_file)
 build=${CARTPOLE_FUZZ_BUILD_DIR:-build/fuzz}
 # The build is most of the smoke's time, nearly all of it the instrumentation (-O1 instead of -O2
 # saves ~4 %), so the build type is the usual one; -g gives the findings' stack traces lines.

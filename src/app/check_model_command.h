@@ -16,9 +16,10 @@ namespace cartpole {
 void add_check_model_command(CLI::App& app);
 
 // The audit text: links (mass, COM, inertia in the link frame, principal moments), joints
-// (type, parent/child, origin, axis, limits), the cart/pole assignment, the world-frame reduction
-// the sign-convention check, then the engine's own audit (for Bullet: its links and every engine
-// default the plant overrides).
+// (type, parent/child, origin, axis, limits), the cart/pole assignment, the world-frame reduction,
+// the conventions (upright offset, both signs against the cart's own direction), the joint
+// dynamics and the actuator limit from <limit effort>, then the engine's own audit (for Bullet:
+// its links and every engine default the plant overrides).
 void print_model_audit(const ModelDescription& model, std::ostream& out, const PlantRecipe& engine,
                        const PlantSettings& settings);
 

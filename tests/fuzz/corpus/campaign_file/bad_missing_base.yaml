@@ -1,0 +1,2 @@
+base: no_such_scenario.yaml
+seed: 1

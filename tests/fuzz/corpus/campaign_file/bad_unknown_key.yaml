@@ -1,0 +1,3 @@
+base: base.yaml
+seed: 1
+sampels: 10

@@ -1,0 +1,5 @@
+base: base.yaml
+seed: 1
+pass:
+  metrics:
+    theta_peak: {max: 0.3}

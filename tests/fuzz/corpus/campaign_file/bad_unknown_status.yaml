@@ -1,0 +1,4 @@
+base: base.yaml
+seed: 1
+pass:
+  status: [complete]
