@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
@@ -115,6 +116,15 @@ std::string CampaignDatabase::meta(const std::string& key) const {
   return s.step(path_) ? s.text(0) : "";
 }
 
+std::vector<std::string> CampaignDatabase::meta_lines(const std::string& key) const {
+  std::vector<std::string> lines;
+  std::istringstream in(meta(key));
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
 CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std::string& directory) {
   std::error_code error;
   fs::create_directories(directory, error);
@@ -172,19 +182,8 @@ CampaignDatabase CampaignDatabase::open_existing(const std::string& directory) {
   } catch (const Error&) {
     throw Error(path + ": not a cartpole campaign database");
   }
-  auto lines = [](const std::string& text) {
-    std::vector<std::string> out;
-    size_t start = 0;
-    while (start < text.size()) {
-      const size_t end = text.find('\n', start);
-      out.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-      if (end == std::string::npos) break;
-      start = end + 1;
-    }
-    return out;
-  };
-  db.axis_keys_ = lines(db.meta("axes"));
-  db.metric_names_ = lines(db.meta("metrics"));
+  db.axis_keys_ = db.meta_lines("axes");
+  db.metric_names_ = db.meta_lines("metrics");
   return db;
 }
 

@@ -4,10 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
-#include <sstream>
 
 #include "cartpole/config/yaml_reader.h"
 #include "cartpole/core/did_you_mean.h"
@@ -163,18 +161,7 @@ long long Campaign::grid_points() const {
 long long Campaign::runs() const { return grid_points() * std::max<long long>(samples, 1); }
 
 Campaign load_campaign(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open campaign file (does it exist and is it readable?)");
-  std::stringstream contents;
-  contents << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(contents.str());
-  } catch (const YAML::ParserException& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw Error(path + ": expected a mapping of campaign keys at the top, got " + describe_yaml(root));
-  require_unique_keys(root, path);
+  const YAML::Node root = load_yaml_mapping_file(path, "campaign");
   auto source = std::make_shared<YamlSource>();
   source->file = path;
   YAML::Node resolved(YAML::NodeType::Map);

@@ -21,18 +21,9 @@ struct Bound {
   std::optional<double> min, max;
 };
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
 std::vector<Bound> bounds_of(const CampaignDatabase& db) {
   std::vector<Bound> bounds;
-  for (const std::string& line : lines_of(db.meta("pass_bounds"))) {
+  for (const std::string& line : db.meta_lines("pass_bounds")) {
     Bound b;
     const size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
     b.metric = line.substr(0, t1);
@@ -149,7 +140,7 @@ double quantile(const std::vector<double>& sorted, double q) {
 nlohmann::ordered_json campaign_summary(const CampaignDatabase& database) {
   const std::vector<RunRecord> records = database.records();
   const std::vector<Bound> bounds = bounds_of(database);
-  const std::vector<std::string> metric_names = lines_of(database.meta("metrics"));
+  const std::vector<std::string> metric_names = database.meta_lines("metrics");
   std::vector<const RunRecord*> base, compare;
   for (const RunRecord& r : records) (r.configuration == "compare" ? compare : base).push_back(&r);
   nlohmann::ordered_json j = {{"campaign", database.meta("name")},
@@ -158,7 +149,7 @@ nlohmann::ordered_json campaign_summary(const CampaignDatabase& database) {
                               {"digest", database.meta("digest")},
                               {"runs_planned", std::stoll(database.meta("runs"))},
                               {"runs_finished", base.size()},
-                              {"pass_statuses", lines_of(database.meta("pass_statuses"))}};
+                              {"pass_statuses", database.meta_lines("pass_statuses")}};
   nlohmann::ordered_json criteria = nlohmann::ordered_json::array();
   for (const Bound& b : bounds) {
     nlohmann::ordered_json c = {{"metric", b.metric}};

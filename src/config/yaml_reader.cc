@@ -1,6 +1,7 @@
 #include "cartpole/config/yaml_reader.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "cartpole/core/error.h"
@@ -370,6 +371,25 @@ void YamlReader::finish() const {
     out << ": unknown key" << did_you_mean(key, *known_keys_) << "; known keys here: " << known;
     throw Error(out.str());
   }
+}
+
+YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open " + what + " file (does it exist and is it readable?)");
+  std::stringstream contents;
+  contents << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(contents.str());
+  } catch (const YAML::ParserException& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw Error(path + ": expected a mapping of " + what + " keys at the top, got " + describe_yaml(root));
+  }
+  require_unique_keys(root, path);
+  return root;
 }
 
 }  // namespace cartpole

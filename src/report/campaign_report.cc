@@ -30,15 +30,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
 // Which varied keys are grid axes, from the resolved campaign text the database keeps.
 std::vector<bool> grid_flags(const std::string& resolved_text, const std::vector<std::string>& keys) {
   std::vector<bool> grid(keys.size(), false);
@@ -239,7 +230,7 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
   const CampaignDatabase database = CampaignDatabase::open_existing(directory);
   const Json summary = campaign_summary(database);
   const std::vector<RunRecord> records = database.records();
-  const std::vector<std::string> keys = lines_of(database.meta("axes"));
+  const std::vector<std::string> keys = database.meta_lines("axes");
   const std::vector<bool> grid = grid_flags(database.meta("resolved"), keys);
   const bool has_compare = summary.contains("compare");
   std::vector<std::string> configurations = {"base"};
@@ -330,7 +321,7 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
   }
   html.open("div", {{"class", "charts"}});
   int histograms = 0;
-  for (const std::string& metric : lines_of(database.meta("metrics"))) {
+  for (const std::string& metric : database.meta_lines("metrics")) {
     std::vector<std::vector<double>> series(configurations.size());
     size_t count = 0;
     for (const RunRecord& r : records) {

@@ -484,19 +484,7 @@ std::vector<std::string> read_package_paths(YamlReader& r, const std::string& sc
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   auto source = std::make_shared<YamlSource>();
   source->file = path;
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open scenario file (does it exist and is it readable?)");
-  std::stringstream contents;
-  contents << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(contents.str());
-  } catch (const YAML::ParserException& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": malformed YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw Error(path + ": expected a mapping of scenario keys at the top, got " + describe_yaml(root));
-  require_unique_keys(root, path);
+  YAML::Node root = load_yaml_mapping_file(path, "scenario");
   for (const std::string& assignment : overrides) {
     source->command_line_keys.insert(apply_override(root, path, assignment));
   }

@@ -51,6 +51,8 @@ class CampaignDatabase {
   // Every row, ordered by run_index then configuration.
   std::vector<RunRecord> records() const;
   std::string meta(const std::string& key) const;
+  // A list-valued meta entry ("axes", "metrics", "pass_statuses", "pass_bounds"): one item a line.
+  std::vector<std::string> meta_lines(const std::string& key) const;
   const std::string& path() const { return path_; }
 
   // Adds every row of `source` (same campaign digest) that this one lacks; a row present in both

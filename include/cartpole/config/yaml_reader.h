@@ -106,6 +106,11 @@ std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& node, const std
 // Throws cartpole::Error "file:line: path: duplicate key 'x' (first at line N)" for the first one.
 void require_unique_keys(const YAML::Node& node, const std::string& file);
 
+// Reads a YAML file whose top is a mapping (a scenario, a campaign): throws cartpole::Error
+// "PATH: cannot open <what> file ...", "PATH:LINE:COLUMN: malformed YAML: ...", "PATH: expected a
+// mapping of <what> keys at the top, got ...", or the first duplicate key (require_unique_keys).
+YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& what);
+
 // Describes a YAML scalar for messages: "'abc'", "a mapping", "a sequence", "nothing".
 std::string describe_yaml(const YAML::Node& node);
 
