@@ -130,6 +130,7 @@ void PctRbfnConfig::validate() const {
   require_positive("ghat_min", ghat_min, "N^-1 rad/s^2");
   require_non_negative("outer_kx", outer_kx, "rad/m");
   require_non_negative("outer_kv", outer_kv, "rad s/m");
+  require_positive("outer_filter_time_constant", outer_filter_time_constant, "s");
   require_positive("outer_theta_limit", outer_theta_limit, "rad");
   require_non_negative("eta_dead_zone", eta_dead_zone, "rad/s");
   require_non_negative("eta_leakage", eta_leakage, "1/s");
@@ -189,10 +190,13 @@ const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {
       bool_field<C>("ghat_clamp", "divide by max(g_hat, ghat_min) in eq. (29)", &C::ghat_clamp),
       bool_field<C>("ghat_projection", "project each T_hat update so g_hat stays >= ghat_min",
                     &C::ghat_projection),
-      bool_field<C>("outer_loop", "cart regulation: track theta_d = sat(-(outer_kx x + outer_kv x_dot))",
-                    &C::outer_loop),
+      bool_field<C>("outer_loop",
+                    "cart regulation: track theta_d = low-pass of sat(-(outer_kx x + outer_kv x_dot))", &C::outer_loop),
       real_field<C>("outer_kx", "rad/m", "outer loop: angle reference per metre of cart position", &C::outer_kx),
       real_field<C>("outer_kv", "rad s/m", "outer loop: angle reference per m/s of cart velocity", &C::outer_kv),
+      real_field<C>("outer_filter_time_constant", "s",
+                    "outer loop: time constant of the reference low-pass (must exceed L * outer_kv)",
+                    &C::outer_filter_time_constant),
       real_field<C>("outer_theta_limit", "rad", "outer loop: bound on |theta_d|", &C::outer_theta_limit),
       real_field<C>("eta_dead_zone", "rad/s", "no eta_hat adaptation while |sigma3| <= this (0: off)",
                     &C::eta_dead_zone),

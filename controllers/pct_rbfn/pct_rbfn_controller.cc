@@ -37,6 +37,8 @@ void PctRbfnController::reset() {
   p_hat_ = Eigen::VectorXd::Constant(network_.node_count(), config_.initial_p_weight);
   t_hat_ = Eigen::VectorXd::Constant(network_.node_count(), config_.initial_t_weight);
   eta_hat_ = config_.initial_eta_hat;
+  theta_ref_ = 0.0;
+  theta_ref_started_ = false;
   last_ = PctRbfnSignals{};
 }
 
@@ -75,13 +77,23 @@ double PctRbfnController::update(const SensedState& sensed) {
   const PctRbfnConfig& c = config_;
   PctRbfnSignals s;
 
-  // Errors (9). The paper's references are zero; the outer loop sets the angle reference theta_d
-  // from the cart state (its derivative is left out: the outer loop is ~10x slower than the
-  // cascade, docs/controller-extensions.md).
-  s.theta_ref = c.outer_loop ? outer_loop_reference(sensed) : 0.0;
+  // Errors (9). The paper's references are zero; the outer loop sets the angle reference theta_d,
+  // a low-pass of its command, whose derivative the filter gives exactly (no differentiation of
+  // noisy sensed signals).
+  if (c.outer_loop) {
+    const double command = outer_loop_command(sensed);
+    if (!theta_ref_started_) {
+      theta_ref_ = command;
+      theta_ref_started_ = true;
+    }
+    s.theta_ref = theta_ref_;
+    s.theta_ref_dot = (command - theta_ref_) / c.outer_filter_time_constant;
+    // Exact discretization of tau dr/dt = command - r over one control period.
+    theta_ref_ += (command - theta_ref_) * -std::expm1(-c.dt / c.outer_filter_time_constant);
+  }
   const double nu1 = zeta1_;
-  const double nu2 = c.outer_loop ? sensed.theta - s.theta_ref : sensed.theta;
-  const double nu3 = sensed.theta_dot;
+  const double nu2 = sensed.theta - s.theta_ref;
+  const double nu3 = sensed.theta_dot - s.theta_ref_dot;
   // Cascade (10), (13), (16).
   s.zeta1 = zeta1_;
   s.sigma1 = nu1;
@@ -149,7 +161,7 @@ double PctRbfnController::update(const SensedState& sensed) {
   return s.force;
 }
 
-double PctRbfnController::outer_loop_reference(const SensedState& sensed) const {
+double PctRbfnController::outer_loop_command(const SensedState& sensed) const {
   const PctRbfnConfig& c = config_;
   if (!std::isfinite(sensed.x) || !std::isfinite(sensed.x_dot)) {
     fault(sensed, "outer loop: sensed x or x_dot is not finite (" + number(sensed.x) + ", " + number(sensed.x_dot) + ")");
@@ -166,6 +178,7 @@ const std::vector<std::string>& PctRbfnController::channel_names() const {
   static const std::vector<std::string> with_outer_loop = [] {
     std::vector<std::string> all = names;
     all.push_back("theta_ref");
+    all.push_back("theta_ref_dot");
     return all;
   }();
   return config_.outer_loop ? with_outer_loop : names;
@@ -175,7 +188,10 @@ std::vector<double> PctRbfnController::channel_values() const {
   const PctRbfnSignals& s = last_;
   std::vector<double> values = {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r,
                                 s.eta_hat, s.u, s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm};
-  if (config_.outer_loop) values.push_back(s.theta_ref);
+  if (config_.outer_loop) {
+    values.push_back(s.theta_ref);
+    values.push_back(s.theta_ref_dot);
+  }
   return values;
 }
 

@@ -31,8 +31,8 @@ TEST(PctRbfnOuterLoop, LeavesTheInnerLoopUnchangedWithTheCartAtTheCentre) {
     ASSERT_EQ(paper.update(s), extended.update(s));  // bit for bit: theta_d = 0 exactly
   }
   EXPECT_EQ(extended.last_signals().theta_ref, 0.0);
-  EXPECT_EQ(extended.channel_names().back(), "theta_ref");
-  EXPECT_EQ(paper.channel_names().size() + 1, extended.channel_names().size());
+  EXPECT_EQ(extended.channel_names().back(), "theta_ref_dot");
+  EXPECT_EQ(paper.channel_names().size() + 2, extended.channel_names().size());
 }
 
 TEST(PctRbfnOuterLoop, LeansThePoleTowardTheCentreWithinItsLimit) {
@@ -40,15 +40,48 @@ TEST(PctRbfnOuterLoop, LeansThePoleTowardTheCentreWithinItsLimit) {
   c.outer_loop = true;
   PctRbfnController controller(c);
   controller.update({0.0, 0.5, 0.0, 0.0, 0.0});  // cart 0.5 m right of centre, at rest
+  // The filter starts at its input: no start transient for a cart that starts off centre.
   EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, -c.outer_kx * 0.5);
-  controller.update({0.001, 0.5, 2.0, 0.0, 0.0});  // moving away fast: saturates
-  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, -c.outer_theta_limit);
-  controller.update({0.002, -10.0, 0.0, 0.0, 0.0});
-  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, c.outer_theta_limit);
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref_dot, 0.0);
+  // Moving away fast: the command saturates at -limit, theta_d follows it through the low-pass and
+  // never passes the limit.
+  double previous = controller.last_signals().theta_ref;
+  for (int k = 1; k <= 5000; ++k) {
+    controller.update({1e-3 * k, 0.5, 2.0, 0.0, 0.0});
+    const double theta_d = controller.last_signals().theta_ref;
+    ASSERT_LE(theta_d, previous);
+    ASSERT_GE(theta_d, -c.outer_theta_limit);
+    previous = theta_d;
+  }
+  EXPECT_NEAR(previous, -c.outer_theta_limit, 1e-6);
   // The cascade regulates theta - theta_d: sigma2 = k1 zeta1 + (theta - theta_d).
   PctRbfnController fresh(c);
   fresh.update({0.0, 0.5, 0.0, 0.1, 0.0});
   EXPECT_DOUBLE_EQ(fresh.last_signals().sigma2, 0.1 + c.outer_kx * 0.5);
+}
+
+TEST(PctRbfnOuterLoop, FiltersTheCommandAndTracksItsDerivative) {
+  PctRbfnConfig c;
+  c.outer_loop = true;
+  PctRbfnController controller(c);
+  controller.update({0.0, 0.0, 0.0, 0.0, 0.0});
+  EXPECT_EQ(controller.last_signals().theta_ref, 0.0);
+  // A step of the command to -kx * 0.2 m: theta_d starts at 0 with the slope (command - 0) / tau,
+  // and after n periods is command * (1 - exp(-n dt / tau)): the exact first-order response.
+  const double command = -c.outer_kx * 0.2, tau = c.outer_filter_time_constant;
+  controller.update({0.001, 0.2, 0.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, 0.0);
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref_dot, command / tau);
+  // nu3 = theta_dot - theta_d_dot enters sigma3 = nu3 + k1 nu2 + k2 sigma2 (nu1 = nu2 = 0 here).
+  EXPECT_DOUBLE_EQ(controller.last_signals().sigma3, -command / tau);
+  for (int k = 2; k <= 301; ++k) controller.update({1e-3 * k, 0.2, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(controller.last_signals().theta_ref, command * -std::expm1(-300 * c.dt / tau), 1e-12);
+  EXPECT_NEAR(controller.last_signals().theta_ref_dot,
+              (command - controller.last_signals().theta_ref) / tau, 1e-12);
+  // reset() forgets the filter state.
+  controller.reset();
+  controller.update({0.0, 0.2, 0.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(controller.last_signals().theta_ref, command);
 }
 
 TEST(PctRbfnEtaDeadZone, DoesNothingAboveTheFloorAndStopsAdaptationBelowIt) {
@@ -119,6 +152,9 @@ TEST(PctRbfnExtensions, ConfigurationIsValidated) {
   PctRbfnConfig c;
   c.outer_theta_limit = 0.0;
   expect_error(c, "outer_theta_limit");
+  c = PctRbfnConfig{};
+  c.outer_filter_time_constant = 0.0;
+  expect_error(c, "outer_filter_time_constant");
   c = PctRbfnConfig{};
   c.eta_max = -1.0;
   expect_error(c, "eta_max");

@@ -65,13 +65,18 @@ struct PctRbfnConfig {
   // Extensions for a real rig (docs/controller-extensions.md), each off by default so the paper's
   // behaviour and goldens stay as they are.
   // Cart regulation: an outer loop that sets the angle reference the cascade tracks (the paper's
-  // ζ_d, zero there): θ_d = sat(−(outer_kx·x + outer_kv·ẋ), ±outer_theta_limit), from the sensed
-  // cart state. Holding the pole at θ_d accelerates the cart by about g·θ_d, so this is a PD loop
-  // on the cart with natural frequency sqrt(g·outer_kx) and damping outer_kv·g / (2·ωn).
+  // ζ_d, zero there). From the sensed cart state, r = sat(−(outer_kx·x + outer_kv·ẋ),
+  // ±outer_theta_limit); θ_d is r through a first-order low-pass of time constant
+  // outer_filter_time_constant, and the cascade tracks θ_d and its derivative. Holding the pole at
+  // θ_d accelerates the cart by g·θ_d − L·θ̈_d (L = J_pivot/(m·l), the pole's non-minimum-phase
+  // zero at sqrt(g/L)), so the filter must satisfy outer_filter_time_constant > L·outer_kv or the
+  // loop is unstable (docs/controller-extensions.md has the design). Defaults: outer poles at
+  // −1.96 ± 1.45j and −1.48 rad/s on Table 1, 3x below the cascade's slowest (−6).
   bool outer_loop = false;
-  double outer_kx = 0.04;          // rad/m: ωn = sqrt(9.8·0.04) = 0.63 rad/s
-  double outer_kv = 0.13;          // rad·s/m: damping 0.13·9.8 / (2·0.63) = 1.0
-  double outer_theta_limit = 0.15; // rad
+  double outer_kx = 0.15;                  // rad/m
+  double outer_kv = 0.20;                  // rad·s/m
+  double outer_filter_time_constant = 0.3; // s
+  double outer_theta_limit = 0.15;         // rad
   // Robust adaptation of η̂ (23): a dead zone (no adaptation while |σ3| <= eta_dead_zone),
   // σ-modification (d η̂/dt gains −eta_leakage·η̂) and a projection onto [0, eta_max].
   double eta_dead_zone = 0.0;      // rad/s; 0: off

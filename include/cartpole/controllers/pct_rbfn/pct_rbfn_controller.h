@@ -38,7 +38,8 @@ struct PctRbfnSignals {
   double projection_active = 0.0;  // 1 when the projection cut the T_hat update short
   double P_norm = 0.0;   // ||P_hat||
   double T_norm = 0.0;   // ||T_hat||
-  double theta_ref = 0.0;  // rad, the angle reference theta_d (0 without the outer loop)
+  double theta_ref = 0.0;      // rad, the angle reference theta_d (0 without the outer loop)
+  double theta_ref_dot = 0.0;  // rad/s, its derivative (0 without the outer loop)
 };
 
 class PctRbfnController final : public Controller {
@@ -66,7 +67,8 @@ class PctRbfnController final : public Controller {
  private:
   double robust_term(double sigma3) const;        // u_r of (26)
   double eta_hat_rate(double sigma3) const;       // d eta_hat/dt of (23), with the robust options
-  double outer_loop_reference(const SensedState& sensed) const;  // theta_d of the outer loop
+  // The outer loop's unfiltered reference sat(-(kx x + kv x_dot)).
+  double outer_loop_command(const SensedState& sensed) const;
   [[noreturn]] void fault(const SensedState& sensed, const std::string& what) const;
 
   PctRbfnConfig config_;
@@ -75,6 +77,10 @@ class PctRbfnController final : public Controller {
   Eigen::VectorXd p_hat_;
   Eigen::VectorXd t_hat_;
   double eta_hat_ = 0.0;
+  // The outer loop's low-pass state theta_d; unset until the first update, which starts the
+  // filter at its input (no start transient for a cart that starts off centre).
+  double theta_ref_ = 0.0;
+  bool theta_ref_started_ = false;
   PctRbfnSignals last_;
 };
 
