@@ -140,6 +140,8 @@ void PctRbfnConfig::validate() const {
                                              format_real(eta_max) + ")");
   }
   require_non_negative("weight_leakage", weight_leakage, "1/s");
+  require_non_negative("friction_compensation", friction_compensation, "N");
+  require_positive("friction_velocity", friction_velocity, "m/s");
 }
 
 const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {
@@ -205,6 +207,11 @@ const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {
       real_field<C>("eta_max", "rad/s^2", "projection of eta_hat onto [0, eta_max] (inf: off)", &C::eta_max),
       real_field<C>("weight_leakage", "1/s", "sigma-modification of P_hat, T_hat toward their initial values (0: off)",
                     &C::weight_leakage),
+      real_field<C>("friction_compensation", "N",
+                    "cart Coulomb friction feedforward: F += this * tanh(x_dot / friction_velocity) (0: off)",
+                    &C::friction_compensation),
+      real_field<C>("friction_velocity", "m/s", "velocity scale of the friction feedforward's smooth sign",
+                    &C::friction_velocity),
   };
   return fields;
 }

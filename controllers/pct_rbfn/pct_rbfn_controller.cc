@@ -133,6 +133,11 @@ double PctRbfnController::update(const SensedState& sensed) {
                       ", divisor = " + number(s.divisor) + ", sigma3 = " + number(s.sigma3) + ")");
   }
   s.force = -s.u;  // the paper's u is -F (controller.md, sign convention)
+  if (c.friction_compensation > 0.0) {
+    // The cart's Coulomb friction opposes x_dot; (29) knows nothing of the cart, so cancel it here.
+    if (!std::isfinite(sensed.x_dot)) fault(sensed, "friction compensation: sensed x_dot is not finite (" + number(sensed.x_dot) + ")");
+    s.force += c.friction_compensation * std::tanh(sensed.x_dot / c.friction_velocity);
+  }
 
   // Adaptive laws (23), forward Euler at the control period; with weight_leakage, each weight
   // also decays toward its initial value (sigma-modification, Ioannou & Kokotovic 1983).

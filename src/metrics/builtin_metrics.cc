@@ -3,6 +3,7 @@
 // metrics.json.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cartpole/metrics/metric_registry.h"
 
@@ -90,6 +91,16 @@ void register_builtin_metrics(MetricRegistry& r) {
   r.add(metric("cart_x_max_abs", "m", "max |x| over the run", [](const Tape& tape, const MetricContext&) {
     return max_over_rows(tape, [&](size_t k) { return std::abs(tape.true_state[k].x); });
   }));
+  // The adaptive robust gain of (23): whether it stays bounded under noise is what the robust
+  // adaptation options are judged by (docs/controller-extensions.md).
+  r.add({"eta_hat_peak", "rad/s^2", "max of the controller channel eta_hat (PCT-RBFN's η̂); null for controllers without it",
+         [](const Tape& tape, const MetricContext&) -> std::optional<double> {
+           const int column = tape.controller_channel("eta_hat");
+           if (column < 0 || tape.rows() == 0) return std::nullopt;
+           double peak = -std::numeric_limits<double>::infinity();
+           for (size_t k = 0; k < tape.rows(); ++k) peak = std::max(peak, tape.controller(k, static_cast<size_t>(column)));
+           return peak;
+         }});
 }
 
 }  // namespace

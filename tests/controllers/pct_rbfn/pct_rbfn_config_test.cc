@@ -141,7 +141,7 @@ TEST(PctRbfnConfig, EveryFieldReadsBackWhatWasSet) {
     }
   }
   for (const auto& field : fields) EXPECT_EQ(field.get(copy), field.get(original)) << field.name;
-  EXPECT_EQ(fields.size(), 28u);  // one per PctRbfnConfig member
+  EXPECT_EQ(fields.size(), 30u);  // one per PctRbfnConfig member
 }
 
 TEST(PctRbfnConfig, DiagonalCentres) {

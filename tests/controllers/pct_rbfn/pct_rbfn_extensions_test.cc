@@ -140,6 +140,26 @@ TEST(PctRbfnWeightLeakage, PullsTheWeightsBackTowardTheirInitialValues) {
   EXPECT_LT(leaky.p_hat().norm(), paper.p_hat().norm());
 }
 
+TEST(PctRbfnFrictionCompensation, AddsTheSmoothSignOfTheCartVelocityToTheForceAndNothingElse) {
+  PctRbfnConfig fc;
+  fc.friction_compensation = 0.8;
+  fc.friction_velocity = 0.02;
+  PctRbfnController paper(PctRbfnConfig{}), with(fc);
+  std::vector<SensedState> inputs = samples(500);
+  for (std::size_t k = 0; k < inputs.size(); ++k) inputs[k].x_dot = 0.05 * std::sin(0.01 * static_cast<double>(k));
+  for (const SensedState& s : inputs) {
+    const double a = paper.update(s), b = with.update(s);
+    ASSERT_EQ(b, a + 0.8 * std::tanh(s.x_dot / 0.02));  // F = -u + f_c tanh(x_dot / v)
+    ASSERT_EQ(paper.last_signals().u, with.last_signals().u);  // the cascade and its adaptation are untouched
+    ASSERT_EQ(paper.eta_hat(), with.eta_hat());
+  }
+  // Off by default, and then the sensed x_dot is not read at all.
+  PctRbfnController off(PctRbfnConfig{});
+  EXPECT_TRUE(std::isfinite(off.update({0.0, 0.0, std::nan(""), 0.1, 0.0})));
+  PctRbfnController on(fc);
+  EXPECT_THROW(on.update({0.0, 0.0, std::nan(""), 0.1, 0.0}), ControllerFault);
+}
+
 TEST(PctRbfnExtensions, ConfigurationIsValidated) {
   auto expect_error = [](PctRbfnConfig c, const std::string& field) {
     try {
@@ -155,6 +175,12 @@ TEST(PctRbfnExtensions, ConfigurationIsValidated) {
   c = PctRbfnConfig{};
   c.outer_filter_time_constant = 0.0;
   expect_error(c, "outer_filter_time_constant");
+  c = PctRbfnConfig{};
+  c.friction_compensation = -1.0;
+  expect_error(c, "friction_compensation");
+  c = PctRbfnConfig{};
+  c.friction_velocity = 0.0;
+  expect_error(c, "friction_velocity");
   c = PctRbfnConfig{};
   c.eta_max = -1.0;
   expect_error(c, "eta_max");

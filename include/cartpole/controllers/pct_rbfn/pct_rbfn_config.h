@@ -84,6 +84,10 @@ struct PctRbfnConfig {
   double eta_max = std::numeric_limits<double>::infinity();  // rad/s^2; inf: off
   // σ-modification of the RBF weights toward their initial values (the same rate for P̂ and T̂).
   double weight_leakage = 0.0;     // 1/s; 0: off
+  // Coulomb friction feedforward on the cart: F += friction_compensation·tanh(ẋ/friction_velocity),
+  // from the sensed ẋ (the smooth sign keeps noise on ẋ ≈ 0 from chattering the force).
+  double friction_compensation = 0.0;  // N; 0: off
+  double friction_velocity = 0.01;     // m/s
 
   // The paper as printed: robust term |sigma3| eta_hat with d eta_hat/dt = r3 sigma3, no clamp,
   // no projection. With it, g_hat crosses zero within a few ms at theta0 = 0.2 (the erratum).
