@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <map>
+
 #include "cartpole/core/error.h"
 
 namespace cartpole {
@@ -38,6 +41,27 @@ TEST(CampaignFile, ReadsGridAxesDrawsCriteriaAndCompare) {
   EXPECT_EQ(c.compare[0].first, "controller");
   EXPECT_EQ(c.digest.size(), 64u);
   EXPECT_EQ(load_campaign(kDir + "grid_and_draws.yaml").digest, c.digest);
+}
+
+TEST(CampaignFile, EveryShippedCampaignLoads) {
+  // Loading checks every axis and the compare keys against the base scenario, so a renamed field
+  // or scenario breaks this test, not a user's first run.
+  // name -> (axes, runs per configuration)
+  const std::map<std::string, std::pair<std::size_t, long long>> shape = {
+      {"mismatch_pole", {2, 121}}, {"lab_noise", {7, 500}}, {"track_starts", {3, 175}},
+      {"track_noise_delay", {2, 48}}, {"track_friction", {3, 54}}};
+  std::size_t shipped = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("campaigns")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++shipped;
+    const std::string name = entry.path().stem().string();
+    SCOPED_TRACE(name);
+    const Campaign c = load_campaign(entry.path().string());
+    ASSERT_TRUE(shape.count(name)) << "a new shipped campaign: add it here";
+    EXPECT_EQ(c.axes.size(), shape.at(name).first);
+    EXPECT_EQ(c.runs(), shape.at(name).second);
+  }
+  EXPECT_EQ(shipped, shape.size());
 }
 
 TEST(CampaignFile, LogspaceEndsAreExactAndGeometric) {
