@@ -11,9 +11,9 @@ vary:
   - key: sensors.x.noise_std
     lognormal: {mu: -8.5, sigma: 0.5}       # m
   - key: sensors.theta.delay
-    uniform: {low: 0.0, high: 0.005}        # s
+    choice: [0.0, 0.001, 0.002, 0.003, 0.004, 0.005]   # s, whole physics steps (plant.dt = 1 ms)
   - key: sensors.x.delay
-    uniform: {low: 0.0, high: 0.005}        # s
+    choice: [0.0, 0.001, 0.002, 0.003, 0.004, 0.005]   # s
   - key: model_overrides.joints.cart_slide.friction
     uniform: {low: 0.0, high: 0.5}          # N, Coulomb
   - key: model_overrides.joints.pole_hinge.damping

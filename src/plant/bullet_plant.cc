@@ -668,6 +668,7 @@ BulletPlant::~BulletPlant() = default;
 std::string BulletPlant::name() const { return "bullet"; }
 double BulletPlant::dt() const { return impl_->config.dt; }
 double BulletPlant::time() const { return impl_->time; }
+double BulletPlant::velocity_limit() const { return setting::kMaxCoordinateVelocity; }
 
 void BulletPlant::set_state(const JointState& state) {
   impl_->multibody->clearForcesAndTorques();

@@ -166,7 +166,14 @@ double finite_number(YamlReader& r, const std::string& key, double default_value
   return v;
 }
 
-SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, double duration) {
+// The fraction of a step by which `value` misses a whole number of steps of `dt` (0 when it is one
+// to within rounding of the decimal input).
+bool whole_steps(double value, double dt) {
+  const double steps = value / dt;
+  return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
+}
+
+SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, double duration, double dt) {
   SensorChannelConfig c;
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
   c.noise_std = finite_number(r, "noise_std", c.noise_std, Domain::non_negative, unit);
@@ -180,6 +187,14 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, doub
   if (c.delay >= duration) {
     r.fail("delay", "a delay of " + format_double(c.delay) + " s is not shorter than the run (duration = " +
                         format_double(duration) + " s): the channel would only ever report the initial state");
+  }
+  if (!whole_steps(c.delay, dt)) {
+    // The delay line delays by whole physics steps; rounding silently would simulate another rig.
+    const double steps = c.delay / dt;
+    r.fail("delay", "a delay of " + format_double(c.delay) + " s is not a whole number of physics steps of plant.dt = " +
+                        format_double(dt) + " s (" + format_double(steps) + " steps): use " +
+                        format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt) +
+                        " s, or a shorter plant.dt");
   }
   c.rate_hz = finite_number(r, "rate_hz", c.rate_hz, Domain::non_negative, "Hz");
   if (velocity) {
@@ -566,6 +581,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   s.duration = r.number("duration", std::nullopt, Domain::positive, "s");
   if (!std::isfinite(s.duration)) r.fail("duration", "expected a finite positive number [s], got '.inf'");
+  if (s.dt <= s.duration && !whole_steps(s.duration, s.dt)) {
+    // Steps are counted, not accumulated: a duration between two steps would silently end at one.
+    const double steps = s.duration / s.dt;
+    const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
+                                      source->command_line_keys.count("duration") == 0;
+    throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": duration = " + format_double(s.duration) +
+                " s is not a whole number of physics steps of plant.dt = " + format_double(s.dt) + " s (" +
+                format_double(steps) + " steps): use " + format_double(std::floor(steps) * s.dt) + " or " +
+                format_double(std::ceil(steps) * s.dt) + " s");
+  }
   if (s.dt > s.duration) {
     throw Error(dt_where + ": the physics step " + format_double(s.dt) + " s is longer than the run (duration = " +
                 format_double(s.duration) + " s)");
@@ -637,10 +662,10 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   {
     YamlReader sensors = r.mapping("sensors");
-    s.sensors.x = read_channel(sensors.mapping("x"), false, false, s.duration);
-    s.sensors.x_dot = read_channel(sensors.mapping("x_dot"), true, false, s.duration);
-    s.sensors.theta = read_channel(sensors.mapping("theta"), false, true, s.duration);
-    s.sensors.theta_dot = read_channel(sensors.mapping("theta_dot"), true, true, s.duration);
+    s.sensors.x = read_channel(sensors.mapping("x"), false, false, s.duration, s.dt);
+    s.sensors.x_dot = read_channel(sensors.mapping("x_dot"), true, false, s.duration, s.dt);
+    s.sensors.theta = read_channel(sensors.mapping("theta"), false, true, s.duration, s.dt);
+    s.sensors.theta_dot = read_channel(sensors.mapping("theta_dot"), true, true, s.duration, s.dt);
     sensors.finish();
   }
   {

@@ -1,6 +1,7 @@
 #include "cartpole/sim/simulator.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace cartpole {
 
@@ -15,6 +16,13 @@ Simulator::Simulator(Plant& plant, Sensors& sensors, Controller& controller, Act
 
 namespace {
 
+std::string velocity_clamp_message(const JointState& s, double limit) {
+  std::ostringstream text;
+  text << (std::abs(s.x_dot) >= limit ? "the cart velocity" : "the pole angular velocity")
+       << " reached the engine's velocity clamp (" << limit << "): the motion is no longer the model's";
+  return text.str();
+}
+
 bool finite(const JointState& s) {
   return std::isfinite(s.x) && std::isfinite(s.x_dot) && std::isfinite(s.theta) && std::isfinite(s.theta_dot);
 }
@@ -26,6 +34,7 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   RunResult result;
   Tape& tape = result.tape;
   const double dt = plant_.dt();
+  const double velocity_limit = plant_.velocity_limit();
   // Steps are counted, never accumulated, so t_k = k·dt exactly and the end time is exact.
   const long long total_steps = std::llround(config_.duration / dt);
   tape.disturbance_columns = disturbances_.column_names();
@@ -81,6 +90,12 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     if (!finite(state)) {
       record(t, state, actuator_.applied());
       return end(RunStatus::diverged, t, "the plant state became non-finite");
+    }
+    // At the engine's velocity clamp the engine no longer integrates the model's equations: report
+    // it, never a "completed" run of clamped motion (a non-physical model, a runaway force).
+    if (std::abs(state.x_dot) >= velocity_limit || std::abs(state.theta_dot) >= velocity_limit) {
+      record(t, state, actuator_.applied());
+      return end(RunStatus::diverged, t, velocity_clamp_message(state, velocity_limit));
     }
     sensors_.observe(t, state);
     if (k == total_steps) {

@@ -2,6 +2,7 @@
 // `cartpole run` must exit 1 with a message that names the file, the key and what was wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -52,9 +53,8 @@ TEST_P(BadScenarioTest, ExitsWithAClearMessage) {
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Catalogue, BadScenarioTest,
-    ::testing::Values(
+const std::vector<BadScenario>& bad_scenarios() {
+  static const std::vector<BadScenario> catalogue = {
         BadScenario{"unknown_top_level_key.yaml", {":5: controler: unknown key", "did you mean 'controller'"}},
         BadScenario{"unknown_nested_key.yaml", {":4: controller.rate_hzz", "did you mean 'rate_hz'"}},
         BadScenario{"unknown_controller_type.yaml", {"controller.type", "got 'pct_rbf'", "did you mean 'pct_rbfn'"}},
@@ -120,10 +120,40 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"package_path_not_a_directory.yaml",
                     {":2: package_paths", "'no_such_directory' is not a directory (looked for ", "tests/data/scenarios/no_such_directory)"}},
         BadScenario{"package_paths_a_mapping.yaml",
-                    {":2: package_paths", "expected a directory or a list of directories, got a mapping"}}),
+                    {":2: package_paths", "expected a directory or a list of directories, got a mapping"}},
+        BadScenario{"sensor_delay_not_whole_steps.yaml",
+                    {":5: sensors.theta.delay", "0.0025 s is not a whole number of physics steps of plant.dt = 0.001 s",
+                     "(2.5 steps): use 0.002 or 0.003 s"}},
+        BadScenario{"duration_not_whole_steps.yaml",
+                    {":2: duration", "duration = 0.0105 s is not a whole number of physics steps", "use 0.01 or 0.011 s"}}};
+  return catalogue;
+}
+
+// Fixtures under tests/data/scenarios/ that are good inputs for other tests, not bad ones.
+const std::vector<std::string> kGoodFixtures = {"collected_model_lqr.yaml", "mesh_visuals_in_a_package.yaml",
+                                                "mesh_visuals_with_package_paths.yaml"};
+
+INSTANTIATE_TEST_SUITE_P(
+    Catalogue, BadScenarioTest,
+    ::testing::ValuesIn(bad_scenarios()),
     [](const ::testing::TestParamInfo<BadScenario>& param) {
       return param.param.file.substr(0, param.param.file.size() - 5);
     });
+
+// Every file of the catalogue's directory is in the catalogue (or a named good fixture), so a bad
+// input cannot be added without the test of its message.
+TEST(BadScenarioCatalogue, EveryFileHasItsTest) {
+  for (const auto& entry : std::filesystem::directory_iterator("tests/data/scenarios")) {
+    const std::string name = entry.path().filename().string();
+    const bool listed = std::any_of(bad_scenarios().begin(), bad_scenarios().end(),
+                                    [&](const BadScenario& c) { return c.file == name; }) ||
+                        std::find(kGoodFixtures.begin(), kGoodFixtures.end(), name) != kGoodFixtures.end();
+    EXPECT_TRUE(listed) << "tests/data/scenarios/" << name << " has no entry in the catalogue";
+  }
+  for (const BadScenario& c : bad_scenarios()) {
+    EXPECT_TRUE(std::filesystem::exists("tests/data/scenarios/" + c.file)) << c.file;
+  }
+}
 
 // The catalogue of bad --set overrides, each applied to a good scenario: exit 1 with a message that
 // names the override as given ("--set <text>") and what is wrong with it, never a crash.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "cartpole/model/urdf_loader.h"
 #include "cartpole/plant/analytic_plant.h"
@@ -95,6 +96,46 @@ TEST(Simulator, ControllerFaultEndsAsDiverged) {
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("not finite"), std::string::npos);
   EXPECT_NEAR(r.t_end, 0.051, 1e-9);
+}
+
+// The analytic plant with a velocity clamp, as an engine like Bullet has one.
+class ClampedPlant final : public Plant {
+ public:
+  ClampedPlant(Plant& inner, double limit) : inner_(inner), limit_(limit) {}
+  std::string name() const override { return inner_.name(); }
+  double dt() const override { return inner_.dt(); }
+  double time() const override { return inner_.time(); }
+  void set_state(const JointState& state) override { inner_.set_state(state); }
+  JointState state() const override { return inner_.state(); }
+  void step(const PlantInput& input) override { inner_.step(input); }
+  Eigen::Vector2d accelerations(const JointState& s, const PlantInput& i) override { return inner_.accelerations(s, i); }
+  JointDynamicsForces joint_dynamics_forces() const override { return inner_.joint_dynamics_forces(); }
+  Eigen::Matrix2d mass_matrix(const JointState& s) override { return inner_.mass_matrix(s); }
+  Eigen::Isometry3d link_pose(int link) const override { return inner_.link_pose(link); }
+  double total_energy() const override { return inner_.total_energy(); }
+  double velocity_limit() const override { return limit_; }
+
+ private:
+  Plant& inner_;
+  double limit_;
+};
+
+TEST(Simulator, ReachingTheEngineVelocityClampEndsAsDivergedNotCompleted) {
+  Rig rig;
+  ClampedPlant plant(rig.plant, 1.0);  // 1 m/s
+  ConstantForce push(20.0);
+  SimulationConfig config;
+  config.duration = 1.0;
+  Simulator sim(plant, rig.sensors, push, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({0, 0, 0.0, 0});
+  EXPECT_EQ(r.status, RunStatus::diverged);
+  EXPECT_LT(r.t_end, 0.1);
+  // The push spins the pole up first: its rate reaches the clamp before the cart's speed does.
+  EXPECT_NE(r.message.find("the pole angular velocity reached the engine's velocity clamp (1)"), std::string::npos)
+      << r.message;
+  EXPECT_GE(std::abs(r.tape.true_state.back().theta_dot), 1.0);  // the tape ends at the state that hit it
+  // Without a clamp the same run completes (the analytic plant has none).
+  EXPECT_EQ(rig.plant.velocity_limit(), std::numeric_limits<double>::infinity());
 }
 
 TEST(Simulator, TrackLimitEndsTheRun) {

@@ -71,6 +71,7 @@ class BulletPlant final : public Plant {
   Eigen::Isometry3d link_pose(int link) const override;
   // From Bullet's link velocities and COM positions (not from the closed-form equations).
   double total_energy() const override;
+  double velocity_limit() const override;
 
   // Every engine default this plant sets explicitly, with the value it uses and why (printed by
   // `cartpole check-model`).

@@ -4,6 +4,8 @@
 // A plant's outputs go to sensors, telemetry and rendering, never directly to a controller.
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
@@ -66,6 +68,9 @@ class Plant {
   // Kinetic plus potential energy at the current state (potential zero at x = 0, theta = 0), J.
   // Joint damping and friction dissipate it.
   virtual double total_energy() const = 0;
+  // The largest joint speed the engine represents (m/s, rad/s): an engine that clamps velocities
+  // (Bullet) returns its clamp, and a state at it is no longer physics. Infinity: no clamp.
+  virtual double velocity_limit() const { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace cartpole
