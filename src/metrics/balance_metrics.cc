@@ -7,18 +7,6 @@
 #include "cartpole/core/error.h"
 
 namespace cartpole {
-std::optional<double> time_to_stay_within(const Tape& tape, size_t from, double band) {
-  const size_t n = tape.rows();
-  if (from >= n) return std::nullopt;
-  size_t last_outside = n;  // none
-  for (size_t k = from; k < n; ++k) {
-    if (std::abs(tape.true_state[k].theta) > band) last_outside = k;
-  }
-  if (last_outside == n) return 0.0;
-  if (last_outside + 1 >= n) return std::nullopt;
-  return tape.t[last_outside + 1] - tape.t[from];
-}
-
 std::optional<double> BalanceMetrics::find(const std::string& name) const {
   for (const auto& [key, value] : values) {
     if (key == name) return value;
@@ -33,39 +21,68 @@ double BalanceMetrics::value(const std::string& name) const {
   return *v;
 }
 
-BalanceMetrics compute_balance_metrics(const Tape& tape, double settling_band,
-                                       const std::vector<std::string>& disturbance_labels) {
-  BalanceMetrics m;
-  const size_t n = tape.rows();
-  if (n == 0) return m;
-  m.duration = tape.t.back() - tape.t.front();
+BalanceMetricsAccumulator::BalanceMetricsAccumulator(const Tape& layout, double settling_band,
+                                                     std::vector<std::string> disturbance_labels)
+    : controller_channels_(layout.controller_channels) {
   const MetricContext context{settling_band};
   for (const MetricDefinition& metric : metric_registry().entries()) {
-    m.values.emplace_back(metric.name, metric.compute(tape, context));
+    metrics_.emplace_back(metric.name, metric.start(layout, context));
   }
-
-  CARTPOLE_DEMAND(disturbance_labels.size() == tape.disturbance_schedules.size());
-  for (size_t d = 0; d < tape.disturbance_schedules.size(); ++d) {
-    for (const Schedule::Window& w : tape.disturbance_schedules[d].windows) {
-      WindowMetrics wm;
-      wm.disturbance = disturbance_labels[d];
-      wm.start = w.start;
-      wm.end = w.end;
-      size_t after = n;
-      for (size_t k = 0; k < n; ++k) {
-        if (tape.t[k] >= w.start && tape.t[k] < w.end) {
-          wm.theta_peak_abs = std::max(wm.theta_peak_abs, std::abs(tape.true_state[k].theta));
-        }
-        if (after == n && tape.t[k] >= w.end - 1e-12) after = k;
-      }
-      wm.recovery_time = time_to_stay_within(tape, after, settling_band);
-      m.windows.push_back(wm);
+  CARTPOLE_DEMAND(disturbance_labels.size() == layout.disturbance_schedules.size());
+  for (size_t d = 0; d < layout.disturbance_schedules.size(); ++d) {
+    for (const Schedule::Window& w : layout.disturbance_schedules[d].windows) {
+      windows_.push_back(Window{w, disturbance_labels[d], 0.0, false, StayWithinBand(settling_band)});
     }
   }
-  for (size_t c = 0; c < tape.controller_channels.size(); ++c) {
-    m.controller_final.emplace_back(tape.controller_channels[c], tape.controller(n - 1, c));
+}
+
+void BalanceMetricsAccumulator::add_rows(const Tape& chunk) {
+  const size_t channels = controller_channels_.size();
+  for (size_t k = 0; k < chunk.rows(); ++k) {
+    const double t = chunk.t[k];
+    if (!any_row_) t_first_ = t;
+    any_row_ = true;
+    t_last_ = t;
+    for (auto& [name, metric] : metrics_) metric->add(chunk, k);
+    const double theta = chunk.true_state[k].theta;
+    for (Window& w : windows_) {
+      if (t >= w.window.start && t < w.window.end) w.peak = std::max(w.peak, std::abs(theta));
+      // Recovery counts from the first row at the window's end (to 1e-12 s of rounding).
+      if (!w.after && t >= w.window.end - 1e-12) w.after = true;
+      if (w.after) w.recovery.add(t, theta);
+    }
+  }
+  if (chunk.rows() > 0 && channels > 0) {
+    controller_last_.assign(chunk.controller_values.end() - static_cast<std::ptrdiff_t>(channels),
+                            chunk.controller_values.end());
+  }
+}
+
+BalanceMetrics BalanceMetricsAccumulator::finish() const {
+  BalanceMetrics m;
+  if (!any_row_) return m;
+  m.duration = t_last_ - t_first_;
+  for (const auto& [name, metric] : metrics_) m.values.emplace_back(name, metric->value());
+  for (const Window& w : windows_) {
+    WindowMetrics wm;
+    wm.disturbance = w.disturbance;
+    wm.start = w.window.start;
+    wm.end = w.window.end;
+    wm.theta_peak_abs = w.peak;
+    wm.recovery_time = w.recovery.value();
+    m.windows.push_back(wm);
+  }
+  for (size_t c = 0; c < controller_channels_.size(); ++c) {
+    m.controller_final.emplace_back(controller_channels_[c], controller_last_.empty() ? 0.0 : controller_last_[c]);
   }
   return m;
+}
+
+BalanceMetrics compute_balance_metrics(const Tape& tape, double settling_band,
+                                       const std::vector<std::string>& disturbance_labels) {
+  BalanceMetricsAccumulator accumulator(tape, settling_band, disturbance_labels);
+  accumulator.add_rows(tape);
+  return accumulator.finish();
 }
 
 }  // namespace cartpole

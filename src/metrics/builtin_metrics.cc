@@ -1,5 +1,6 @@
-// The built-in balance metrics. Integrals use the rectangle rule over the tape's steps (row k
-// holds over [t_k, t_{k+1}), exact for the zero-order-held force). The order here is the order of
+// The built-in balance metrics, each an accumulator over the rows in time order (constant memory).
+// Integrals use the rectangle rule over the tape's steps (row k holds over [t_k, t_{k+1}), exact
+// for the zero-order-held force), summed in row order. The order here is the order of
 // metrics.json.
 #include <algorithm>
 #include <cmath>
@@ -10,100 +11,203 @@
 namespace cartpole {
 namespace {
 
-// Σ f(k)·(t_{k+1} − t_k) over the rows but the last.
-template <class F>
-double integral(const Tape& tape, F f) {
-  double sum = 0.0;
-  for (size_t k = 0; k + 1 < tape.rows(); ++k) sum += f(k) * (tape.t[k + 1] - tape.t[k]);
-  return sum;
-}
-
-template <class F>
-double max_over_rows(const Tape& tape, F f) {
-  double best = 0.0;
-  for (size_t k = 0; k < tape.rows(); ++k) best = std::max(best, f(k));
-  return best;
-}
+using RowValue = std::function<double(const Tape&, size_t)>;
 
 double theta(const Tape& tape, size_t k) { return tape.true_state[k].theta; }
 
-double theta_ise(const Tape& tape) {
-  return integral(tape, [&](size_t k) { return theta(tape, k) * theta(tape, k); });
-}
+// max(0, max_k f(k)).
+class Peak final : public MetricAccumulator {
+ public:
+  explicit Peak(RowValue f) : f_(std::move(f)) {}
+  void add(const Tape& rows, size_t k) override { best_ = std::max(best_, f_(rows, k)); }
+  std::optional<double> value() const override { return best_; }
 
-double theta_undershoot(const Tape& tape) {
-  const double theta0 = tape.true_state.front().theta;
-  double reference_sign = theta0 > 0 ? 1.0 : theta0 < 0 ? -1.0 : 0.0;
-  double undershoot = 0.0;
-  for (size_t k = 0; k < tape.rows(); ++k) {
-    const double t = theta(tape, k);
-    if (reference_sign == 0.0 && t != 0.0) reference_sign = t > 0 ? 1.0 : -1.0;
-    undershoot = std::max(undershoot, -reference_sign * t);
+ private:
+  RowValue f_;
+  double best_ = 0.0;
+};
+
+// Σ f(k)·(t_{k+1} − t_k) over the rows but the last.
+class Integral final : public MetricAccumulator {
+ public:
+  explicit Integral(RowValue f) : f_(std::move(f)) {}
+  void add(const Tape& rows, size_t k) override {
+    const double t = rows.t[k];
+    if (started_) sum_ += previous_ * (t - t_previous_);
+    previous_ = f_(rows, k);
+    t_previous_ = t;
+    started_ = true;
   }
-  return undershoot;
+  std::optional<double> value() const override { return sum_; }
+
+ private:
+  RowValue f_;
+  bool started_ = false;
+  double previous_ = 0.0, t_previous_ = 0.0, sum_ = 0.0;
+};
+
+// f at the last row.
+class Final final : public MetricAccumulator {
+ public:
+  explicit Final(RowValue f) : f_(std::move(f)) {}
+  void add(const Tape& rows, size_t k) override { last_ = f_(rows, k); }
+  std::optional<double> value() const override { return last_; }
+
+ private:
+  RowValue f_;
+  std::optional<double> last_;
+};
+
+// sqrt((1/T) ∫θ² dt); |θ₀| for a run of one row.
+class ThetaRms final : public MetricAccumulator {
+ public:
+  ThetaRms() : ise_([](const Tape& r, size_t k) { return theta(r, k) * theta(r, k); }) {}
+  void add(const Tape& rows, size_t k) override {
+    if (!started_) {
+      t_first_ = rows.t[k];
+      theta_first_ = theta(rows, k);
+      started_ = true;
+    }
+    t_last_ = rows.t[k];
+    ise_.add(rows, k);
+  }
+  std::optional<double> value() const override {
+    const double duration = t_last_ - t_first_;
+    return duration > 0.0 ? std::sqrt(*ise_.value() / duration) : std::abs(theta_first_);
+  }
+
+ private:
+  Integral ise_;
+  bool started_ = false;
+  double t_first_ = 0.0, t_last_ = 0.0, theta_first_ = 0.0;
+};
+
+// The largest excursion opposite in sign to θ₀ (to the first non-zero θ if θ₀ = 0).
+class ThetaUndershoot final : public MetricAccumulator {
+ public:
+  void add(const Tape& rows, size_t k) override {
+    const double t = theta(rows, k);
+    if (!started_) {
+      reference_sign_ = t > 0 ? 1.0 : t < 0 ? -1.0 : 0.0;
+      started_ = true;
+    }
+    if (reference_sign_ == 0.0 && t != 0.0) reference_sign_ = t > 0 ? 1.0 : -1.0;
+    undershoot_ = std::max(undershoot_, -reference_sign_ * t);
+  }
+  std::optional<double> value() const override { return undershoot_; }
+
+ private:
+  bool started_ = false;
+  double reference_sign_ = 0.0, undershoot_ = 0.0;
+};
+
+class Settling final : public MetricAccumulator {
+ public:
+  explicit Settling(double band) : within_(band) {}
+  void add(const Tape& rows, size_t k) override { within_.add(rows.t[k], theta(rows, k)); }
+  std::optional<double> value() const override { return within_.value(); }
+
+ private:
+  StayWithinBand within_;
+};
+
+class Constant final : public MetricAccumulator {
+ public:
+  explicit Constant(std::optional<double> v) : v_(v) {}
+  void add(const Tape&, size_t) override {}
+  std::optional<double> value() const override { return v_; }
+
+ private:
+  std::optional<double> v_;
+};
+
+// The peak of a controller channel; none when the controller has no such channel.
+class ChannelPeak final : public MetricAccumulator {
+ public:
+  explicit ChannelPeak(int column) : column_(column) {}
+  void add(const Tape& rows, size_t k) override {
+    if (column_ >= 0) peak_ = std::max(peak_, rows.controller(k, static_cast<size_t>(column_)));
+    any_ = true;
+  }
+  std::optional<double> value() const override {
+    if (column_ < 0 || !any_) return std::nullopt;
+    return peak_;
+  }
+
+ private:
+  int column_;
+  bool any_ = false;
+  double peak_ = -std::numeric_limits<double>::infinity();
+};
+
+template <class A>
+MetricDefinition metric(std::string name, std::string unit, std::string definition, RowValue f) {
+  return {std::move(name), std::move(unit), std::move(definition),
+          [f](const Tape&, const MetricContext&) -> std::unique_ptr<MetricAccumulator> { return std::make_unique<A>(f); }};
 }
 
-MetricDefinition metric(std::string name, std::string unit, std::string definition,
-                        std::function<double(const Tape&, const MetricContext&)> compute) {
+template <class A>
+MetricDefinition stateful(std::string name, std::string unit, std::string definition) {
   return {std::move(name), std::move(unit), std::move(definition),
-          [compute](const Tape& tape, const MetricContext& context) -> std::optional<double> {
-            return compute(tape, context);
-          }};
+          [](const Tape&, const MetricContext&) -> std::unique_ptr<MetricAccumulator> { return std::make_unique<A>(); }};
 }
 
 void register_builtin_metrics(MetricRegistry& r) {
-  r.add(metric("theta_peak_abs", "rad", "max |θ| over the run (includes θ₀)", [](const Tape& tape, const MetricContext&) {
-    return max_over_rows(tape, [&](size_t k) { return std::abs(theta(tape, k)); });
-  }));
-  r.add(metric("theta_undershoot", "rad",
-               "largest excursion opposite in sign to θ₀ (to the first non-zero θ if θ₀ = 0)",
-               [](const Tape& tape, const MetricContext&) { return theta_undershoot(tape); }));
-  r.add(metric("theta_rms", "rad", "sqrt((1/T) ∫θ² dt)", [](const Tape& tape, const MetricContext&) {
-    const double duration = tape.t.back() - tape.t.front();
-    return duration > 0.0 ? std::sqrt(theta_ise(tape) / duration) : std::abs(tape.true_state.front().theta);
-  }));
-  r.add(metric("theta_iae", "rad*s", "∫|θ| dt", [](const Tape& tape, const MetricContext&) {
-    return integral(tape, [&](size_t k) { return std::abs(theta(tape, k)); });
-  }));
-  r.add(metric("theta_ise", "rad^2*s", "∫θ² dt", [](const Tape& tape, const MetricContext&) { return theta_ise(tape); }));
-  r.add(metric("theta_itae", "rad*s^2", "∫t|θ| dt", [](const Tape& tape, const MetricContext&) {
-    return integral(tape, [&](size_t k) { return tape.t[k] * std::abs(theta(tape, k)); });
-  }));
+  const RowValue abs_theta = [](const Tape& t, size_t k) { return std::abs(theta(t, k)); };
+  r.add(metric<Peak>("theta_peak_abs", "rad", "max |θ| over the run (includes θ₀)", abs_theta));
+  r.add(stateful<ThetaUndershoot>("theta_undershoot", "rad",
+                                  "largest excursion opposite in sign to θ₀ (to the first non-zero θ if θ₀ = 0)"));
+  r.add(stateful<ThetaRms>("theta_rms", "rad", "sqrt((1/T) ∫θ² dt)"));
+  r.add(metric<Integral>("theta_iae", "rad*s", "∫|θ| dt", abs_theta));
+  r.add(metric<Integral>("theta_ise", "rad^2*s", "∫θ² dt", [](const Tape& t, size_t k) { return theta(t, k) * theta(t, k); }));
+  r.add(metric<Integral>("theta_itae", "rad*s^2", "∫t|θ| dt",
+                         [](const Tape& t, size_t k) { return t.t[k] * std::abs(theta(t, k)); }));
   r.add({"settling_time", "s", "first time after which |θ| stays within settling_band; null if never",
-         [](const Tape& tape, const MetricContext& context) { return time_to_stay_within(tape, 0, context.settling_band); }});
-  r.add(metric("settling_band", "rad", "the band of settling_time and the recovery times (metrics.settling_band)",
-               [](const Tape&, const MetricContext& context) { return context.settling_band; }));
-  r.add(metric("force_max_abs", "N", "max |F| of the applied force", [](const Tape& tape, const MetricContext&) {
-    return max_over_rows(tape, [&](size_t k) { return std::abs(tape.force_applied[k]); });
-  }));
-  r.add(metric("force_sq_integral", "N^2*s", "∫F² dt of the applied force (= ∫u² dt)",
-               [](const Tape& tape, const MetricContext&) {
-                 return integral(tape, [&](size_t k) { return tape.force_applied[k] * tape.force_applied[k]; });
-               }));
-  r.add(metric("saturation_time", "s", "total time the actuator's force or rate limit acted",
-               [](const Tape& tape, const MetricContext&) {
-                 return integral(tape, [&](size_t k) { return tape.actuator_limiting[k] != 0 ? 1.0 : 0.0; });
-               }));
-  r.add(metric("cart_x_final", "m", "cart position at the end",
-               [](const Tape& tape, const MetricContext&) { return tape.true_state.back().x; }));
-  r.add(metric("cart_x_dot_final", "m/s", "cart velocity at the end",
-               [](const Tape& tape, const MetricContext&) { return tape.true_state.back().x_dot; }));
-  r.add(metric("cart_x_max_abs", "m", "max |x| over the run", [](const Tape& tape, const MetricContext&) {
-    return max_over_rows(tape, [&](size_t k) { return std::abs(tape.true_state[k].x); });
-  }));
+         [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
+           return std::make_unique<Settling>(context.settling_band);
+         }});
+  r.add({"settling_band", "rad", "the band of settling_time and the recovery times (metrics.settling_band)",
+         [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
+           return std::make_unique<Constant>(context.settling_band);
+         }});
+  r.add(metric<Peak>("force_max_abs", "N", "max |F| of the applied force",
+                     [](const Tape& t, size_t k) { return std::abs(t.force_applied[k]); }));
+  r.add(metric<Integral>("force_sq_integral", "N^2*s", "∫F² dt of the applied force (= ∫u² dt)",
+                         [](const Tape& t, size_t k) { return t.force_applied[k] * t.force_applied[k]; }));
+  r.add(metric<Integral>("saturation_time", "s", "total time the actuator's force or rate limit acted",
+                         [](const Tape& t, size_t k) { return t.actuator_limiting[k] != 0 ? 1.0 : 0.0; }));
+  r.add(metric<Final>("cart_x_final", "m", "cart position at the end", [](const Tape& t, size_t k) { return t.true_state[k].x; }));
+  r.add(metric<Final>("cart_x_dot_final", "m/s", "cart velocity at the end",
+                      [](const Tape& t, size_t k) { return t.true_state[k].x_dot; }));
+  r.add(metric<Peak>("cart_x_max_abs", "m", "max |x| over the run", [](const Tape& t, size_t k) { return std::abs(t.true_state[k].x); }));
   // The adaptive robust gain of (23): whether it stays bounded under noise is what the robust
   // adaptation options are judged by (docs/controller-extensions.md).
   r.add({"eta_hat_peak", "rad/s^2", "max of the controller channel eta_hat (PCT-RBFN's η̂); null for controllers without it",
-         [](const Tape& tape, const MetricContext&) -> std::optional<double> {
-           const int column = tape.controller_channel("eta_hat");
-           if (column < 0 || tape.rows() == 0) return std::nullopt;
-           double peak = -std::numeric_limits<double>::infinity();
-           for (size_t k = 0; k < tape.rows(); ++k) peak = std::max(peak, tape.controller(k, static_cast<size_t>(column)));
-           return peak;
+         [](const Tape& layout, const MetricContext&) -> std::unique_ptr<MetricAccumulator> {
+           return std::make_unique<ChannelPeak>(layout.controller_channel("eta_hat"));
          }});
 }
 
 }  // namespace
+
+void StayWithinBand::add(double t, double theta_value) {
+  if (!started_) {
+    t_from_ = t;
+    started_ = true;
+  }
+  if (std::abs(theta_value) > band_) {
+    saw_outside_ = true;
+    last_outside_ = true;
+  } else if (last_outside_) {
+    settled_at_ = t - t_from_;  // the row after the latest one outside
+    last_outside_ = false;
+  }
+}
+
+std::optional<double> StayWithinBand::value() const {
+  if (!started_ || last_outside_) return std::nullopt;
+  return saw_outside_ ? settled_at_ : 0.0;
+}
 
 MetricRegistry& metric_registry() {
   static MetricRegistry registry = [] {

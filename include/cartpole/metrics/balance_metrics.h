@@ -1,4 +1,4 @@
-// Balance metrics: pure functions of the tape. The per-run scalars
+// Balance metrics: functions of the tape, computed in one pass over its rows. The per-run scalars
 // are the entries of metric_registry() (metric_registry.h: name, unit, definition, computation);
 // the per-window metrics and the controller's final channel values are computed here:
 //   windows     per disturbance window [a, b): peak |θ| in it, and the recovery time after b until
@@ -6,6 +6,7 @@
 //   controller  final value of each controller channel
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -37,7 +38,32 @@ struct BalanceMetrics {
   double value(const std::string& name) const;
 };
 
-// `disturbance_labels` names each schedule of tape.disturbance_schedules.
+// Every metric of a run from its rows, given in time order in one or more chunks (a streamed run:
+// constant memory). `layout` supplies the columns (controller channels, disturbance schedules);
+// `disturbance_labels` names each schedule of layout.disturbance_schedules.
+class BalanceMetricsAccumulator {
+ public:
+  BalanceMetricsAccumulator(const Tape& layout, double settling_band, std::vector<std::string> disturbance_labels);
+  void add_rows(const Tape& chunk);  // every row of the chunk, after those given before
+  BalanceMetrics finish() const;
+
+ private:
+  struct Window {
+    Schedule::Window window;
+    std::string disturbance;
+    double peak = 0.0;
+    bool after = false;  // the recovery has started (a row at or after the window's end)
+    StayWithinBand recovery;
+  };
+  std::vector<std::pair<std::string, std::unique_ptr<MetricAccumulator>>> metrics_;
+  std::vector<Window> windows_;
+  std::vector<std::string> controller_channels_;
+  std::vector<double> controller_last_;
+  bool any_row_ = false;
+  double t_first_ = 0.0, t_last_ = 0.0;
+};
+
+// All rows of `tape` at once.
 BalanceMetrics compute_balance_metrics(const Tape& tape, double settling_band,
                                        const std::vector<std::string>& disturbance_labels);
 
