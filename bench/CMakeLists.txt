@@ -27,3 +27,11 @@ target_compile_definitions(closed_loop_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJ
 add_executable(campaign_bench campaign_bench.cc)
 target_link_libraries(campaign_bench PRIVATE cartpole::campaign cartpole_warnings)
 target_compile_definitions(campaign_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Soak: peak memory of a 1 h (and with --full a 24 h) noisy, disturbed run with telemetry, each a
+# child `cartpole run`, against a 1-minute run: flat once the tape streams.
+add_executable(soak_bench soak_bench.cc)
+target_link_libraries(soak_bench PRIVATE cartpole_warnings)
+target_compile_definitions(soak_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+add_dependencies(soak_bench cartpole)

@@ -5,9 +5,11 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "src/app/check_command.h"
 #include "src/app/optional_modules.h"
@@ -73,6 +75,32 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
   std::printf("outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", out.c_str());
 }
 
+std::string format_gib(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", bytes / (1024.0 * 1024.0 * 1024.0));
+  return text;
+}
+
+// telemetry.csv's size is known before the run: refuse one the file system cannot hold, rather
+// than failing hours into a long run (each number takes at most 24 characters and a separator).
+void check_room_for_telemetry(const Scenario& scenario, const std::string& out) {
+  const double steps = std::round(scenario.duration / scenario.dt);
+  const double rows = std::floor(steps / scenario.outputs.telemetry_decimation) + 2.0;
+  const double columns = 18.0 + static_cast<double>(scenario.disturbances.size()) +
+                         static_cast<double>(scenario.controller->make()->channel_names().size());
+  const double bytes = rows * columns * 25.0;
+  std::filesystem::path existing = std::filesystem::absolute(out);
+  while (!existing.empty() && !std::filesystem::exists(existing)) existing = existing.parent_path();
+  std::error_code error;
+  const std::filesystem::space_info space = std::filesystem::space(existing, error);
+  if (error || bytes <= static_cast<double>(space.available)) return;
+  throw Error(scenario.file + ": outputs.telemetry_decimation: telemetry.csv would take up to " + format_gib(bytes) +
+              " GiB (" + std::to_string(static_cast<long long>(rows)) + " rows of " +
+              std::to_string(static_cast<long long>(columns)) + " columns), and " + existing.string() + " has " +
+              format_gib(static_cast<double>(space.available)) +
+              " GiB free: write every n-th row (outputs.telemetry_decimation: n) or free space");
+}
+
 void execute(const RunOptions& options) {
   Scenario scenario = load_scenario(options.scenario, options.overrides);
   std::vector<std::string>& package_paths = scenario.outputs.video.package_paths;
@@ -93,6 +121,16 @@ void execute(const RunOptions& options) {
 #if !CARTPOLE_WITH_PLOTS
   if (options.plots) throw Error(std::string("--plots: ") + kBuiltWithoutPlots);
 #endif
+  if (scenario.stream_tape) {
+    // A streamed run never holds its whole tape, which plots and video are made from.
+    const std::string why = "the run streams its tape to disk (in memory it would take " +
+                            format_gib(scenario.tape_bytes) + " GiB; outputs.streaming: " + scenario.outputs.streaming +
+                            "): plot or film a shorter run" +
+                            (scenario.outputs.streaming == "always" ? ", or this one with outputs.streaming: auto" : "");
+    if (options.plots) throw Error("--plots: " + why);
+    if (video) throw Error((options.video ? std::string("--video") : scenario.file + ": outputs.video.enabled") + ": " + why);
+  }
+  check_room_for_telemetry(scenario, options.out);
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
   std::function<void(double)> progress;
   if (show_progress) {
@@ -103,8 +141,11 @@ void execute(const RunOptions& options) {
   // are written, so no phase is cut off half-way; plots and video are then skipped (exit 3).
   g_interrupted.store(false);
   const SignalGuard signals;
-  ScenarioRun run = run_scenario(std::move(scenario), &g_interrupted, progress);
+  std::optional<StreamedTelemetry> telemetry;
+  if (scenario.stream_tape) telemetry.emplace(scenario, options.out);
+  ScenarioRun run = run_scenario(std::move(scenario), &g_interrupted, progress, telemetry ? telemetry->rows() : RowSink{});
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
+  if (telemetry) telemetry->commit();
   write_run_outputs(run, options.out);
   if (g_interrupted.load() && run.result.status == RunStatus::completed) {
     std::fprintf(stderr, "interrupted after the run completed: its outputs are written; plots and video skipped\n");

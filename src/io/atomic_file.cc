@@ -11,28 +11,56 @@
 
 namespace cartpole {
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
+namespace {
+
+std::string temporary_path(const std::string& path) {
   const std::filesystem::path target(path);
   std::string temporary_name = target.filename().string();
   temporary_name.insert(0, 1, '.');  // hidden, and never mistaken for the finished file
   temporary_name.append(".tmp.").append(std::to_string(::getpid()));
-  const std::filesystem::path temporary = target.parent_path() / temporary_name;
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) {
-    throw Error(path + ": cannot write output file: " + std::strerror(errno));
+  return (target.parent_path() / temporary_name).string();
+}
+
+}  // namespace
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), temporary_(temporary_path(path_)) {
+  file_ = std::fopen(temporary_.c_str(), "wb");
+  if (file_ == nullptr) throw Error(path_ + ": cannot write output file: " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    std::remove(temporary_.c_str());
   }
-  const bool written = std::fwrite(contents.data(), 1, contents.size(), file) == contents.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
+}
+
+void AtomicFileWriter::write(const std::string& piece) {
+  if (file_ == nullptr) throw Error(path_ + ": write after commit");
+  if (std::fwrite(piece.data(), 1, piece.size(), file_) != piece.size()) {
+    throw Error(path_ + ": cannot write output file: " + std::strerror(errno));
+  }
+}
+
+void AtomicFileWriter::commit() {
+  std::FILE* file = file_;
+  file_ = nullptr;
+  if (std::fclose(file) != 0) {
     const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot write output file: " + reason);
+    std::remove(temporary_.c_str());
+    throw Error(path_ + ": cannot write output file: " + reason);
   }
-  if (std::rename(temporary.c_str(), target.c_str()) != 0) {
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot move the finished file into place: " + reason);
+    std::remove(temporary_.c_str());
+    throw Error(path_ + ": cannot move the finished file into place: " + reason);
   }
+}
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  AtomicFileWriter file(path);
+  file.write(contents);
+  file.commit();
 }
 
 }  // namespace cartpole

@@ -16,43 +16,74 @@ namespace {
 constexpr const char* kJointLoadColumns =
     "cart_damping [N],cart_friction [N],cart_stuck [1],pole_damping [N*m],pole_friction [N*m],pole_stuck [1]";
 
-}  // namespace
 
-std::string telemetry_csv(const Tape& tape, int decimation) {
-  std::string out;
-  out += "t [s],x [m],x_dot [m/s],theta [rad],theta_dot [rad/s],"
-         "sensed_x [m],sensed_x_dot [m/s],sensed_theta [rad],sensed_theta_dot [rad/s],"
-         "force_command [N],force_applied [N],actuator_limiting [1]," +
-         std::string(kJointLoadColumns);
-  for (const std::string& column : tape.disturbance_columns) out += "," + column;
-  for (const std::string& channel : tape.controller_channels) out += ",ctrl_" + channel;
+std::string telemetry_header(const Tape& layout) {
+  std::string out = "t [s],x [m],x_dot [m/s],theta [rad],theta_dot [rad/s],"
+                    "sensed_x [m],sensed_x_dot [m/s],sensed_theta [rad],sensed_theta_dot [rad/s],"
+                    "force_command [N],force_applied [N],actuator_limiting [1]," +
+                    std::string(kJointLoadColumns);
+  for (const std::string& column : layout.disturbance_columns) out.append(",").append(column);
+  for (const std::string& channel : layout.controller_channels) out.append(",ctrl_").append(channel);
   out += '\n';
-  const size_t n = tape.rows();
-  const size_t step = static_cast<size_t>(decimation < 1 ? 1 : decimation);
+  return out;
+}
+
+void append_row(std::string& out, const Tape& tape, size_t k) {
   auto add = [&out](double v) {
     out += ',';
     out += format_double(v);
   };
-  std::vector<size_t> rows;
-  for (size_t k = 0; k < n; k += step) rows.push_back(k);
-  if (n > 0 && rows.back() != n - 1) rows.push_back(n - 1);  // always end at the run's end time
-  for (const size_t k : rows) {
-    out += format_double(tape.t[k]);
-    const JointState& q = tape.true_state[k];
-    const SensedState& s = tape.sensed[k];
-    add(q.x), add(q.x_dot), add(q.theta), add(q.theta_dot);
-    add(s.x), add(s.x_dot), add(s.theta), add(s.theta_dot);
-    add(tape.force_command[k]), add(tape.force_applied[k]);
-    out += tape.actuator_limiting[k] != 0 ? ",1" : ",0";
-    const JointLoads loads = k < tape.joint_loads.size() ? tape.joint_loads[k] : JointLoads{};
-    add(loads.cart_damping), add(loads.cart_friction);
-    out += loads.cart_stuck ? ",1" : ",0";
-    add(loads.pole_damping), add(loads.pole_friction);
-    out += loads.pole_stuck ? ",1" : ",0";
-    for (size_t d = 0; d < tape.disturbance_columns.size(); ++d) add(tape.disturbance(k, d));
-    for (size_t c = 0; c < tape.controller_channels.size(); ++c) add(tape.controller(k, c));
-    out += '\n';
+  out += format_double(tape.t[k]);
+  const JointState& q = tape.true_state[k];
+  const SensedState& s = tape.sensed[k];
+  add(q.x), add(q.x_dot), add(q.theta), add(q.theta_dot);
+  add(s.x), add(s.x_dot), add(s.theta), add(s.theta_dot);
+  add(tape.force_command[k]), add(tape.force_applied[k]);
+  out += tape.actuator_limiting[k] != 0 ? ",1" : ",0";
+  const JointLoads loads = k < tape.joint_loads.size() ? tape.joint_loads[k] : JointLoads{};
+  add(loads.cart_damping), add(loads.cart_friction);
+  out += loads.cart_stuck ? ",1" : ",0";
+  add(loads.pole_damping), add(loads.pole_friction);
+  out += loads.pole_stuck ? ",1" : ",0";
+  for (size_t d = 0; d < tape.disturbance_columns.size(); ++d) add(tape.disturbance(k, d));
+  for (size_t c = 0; c < tape.controller_channels.size(); ++c) add(tape.controller(k, c));
+  out += '\n';
+}
+
+}  // namespace
+
+TelemetryCsvWriter::TelemetryCsvWriter(const Tape& layout, int decimation, std::function<void(const std::string&)> emit)
+    : emit_(std::move(emit)), step_(static_cast<size_t>(decimation < 1 ? 1 : decimation)), buffer_(telemetry_header(layout)) {}
+
+void TelemetryCsvWriter::add_rows(const Tape& chunk) {
+  const size_t n = chunk.rows();
+  for (size_t k = 0; k < n; ++k) {
+    if ((next_row_ + k) % step_ == 0) append_row(buffer_, chunk, k);
   }
+  last_skipped_.clear();
+  if (n > 0 && (next_row_ + n - 1) % step_ != 0) append_row(last_skipped_, chunk, n - 1);
+  next_row_ += n;
+  flush_if_large();
+}
+
+void TelemetryCsvWriter::finish() {
+  buffer_ += last_skipped_;  // always end at the run's end time
+  last_skipped_.clear();
+  emit_(buffer_);
+  buffer_.clear();
+}
+
+void TelemetryCsvWriter::flush_if_large() {
+  if (buffer_.size() < (size_t{1} << 20)) return;
+  emit_(buffer_);
+  buffer_.clear();
+}
+
+std::string telemetry_csv(const Tape& tape, int decimation) {
+  std::string out;
+  TelemetryCsvWriter writer(tape, decimation, [&out](const std::string& piece) { out += piece; });
+  writer.add_rows(tape);
+  writer.finish();
   return out;
 }
 

@@ -16,15 +16,15 @@
 
 namespace cartpole {
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
-                         const std::function<void(double)>& progress) {
+                         const std::function<void(double)>& progress, const RowSink& on_rows) {
   const std::unique_ptr<Controller> controller = scenario.controller->make();
-  ScenarioRun run = run_scenario(std::move(scenario), *controller, interrupt, progress);
+  ScenarioRun run = run_scenario(std::move(scenario), *controller, interrupt, progress, on_rows);
   run.controller_from_scenario = true;
   return run;
 }
 
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt,
-                         const std::function<void(double)>& progress) {
+                         const std::function<void(double)>& progress, const RowSink& on_rows) {
   ScenarioRun run;
   // The scenario's model (model_overrides applied); a hand-built Scenario may leave it empty.
   run.model = scenario.model.links.empty() ? load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint})
@@ -54,11 +54,27 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
     if (std::abs(cart_joint.limits->upper) < kUnboundedJointLimit) sim.track_upper = cart_joint.limits->upper;
   }
 
+  run.streamed = scenario.stream_tape;
+  if (run.streamed) sim.chunk_rows = kStreamChunkRows;
   Simulator simulator(*plant, sensors, controller, actuator, disturbances, sim);
   const auto start = std::chrono::steady_clock::now();
-  run.result = simulator.run(scenario.initial_state, interrupt, progress);
+  if (run.streamed) {
+    // The metrics see each chunk as it leaves the tape: constant memory for any duration.
+    Tape layout;
+    layout.disturbance_columns = disturbances.column_names();
+    layout.disturbance_schedules = disturbances.schedules();
+    layout.controller_channels = controller.channel_names();
+    BalanceMetricsAccumulator metrics(layout, scenario.metrics.settling_band, run.disturbance_labels);
+    run.result = simulator.run(scenario.initial_state, interrupt, progress, [&](const Tape& chunk) {
+      metrics.add_rows(chunk);
+      if (on_rows) on_rows(chunk);
+    });
+    run.metrics = metrics.finish();
+  } else {
+    run.result = simulator.run(scenario.initial_state, interrupt, progress);
+    run.metrics = compute_balance_metrics(run.result.tape, scenario.metrics.settling_band, run.disturbance_labels);
+  }
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.metrics = compute_balance_metrics(run.result.tape, scenario.metrics.settling_band, run.disturbance_labels);
   run.controller_type = controller.type();
   run.scenario = std::move(scenario);
   return run;
@@ -92,8 +108,10 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
                         "# Fully resolved scenario of this run (every default written out).\n"
                         "# Re-run it exactly with: cartpole run scenario.yaml\n" + controller_note +
                             std::string(resolved.c_str()) + "\n");
-  write_file_atomically((dir / "telemetry.csv").string(),
-                        telemetry_csv(run.result.tape, run.scenario.outputs.telemetry_decimation));
+  if (!run.streamed) {
+    write_file_atomically((dir / "telemetry.csv").string(),
+                          telemetry_csv(run.result.tape, run.scenario.outputs.telemetry_decimation));
+  }
   write_file_atomically((dir / "metrics.json").string(), json_text(metrics_json(run.result, run.metrics)));
   Provenance provenance;
   provenance.scenario_name = run.scenario.name;
@@ -106,6 +124,14 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   nlohmann::ordered_json run_json = provenance_json(provenance);
   record_run_model_files(model_files, run_json);
   record_model_conventions(run.model, run_json);
+  if (run.streamed) {
+    run_json["tape"] = {{"streamed", true},
+                        {"chunk_rows", kStreamChunkRows},
+                        {"why", "the tape would take " + std::to_string(static_cast<long long>(run.scenario.tape_bytes)) +
+                                    " bytes in memory (outputs.streaming: " + run.scenario.outputs.streaming + ")"},
+                        {"telemetry", std::filesystem::exists(dir / "telemetry.csv") ? "telemetry.csv, written as the run went"
+                                                                                     : "not kept: the caller streamed no telemetry"}};
+  }
   if (run.scenario.nominal.used) {
     // Which nominal the controller designed on, and how it differs from the plant.
     run_json["controller_nominal"] = {{"source", run.scenario.nominal.source},
@@ -113,6 +139,33 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
                                       {"parameters", run.scenario.nominal.summary_lines()}};
   }
   write_file_atomically((dir / "run.json").string(), json_text(run_json));
+}
+
+struct StreamedTelemetry::State {
+  AtomicFileWriter file;
+  TelemetryCsvWriter writer;
+  bool any_rows = false;
+  State(const Scenario& scenario, const std::string& path, const Tape& layout)
+      : file(path), writer(layout, scenario.outputs.telemetry_decimation, [this](const std::string& piece) { file.write(piece); }) {}
+};
+
+StreamedTelemetry::StreamedTelemetry(const Scenario& scenario, const std::string& directory) {
+  // The columns, as the run will have them (the simulator's order: disturbances, controller).
+  Tape layout;
+  const Disturbances disturbances(scenario.disturbances, scenario.model, Eigen::Vector3d(0.0, 0.0, -scenario.gravity));
+  layout.disturbance_columns = disturbances.column_names();
+  layout.controller_channels = scenario.controller->make()->channel_names();
+  state_ = std::make_shared<State>(scenario, (std::filesystem::path(directory) / "telemetry.csv").string(), layout);
+}
+
+RowSink StreamedTelemetry::rows() {
+  std::shared_ptr<State> state = state_;
+  return [state](const Tape& chunk) { state->writer.add_rows(chunk); };
+}
+
+void StreamedTelemetry::commit() {
+  state_->writer.finish();
+  state_->file.commit();
 }
 
 }  // namespace cartpole

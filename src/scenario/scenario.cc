@@ -638,29 +638,6 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     c.finish();
   }
   {
-    // The tape holds every physics step in memory: refuse a run whose tape cannot fit before
-    // anything is allocated (disturbance schedules included), rather than exhausting memory or
-    // overflowing a step count.
-    const YAML::Node listed = root["disturbances"];
-    const size_t disturbance_columns = listed.IsSequence() ? listed.size() : 0;
-    const size_t bytes_per_step =
-        tape_bytes_per_step(disturbance_columns, s.controller->make()->channel_names().size());
-    const double steps = std::round(s.duration / s.dt);
-    const double bytes = (steps + 1.0) * static_cast<double>(bytes_per_step);  // rows: steps + the end state
-    if (!(bytes <= static_cast<double>(kMaxTapeBytes))) {
-      std::ostringstream msg;
-      msg << "duration = " << format_double(s.duration) << " s at plant.dt = " << format_double(s.dt) << " s is "
-          << count_text(steps) << " physics steps; the tape would need "
-          << count_text(bytes / (1024.0 * 1024.0 * 1024.0), 1) << " GiB (" << bytes_per_step
-          << " bytes per step), more than the " << kMaxTapeBytes / (1024 * 1024 * 1024)
-          << " GiB bound on a run's tape: shorten the duration or lengthen plant.dt";
-      // Name the key the user changed last: plant.dt when only it came from --set.
-      const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
-                                        source->command_line_keys.count("duration") == 0;
-      throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": " + msg.str());
-    }
-  }
-  {
     YamlReader sensors = r.mapping("sensors");
     s.sensors.x = read_channel(sensors.mapping("x"), false, false, s.duration, s.dt);
     s.sensors.x_dot = read_channel(sensors.mapping("x_dot"), true, false, s.duration, s.dt);
@@ -711,6 +688,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     constexpr long long kMaxInt = std::numeric_limits<int>::max();
     s.outputs.telemetry_decimation =
         static_cast<int>(o.integer("telemetry_decimation", s.outputs.telemetry_decimation, 1, kMaxInt));
+    s.outputs.streaming = o.choice("streaming", {"auto", "always", "never"}, s.outputs.streaming);
     YamlReader v = o.mapping("video");
     VideoSettings& video = s.outputs.video;
     video.enabled = v.boolean("enabled", video.enabled);
@@ -726,6 +704,43 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     video.preset = v.text("preset", video.preset);
     v.finish();
     o.finish();
+  }
+  {
+    // The tape of a run: in memory up to kStreamAboveTapeBytes (plots and video need it), streamed
+    // to disk in chunks beyond (outputs.streaming: auto), so memory does not grow with duration.
+    // In memory, a tape that cannot fit is refused before anything is allocated (disturbance
+    // schedules included), rather than exhausting memory or overflowing a step count.
+    const YAML::Node listed = root["disturbances"];
+    const size_t disturbance_columns = listed.IsSequence() ? listed.size() : 0;
+    const size_t bytes_per_step =
+        tape_bytes_per_step(disturbance_columns, s.controller->make()->channel_names().size());
+    const double steps = std::round(s.duration / s.dt);
+    const double bytes = (steps + 1.0) * static_cast<double>(bytes_per_step);  // rows: steps + the end state
+    if (!(steps <= static_cast<double>(kMaxRunSteps))) {
+      // Streamed, memory is no bound; time and disk are: a run of more steps would compute for days.
+      const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
+                                        source->command_line_keys.count("duration") == 0;
+      throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": duration = " + format_double(s.duration) +
+                  " s at plant.dt = " + format_double(s.dt) + " s is " + count_text(steps) +
+                  " physics steps, more than the " + count_text(static_cast<double>(kMaxRunSteps)) +
+                  " a run may take (11.6 days simulated at 1 ms): shorten the duration or lengthen plant.dt");
+    }
+    s.tape_bytes = bytes;
+    s.stream_tape = s.outputs.streaming == "always" ||
+                    (s.outputs.streaming == "auto" && bytes > static_cast<double>(kStreamAboveTapeBytes));
+    if (!s.stream_tape && !(bytes <= static_cast<double>(kMaxTapeBytes))) {
+      std::ostringstream msg;
+      msg << "duration = " << format_double(s.duration) << " s at plant.dt = " << format_double(s.dt) << " s is "
+          << count_text(steps) << " physics steps; the tape would need "
+          << count_text(bytes / (1024.0 * 1024.0 * 1024.0), 1) << " GiB (" << bytes_per_step
+          << " bytes per step), more than the " << kMaxTapeBytes / (1024 * 1024 * 1024)
+          << " GiB bound on a run's tape in memory (outputs.streaming: never): shorten the duration, lengthen "
+             "plant.dt, or let the run stream (outputs.streaming: auto)";
+      // Name the key the user changed last: plant.dt when only it came from --set.
+      const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
+                                        source->command_line_keys.count("duration") == 0;
+      throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": " + msg.str());
+    }
   }
   r.finish();
   return s;

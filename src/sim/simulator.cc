@@ -30,7 +30,8 @@ bool finite(const JointState& s) {
 }  // namespace
 
 RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* interrupt,
-                         const std::function<void(double)>& progress) {
+                         const std::function<void(double)>& progress,
+                         const std::function<void(const Tape&)>& on_rows) {
   RunResult result;
   Tape& tape = result.tape;
   const double dt = plant_.dt();
@@ -45,7 +46,8 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   controller_.reset();
   sensors_.reset();
   actuator_.reset();
-  const size_t reserve = static_cast<size_t>(total_steps + 1);
+  const bool streaming = config_.chunk_rows > 0;
+  const size_t reserve = streaming ? config_.chunk_rows : static_cast<size_t>(total_steps + 1);
   tape.t.reserve(reserve);
   tape.true_state.reserve(reserve);
   tape.sensed.reserve(reserve);
@@ -77,7 +79,21 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     tape.disturbance_values.insert(tape.disturbance_values.end(), magnitudes.begin(), magnitudes.end());
     tape.controller_values.insert(tape.controller_values.end(), channels.begin(), channels.end());
   };
+  // Streaming: hand the rows over and start the next chunk (capacity kept: no reallocation).
+  auto hand_over = [&]() {
+    if (on_rows) on_rows(tape);
+    tape.t.clear();
+    tape.true_state.clear();
+    tape.sensed.clear();
+    tape.force_command.clear();
+    tape.force_applied.clear();
+    tape.actuator_limiting.clear();
+    tape.joint_loads.clear();
+    tape.disturbance_values.clear();
+    tape.controller_values.clear();
+  };
   auto end = [&](RunStatus status, double t, std::string message) {
+    if (streaming && on_rows) on_rows(tape);  // the last chunk, which the tape keeps
     result.status = status;
     result.t_end = t;
     result.message = std::move(message);
@@ -132,6 +148,7 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     input.link_torques.clear();
     disturbances_.apply(t, dt, input, magnitudes);
     record(t, state, input.cart_force);
+    if (streaming && tape.rows() >= config_.chunk_rows) hand_over();
     plant_.step(input);
 
     if (progress && k >= next_progress) {

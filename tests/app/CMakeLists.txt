@@ -28,6 +28,17 @@ if(NOT CARTPOLE_WITH_PLOTS)
   cartpole_add_refusal(without_plots.plot "plot: ${without_plots}" "plot ${refused_run}")
 endif()
 
+# A streamed run never holds its whole tape: --plots and --video are refused before simulating.
+set(streaming_why "the run streams its tape to disk (in memory it would take")
+if(CARTPOLE_WITH_PLOTS)
+  cartpole_add_refusal(streamed_run_plots "--plots: ${streaming_why}"
+    "run scenarios/lqr_balance.yaml --out ${refused_run} --plots --set outputs.streaming=always")
+endif()
+if(CARTPOLE_WITH_RENDER)
+  cartpole_add_refusal(streamed_run_video "--video: ${streaming_why}"
+    "run scenarios/lqr_balance.yaml --out ${refused_run} --video --set outputs.streaming=always")
+endif()
+
 # `cartpole list`, and the generated docs kept equal to it.
 add_test(NAME app.registry_docs
   COMMAND ${CMAKE_COMMAND} -DCARTPOLE=$<TARGET_FILE:cartpole> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

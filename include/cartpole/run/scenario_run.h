@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,23 +26,47 @@ struct ScenarioRun {
   std::vector<DisturbanceDrawing> disturbance_drawings;  // for the video
   std::string controller_type;            // Controller::type() of the controller that ran
   bool controller_from_scenario = false;  // false: the caller's object (scenario.yaml then says so)
+  // The tape streamed (scenario.stream_tape): result.tape holds the last chunk only; the metrics
+  // are of the whole run, and the rows went to run_scenario's `on_rows`.
+  bool streamed = false;
   double wall_time = 0.0;  // s spent simulating
 };
 
-// Runs the scenario with the controller it names (built fresh from scenario.controller).
+// Rows of a streamed run, in chunks of kStreamChunkRows (every row once, in order).
+using RowSink = std::function<void(const Tape&)>;
+inline constexpr size_t kStreamChunkRows = size_t{1} << 16;
+
+// Runs the scenario with the controller it names (built fresh from scenario.controller). A
+// scenario with stream_tape hands its rows to `on_rows` as it runs (telemetry written as it goes).
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt = nullptr,
-                         const std::function<void(double)>& progress = {});
+                         const std::function<void(double)>& progress = {}, const RowSink& on_rows = {});
 
 // Runs the scenario with a controller the caller provides instead (reset before the run; the
 // scenario's own controller section still sets the control rate). For validating a controller
 // object without registering it.
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt = nullptr,
-                         const std::function<void(double)>& progress = {});
+                         const std::function<void(double)>& progress = {}, const RowSink& on_rows = {});
 
 // Writes DIR/telemetry.csv, metrics.json, run.json, scenario.yaml (the resolved scenario, naming
 // the model copy) and model/ (the model and its meshes, SHA-256 in run.json:
 // cartpole/io/run_model_files.h), each atomically, so DIR can be moved and still rendered, plotted
-// and re-run. Creates DIR. Throws cartpole::Error naming the path on failure.
+// and re-run. Creates DIR. Throws cartpole::Error naming the path on failure. A streamed run's
+// telemetry.csv is the caller's (StreamedTelemetry below); without it the directory has none and
+// run.json says why.
 void write_run_outputs(const ScenarioRun& run, const std::string& directory);
+
+// DIR/telemetry.csv of a streamed run, written while it runs: rows() is the RowSink to give
+// run_scenario; commit() after the run moves the finished file into place. Destroyed without
+// commit() (an error), no file is left. The directory must exist.
+class StreamedTelemetry {
+ public:
+  StreamedTelemetry(const Scenario& scenario, const std::string& directory);
+  RowSink rows();
+  void commit();
+
+ private:
+  struct State;
+  std::shared_ptr<State> state_;
+};
 
 }  // namespace cartpole

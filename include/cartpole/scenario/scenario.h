@@ -31,6 +31,9 @@ struct MetricSettings {
 
 struct OutputSettings {
   int telemetry_decimation = 1;  // write every n-th tape row to telemetry.csv
+  // auto: the tape streams to disk when it would exceed kStreamAboveTapeBytes in memory; always;
+  // never (then a tape above kMaxTapeBytes is refused).
+  std::string streaming = "auto";
   VideoSettings video;
 };
 
@@ -76,14 +79,22 @@ struct Scenario {
   double track_margin = 5e-3;   // m
   MetricSettings metrics;
   OutputSettings outputs;
+  double tape_bytes = 0.0;   // the tape's size in memory for the whole run
+  bool stream_tape = false;  // the run streams its tape in chunks (outputs.streaming)
 
   YAML::Node resolved;  // every field, defaults included
 };
 
 // load_scenario() bounds every count it stores in an int to the int range, and the tape's memory
-// before the run starts: the tape keeps every physics step in memory, so
-// (duration/dt + 1) × tape_bytes_per_step() must not exceed kMaxTapeBytes.
+// before the run starts: a tape kept in memory holds every physics step, so
+// (duration/dt + 1) × tape_bytes_per_step() must not exceed kMaxTapeBytes; a streamed one holds
+// one chunk.
 inline constexpr size_t kMaxTapeBytes = size_t{8} << 30;  // 8 GiB
+// Above this a run's tape streams to disk in chunks (outputs.streaming: auto): plots and video,
+// which need the whole tape, are then refused with the reason.
+inline constexpr size_t kStreamAboveTapeBytes = size_t{512} << 20;  // 512 MiB
+// The most physics steps a run may take, streamed or not (24 h at 1 ms is 8.64e7).
+inline constexpr long long kMaxRunSteps = 1'000'000'000;
 // Bytes one physics step takes in the tape (cartpole/core/tape.h).
 size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channels);
 

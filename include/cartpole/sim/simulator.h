@@ -25,6 +25,10 @@ struct SimulationConfig {
   double track_lower = -std::numeric_limits<double>::infinity();  // m, finite track ends
   double track_upper = std::numeric_limits<double>::infinity();
   double track_margin = 5e-3;      // m; within this of a track end counts as `track_limit`
+  // 0: the tape keeps every row. n > 0: the run streams: every n rows, and at the end, the rows
+  // recorded since the last hand-over go to `on_rows` (run()) and leave the tape, so memory holds
+  // at most n rows whatever the duration; RunResult::tape then holds the last chunk only.
+  size_t chunk_rows = 0;
 };
 
 class Simulator {
@@ -34,8 +38,10 @@ class Simulator {
 
   // Runs from `initial`. `interrupt` (may be null) is polled each step; `progress` (may be
   // empty) is called about every 1 % of sim time with the fraction done.
+  // With config.chunk_rows > 0, `on_rows` receives each chunk (every row exactly once, in order).
   RunResult run(const JointState& initial, const std::atomic<bool>* interrupt = nullptr,
-                const std::function<void(double)>& progress = {});
+                const std::function<void(double)>& progress = {},
+                const std::function<void(const Tape&)>& on_rows = {});
 
  private:
   Plant& plant_;

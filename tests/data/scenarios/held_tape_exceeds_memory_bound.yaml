@@ -1,0 +1,5 @@
+model: ../../../models/cartpole.urdf
+duration: 86400
+seed: 1
+controller: {type: pd}
+outputs: {streaming: never}
