@@ -1,5 +1,7 @@
 #include "cartpole/model/urdf_loader.h"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
@@ -418,6 +420,17 @@ class ModelBuilder {
 ModelDescription load_model(const std::string& urdf_path, const ModelLoadOptions& options) {
   const std::string xml_text = read_text_file(urdf_path);
   const UrdfSourceMap source = UrdfSourceMap::scan(urdf_path, xml_text);
+  // A xacro file is a URDF template: its macros and properties mean nothing to a URDF parser,
+  // which would report missing joints or links instead of the real reason.
+  // (Only its elements: an expanded URDF may keep the xmlns:xacro declaration.)
+  const std::size_t at = xml_text.find("<xacro:");
+  if (at != std::string::npos) {
+    const int line = 1 + static_cast<int>(std::count(xml_text.begin(), xml_text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    const std::size_t name_end = xml_text.find_first_of(" \t\r\n/>", at + 7);
+    throw Error(source.location(line) + "this is a xacro file (element " + xml_text.substr(at, name_end - at) +
+                ">), a template of a URDF: expand it first, e.g. `xacro " +
+                std::filesystem::path(urdf_path).filename().string() + " > robot.urdf` (ROS's xacro), and load the .urdf");
+  }
   const UrdfdomParse parsed = parse_with_urdfdom(xml_text);
   const std::string urdfdom_says =
       parsed.errors.empty() ? "" : " [urdfdom: " + join(parsed.errors, "; ") + "]";

@@ -324,6 +324,8 @@ const FixtureCase kFixtureCases[] = {
     {"malformed", "<mass value=\"0.5\">", "", {"malformed XML", "MISMATCHED_ELEMENT"}},
     {"empty", "", "", {"malformed XML", "EMPTY_DOCUMENT"}},
     {"wrong_root_element", "<sdf", "", {"expected the root element <robot>, found <sdf>"}},
+    {"xacro_not_expanded", "<xacro:property", "",
+     {"this is a xacro file (element <xacro:property>)", "expand it first, e.g. `xacro xacro_not_expanded.urdf > robot.urdf`"}},
     {"unsupported_joint_type", "type=\"floating\"", "",
      {"joint 'slide': ", "joint type 'floating' is not supported",
       "expected fixed, prismatic, revolute or continuous"}},

@@ -36,6 +36,15 @@ struct PointOnLink {
   // The link's index in `model`; throws naming the scenario key and the model's links otherwise.
   int link_index(const ModelDescription& model) const {
     const int index = model.find_link(link_name);
+    if (index >= 0 && model.body_of_link(index) == model.base_link) {
+      // The fixed base (and what is welded to it) is the world: a push on it would move nothing.
+      throw Error(where + ": link '" + link_name + "' is " +
+                  (index == model.base_link ? std::string("the fixed base") : "welded to the fixed base '" +
+                                                                                  model.links[static_cast<size_t>(model.base_link)].name + "'") +
+                  " of " + model.source_path + ", which does not move: a force on it would be ignored; push the cart ('" +
+                  model.links[static_cast<size_t>(model.cart_link)].name + "'), the pole ('" +
+                  model.links[static_cast<size_t>(model.pole_link)].name + "') or a link fixed to them");
+    }
     if (index >= 0) return index;
     std::vector<std::string> names;
     std::string known;
