@@ -144,7 +144,6 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
 struct StreamedTelemetry::State {
   AtomicFileWriter file;
   TelemetryCsvWriter writer;
-  bool any_rows = false;
   State(const Scenario& scenario, const std::string& path, const Tape& layout)
       : file(path), writer(layout, scenario.outputs.telemetry_decimation, [this](const std::string& piece) { file.write(piece); }) {}
 };
