@@ -1,9 +1,12 @@
 cartpole_add_test(NAME campaign_file_test SOURCES campaign_file_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME run_plan_test SOURCES run_plan_test.cc LIBS cartpole::campaign LABELS unit)
-cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign LABELS integration)
+# Label `threads`: campaigns with 2 workers (the tsan preset runs these).
+cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign
+  LABELS integration threads)
 cartpole_add_test(NAME campaign_summary_test SOURCES campaign_summary_test.cc LIBS cartpole::campaign LABELS unit)
 add_test(NAME campaign.slurm_scripts_by_hand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts_test.sh $<TARGET_FILE:cartpole>
     ${CMAKE_CURRENT_BINARY_DIR}/slurm_scripts_by_hand
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(campaign.slurm_scripts_by_hand PROPERTIES LABELS integration TIMEOUT 300)
+set_tests_properties(campaign.slurm_scripts_by_hand PROPERTIES LABELS "integration;threads" TIMEOUT 300)
+add_dependencies(threads_tests cartpole)
