@@ -166,8 +166,7 @@ double finite_number(YamlReader& r, const std::string& key, double default_value
   return v;
 }
 
-// The fraction of a step by which `value` misses a whole number of steps of `dt` (0 when it is one
-// to within rounding of the decimal input).
+// Whether `value` is a whole number of steps of `dt`, to within rounding of the decimal input.
 bool whole_steps(double value, double dt) {
   const double steps = value / dt;
   return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
@@ -581,12 +580,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   s.duration = r.number("duration", std::nullopt, Domain::positive, "s");
   if (!std::isfinite(s.duration)) r.fail("duration", "expected a finite positive number [s], got '.inf'");
+  // Where an error about the run's length points: plant.dt when only it came from --set, else duration.
+  const auto length_where = [&] {
+    const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
+                                      source->command_line_keys.count("duration") == 0;
+    return dt_from_command_line ? dt_where : r.where("duration");
+  };
   if (s.dt <= s.duration && !whole_steps(s.duration, s.dt)) {
     // Steps are counted, not accumulated: a duration between two steps would silently end at one.
     const double steps = s.duration / s.dt;
-    const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
-                                      source->command_line_keys.count("duration") == 0;
-    throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": duration = " + format_double(s.duration) +
+    throw Error(length_where() + ": duration = " + format_double(s.duration) +
                 " s is not a whole number of physics steps of plant.dt = " + format_double(s.dt) + " s (" +
                 format_double(steps) + " steps): use " + format_double(std::floor(steps) * s.dt) + " or " +
                 format_double(std::ceil(steps) * s.dt) + " s");
@@ -718,9 +721,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     const double bytes = (steps + 1.0) * static_cast<double>(bytes_per_step);  // rows: steps + the end state
     if (!(steps <= static_cast<double>(kMaxRunSteps))) {
       // Streamed, memory is no bound; time and disk are: a run of more steps would compute for days.
-      const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
-                                        source->command_line_keys.count("duration") == 0;
-      throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": duration = " + format_double(s.duration) +
+      throw Error(length_where() + ": duration = " + format_double(s.duration) +
                   " s at plant.dt = " + format_double(s.dt) + " s is " + count_text(steps) +
                   " physics steps, more than the " + count_text(static_cast<double>(kMaxRunSteps)) +
                   " a run may take (11.6 days simulated at 1 ms): shorten the duration or lengthen plant.dt");
@@ -736,10 +737,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
           << " bytes per step), more than the " << kMaxTapeBytes / (1024 * 1024 * 1024)
           << " GiB bound on a run's tape in memory (outputs.streaming: never): shorten the duration, lengthen "
              "plant.dt, or let the run stream (outputs.streaming: auto)";
-      // Name the key the user changed last: plant.dt when only it came from --set.
-      const bool dt_from_command_line = source->command_line_keys.count("plant.dt") != 0 &&
-                                        source->command_line_keys.count("duration") == 0;
-      throw Error((dt_from_command_line ? dt_where : r.where("duration")) + ": " + msg.str());
+      throw Error(length_where() + ": " + msg.str());
     }
   }
   r.finish();

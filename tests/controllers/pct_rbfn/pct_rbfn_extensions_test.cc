@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
@@ -161,36 +162,26 @@ TEST(PctRbfnFrictionCompensation, AddsTheSmoothSignOfTheCartVelocityToTheForceAn
 }
 
 TEST(PctRbfnExtensions, ConfigurationIsValidated) {
-  auto expect_error = [](PctRbfnConfig c, const std::string& field) {
+  // Each case: the field the error must name, and how it makes the default configuration bad.
+  const std::vector<std::pair<std::string, std::function<void(PctRbfnConfig&)>>> cases = {
+      {"outer_theta_limit", [](PctRbfnConfig& c) { c.outer_theta_limit = 0.0; }},
+      {"outer_filter_time_constant", [](PctRbfnConfig& c) { c.outer_filter_time_constant = 0.0; }},
+      {"friction_compensation", [](PctRbfnConfig& c) { c.friction_compensation = -1.0; }},
+      {"friction_velocity", [](PctRbfnConfig& c) { c.friction_velocity = 0.0; }},
+      {"eta_max", [](PctRbfnConfig& c) { c.eta_max = -1.0; }},
+      {"initial_eta_hat", [](PctRbfnConfig& c) { c.eta_max = 1.0, c.initial_eta_hat = 2.0; }},
+      {"eta_dead_zone", [](PctRbfnConfig& c) { c.eta_dead_zone = -1.0; }},
+  };
+  for (const auto& [field, make_bad] : cases) {
+    PctRbfnConfig c;
+    make_bad(c);
     try {
       PctRbfnController controller(c);
       ADD_FAILURE() << field;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
     }
-  };
-  PctRbfnConfig c;
-  c.outer_theta_limit = 0.0;
-  expect_error(c, "outer_theta_limit");
-  c = PctRbfnConfig{};
-  c.outer_filter_time_constant = 0.0;
-  expect_error(c, "outer_filter_time_constant");
-  c = PctRbfnConfig{};
-  c.friction_compensation = -1.0;
-  expect_error(c, "friction_compensation");
-  c = PctRbfnConfig{};
-  c.friction_velocity = 0.0;
-  expect_error(c, "friction_velocity");
-  c = PctRbfnConfig{};
-  c.eta_max = -1.0;
-  expect_error(c, "eta_max");
-  c = PctRbfnConfig{};
-  c.eta_max = 1.0;
-  c.initial_eta_hat = 2.0;
-  expect_error(c, "initial_eta_hat");
-  c = PctRbfnConfig{};
-  c.eta_dead_zone = -1.0;
-  expect_error(c, "eta_dead_zone");
+  }
 }
 
 }  // namespace
