@@ -37,9 +37,11 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
-# libFuzzer targets of the input readers (tests/fuzz/, run by scripts/fuzz.sh in its own clang
-# build directory). Every cartpole library is instrumented for coverage and checked by ASan and
-# UBSan; the Debian dependencies are not (their bugs are not ours to find here).
+# libFuzzer targets of the input readers (tests/fuzz/, run by scripts/fuzz.sh). The asan preset
+# turns them on, so one instrumented build serves both the sanitized suite and the fuzzers: every
+# cartpole library is then also instrumented for coverage (fuzzer-no-link: counters only, no
+# libFuzzer runtime in the test executables); the Debian dependencies are not (their bugs are not
+# ours to find here).
 option(CARTPOLE_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(CARTPOLE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -47,7 +49,7 @@ if(CARTPOLE_BUILD_FUZZERS)
       "got ${CMAKE_CXX_COMPILER_ID}")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz/) with clang, ASan and UBSan in build/fuzz, and runs
-# each on a copy of its seed corpus (tests/fuzz/corpus/<target>/). Exits non-zero on any finding
+# Builds the libFuzzer targets (tests/fuzz/) in the asan preset's build (clang, ASan, UBSan, coverage;
+# build/asan, which scripts/test.sh has already built for the sanitized suite), and runs each on a copy of its seed corpus (tests/fuzz/corpus/<target>/). Exits non-zero on any finding
 # (a crash, an exception other than cartpole::Error, a sanitizer report, a leak, a timeout); the
 # input that caused it is saved to <build dir>/findings/. Usage:
 #   scripts/fuzz.sh            smoke: 2000 executions per target (the README's test command)
 #   scripts/fuzz.sh 1000000    that many executions per target
 #   scripts/fuzz.sh 600s       that many seconds per target
-# Further arguments go to every libFuzzer run (e.g. -max_len=8192). CARTPOLE_FUZZ_BUILD_DIR
-# overrides the build directory.
+# Further arguments go to every libFuzzer run (e.g. -max_len=8192).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
@@ -23,13 +22,9 @@ else
 fi
 
 targets=(urdf_loader scenario_loader telemetry_reader golden_reader campaign_file)
-build=${CARTPOLE_FUZZ_BUILD_DIR:-build/fuzz}
-# The build is most of the smoke's time, nearly all of it the instrumentation (-O1 instead of -O2
-# saves ~4 %), so the build type is the usual one; -g gives the findings' stack traces lines.
-CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCARTPOLE_BUILD_FUZZERS=ON -DCARTPOLE_BUILD_TESTS=OFF -DCARTPOLE_BUILD_BENCH=OFF \
-  -DCARTPOLE_WITH_RENDER=OFF -DCARTPOLE_WITH_PLOTS=OFF >/dev/null
-cmake --build "$build" -j "$(nproc)" --target "${targets[@]/%/_fuzz}"
+build=build/asan
+cmake --preset asan >/dev/null
+cmake --build --preset asan --target "${targets[@]/%/_fuzz}"
 
 # The targets write each input to a file (the readers take paths): a RAM disk when there is one.
 scratch_root=${TMPDIR:-/tmp}

@@ -28,8 +28,9 @@ packages=(
   # tests/report/ (label report) loads the report pages in a headless Chromium: /usr/bin/chromium
   # --headless=new --no-sandbox, its DOM and a screenshot; without it that test fails
   chromium
-  # fuzzing (scripts/fuzz.sh): clang and its runtimes (libFuzzer, ASan, UBSan), which clang only
-  # recommends and --no-install-recommends would leave out
+  # fuzzing (scripts/fuzz.sh) and the asan and tsan presets of scripts/test.sh: clang and its
+  # runtimes (libFuzzer, ASan, UBSan, TSan), which clang only recommends and
+  # --no-install-recommends would leave out
   clang libclang-rt-14-dev
   # scripts/bench_report.sh composes its report with the standard library's json
   python3-minimal

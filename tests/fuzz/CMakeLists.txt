@@ -1,6 +1,6 @@
-# libFuzzer targets, built and run by scripts/fuzz.sh: configured only with
-# -DCARTPOLE_BUILD_FUZZERS=ON and clang, which the top-level CMakeLists.txt checks and where it
-# instruments every cartpole library with -fsanitize=fuzzer-no-link,address,undefined.
+# libFuzzer targets, run by scripts/fuzz.sh: configured only with -DCARTPOLE_BUILD_FUZZERS=ON (the
+# asan preset) and clang, which the top-level CMakeLists.txt checks and where it instruments every
+# cartpole library with -fsanitize=fuzzer-no-link,address,undefined.
 function(cartpole_add_fuzzer name)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE ${ARGN})

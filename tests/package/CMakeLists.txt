@@ -3,7 +3,10 @@
 # prefix: examples/custom_controller configured, built (same compiler) and run against it on the
 # installed model, and the installed `cartpole` run on an installed scenario from outside the
 # source tree. It installs what the build produced, so it needs a complete build (ctest runs after
-# one). fmt's and Box2D's find-package tests work the same way.
+# one). fmt's and Box2D's find-package tests work the same way. The asan preset leaves this label
+# out: the consumer is built with its own flags, not -fsanitize, so it cannot link the instrumented
+# libraries; apart from the example's own controller, what these tests run is library code that
+# the rest of the suite runs under ASan already.
 set(package_script ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set(package_arguments
   -DBUILD_DIR=${PROJECT_BINARY_DIR}

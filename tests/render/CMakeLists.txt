@@ -8,7 +8,9 @@ cartpole_add_test(NAME mesh_loader_test SOURCES mesh_loader_test.cc
   LIBS cartpole::render LABELS render)
 cartpole_add_test(NAME frame_sampler_test SOURCES frame_sampler_test.cc
   LIBS cartpole::render LABELS render)
-# Label `threads`: the encoder's worker thread (the tsan preset runs these).
+# Label `threads`: the encoder's worker thread (the tsan preset runs these with LP_NUM_THREADS=0,
+# so Mesa's llvmpipe rasterizes on the calling thread: with its own rasterizer threads TSan reports
+# races on mutexes and condition variables inside libOSMesa, code that is not this project's).
 cartpole_add_test(NAME video_encoder_test SOURCES video_encoder_test.cc mp4_probe.cc
   LIBS cartpole::render PkgConfig::LIBAV_PROBE LABELS render threads)
 cartpole_add_test(NAME run_video_test SOURCES run_video_test.cc mp4_probe.cc
