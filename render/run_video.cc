@@ -10,6 +10,7 @@
 #include "cartpole/render/scene_renderer.h"
 #include "cartpole/render/video_encoder.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
 #include "cartpole/core/text.h"
 
 namespace cartpole {
@@ -70,7 +71,7 @@ std::string default_video_path(const std::string& run_directory, const VideoSett
 
 VideoStatistics write_run_video(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
                                 const std::string& title, const Tape& tape, const VideoSettings& settings,
-                                const std::string& output_path) {
+                                const std::string& output_path, const std::atomic<bool>* interrupt) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   validate_video_settings(settings);
@@ -108,6 +109,11 @@ VideoStatistics write_run_video(const ModelDescription& model, std::vector<Distu
   VideoStatistics statistics;
   std::chrono::duration<double> rendering{0.0};
   for (long k = 0; k < sampler.frame_count(); ++k) {
+    if (interrupt != nullptr && interrupt->load(std::memory_order_relaxed)) {
+      // The sink's destructor removes its temporary file: nothing is left at output_path.
+      throw Interrupted(output_path + ": interrupted at frame " + std::to_string(k) + " of " +
+                        std::to_string(sampler.frame_count()) + ": the video was not written");
+    }
     const FrameState state = sampler.sample(k);
     const auto before = Clock::now();
     renderer.render(state);

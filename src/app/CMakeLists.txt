@@ -3,6 +3,7 @@ add_library(cartpole_commands
   check_command.cc
   campaign_command.cc
   check_model_command.cc
+  interruption.cc
   list_command.cc
   plot_command.cc
   render_command.cc

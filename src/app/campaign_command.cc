@@ -2,9 +2,7 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -14,13 +12,12 @@
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
+#include "src/app/interruption.h"
 #include "src/app/report_command.h"
 
 namespace cartpole {
 namespace {
-
-std::atomic<bool> g_campaign_interrupted{false};
-extern "C" void on_campaign_signal(int) { g_campaign_interrupted.store(true); }
 
 struct CampaignOptions {
   std::string file;
@@ -94,7 +91,7 @@ void execute_campaign(const CampaignOptions& o) {
   options.workers = o.workers;
   parse_shard(o.shard, options.shard, options.shards);
   options.keep = keep_telemetry_from_string(o.keep);
-  options.interrupt = &g_campaign_interrupted;
+  options.interrupt = &interruption_flag();  // the runs in flight finish, then it stops
   const bool bar = !o.quiet && ::isatty(STDERR_FILENO) != 0;
   if (bar) {
     options.progress = [](const CampaignProgress& p) {
@@ -104,19 +101,7 @@ void execute_campaign(const CampaignOptions& o) {
                    duration_text(eta).c_str());
     };
   }
-  g_campaign_interrupted.store(false);
-  auto previous_int = std::signal(SIGINT, on_campaign_signal);
-  auto previous_term = std::signal(SIGTERM, on_campaign_signal);
-  CampaignRunReport report;
-  try {
-    report = run_campaign(campaign, options);
-  } catch (...) {
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-    throw;
-  }
-  std::signal(SIGINT, previous_int);
-  std::signal(SIGTERM, previous_term);
+  const CampaignRunReport report = run_campaign(campaign, options);
   if (bar) std::fprintf(stderr, "\n");
   const CampaignDatabase database = CampaignDatabase::open_existing(o.out);
   write_campaign_summary(database, o.out);
@@ -132,8 +117,8 @@ void execute_campaign(const CampaignOptions& o) {
   }
   if (!report.interrupted && options.shards == 1) report_after_campaign(o.out, o.quiet);  // DIR/report.html
   if (report.interrupted) {
-    std::fprintf(stderr, "interrupted: %lld runs done; rerun the same command to resume\n", report.ran);
-    throw CLI::RuntimeError(3);
+    throw Interrupted(std::to_string(report.ran) + " runs done, recorded in " + o.out +
+                      "/campaign.sqlite; rerun the same command to resume");
   }
 }
 

@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
 #include "cartpole/run/saved_run.h"
+#include "src/app/interruption.h"
 #include "src/app/optional_modules.h"
 
 namespace cartpole {
@@ -45,7 +47,7 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
   RenderedRun rendered;
   rendered.path = out.empty() ? default_video_path(run_directory, settings) : out;
   rendered.statistics = write_run_video(saved.model, saved.disturbance_drawings, saved.scenario.name, saved.tape,
-                                        settings, rendered.path);
+                                        settings, rendered.path, &interruption_flag());
   return rendered;
 }
 #endif

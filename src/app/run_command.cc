@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
@@ -12,8 +10,10 @@
 #include <optional>
 
 #include "src/app/check_command.h"
+#include "src/app/interruption.h"
 #include "src/app/optional_modules.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
 #include "cartpole/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
 #if CARTPOLE_WITH_PLOTS
@@ -26,26 +26,6 @@
 
 namespace cartpole {
 namespace {
-
-std::atomic<bool> g_interrupted{false};  // set by SIGINT; polled by the simulator each step
-
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
-
-// Catches SIGINT and SIGTERM for its lifetime.
-class SignalGuard {
- public:
-  SignalGuard() : previous_int_(std::signal(SIGINT, on_sigint)), previous_term_(std::signal(SIGTERM, on_sigint)) {}
-  ~SignalGuard() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
-};
 
 struct RunOptions {
   std::string scenario;
@@ -73,6 +53,12 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
   std::printf("speed      %.3g s simulated in %.3g s (%.0fx real time)\n", run.result.t_end, run.wall_time,
               run.wall_time > 0 ? run.result.t_end / run.wall_time : 0.0);
   std::printf("outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", out.c_str());
+}
+
+std::string format_seconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", seconds);
+  return text;
 }
 
 std::string format_gib(double bytes) {
@@ -131,27 +117,29 @@ void execute(const RunOptions& options) {
     if (video) throw Error((options.video ? std::string("--video") : scenario.file + ": outputs.video.enabled") + ": " + why);
   }
   check_room_for_telemetry(scenario, options.out);
+  if (interrupted()) throw Interrupted(options.scenario + ": before the run started: nothing was written");
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
   std::function<void(double)> progress;
   if (show_progress) {
     progress = [](double fraction) { std::fprintf(stderr, "\r  running... %3.0f%%", 100.0 * fraction); };
   }
   const DirectoryLock lock(options.out, "cartpole run " + options.scenario);
-  // SIGINT and SIGTERM stop the simulation at the next step, and stay caught until the outputs
-  // are written, so no phase is cut off half-way; plots and video are then skipped (exit 3).
-  g_interrupted.store(false);
-  const SignalGuard signals;
+  // SIGINT and SIGTERM stop the simulation at the next step (status interrupted); the outputs
+  // are then written in full, and plots and video are skipped (exit 3). During the video it
+  // stops at the next frame and leaves no video file.
   std::optional<StreamedTelemetry> telemetry;
   if (scenario.stream_tape) telemetry.emplace(scenario, options.out);
-  ScenarioRun run = run_scenario(std::move(scenario), &g_interrupted, progress, telemetry ? telemetry->rows() : RowSink{});
+  ScenarioRun run =
+      run_scenario(std::move(scenario), &interruption_flag(), progress, telemetry ? telemetry->rows() : RowSink{});
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
   if (telemetry) telemetry->commit();
   write_run_outputs(run, options.out);
-  if (g_interrupted.load() && run.result.status == RunStatus::completed) {
-    std::fprintf(stderr, "interrupted after the run completed: its outputs are written; plots and video skipped\n");
-    throw CLI::RuntimeError(3);
-  }
   if (!options.quiet) print_summary(run, options.out);
+  if (interrupted()) {
+    throw Interrupted(std::string(run.result.status == RunStatus::interrupted ? "the run stopped" : "the run completed") +
+                      " at t = " + format_seconds(run.result.t_end) + " s; its outputs are written in " + options.out +
+                      (options.plots || video ? "; plots and video skipped" : ""));
+  }
   if (options.quiet && run.result.status != RunStatus::completed) {
     // Quiet, yet an early end is never silent: one line on stderr (metrics.json has it too).
     std::fprintf(stderr, "%s: %s at t = %.6g s: %s\n", options.scenario.c_str(), to_string(run.result.status).c_str(),
@@ -170,7 +158,7 @@ void execute(const RunOptions& options) {
         options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
     const VideoStatistics stats =
         write_run_video(run.model, run.disturbance_drawings, run.scenario.name, run.result.tape,
-                        run.scenario.outputs.video, path);
+                        run.scenario.outputs.video, path, &interruption_flag());
     if (!options.quiet) std::printf("video      %s (%ld frames in %.2f s)\n", path.c_str(), stats.frames, stats.total_seconds);
   }
 #endif
@@ -181,10 +169,6 @@ void execute(const RunOptions& options) {
     return;
   }
   if (run.result.status != RunStatus::completed) throw CLI::RuntimeError(3);
-  if (g_interrupted.load()) {
-    std::fprintf(stderr, "interrupted while writing plots or video: the run's outputs are complete\n");
-    throw CLI::RuntimeError(3);
-  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // `cartpole run --video` and `cartpole render RUN_DIR` both come here.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,10 @@ struct VideoStatistics {
 
 // Writes the video of `tape` (a run on `model`, with one drawing per disturbance column, titled
 // `title` in the HUD and in messages) to `output_path` atomically: on any failure nothing is left
-// at `output_path` (nor a temporary file). Throws cartpole::Error.
+// at `output_path` (nor a temporary file). Throws cartpole::Error; cartpole::Interrupted when
+// `interrupt` is set between two frames (a long video stops within a frame, not at its end).
 VideoStatistics write_run_video(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
                                 const std::string& title, const Tape& tape, const VideoSettings& settings,
-                                const std::string& output_path);
+                                const std::string& output_path, const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace cartpole
