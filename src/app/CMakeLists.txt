@@ -1,7 +1,9 @@
 # The subcommands, one *_command.cc each, in a library so tests can call them in-process.
 add_library(cartpole_commands
   check_command.cc
+  argument_checks.cc
   campaign_command.cc
+  commands.cc
   check_model_command.cc
   interruption.cc
   list_command.cc

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <regex>
 
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
@@ -138,8 +139,21 @@ void add_campaign_command(CLI::App& app) {
   campaign->add_flag("--slurm", options->slurm, "Submit to Slurm: a job array of shards and a dependent merge job");
   campaign->add_option("--array", options->slurm_options.array, "With --slurm: array tasks (shards), default 4")
       ->check(CLI::Range(1, 1000000));
-  campaign->add_option("--partition", options->slurm_options.partition, "With --slurm: the partition");
-  campaign->add_option("--time", options->slurm_options.time_limit, "With --slurm: time limit per task (e.g. 1:00:00)");
+  campaign->add_option("--partition", options->slurm_options.partition, "With --slurm: the partition")
+      ->check([](const std::string& name) {
+        return name.empty() ? std::string("expected a partition name, got an empty one (leave --partition out for "
+                                          "the cluster's default)")
+                            : std::string();
+      });
+  campaign->add_option("--time", options->slurm_options.time_limit, "With --slurm: time limit per task (e.g. 1:00:00)")
+      ->check([](const std::string& time) {
+        // sbatch's forms: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, or UNLIMITED.
+        static const std::regex slurm_time(R"(\d+(:\d{1,2}){0,2}|\d+-\d+(:\d{1,2}){0,2}|UNLIMITED|unlimited|infinite)");
+        return std::regex_match(time, slurm_time)
+                   ? std::string()
+                   : "expected a Slurm time limit (minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S or UNLIMITED), got '" +
+                         time + "'";
+      });
   campaign->add_flag("--dry-run", options->dry_run, "With --slurm: write the batch scripts, do not submit");
 
   auto merge_out = std::make_shared<std::string>();

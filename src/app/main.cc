@@ -2,35 +2,37 @@
 // itself here; bad user input (a usage error, or a cartpole::Error: "error: <message>") exits 1;
 // SIGINT or SIGTERM at any phase exits 3 (src/app/interruption.h).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <new>
+#include <string>
+#include <vector>
 
-#include "src/app/campaign_command.h"
-#include "src/app/check_command.h"
-#include "src/app/check_model_command.h"
+#include "src/app/commands.h"
 #include "src/app/interruption.h"
-#include "src/app/list_command.h"
-#include "src/app/plot_command.h"
-#include "src/app/render_command.h"
-#include "src/app/report_command.h"
-#include "src/app/run_command.h"
+#include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
+#include "cartpole/core/text.h"
 
 int main(int argc, char** argv) {
   const cartpole::InterruptionGuard interruption;
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
-  app.require_subcommand(1);
-  cartpole::add_campaign_command(app);
-  cartpole::add_check_command(app);
-  cartpole::add_check_model_command(app);
-  cartpole::add_list_command(app);
-  cartpole::add_plot_command(app);
-  cartpole::add_render_command(app);
-  cartpole::add_report_command(app);  // after campaign: adds `campaign report` and --no-report
-  cartpole::add_run_command(app);
+  cartpole::add_all_commands(app);
   try {
+    if (argc > 1 && argv[1][0] != '-') {
+      // CLI11 would only say that a subcommand is required: name the word and the commands.
+      std::vector<std::string> commands;
+      for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        commands.push_back(sub->get_name());
+      }
+      if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+        throw cartpole::Error(std::string("unknown command '") + argv[1] + "'" +
+                              cartpole::did_you_mean(argv[1], commands) + "; the commands are " +
+                              cartpole::join(commands) + " (cartpole --help)");
+      }
+    }
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a subcommand's verdict: 2 golden check failed, 3 run ended early

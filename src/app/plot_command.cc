@@ -9,6 +9,7 @@
 #include "cartpole/core/error.h"
 #include "src/app/optional_modules.h"
 #if CARTPOLE_WITH_PLOTS
+#include "cartpole/plot/figure.h"
 #include "cartpole/plot/run_plots.h"
 #include "cartpole/run/saved_run.h"
 #endif
@@ -32,11 +33,15 @@ std::pair<int, int> parse_size(const std::string& text) {
     if (x != std::string::npos) {
       const int w = std::stoi(text.substr(0, x), &used_w);
       const int h = std::stoi(text.substr(x + 1), &used_h);
-      if (used_w == x && used_h == text.size() - x - 1 && w > 0 && h > 0) return {w, h};
+      if (used_w == x && used_h == text.size() - x - 1 && w >= kMinPlotPixels && h >= kMinPlotPixels &&
+          w <= kMaxPlotPixels && h <= kMaxPlotPixels) {
+        return {w, h};
+      }
     }
   } catch (const std::exception&) {
   }
-  throw Error("--size: expected WIDTHxHEIGHT in pixels, e.g. 1000x600 (got '" + text + "')");
+  throw Error("--size: expected WIDTHxHEIGHT in pixels, " + std::to_string(kMinPlotPixels) + " to " +
+              std::to_string(kMaxPlotPixels) + " a side, e.g. 1000x600 (got '" + text + "')");
 }
 #endif
 

@@ -7,6 +7,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
 #include "cartpole/run/saved_run.h"
+#include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 #include "src/app/optional_modules.h"
 
@@ -29,6 +30,8 @@ void apply(const std::optional<T>& value, T& field) {
 #if CARTPOLE_WITH_RENDER
 RenderedRun render_saved_run(const std::string& run_directory, const std::string& out,
                              const RenderOverrides& overrides) {
+  require_directories("--package-path", overrides.package_paths);
+  if (!out.empty()) require_parent_directory("--out", out);
   const SavedRun saved = load_saved_run(run_directory);
   VideoSettings settings = saved.scenario.outputs.video;
   apply(overrides.fps, settings.fps);
@@ -42,7 +45,16 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
   apply(overrides.preset, settings.preset);
   settings.package_paths.insert(settings.package_paths.end(), overrides.package_paths.begin(),
                                 overrides.package_paths.end());
-  validate_video_settings(settings);  // before the slow part
+  try {
+    validate_video_settings(settings);  // before the slow part
+  } catch (const Error& e) {
+    // Its messages name the field ("video.width: ..."); say where the settings came from.
+    const bool overridden = overrides.fps || overrides.width || overrides.height || overrides.camera ||
+                            overrides.format || overrides.fov_deg || overrides.distance || overrides.crf ||
+                            overrides.preset;
+    throw Error((std::filesystem::path(run_directory) / "scenario.yaml").string() +
+                (overridden ? " with this command's video options: outputs." : ": outputs.") + e.what());
+  }
 
   RenderedRun rendered;
   rendered.path = out.empty() ? default_video_path(run_directory, settings) : out;

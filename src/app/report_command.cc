@@ -1,5 +1,7 @@
 #include "src/app/report_command.h"
 
+#include "src/app/argument_checks.h"
+
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -44,8 +46,15 @@ void add_report_command(CLI::App& app) {
   report->add_option("--golden,-g", run->golden, "Check the run against this golden file for the page");
   report->add_option("--out,-o", run->out, "The page (default RUN_DIR/report.html)");
   report->callback([run, run_directory] {
+    if (!run->out.empty()) require_parent_directory("--out", run->out);
     const ReportOutcome outcome = write_run_report(*run_directory, *run);
     std::printf("wrote %s (%s, %.1f s)\n", outcome.path.c_str(), size_text(outcome.bytes).c_str(), outcome.seconds);
+    if (!outcome.problems.empty()) {
+      // The page shows what could be read and notes the rest; a damaged run directory is still bad input.
+      std::string message = *run_directory + ": damaged run directory (the page notes it):";
+      for (const std::string& p : outcome.problems) message += "\n  " + p;
+      throw Error(message);
+    }
   });
 
   CLI::App* campaign = app.get_subcommand("campaign");  // add_campaign_command registered it

@@ -9,9 +9,11 @@
 #include <memory>
 #include <optional>
 
+#include "src/app/argument_checks.h"
 #include "src/app/check_command.h"
 #include "src/app/interruption.h"
 #include "src/app/optional_modules.h"
+#include "cartpole/check/golden.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
 #include "cartpole/io/directory_lock.h"
@@ -88,6 +90,11 @@ void check_room_for_telemetry(const Scenario& scenario, const std::string& out) 
 }
 
 void execute(const RunOptions& options) {
+  // The command line's own files first: a typo there must not cost a run.
+  require_directories("--package-path", options.package_paths);
+  if (!options.check_golden.empty()) load_golden(options.check_golden);
+  if (!options.update_golden.empty()) load_golden(options.update_golden);
+  if (!options.video_path.empty()) require_parent_directory("--video", options.video_path);
   Scenario scenario = load_scenario(options.scenario, options.overrides);
   std::vector<std::string>& package_paths = scenario.outputs.video.package_paths;
   package_paths.insert(package_paths.end(), options.package_paths.begin(), options.package_paths.end());

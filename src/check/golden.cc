@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/input_file.h"
 #include "cartpole/core/number_format.h"
 
 namespace cartpole {
@@ -15,13 +16,7 @@ using Json = nlohmann::ordered_json;
 
 std::string type_name(const Json& value) { return value.is_null() ? "null" : std::string(value.type_name()); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open golden file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_text(const std::string& path) { return read_input_file(path, "golden file"); }
 
 std::string required_string(const Json& document, const std::string& key, const std::string& file) {
   if (!document.contains(key)) throw Error(file + ": key '" + key + "': missing (expected a string)");

@@ -11,6 +11,7 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
+#include "cartpole/core/run_result.h"
 
 namespace cartpole {
 namespace {
@@ -166,9 +167,56 @@ std::optional<std::string> run_scenario_name(const std::string& run_directory) {
   return run.at("scenario").get<std::string>();
 }
 
+namespace {
+
+// A damaged metrics.json is bad input (exit 1), not a failed check (exit 2): the shape every run
+// writes, a known status and a number or null per metric.
+void require_run_metrics_shape(const Json& document, const std::string& file) {
+  auto kind = [](const Json& value) { return value.is_null() ? std::string("null") : std::string(value.type_name()); };
+  if (!document.is_object()) {
+    throw Error(file + ": expected a JSON object (the metrics of a run), got " + kind(document));
+  }
+  if (!document.contains("status")) {
+    throw Error(file + ": no \"status\" (every run's metrics.json has one; is this the output of cartpole run?)");
+  }
+  const Json& status = document.at("status");
+  const RunStatus statuses[] = {RunStatus::completed, RunStatus::fell, RunStatus::diverged, RunStatus::track_limit,
+                                RunStatus::interrupted};
+  std::string known;
+  bool found = false;
+  for (RunStatus s : statuses) {
+    known += (known.empty() ? "" : ", ") + to_string(s);
+    found = found || (status.is_string() && status.get<std::string>() == to_string(s));
+  }
+  if (!found) throw Error(file + ": status: expected one of " + known + ", got " + status.dump());
+  if (!document.contains("metrics")) return;
+  const Json& metrics = document.at("metrics");
+  if (!metrics.is_object()) throw Error(file + ": metrics: expected an object, got " + kind(metrics));
+  for (const auto& [key, value] : metrics.items()) {
+    if (key == "windows") {
+      if (!value.is_array()) throw Error(file + ": metrics.windows: expected an array, got " + kind(value));
+    } else if (!value.is_number() && !value.is_null()) {
+      throw Error(file + ": metrics." + key + ": expected a number or null, got " + value.dump());
+    }
+  }
+}
+
+}  // namespace
+
+Json read_run_metrics(const std::string& run_directory) {
+  if (!std::filesystem::is_directory(run_directory)) {
+    throw Error(run_directory + (std::filesystem::exists(run_directory)
+                                     ? ": not a directory (expected a run directory, the output of cartpole run --out)"
+                                     : ": no such run directory"));
+  }
+  const std::string file = (std::filesystem::path(run_directory) / "metrics.json").string();
+  Json metrics = read_json_file(file, "the metrics of a run");
+  require_run_metrics_shape(metrics, file);
+  return metrics;
+}
+
 CheckReport check_run_directory(const Golden& golden, const std::string& run_directory) {
-  const std::filesystem::path dir(run_directory);
-  const Json metrics = read_json_file((dir / "metrics.json").string());
+  const Json metrics = read_run_metrics(run_directory);
   CheckReport report = check_against_golden(golden, metrics, run_scenario_name(run_directory));
   report.run_directory = run_directory;
   return report;

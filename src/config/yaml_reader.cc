@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/input_file.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/text.h"
@@ -374,13 +375,10 @@ void YamlReader::finish() const {
 }
 
 YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open " + what + " file (does it exist and is it readable?)");
-  std::stringstream contents;
-  contents << in.rdbuf();
+  const std::string contents = read_input_file(path, what + " file");
   YAML::Node root;
   try {
-    root = YAML::Load(contents.str());
+    root = YAML::Load(contents);
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": malformed YAML: " + e.msg);

@@ -4,16 +4,14 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/input_file.h"
 
 namespace cartpole {
 
 nlohmann::ordered_json read_json_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (expected " + what + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, what);
   try {
-    return nlohmann::ordered_json::parse(text.str());
+    return nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::ordered_json::parse_error& e) {
     throw Error(path + ": not valid JSON: " + e.what());
   } catch (const nlohmann::ordered_json::out_of_range& e) {

@@ -3,25 +3,30 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/input_file.h"
 #include "cartpole/core/number_format.h"
 
 namespace cartpole {
 
 namespace {
 
-// Joint damping and friction (generalized forces) and the stuck flags, after the inputs.
-constexpr const char* kJointLoadColumns =
-    "cart_damping [N],cart_friction [N],cart_stuck [1],pole_damping [N*m],pole_friction [N*m],pole_stuck [1]";
-
+// The state, the sensed state and the actuator, in this order; then the joint damping and
+// friction (generalized forces) and the stuck flags (files written before those had none).
+constexpr const char* kInputColumnNames[] = {
+    "t [s]",         "x [m]",          "x_dot [m/s]",   "theta [rad]",       "theta_dot [rad/s]", "sensed_x [m]",
+    "sensed_x_dot [m/s]", "sensed_theta [rad]", "sensed_theta_dot [rad/s]", "force_command [N]", "force_applied [N]",
+    "actuator_limiting [1]"};
+constexpr const char* kJointLoadColumnNames[] = {"cart_damping [N]",    "cart_friction [N]",    "cart_stuck [1]",
+                                                 "pole_damping [N*m]", "pole_friction [N*m]", "pole_stuck [1]"};
 
 std::string telemetry_header(const Tape& layout) {
-  std::string out = "t [s],x [m],x_dot [m/s],theta [rad],theta_dot [rad/s],"
-                    "sensed_x [m],sensed_x_dot [m/s],sensed_theta [rad],sensed_theta_dot [rad/s],"
-                    "force_command [N],force_applied [N],actuator_limiting [1]," +
-                    std::string(kJointLoadColumns);
+  std::string out;
+  for (const char* column : kInputColumnNames) out.append(out.empty() ? "" : ",").append(column);
+  for (const char* column : kJointLoadColumnNames) out.append(",").append(column);
   for (const std::string& column : layout.disturbance_columns) out.append(",").append(column);
   for (const std::string& channel : layout.controller_channels) out.append(",ctrl_").append(channel);
   out += '\n';
@@ -89,8 +94,8 @@ std::string telemetry_csv(const Tape& tape, int decimation) {
 
 namespace {
 
-constexpr size_t kInputColumns = 12;      // t .. actuator_limiting, in the order written above
-constexpr size_t kJointLoadColumnCount = 6;  // cart_damping .. pole_stuck (files before them: none)
+constexpr size_t kInputColumns = std::size(kInputColumnNames);
+constexpr size_t kJointLoadColumnCount = std::size(kJointLoadColumnNames);
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
@@ -104,6 +109,7 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }  // namespace
 
 Tape read_telemetry_csv(const std::string& path) {
+  require_regular_file(path, "telemetry file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open telemetry file");
   std::string line;
@@ -114,8 +120,16 @@ Tape read_telemetry_csv(const std::string& path) {
                 line.substr(0, 60) + "')");
   }
   const bool has_joint_loads = header.size() >= kInputColumns + kJointLoadColumnCount &&
-                               header[kInputColumns] == "cart_damping [N]";
+                               header[kInputColumns] == kJointLoadColumnNames[0];
   const size_t fixed_columns = kInputColumns + (has_joint_loads ? kJointLoadColumnCount : 0);
+  // Columns are read by position, so each must be the one the writer puts there.
+  for (size_t c = 0; c < fixed_columns; ++c) {
+    const char* expected = c < kInputColumns ? kInputColumnNames[c] : kJointLoadColumnNames[c - kInputColumns];
+    if (header[c] != expected) {
+      throw Error(path + ":1: column " + std::to_string(c + 1) + ": expected '" + expected + "', got '" + header[c] +
+                  "'");
+    }
+  }
   Tape tape;
   for (size_t c = fixed_columns; c < header.size(); ++c) {
     if (header[c].rfind("dist_", 0) == 0) {
@@ -140,6 +154,12 @@ Tape read_telemetry_csv(const std::string& path) {
         throw Error(path + ":" + std::to_string(line_number) + ": column '" + header[c] +
                     "': expected a number, got '" + cells[c] + "'");
       }
+    }
+    // Everything made from a tape (plots, video frames, metrics) assumes time moves forward.
+    if (!std::isfinite(row[0]) || (!tape.t.empty() && !(row[0] > tape.t.back()))) {
+      throw Error(path + ":" + std::to_string(line_number) + ": column 't [s]': expected a finite time" +
+                  (tape.t.empty() ? std::string() : " after the previous row's " + format_double(tape.t.back()) + " s") +
+                  ", got '" + cells[0] + "'");
     }
     tape.t.push_back(row[0]);
     tape.true_state.push_back({row[1], row[2], row[3], row[4]});

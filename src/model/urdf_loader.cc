@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/input_file.h"
 #include "src/model/urdf_source_checks.h"
 #include "src/model/urdf_source_map.h"
 #include "src/model/urdfdom_parse.h"
@@ -23,20 +24,7 @@ namespace {
 // decimals written in a file.
 constexpr double kTriangleInequalityRelativeTolerance = 1e-9;
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw Error(path + ": cannot open URDF file: no such file");
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw Error(path + ": cannot open URDF file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open URDF file: not readable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_text_file(const std::string& path) { return read_input_file(path, "URDF file"); }
 
 std::string format_number(double value) {
   char buffer[32];

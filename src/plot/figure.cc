@@ -93,9 +93,11 @@ std::string extension(PlotFormat format) { return format == PlotFormat::png ? "p
 
 void render_figure(const Figure& figure, const std::string& path, PlotFormat format, int width, int height) {
   if (figure.panels.empty()) throw Error(path + ": figure has no panels");
-  if (width < 16 || height < 16) {
-    throw Error(path + ": plot size must be at least 16x16 pixels (got " + std::to_string(width) + "x" +
-                std::to_string(height) + ")");
+  // Cairo cannot make an image past 32767 pixels a side (PLplot then writes an empty file), and
+  // 8192 x 8192 is already 256 MiB of pixels: the same bound as a video frame's.
+  if (width < kMinPlotPixels || height < kMinPlotPixels || width > kMaxPlotPixels || height > kMaxPlotPixels) {
+    throw Error(path + ": plot size must be " + std::to_string(kMinPlotPixels) + " to " + std::to_string(kMaxPlotPixels) +
+                " pixels a side (got " + std::to_string(width) + "x" + std::to_string(height) + ")");
   }
   const std::filesystem::path target(path);
   std::string temporary_name(1, '.');  // appended piecewise: GCC 12 -Wrestrict misfires on "." + string
@@ -129,6 +131,12 @@ void render_figure(const Figure& figure, const std::string& path, PlotFormat for
     }
   }  // ~plstream finishes the file
   std::error_code error;
+  if (std::filesystem::file_size(temporary, error) == 0 || error) {
+    // PLplot reports a failed write only on its own stderr; an empty image is never a plot.
+    std::filesystem::remove(temporary, error);
+    throw Error(path + ": PLplot wrote an empty file (" + std::to_string(width) + "x" + std::to_string(height) +
+                " pixels, " + extension(format) + ")");
+  }
   std::filesystem::rename(temporary, target, error);
   if (error) throw Error(path + ": cannot rename the rendered plot into place: " + error.message());
 }

@@ -86,15 +86,20 @@ void write_provenance(HtmlWriter& html, const nlohmann::ordered_json& run) {
 
 }  // namespace report_detail
 
-std::string run_report_html(const std::string& run_directory, const RunReportOptions& options) {
+std::string run_report_html(const std::string& run_directory, const RunReportOptions& options,
+                            std::vector<std::string>* problems) {
+  auto problem = [problems](const std::string& what) {
+    if (problems != nullptr) problems->push_back(what);
+  };
   const fs::path dir(run_directory);
-  const nlohmann::ordered_json metrics = read_json_file((dir / "metrics.json").string(), "the metrics of a run");
+  const nlohmann::ordered_json metrics = read_run_metrics(run_directory);
   std::optional<nlohmann::ordered_json> run;
   std::string run_error;
   try {
     run = read_json_file((dir / "run.json").string(), "the run.json of a run directory");
   } catch (const Error& e) {
     run_error = e.what();
+    problem(run_error);
   }
   const std::string scenario_name = run && run->contains("scenario") ? json_scalar_text((*run)["scenario"]) : dir.filename().string();
   const std::string page = options.out.empty() ? (dir / "report.html").string() : options.out;
@@ -137,6 +142,7 @@ std::string run_report_html(const std::string& run_directory, const RunReportOpt
       recorded = recorded_check(run_directory);
     } catch (const Error& e) {
       write_note(html, e.what());
+      problem(e.what());
     }
     if (recorded) {
       write_golden_check(html, *recorded, "kept in golden_check.json by cartpole check / cartpole run --check");
@@ -161,6 +167,7 @@ std::string run_report_html(const std::string& run_directory, const RunReportOpt
     write_plots(html, images);
   } catch (const Error& e) {
     write_note(html, std::string("No plots: ") + e.what());
+    problem(e.what());
   }
 
   html.element("h2", "Video");
@@ -176,6 +183,7 @@ std::string run_report_html(const std::string& run_directory, const RunReportOpt
     html.element("pre", read_binary_file((dir / "scenario.yaml").string()));
   } catch (const Error& e) {
     write_note(html, e.what());
+    problem(e.what());
   }
 
   html.element("h2", "Provenance (run.json)");
@@ -192,7 +200,7 @@ ReportOutcome write_run_report(const std::string& run_directory, const RunReport
   const auto start = std::chrono::steady_clock::now();
   ReportOutcome outcome;
   outcome.path = options.out.empty() ? (fs::path(run_directory) / "report.html").string() : options.out;
-  const std::string text = run_report_html(run_directory, options);
+  const std::string text = run_report_html(run_directory, options, &outcome.problems);
   write_file_atomically(outcome.path, text);
   outcome.bytes = text.size();
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

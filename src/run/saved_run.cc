@@ -13,8 +13,15 @@ namespace cartpole {
 SavedRun load_saved_run(const std::string& run_directory) {
   namespace fs = std::filesystem;
   const fs::path dir(run_directory);
+  if (!fs::is_directory(dir)) {
+    throw Error(run_directory + (fs::exists(dir) ? ": not a directory (expected a run directory, the output of cartpole run --out)"
+                                                 : ": no such run directory"));
+  }
   for (const char* file : {"scenario.yaml", "telemetry.csv"}) {
-    if (!fs::is_regular_file(dir / file)) {
+    if (fs::exists(dir / file) && !fs::is_regular_file(dir / file)) {
+      throw Error((dir / file).string() + ": not a regular file (expected the run's " + file + ")");
+    }
+    if (!fs::exists(dir / file)) {
       throw Error(run_directory + ": not a run directory (no " + file + "; expected the output of cartpole run --out)");
     }
   }

@@ -72,3 +72,11 @@ add_test(NAME app.interrupted_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_run_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.interrupted_run PROPERTIES LABELS integration TIMEOUT 120)
+
+# The catalogues of bad command lines and damaged run directories (tests/data/run_directories/),
+# each with its completeness test.
+foreach(catalogue bad_command_lines_test bad_run_directories_test)
+  cartpole_add_test(NAME ${catalogue} SOURCES ${catalogue}.cc LIBS cartpole::commands LABELS integration)
+  target_compile_definitions(${catalogue} PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+  add_dependencies(${catalogue} cartpole)
+endforeach()

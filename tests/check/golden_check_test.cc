@@ -107,7 +107,7 @@ TEST(GoldenCheckTest, RunDirectoryWithoutMetricsIsAnError) {
     check_run_directory(g, "tests/golden/no_such_run");
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("tests/golden/no_such_run/metrics.json: cannot open"));
+    EXPECT_THAT(e.what(), HasSubstr("tests/golden/no_such_run: no such run directory"));
   }
 }
 

@@ -3,13 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
-#include <sys/wait.h>
+
+#include "tests/support/cartpole_command.h"
 
 namespace cartpole {
 namespace {
@@ -20,23 +19,8 @@ struct BadScenario {
 };
 void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.file; }
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run_cartpole(const std::string& arguments) {
-  const std::string command = std::string(CARTPOLE_BINARY) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::CommandResult;
+using testing::run_cartpole;
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
 

@@ -43,6 +43,11 @@ CheckReport check_against_golden(const Golden& golden, const nlohmann::ordered_j
 // the file when metrics.json is unreadable or not JSON.
 CheckReport check_run_directory(const Golden& golden, const std::string& run_directory);
 
+// RUN_DIR/metrics.json, read and checked for the shape every run writes (an object, a known
+// status, a number or null per metric); throws cartpole::Error naming the file and the field.
+// A damaged metrics.json is bad input (exit 1), never a failed check.
+nlohmann::ordered_json read_run_metrics(const std::string& run_directory);
+
 // The table: metric, actual, expected, tolerance, PASS/FAIL, and the reason of each failure,
 // followed by a one-line verdict.
 std::string format_check_table(const CheckReport& report);

@@ -35,8 +35,13 @@ std::string extension(PlotFormat format);  // "png", "svg"
 // always kept. Fast transients keep every row, flat stretches collapse.
 PlotSeries simplified_for_pixels(const PlotSeries& series, double x_per_pixel, double y_per_pixel);
 
+inline constexpr int kMinPlotPixels = 16;
+inline constexpr int kMaxPlotPixels = 8192;
+
 // Renders `figure` to `path` at width × height pixels (SVG: the same size in px). Throws
-// cartpole::Error naming the path if the directory is not writable or a panel has no data.
+// cartpole::Error naming the path for a size outside kMinPlotPixels..kMaxPlotPixels a side, an
+// unwritable directory, a panel without data or an empty result; the file appears only when
+// complete (written beside it, then moved into place).
 void render_figure(const Figure& figure, const std::string& path, PlotFormat format, int width, int height);
 
 }  // namespace cartpole

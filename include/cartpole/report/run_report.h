@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace cartpole {
 
@@ -23,12 +24,16 @@ struct RunReportOptions {
 struct ReportOutcome {
   std::string path;
   std::size_t bytes = 0;
-  double seconds = 0.0;  // wall time to make it
+  double seconds = 0.0;               // wall time to make it
+  std::vector<std::string> problems;  // the run directory's damaged parts, each noted on the page
 };
 
 // The page as text. Throws cartpole::Error when RUN_DIR has no readable metrics.json; every
-// other missing or unreadable part becomes a note on the page.
-std::string run_report_html(const std::string& run_directory, const RunReportOptions& options = {});
+// other missing or unreadable part becomes a note on the page, and an unreadable one (a damaged
+// run.json, telemetry.csv, scenario.yaml, model copy or golden_check.json, not an absent video or
+// check) is also added to `problems`, which `cartpole report` turns into exit 1.
+std::string run_report_html(const std::string& run_directory, const RunReportOptions& options = {},
+                            std::vector<std::string>* problems = nullptr);
 
 // Writes the page atomically.
 ReportOutcome write_run_report(const std::string& run_directory, const RunReportOptions& options = {});

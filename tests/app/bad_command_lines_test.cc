@@ -1,0 +1,248 @@
+// The catalogue of bad command lines: each case gives one wrong argument to one subcommand and
+// expects exit 1 with a message naming the option (or argument) and what was wrong; never a
+// crash, never exit 0. Its completeness test walks the real command-line parser: every
+// subcommand has a case, and so has every option or argument that takes a value.
+#include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "src/app/commands.h"
+#include "tests/support/cartpole_command.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadCommandLine {
+  std::string name;       // of the test case: the defect
+  std::string covers;     // "run --out", "run <scenario>", or "run" for the subcommand itself
+  std::string arguments;  // shell text; OUT: a fresh scratch path, GOOD: a good run directory
+  std::vector<std::string> message_parts;
+};
+void PrintTo(const BadCommandLine& c, std::ostream* os) { *os << c.arguments; }
+
+// Every path under `root` with its size: what a refused command must leave as it was.
+std::vector<std::string> listing(const fs::path& root) {
+  std::vector<std::string> entries;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    entries.push_back(entry.path().string() + (entry.is_regular_file() ? " " + std::to_string(entry.file_size()) : "/"));
+  }
+  std::sort(entries.begin(), entries.end());
+  return entries;
+}
+
+void replace_all(std::string& text, const std::string& placeholder, const std::string& value) {
+  for (size_t at = text.find(placeholder); at != std::string::npos; at = text.find(placeholder, at + value.size())) {
+    text.replace(at, placeholder.size(), value);
+  }
+}
+
+class BadCommandLineTest : public ::testing::TestWithParam<BadCommandLine> {
+ public:
+  // A short good run, for the commands that read one (plot, render, report).
+  static void SetUpTestSuite() {
+    // One per process: ctest runs the cases as parallel processes.
+    good_run_ = (fs::path(::testing::TempDir()) / ("bad_command_lines_good_run_" + std::to_string(::getpid()))).string();
+    fs::remove_all(good_run_);
+    const testing::CommandResult r =
+        testing::run_cartpole("run scenarios/lqr_balance.yaml --set duration=0.01 --quiet --out " + good_run_);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+
+ protected:
+  static void TearDownTestSuite() { fs::remove_all(good_run_); }
+  static std::string good_run_;
+};
+std::string BadCommandLineTest::good_run_;
+
+TEST_P(BadCommandLineTest, ExitsOneWithAClearMessage) {
+  const BadCommandLine& c = GetParam();
+  const fs::path out = fs::path(::testing::TempDir()) / ("bad_command_line_" + c.name);
+  fs::remove_all(out);
+  std::string arguments = c.arguments;
+  replace_all(arguments, "OUT", out.string());
+  replace_all(arguments, "GOOD", good_run_);
+  const std::vector<std::string> good_run_before = listing(good_run_);
+  const testing::CommandResult r = testing::run_cartpole(arguments);
+  EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+  for (const std::string& part : c.message_parts) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << "missing '" << part << "' in: " << r.output;
+  }
+  EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "a bad command line must not write " << out;
+  EXPECT_EQ(listing(good_run_), good_run_before) << "a bad command line must not write into " << good_run_;
+}
+
+const std::string kRun = "scenarios/lqr_balance.yaml";
+const std::string kCampaign = "campaigns/mismatch_pole.yaml";
+
+const std::vector<BadCommandLine>& bad_command_lines() {
+  static const std::vector<BadCommandLine> catalogue = {
+      // The tool itself.
+      {"no_subcommand", "", "", {"A subcommand is required"}},
+      {"unknown_subcommand", "", "fly", {"error: unknown command 'fly'; the commands are campaign, check"}},
+      // run
+      {"run_unknown_option", "run", "run " + kRun + " --out OUT --fast", {"--fast"}},
+      {"run_without_scenario", "run <scenario>", "run --out OUT", {"scenario is required"}},
+      {"run_scenario_is_a_directory", "run <scenario>", "run scenarios --out OUT", {"error: scenarios: cannot open scenario file: it is a directory"}},
+      {"run_without_out", "run --out", "run " + kRun, {"--out is required"}},
+      {"run_out_is_a_file", "run --out", "run " + kRun + " --out README.md", {"error: README.md: cannot create the output directory"}},
+      {"run_set_without_value", "run --set", "run " + kRun + " --out OUT --set", {"--set"}},
+      {"run_package_path_missing", "run --package-path", "run " + kRun + " --out OUT --video --package-path no/such/dir",
+       {"error: --package-path no/such/dir: no such directory"}},
+      {"run_check_golden_missing", "run --check", "run " + kRun + " --out OUT --check no_such_golden.json",
+       {"error: no_such_golden.json: cannot open golden file: no such file"}},
+      {"run_update_golden_missing", "run --update-golden", "run " + kRun + " --out OUT --update-golden no_such_golden.json",
+       {"error: no_such_golden.json: cannot open golden file: no such file"}},
+      {"run_video_path_in_missing_directory", "run --video", "run " + kRun + " --out OUT --video no/such/dir/v.mp4",
+       {"error: --video no/such/dir/v.mp4: no directory 'no/such/dir' to write it in"}},
+      // check
+      {"check_unknown_option", "check", "check tests/data/run_directories/metrics_missing --golden x --strict", {"--strict"}},
+      {"check_without_run_directory", "check <run_dir>", "check --golden tests/golden/lqr_balance.json", {"run_dir is required"}},
+      {"check_without_golden", "check --golden", "check OUT", {"--golden is required"}},
+      {"check_golden_missing", "check --golden", "check tests/data/run_directories/metrics_missing --golden no_such.json",
+       {"no_such.json"}},
+      {"check_junit_in_missing_directory", "check --junit",
+       "check tests/data/run_directories/metrics_missing --golden tests/golden/lqr_balance.json --junit no/such/dir/j.xml",
+       {"metrics_missing/metrics.json: cannot open"}},
+      // check-model
+      {"check_model_unknown_option", "check-model", "check-model models/cartpole.urdf --verbose", {"--verbose"}},
+      {"check_model_without_file", "check-model <file>", "check-model", {"file is required"}},
+      {"check_model_file_missing", "check-model <file>", "check-model no_such.urdf", {"no_such.urdf"}},
+      {"check_model_unknown_cart_joint", "check-model --cart-joint", "check-model models/cartpole.urdf --cart-joint slider",
+       {"slider"}},
+      {"check_model_unknown_pole_joint", "check-model --pole-joint", "check-model models/cartpole.urdf --pole-joint hinge2",
+       {"hinge2"}},
+      {"check_model_unknown_engine", "check-model --engine", "check-model models/cartpole.urdf --engine bulet",
+       {"bulet", "did you mean 'bullet'"}},
+      {"check_model_unknown_integrator", "check-model --integrator", "check-model models/cartpole.urdf --integrator euler",
+       {"euler"}},
+      {"check_model_dt_not_a_number", "check-model --dt", "check-model models/cartpole.urdf --dt fast", {"--dt", "fast"}},
+      {"check_model_dt_zero", "check-model --dt", "check-model models/cartpole.urdf --dt 0", {"--dt", "0"}},
+      // list
+      {"list_unknown_option", "list", "list --all", {"--all"}},
+      {"list_unknown_kind", "list <kind>", "list controlers", {"controlers"}},
+      {"list_unknown_format", "list --format", "list --format html", {"html"}},
+      // plot
+      {"plot_unknown_option", "plot", "plot OUT --dpi 300", {"--dpi"}},
+      {"plot_without_run_directory", "plot <run_dir>", "plot", {"run_dir is required"}},
+      {"plot_run_directory_missing", "plot <run_dir>", "plot no/such/run", {"no/such/run"}},
+      {"plot_out_is_a_file", "plot --out", "plot GOOD --out README.md", {"README.md"}},
+      {"plot_size_not_a_size", "plot --size", "plot GOOD --out OUT --size big",
+       {"--size: expected WIDTHxHEIGHT in pixels", "'big'"}},
+      {"plot_size_zero", "plot --size", "plot GOOD --out OUT --size 0x600", {"--size", "0x600"}},
+      {"plot_size_absurd", "plot --size", "plot GOOD --out OUT --size 100000x100000",
+       {"--size: expected WIDTHxHEIGHT in pixels, 16 to 8192 a side", "'100000x100000'"}},
+      {"plot_unknown_format", "plot --format", "plot GOOD --out OUT --format gif", {"gif"}},
+      // render
+      {"render_unknown_option", "render", "render OUT --loop", {"--loop"}},
+      {"render_without_run_directory", "render <run_dir>", "render", {"run_dir is required"}},
+      {"render_run_directory_missing", "render <run_dir>", "render no/such/run", {"no/such/run"}},
+      {"render_out_in_missing_directory", "render --out", "render GOOD --out no/such/v.mp4",
+       {"error: --out no/such/v.mp4: no directory 'no/such' to write it in"}},
+      {"render_fps_zero", "render --fps", "render GOOD --fps 0", {"video.fps"}},
+      {"render_width_odd", "render --width", "render GOOD --width 641", {"video.width"}},
+      {"render_height_too_large", "render --height", "render GOOD --height 100000",
+       {"video.height"}},
+      {"render_unknown_camera", "render --camera", "render GOOD --camera orbit",
+       {"video.camera", "orbit"}},
+      {"render_unknown_format", "render --format", "render GOOD --format gif",
+       {"video.format", "gif"}},
+      {"render_fov_zero", "render --fov", "render GOOD --fov 0", {"video.fov_deg"}},
+      {"render_distance_negative", "render --distance", "render GOOD --distance -1",
+       {"video.distance"}},
+      {"render_crf_out_of_range", "render --crf", "render GOOD --crf 99", {"video.crf"}},
+      {"render_unknown_preset", "render --preset", "render GOOD --preset slowest",
+       {"video.preset", "slowest"}},
+      {"render_package_path_missing", "render --package-path",
+       "render GOOD --package-path no/such/dir", {"no/such/dir"}},
+      // report
+      {"report_unknown_option", "report", "report OUT --pdf", {"--pdf"}},
+      {"report_without_run_directory", "report <run_dir>", "report", {"run_dir is required"}},
+      {"report_golden_missing", "report --golden", "report GOOD --golden no_such.json",
+       {"no_such.json"}},
+      {"report_out_in_missing_directory", "report --out", "report GOOD --out no/such/r.html",
+       {"error: --out no/such/r.html: no directory 'no/such' to write it in"}},
+      // campaign
+      {"campaign_unknown_option", "campaign", "campaign " + kCampaign + " --out OUT --fast", {"--fast"}},
+      {"campaign_without_file", "campaign <campaign>", "campaign --out OUT", {"campaign"}},
+      {"campaign_file_missing", "campaign <campaign>", "campaign no_such.yaml --out OUT", {"no_such.yaml"}},
+      {"campaign_without_out", "campaign --out", "campaign " + kCampaign, {"--out"}},
+      {"campaign_workers_negative", "campaign --workers", "campaign " + kCampaign + " --out OUT --workers -2", {"--workers"}},
+      {"campaign_workers_not_a_number", "campaign --workers", "campaign " + kCampaign + " --out OUT --workers many",
+       {"--workers", "many"}},
+      {"campaign_shard_beyond_count", "campaign --shard", "campaign " + kCampaign + " --out OUT --shard 3/2",
+       {"--shard: expected K/N with 1 <= K <= N, got '3/2'"}},
+      {"campaign_shard_not_k_of_n", "campaign --shard", "campaign " + kCampaign + " --out OUT --shard half",
+       {"--shard: expected K/N (e.g. 2/4), got 'half'"}},
+      {"campaign_unknown_keep_telemetry", "campaign --keep-telemetry",
+       "campaign " + kCampaign + " --out OUT --keep-telemetry some", {"some"}},
+      {"campaign_array_zero", "campaign --array", "campaign " + kCampaign + " --out OUT --slurm --dry-run --array 0",
+       {"--array"}},
+      {"campaign_partition_empty", "campaign --partition",
+       "campaign " + kCampaign + " --out OUT --slurm --dry-run --partition ''", {"--partition"}},
+      {"campaign_time_not_a_duration", "campaign --time", "campaign " + kCampaign + " --out OUT --slurm --dry-run --time soon",
+       {"--time", "soon"}},
+      {"campaign_dry_run_without_slurm", "campaign", "campaign " + kCampaign + " --out OUT --dry-run",
+       {"--dry-run: only with --slurm"}},
+      {"campaign_merge_unknown_option", "campaign merge", "campaign merge --out OUT --force a", {"--force"}},
+      {"campaign_merge_without_out", "campaign merge --out", "campaign merge tests/data", {"--out is required"}},
+      {"campaign_merge_without_shards", "campaign merge <shards>", "campaign merge --out OUT", {"shards is required"}},
+      {"campaign_merge_shard_not_a_campaign", "campaign merge <shards>", "campaign merge --out OUT tests/data",
+       {"tests/data: no campaign database (campaign.sqlite) here"}},
+      {"campaign_show_unknown_option", "campaign show", "campaign show tests/data --run 0 --all", {"--all"}},
+      {"campaign_show_without_directory", "campaign show <directory>", "campaign show --run 0", {"directory is required"}},
+      {"campaign_show_not_a_campaign", "campaign show <directory>", "campaign show tests/data --run 0",
+       {"tests/data: no campaign database (campaign.sqlite) here"}},
+      {"campaign_show_run_not_a_number", "campaign show --run", "campaign show tests/data --run first", {"--run", "first"}},
+      {"campaign_report_unknown_option", "campaign report", "campaign report tests/data --pdf", {"--pdf"}},
+      {"campaign_report_without_directory", "campaign report <directory>", "campaign report", {"directory is required"}},
+      {"campaign_report_not_a_campaign", "campaign report <directory>", "campaign report tests/data",
+       {"tests/data: no campaign database (campaign.sqlite) here"}},
+      {"campaign_report_out_in_missing_directory", "campaign report --out", "campaign report tests/data --out no/such/r.html",
+       {"tests/data: no campaign database"}},
+      {"campaign_report_worst_negative", "campaign report --worst", "campaign report tests/data --worst -1", {"--worst"}}};
+  return catalogue;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadCommandLineTest, ::testing::ValuesIn(bad_command_lines()),
+                         [](const ::testing::TestParamInfo<BadCommandLine>& param) { return param.param.name; });
+
+// What the parser offers: each subcommand ("campaign merge"), and each of its options and
+// positional arguments that takes a value ("run --out", "run <scenario>").
+void collect(const CLI::App& app, const std::string& path, std::set<std::string>& out) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    const std::string sub_path = (path.empty() ? "" : path + " ") + sub->get_name();
+    out.insert(sub_path);
+    for (const CLI::Option* option : sub->get_options()) {
+      if (option->get_items_expected_max() == 0) continue;  // a flag
+      const std::string name = option->get_lnames().empty() ? "<" + option->get_name() + ">" : "--" + option->get_lnames().front();
+      out.insert(sub_path + " " + name);
+    }
+    collect(*sub, sub_path, out);
+  }
+}
+
+TEST(BadCommandLineCatalogue, EverySubcommandAndOptionHasACase) {
+  CLI::App app;
+  add_all_commands(app);
+  std::set<std::string> offered;
+  collect(app, "", offered);
+  ASSERT_GT(offered.size(), 40u);
+  std::set<std::string> covered;
+  for (const BadCommandLine& c : bad_command_lines()) covered.insert(c.covers);
+  for (const std::string& item : offered) EXPECT_EQ(covered.count(item), 1u) << "no bad command line for '" << item << "'";
+  for (const std::string& item : covered) {
+    EXPECT_TRUE(item.empty() || offered.count(item) == 1) << "'" << item << "' is not in the parser";
+  }
+}
+
+}  // namespace
+}  // namespace cartpole
