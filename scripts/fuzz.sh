@@ -21,7 +21,7 @@ else
   exit 1
 fi
 
-targets=(urdf_loader scenario_loader telemetry_reader golden_reader campaign_file)
+targets=(urdf_loader scenario_loader telemetry_reader golden_reader campaign_file campaign_database)
 build=build/asan
 cmake --preset asan >/dev/null
 cmake --build --preset asan --target "${targets[@]/%/_fuzz}"

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # SIGTERM and SIGINT during `cartpole run`: exit 3, every output written, status interrupted, no
 # temporary file left; and a second run into the same directory while the first writes is refused.
+# Then the same during the video (run --video, and render): exit 3, the run's outputs complete,
+# no video and no temporary file; and a second signal ends the process at once.
 # Usage: interrupted_run_test.sh CARTPOLE_BINARY WORK_DIR
 set -euo pipefail
 cartpole=$1
@@ -28,4 +30,50 @@ for signal in TERM INT; do
   done
   if find "$out" -name '*.tmp*' | grep -q .; then echo "FAIL: temporary files left: $(find "$out" -name '*.tmp*')"; exit 1; fi
 done
-echo "ok: SIGTERM and SIGINT end the run with exit 3 and complete outputs; a concurrent writer is refused"
+
+# Waits (up to 20 s) for a file matching the glob to appear; the video's temporary file means
+# encoding has started.
+wait_for() {
+  for _ in $(seq 400); do
+    compgen -G "$1" > /dev/null && return 0
+    sleep 0.05
+  done
+  echo "FAIL: $1 never appeared"; exit 1
+}
+no_video_left() {
+  if compgen -G "$1/video.mp4*" > /dev/null; then echo "FAIL: $2 left $(ls "$1"/video.mp4*)"; exit 1; fi
+}
+
+out=$work/video_run
+"$cartpole" run scenarios/paper_case2.yaml --out "$out" --video --quiet 2> "$work/err_video" &
+pid=$!
+wait_for "$out/video.mp4.partial-*"
+kill -TERM "$pid"
+rc=0
+wait "$pid" || rc=$?
+[ "$rc" -eq 3 ] || { cat "$work/err_video"; echo "FAIL: SIGTERM while encoding gave exit $rc, expected 3"; exit 1; }
+grep -q "interrupted (SIGTERM): $out/video.mp4: interrupted at frame" "$work/err_video" \
+  || { cat "$work/err_video"; echo "FAIL: no interruption message"; exit 1; }
+grep -q '"status": "completed"' "$out/metrics.json" || { echo "FAIL: the run itself completed"; exit 1; }
+no_video_left "$out" "SIGTERM while encoding"
+
+"$cartpole" render "$out" 2> "$work/err_render" > /dev/null &
+pid=$!
+wait_for "$out/video.mp4.partial-*"
+kill -INT "$pid"
+rc=0
+wait "$pid" || rc=$?
+[ "$rc" -eq 3 ] || { cat "$work/err_render"; echo "FAIL: SIGINT during render gave exit $rc, expected 3"; exit 1; }
+no_video_left "$out" "SIGINT during render"
+
+# Two signals: the second one is not waited on.
+out=$work/run_twice
+"$cartpole" run scenarios/paper_case2.yaml --set duration=600 --out "$out" --quiet 2> "$work/err_twice" &
+pid=$!
+sleep 1
+kill -INT "$pid"; kill -INT "$pid"
+rc=0
+wait "$pid" || rc=$?
+[ "$rc" -eq 3 ] || [ "$rc" -eq 130 ] || { echo "FAIL: two SIGINTs gave exit $rc, expected 130 (or 3 if the run had ended)"; exit 1; }
+
+echo "ok: SIGTERM and SIGINT end the run, its video and a render with exit 3, complete outputs and no temporary file; a concurrent writer is refused; a second signal ends at once"
