@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
+#include <set>
 
 #include "cartpole/core/error.h"
 
@@ -92,6 +95,21 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
   EXPECT_THAT(load_error("bad_two_kinds.yaml"), HasSubstr("needs exactly one of values, linspace"));
   EXPECT_THAT(load_error("bad_missing_base.yaml"), HasSubstr(":1: base: no scenario file at"));
   EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
+}
+
+// Every bad_*.yaml of the fixtures has its expectation above, so a bad campaign cannot be added
+// without the test of its message; the others are the good fixtures the other tests use.
+TEST(CampaignFile, EveryBadFixtureHasItsTest) {
+  std::ifstream source("tests/campaign/campaign_file_test.cc");
+  const std::string text((std::istreambuf_iterator<char>(source)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  const std::set<std::string> good = {"grid_and_draws.yaml", "short_lqr_scenario.yaml"};
+  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+    const std::string name = entry.path().filename().string();
+    if (good.count(name) != 0) continue;
+    EXPECT_EQ(name.rfind("bad_", 0), 0u) << kDir << name << ": a bad fixture's name starts with bad_";
+    EXPECT_NE(text.find("load_error(\"" + name + "\")"), std::string::npos) << kDir << name << " has no test";
+  }
 }
 
 }  // namespace
