@@ -1,10 +1,10 @@
 # The subcommands, one *_command.cc each, in a library so tests can call them in-process.
 add_library(cartpole_commands
-  check_command.cc
   argument_checks.cc
   campaign_command.cc
-  commands.cc
+  check_command.cc
   check_model_command.cc
+  commands.cc
   interruption.cc
   list_command.cc
   plot_command.cc

@@ -1,7 +1,5 @@
 #include "src/app/report_command.h"
 
-#include "src/app/argument_checks.h"
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,6 +7,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/report/campaign_report.h"
 #include "cartpole/report/run_report.h"
+#include "src/app/argument_checks.h"
 
 namespace cartpole {
 namespace {
