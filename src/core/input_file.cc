@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/utf8.h"
 
 namespace cartpole {
 
@@ -30,7 +31,11 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   if (!in) throw Error(path + ": cannot open " + what + ": not readable");
   std::ostringstream text;
   text << in.rdbuf();
-  return text.str();
+  std::string contents = text.str();
+  if (const std::optional<std::size_t> bad = first_invalid_utf8(contents)) {
+    throw Error(path + ": " + what + " is not UTF-8 text: " + describe_text_position(contents, *bad));
+  }
+  return contents;
 }
 
 }  // namespace cartpole

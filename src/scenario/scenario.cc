@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/utf8.h"
 #include "cartpole/core/tape.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/config/yaml_reader.h"
@@ -85,6 +86,9 @@ std::string apply_override(YAML::Node root, const std::string& file, const std::
   const auto fail = [&](const std::string& message) {
     throw Error(file + ": --set " + assignment + ": " + message);
   };
+  if (const std::optional<size_t> bad = first_invalid_utf8(assignment)) {
+    fail("not UTF-8 text: byte " + std::to_string(*bad + 1) + " of the override");
+  }
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos) fail("expected key.path=value, got no '='");
   if (eq == 0) fail("expected key.path=value, got an empty key path");

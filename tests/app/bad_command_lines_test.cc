@@ -91,6 +91,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       // run
       {"run_unknown_option", "run", "run " + kRun + " --out OUT --fast", {"--fast"}},
       {"run_without_scenario", "run <scenario>", "run --out OUT", {"scenario is required"}},
+      {"run_scenario_is_a_device", "run <scenario>", "run /dev/zero --out OUT",
+       {"error: /dev/zero: cannot open scenario file: not a regular file (a device, FIFO or socket)"}},
       {"run_scenario_is_a_directory", "run <scenario>", "run scenarios --out OUT", {"error: scenarios: cannot open scenario file: it is a directory"}},
       {"run_without_out", "run --out", "run " + kRun, {"--out is required"}},
       {"run_out_is_a_file", "run --out", "run " + kRun + " --out README.md", {"error: README.md: cannot create the output directory"}},
@@ -107,6 +109,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"check_unknown_option", "check", "check tests/data/run_directories/metrics_missing --golden x --strict", {"--strict"}},
       {"check_without_run_directory", "check <run_dir>", "check --golden tests/golden/lqr_balance.json", {"run_dir is required"}},
       {"check_without_golden", "check --golden", "check OUT", {"--golden is required"}},
+      {"check_golden_is_a_device", "check --golden", "check GOOD --golden /dev/zero",
+       {"error: /dev/zero: cannot open golden file: not a regular file"}},
       {"check_golden_missing", "check --golden", "check tests/data/run_directories/metrics_missing --golden no_such.json",
        {"no_such.json"}},
       {"check_junit_in_missing_directory", "check --junit",
@@ -115,6 +119,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       // check-model
       {"check_model_unknown_option", "check-model", "check-model models/cartpole.urdf --verbose", {"--verbose"}},
       {"check_model_without_file", "check-model <file>", "check-model", {"file is required"}},
+      {"check_model_file_is_a_device", "check-model <file>", "check-model /dev/zero",
+       {"error: /dev/zero: cannot open URDF file: not a regular file"}},
       {"check_model_file_missing", "check-model <file>", "check-model no_such.urdf", {"no_such.urdf"}},
       {"check_model_unknown_cart_joint", "check-model --cart-joint", "check-model models/cartpole.urdf --cart-joint slider",
        {"slider"}},
@@ -173,6 +179,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       // campaign
       {"campaign_unknown_option", "campaign", "campaign " + kCampaign + " --out OUT --fast", {"--fast"}},
       {"campaign_without_file", "campaign <campaign>", "campaign --out OUT", {"campaign"}},
+      {"campaign_file_is_a_device", "campaign <campaign>", "campaign /dev/zero --out OUT",
+       {"error: /dev/zero: cannot open campaign file: not a regular file"}},
       {"campaign_file_missing", "campaign <campaign>", "campaign no_such.yaml --out OUT", {"no_such.yaml"}},
       {"campaign_without_out", "campaign --out", "campaign " + kCampaign, {"--out"}},
       {"campaign_workers_negative", "campaign --workers", "campaign " + kCampaign + " --out OUT --workers -2", {"--workers"}},

@@ -258,6 +258,10 @@ TEST(UrdfLoader, DirectoryIsAnError) {
   EXPECT_EQ(load_error("tests/data/urdf"), "tests/data/urdf: cannot open URDF file: it is a directory");
 }
 
+TEST(UrdfLoader, DeviceIsAnErrorNotAnEndlessRead) {
+  EXPECT_EQ(load_error("/dev/zero"), "/dev/zero: cannot open URDF file: not a regular file (a device, FIFO or socket)");
+}
+
 TEST(UrdfLoader, MinimalValidFixtureLoads) {
   // Every defect fixture is this file with one change, so each error comes from its defect.
   const ModelDescription model = load_model("tests/data/urdf/minimal_valid.urdf");
@@ -323,6 +327,7 @@ const FixtureCase kFixtureCases[] = {
      {"joint 'slide': ", "parent link 'rail' is not defined", "links: base, cart, pole"}},
     {"malformed", "<mass value=\"0.5\">", "", {"malformed XML", "MISMATCHED_ELEMENT"}},
     {"empty", "", "", {"malformed XML", "EMPTY_DOCUMENT"}},
+    {"link_name_not_utf8", "", "", {"URDF file is not UTF-8 text: line 4, column 19 (byte 0xFF)"}},
     {"wrong_root_element", "<sdf", "", {"expected the root element <robot>, found <sdf>"}},
     {"xacro_not_expanded", "<xacro:property", "",
      {"this is a xacro file (element <xacro:property>)", "expand it first, e.g. `xacro xacro_not_expanded.urdf > robot.urdf`"}},

@@ -12,7 +12,8 @@ namespace cartpole {
 inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{64} << 20;  // 64 MiB
 
 // Throws cartpole::Error "<path>: cannot open <what>: <why>" (no such file, a directory, not a
-// regular file, larger than 64 MiB, not readable), e.g. what = "URDF file".
+// regular file, larger than 64 MiB, not readable), e.g. what = "URDF file", or "<path>: <what>
+// is not UTF-8 text: line L, column C (byte 0xFF)".
 std::string read_input_file(const std::string& path, const std::string& what);
 
 // The same checks without reading, for readers that stream: throws as read_input_file does,
