@@ -4,6 +4,7 @@
 
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/json_file.h"
+#include "cartpole/io/run_report.h"
 
 namespace cartpole {
 
@@ -21,7 +22,7 @@ nlohmann::ordered_json check_report_json(const CheckReport& report) {
 
 void record_check_in_run_directory(const CheckReport& report) {
   write_file_atomically((std::filesystem::path(report.run_directory) / kGoldenCheckFile).string(),
-                        check_report_json(report).dump(2) + "\n");
+                        json_text(check_report_json(report)));
 }
 
 std::optional<nlohmann::ordered_json> recorded_check(const std::string& run_directory) {

@@ -9,6 +9,7 @@
 #include "cartpole/core/number_format.h"
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/json_file.h"
+#include "cartpole/io/run_report.h"
 
 namespace cartpole {
 namespace {
@@ -66,7 +67,7 @@ GoldenUpdate update_golden(const Golden& golden, const Json& metrics_document,
     note(metric.key, expected, *actual);
     expected = *actual;
   }
-  update.text = document.dump(2) + "\n";
+  update.text = json_text(document);
   return update;
 }
 

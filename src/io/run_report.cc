@@ -68,6 +68,11 @@ nlohmann::ordered_json provenance_json(const Provenance& p) {
   return j;
 }
 
-std::string json_text(const nlohmann::ordered_json& document) { return document.dump(2) + "\n"; }
+std::string json_text(const nlohmann::ordered_json& document) {
+  // Inputs are checked for UTF-8 where they are read, but paths may be any bytes on Linux (a
+  // scenario or --out named in Latin-1): such a byte is written as U+FFFD, never a failure
+  // half-way through a run directory.
+  return document.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace cartpole

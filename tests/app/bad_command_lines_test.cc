@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -222,6 +224,28 @@ const std::vector<BadCommandLine>& bad_command_lines() {
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadCommandLineTest, ::testing::ValuesIn(bad_command_lines()),
                          [](const ::testing::TestParamInfo<BadCommandLine>& param) { return param.param.name; });
+
+// Not bad input: Linux paths may be any bytes. The run directory is complete, its JSON valid,
+// with U+FFFD where the path's bytes are not UTF-8.
+TEST(CommandLinePaths, ThatAreNotUtf8StillGiveACompleteRunDirectory) {
+  const fs::path scratch = fs::path(::testing::TempDir()) / ("latin1_paths_" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  const fs::path scenario = scratch / "caf\xE9.yaml";
+  fs::copy_file("tests/data/scenarios/collected_model_lqr.yaml", scenario);
+  const fs::path out = scratch / "out\xFF";
+  const testing::CommandResult r = testing::run_cartpole(
+      "run '" + scenario.string() + "' --out '" + out.string() +
+      "' --quiet --set duration=0.01 --set model=" + fs::absolute("models/cartpole.urdf").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"telemetry.csv", "metrics.json", "run.json", "scenario.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+  }
+  std::ifstream run_json(out / "run.json");
+  const std::string text((std::istreambuf_iterator<char>(run_json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("caf\xEF\xBF\xBD.yaml"), std::string::npos) << text.substr(0, 600);  // U+FFFD
+  fs::remove_all(scratch);
+}
 
 // What the parser offers: each subcommand ("campaign merge"), and each of its options and
 // positional arguments that takes a value ("run --out", "run <scenario>").

@@ -27,7 +27,8 @@ struct Provenance {
 
 nlohmann::ordered_json provenance_json(const Provenance& provenance);
 
-// Text of a JSON document as written to disk (2-space indent, trailing newline).
+// Text of a JSON document as written to disk (2-space indent, trailing newline); bytes that are
+// not UTF-8 (from file paths) become U+FFFD.
 std::string json_text(const nlohmann::ordered_json& document);
 
 }  // namespace cartpole
