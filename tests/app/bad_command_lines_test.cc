@@ -66,6 +66,9 @@ std::string BadCommandLineTest::good_run_;
 
 TEST_P(BadCommandLineTest, ExitsOneWithAClearMessage) {
   const BadCommandLine& c = GetParam();
+  if ((c.covers.rfind("render", 0) == 0 && !CARTPOLE_WITH_RENDER) || (c.covers.rfind("plot", 0) == 0 && !CARTPOLE_WITH_PLOTS)) {
+    GTEST_SKIP() << "this build has no " << c.covers;
+  }
   const fs::path out = fs::path(::testing::TempDir()) / ("bad_command_line_" + c.name);
   fs::remove_all(out);
   std::string arguments = c.arguments;
