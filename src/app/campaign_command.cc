@@ -14,6 +14,7 @@
 #include "cartpole/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
+#include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 #include "src/app/report_command.h"
 
@@ -129,7 +130,8 @@ void add_campaign_command(CLI::App& app) {
   auto options = std::make_shared<CampaignOptions>();
   CLI::App* campaign = app.add_subcommand("campaign", "Run a validation campaign (parameter sweeps, Monte Carlo)");
   campaign->add_option("campaign", options->file, "Campaign file (YAML)");
-  campaign->add_option("--out,-o", options->out, "Output directory (created if missing; rerun to resume)");
+  campaign->add_option("--out,-o", options->out, "Output directory (created if missing; rerun to resume)")
+      ->check(non_empty_path());
   campaign->add_option("--workers,-j", options->workers, "Worker threads (default: the machine's cores)")
       ->check(CLI::PositiveNumber);
   campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
@@ -159,7 +161,8 @@ void add_campaign_command(CLI::App& app) {
   auto merge_out = std::make_shared<std::string>();
   auto merge_inputs = std::make_shared<std::vector<std::string>>();
   CLI::App* merge = campaign->add_subcommand("merge", "Combine shard databases of one campaign into --out");
-  merge->add_option("--out,-o", *merge_out, "Directory of the merged database")->required();
+  merge->add_option("--out,-o", *merge_out, "Directory of the merged database")->required()
+      ->check(non_empty_path());
   merge->add_option("shards", *merge_inputs, "Shard output directories")->required();
   merge->callback([merge_out, merge_inputs] {
     // Every input is opened and checked (one campaign) before anything is written.

@@ -11,6 +11,7 @@
 #include "cartpole/check/junit_xml.h"
 #include "cartpole/core/error.h"
 #include "cartpole/io/atomic_file.h"
+#include "src/app/argument_checks.h"
 
 namespace cartpole {
 namespace {
@@ -26,6 +27,10 @@ struct CheckOptions {
 
 bool check_run_against_golden(const std::string& run_directory, const std::string& golden_path,
                               const std::string& junit_path) {
+  if (!junit_path.empty()) {
+    require_parent_directory("--junit", junit_path);
+    require_not_a_run_file("--junit", junit_path, run_directory);
+  }
   const Golden golden = load_golden(golden_path);
   const CheckReport report = check_run_directory(golden, run_directory);
   std::cout << format_check_table(report);
@@ -51,8 +56,10 @@ void add_check_command(CLI::App& app) {
   CLI::App* check = app.add_subcommand("check", "Compare a run's metrics.json with a golden file");
   check->add_option("run_dir", options->run_directory, "Run directory (from cartpole run --out)")->required();
   check->add_option("--golden,-g", options->golden, "Golden file (JSON) with expected values and tolerances")
-      ->required();
-  check->add_option("--junit", options->junit, "Also write the result as JUnit XML to this file");
+      ->required()
+      ->check(non_empty_path());
+  check->add_option("--junit", options->junit, "Also write the result as JUnit XML to this file")
+      ->check(non_empty_path());
   check->add_flag("--update", options->update,
                   "Rewrite the golden's expected values from this run (tolerances and 'why' are kept)");
   check->callback([options] {

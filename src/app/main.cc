@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <string>
@@ -47,6 +48,11 @@ int main(int argc, char** argv) {
     return 3;
   } catch (const cartpole::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the file system refuses (too long, a component that is a file): the path and why.
+    std::cerr << "error: " << (e.path1().empty() ? std::string("''") : e.path1().string()) << ": "
+              << e.code().message() << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";

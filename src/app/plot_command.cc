@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
+#include "src/app/argument_checks.h"
 #include "src/app/optional_modules.h"
 #if CARTPOLE_WITH_PLOTS
 #include "cartpole/plot/figure.h"
@@ -51,7 +52,8 @@ void add_plot_command(CLI::App& app) {
   auto options = std::make_shared<PlotOptions>();
   CLI::App* plot = app.add_subcommand("plot", "Plot a saved run's figures (PNG/SVG via PLplot)");
   plot->add_option("run_dir", options->run_directory, "Run directory (from cartpole run --out)")->required();
-  plot->add_option("--out,-o", options->out, "Directory for the plots (default RUN_DIR/plots)");
+  plot->add_option("--out,-o", options->out, "Directory for the plots (default RUN_DIR/plots)")
+      ->check(non_empty_path());
   plot->add_option("--size", options->size, "Plot size in pixels, WIDTHxHEIGHT")->capture_default_str();
   plot->add_option("--format", options->formats, "Formats to write (repeatable)")
       ->check(CLI::IsMember({"png", "svg"}))

@@ -31,7 +31,10 @@ void apply(const std::optional<T>& value, T& field) {
 RenderedRun render_saved_run(const std::string& run_directory, const std::string& out,
                              const RenderOverrides& overrides) {
   require_directories("--package-path", overrides.package_paths);
-  if (!out.empty()) require_parent_directory("--out", out);
+  if (!out.empty()) {
+    require_parent_directory("--out", out);
+    require_not_a_run_file("--out", out, run_directory);
+  }
   const SavedRun saved = load_saved_run(run_directory);
   VideoSettings settings = saved.scenario.outputs.video;
   apply(overrides.fps, settings.fps);
@@ -68,7 +71,8 @@ void add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Re-render a saved run's video (MP4 or PNG frames)");
   render->add_option("run_dir", options->run_directory, "Run directory (from cartpole run --out)")->required();
-  render->add_option("--out,-o", options->out, "Output file (mp4) or directory (png); default RUN_DIR/video.mp4");
+  render->add_option("--out,-o", options->out, "Output file (mp4) or directory (png); default RUN_DIR/video.mp4")
+      ->check(non_empty_path());
   RenderOverrides& o = options->overrides;
   render->add_option("--fps", o.fps, "Frames per second of sim time");
   render->add_option("--width", o.width, "Frame width, pixels (even for mp4)");
@@ -80,7 +84,8 @@ void add_render_command(CLI::App& app) {
   render->add_option("--crf", o.crf, "x264 constant rate factor, 0-51");
   render->add_option("--preset", o.preset, "x264 preset, e.g. veryfast");
   render->add_option("--package-path", o.package_paths,
-                     "Directory holding packages for package://NAME/... meshes, or a package root (repeatable)");
+                     "Directory holding packages for package://NAME/... meshes, or a package root (repeatable)")
+      ->check(non_empty_path());
   render->callback([options] {
 #if CARTPOLE_WITH_RENDER
     const RenderedRun rendered = render_saved_run(options->run_directory, options->out, options->overrides);

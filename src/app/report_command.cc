@@ -42,10 +42,15 @@ void add_report_command(CLI::App& app) {
   auto run_directory = std::make_shared<std::string>();
   CLI::App* report = app.add_subcommand("report", "Write RUN_DIR/report.html: one self-contained page about a run");
   report->add_option("run_dir", *run_directory, "Run directory (from cartpole run --out)")->required();
-  report->add_option("--golden,-g", run->golden, "Check the run against this golden file for the page");
-  report->add_option("--out,-o", run->out, "The page (default RUN_DIR/report.html)");
+  report->add_option("--golden,-g", run->golden, "Check the run against this golden file for the page")
+      ->check(non_empty_path());
+  report->add_option("--out,-o", run->out, "The page (default RUN_DIR/report.html)")
+      ->check(non_empty_path());
   report->callback([run, run_directory] {
-    if (!run->out.empty()) require_parent_directory("--out", run->out);
+    if (!run->out.empty()) {
+      require_parent_directory("--out", run->out);
+      require_not_a_run_file("--out", run->out, *run_directory);
+    }
     const ReportOutcome outcome = write_run_report(*run_directory, *run);
     std::printf("wrote %s (%s, %.1f s)\n", outcome.path.c_str(), size_text(outcome.bytes).c_str(), outcome.seconds);
     if (!outcome.problems.empty()) {
@@ -65,7 +70,8 @@ void add_report_command(CLI::App& app) {
   CLI::App* campaign_report =
       campaign->add_subcommand("report", "(Re)write DIR/report.html: one self-contained page about the campaign");
   campaign_report->add_option("directory", *directory, "Campaign output directory")->required();
-  campaign_report->add_option("--out,-o", options->out, "The page (default DIR/report.html)");
+  campaign_report->add_option("--out,-o", options->out, "The page (default DIR/report.html)")
+      ->check(non_empty_path());
   campaign_report->add_option("--worst", options->media_runs, "Worst runs shown with plots and video")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -94,7 +94,10 @@ void execute(const RunOptions& options) {
   require_directories("--package-path", options.package_paths);
   if (!options.check_golden.empty()) load_golden(options.check_golden);
   if (!options.update_golden.empty()) load_golden(options.update_golden);
-  if (!options.video_path.empty()) require_parent_directory("--video", options.video_path);
+  if (!options.video_path.empty()) {
+    require_parent_directory("--video", options.video_path);
+    require_not_a_run_file("--video", options.video_path, options.out);
+  }
   Scenario scenario = load_scenario(options.scenario, options.overrides);
   std::vector<std::string>& package_paths = scenario.outputs.video.package_paths;
   package_paths.insert(package_paths.end(), options.package_paths.begin(), options.package_paths.end());
@@ -184,15 +187,19 @@ void add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write its outputs to a directory");
   run->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
-  run->add_option("--out,-o", options->out, "Output directory (created if missing)")->required();
+  run->add_option("--out,-o", options->out, "Output directory (created if missing)")->required()
+      ->check(non_empty_path());
   run->add_option("--set", options->overrides, "Override a scenario value: key.path=value (repeatable)");
   run->add_option("--package-path", options->package_paths,
                   "Directory holding packages for the video's package://NAME/... meshes, or a package root "
-                  "(repeatable)");
+                  "(repeatable)")
+      ->check(non_empty_path());
   run->add_flag("--quiet,-q", options->quiet, "No progress line and no summary");
-  run->add_option("--check", options->check_golden, "Check the run against a golden file (exit 2 on a failure)");
+  run->add_option("--check", options->check_golden, "Check the run against a golden file (exit 2 on a failure)")
+      ->check(non_empty_path());
   run->add_option("--update-golden", options->update_golden,
-                  "Rewrite a golden file's expected values from this run (tolerances are kept)");
+                  "Rewrite a golden file's expected values from this run (tolerances are kept)")
+      ->check(non_empty_path());
   run->add_flag("--plots", options->plots, "Also write the run's figures (PNG, SVG) to DIR/plots");
   CLI::Option* video = run->add_option("--video", options->video_path,
                                        "Also write the run's video (outputs.video settings) to PATH, "

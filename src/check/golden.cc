@@ -8,6 +8,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/input_file.h"
 #include "cartpole/core/number_format.h"
+#include "cartpole/io/json_file.h"
 
 namespace cartpole {
 namespace {
@@ -107,14 +108,7 @@ std::string GoldenMetric::tolerance_text() const {
 Golden parse_golden(const std::string& text, const std::string& file) {
   Golden golden;
   golden.file = file;
-  try {
-    golden.document = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw Error(file + ": not valid JSON: " + e.what());
-  } catch (const Json::out_of_range& e) {
-    // Valid JSON, but a number beyond a double's range (e.g. 1e400): nlohmann reports it apart.
-    throw Error(file + ": a number does not fit a double (|x| < 1.8e308): " + e.what());
-  }
+  golden.document = parse_json_text(text, file);
   const Json& document = golden.document;
   if (!document.is_object()) throw Error(file + ": expected a JSON object at the top, got " + type_name(document));
   static const std::vector<std::string> known = {"scenario", "status", "source", "metrics"};

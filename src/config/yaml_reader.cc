@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/input_file.h"
@@ -25,28 +26,40 @@ YAML::Node yaml_number(double v) {
 namespace {
 
 constexpr long long kMaxNodesWalked = 1'000'000;
+// A scenario nests a few levels; an alias inside the node it names (`a: &s [*s]`) nests forever,
+// and every later walk of the tree would recurse until the stack ran out.
+constexpr int kMaxDepth = 64;
 
 std::optional<DuplicateKey> find_duplicate(const YAML::Node& node, const std::string& file,
-                                           const std::string& path, long long& walked) {
+                                           const std::string& path, long long& walked, int depth) {
+  const auto line_of = [](const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; };
   if (++walked > kMaxNodesWalked) {
     throw Error(file + ": the YAML expands to more than " + std::to_string(kMaxNodesWalked) +
                 " nodes (anchors and aliases?); a scenario is a few hundred");
   }
-  const auto line_of = [](const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; };
+  if (depth > kMaxDepth) {
+    const int line = line_of(node);
+    throw Error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + path.substr(0, 80) +
+                (path.size() > 80 ? "..." : "") + ": nested more than " + std::to_string(kMaxDepth) +
+                " levels deep (an alias inside the node it names?)");
+  }
   if (node.IsSequence()) {
     for (size_t i = 0; i < node.size(); ++i) {
-      if (auto found = find_duplicate(node[i], file, path + "[" + std::to_string(i) + "]", walked)) return found;
+      if (auto found = find_duplicate(node[i], file, path + "[" + std::to_string(i) + "]", walked, depth + 1)) {
+        return found;
+      }
     }
   } else if (node.IsMap()) {
     std::vector<std::pair<std::string, int>> seen;  // key text, line; mappings are small
     for (const auto& entry : node) {
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : YAML::Dump(entry.first);
+      // A non-scalar key is not dumped: it may hold an alias of itself.
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("(a non-scalar key)");
       const std::string full = path.empty() ? key : path + "." + key;
       for (const auto& [other, other_line] : seen) {
         if (other == key) return DuplicateKey{full, key, line_of(entry.first), other_line};
       }
       seen.emplace_back(key, line_of(entry.first));
-      if (auto found = find_duplicate(entry.second, file, full, walked)) return found;
+      if (auto found = find_duplicate(entry.second, file, full, walked, depth + 1)) return found;
     }
   }
   return std::nullopt;
@@ -57,7 +70,7 @@ std::optional<DuplicateKey> find_duplicate(const YAML::Node& node, const std::st
 std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& node, const std::string& file,
                                                const std::string& path) {
   long long walked = 0;
-  return find_duplicate(node, file, path, walked);
+  return find_duplicate(node, file, path, walked, 0);
 }
 
 void require_unique_keys(const YAML::Node& node, const std::string& file) {
@@ -378,7 +391,15 @@ YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& wh
   const std::string contents = read_input_file(path, what + " file");
   YAML::Node root;
   try {
-    root = YAML::Load(contents);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(contents);
+    for (size_t d = 1; d < documents.size(); ++d) {
+      if (documents[d].IsNull()) continue;  // a trailing '---' or '...'
+      const YAML::Mark mark = documents[d].Mark();
+      throw Error(path + (mark.is_null() ? std::string() : ":" + std::to_string(mark.line + 1)) +
+                  ": a second YAML document (after '---'): a " + what +
+                  " file holds one, and the rest would be ignored");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": malformed YAML: " + e.msg);

@@ -36,6 +36,14 @@ std::vector<std::string> listing(const fs::path& root) {
   return entries;
 }
 
+// `path` with `suffix` appended: a file beside the scratch directory (appended piecewise: GCC 12's
+// -Wrestrict misfires on string + literal here).
+std::string beside(const fs::path& path, const char* suffix) {
+  std::string text = path.string();
+  text.append(suffix);
+  return text;
+}
+
 class DamagedRunDirectoryTest : public ::testing::TestWithParam<DamagedRunDirectory> {};
 
 TEST_P(DamagedRunDirectoryTest, ExitsWithAClearMessage) {
@@ -46,11 +54,12 @@ TEST_P(DamagedRunDirectoryTest, ExitsWithAClearMessage) {
   const std::string directory = kCatalogue + c.entry;
   const fs::path out = fs::path(::testing::TempDir()) / ("damaged_run_" + c.command + "_" + c.entry);
   fs::remove_all(out);
-  fs::remove(out.string() + ".mp4");
+  fs::remove(beside(out, ".mp4"));
+  fs::remove(beside(out, ".xml"));
   std::string arguments = c.command + " " + directory;
   if (c.command == "plot") arguments += " --out " + (out / "plots").string();
-  if (c.command == "render") arguments += " --out " + out.string() + ".mp4";
-  if (c.command == "check") arguments += " --golden tests/golden/lqr_balance.json --junit " + (out / "junit.xml").string();
+  if (c.command == "render") arguments += " --out " + beside(out, ".mp4");
+  if (c.command == "check") arguments += " --golden tests/golden/lqr_balance.json --junit " + beside(out, ".xml");
   if (c.command == "report") {
     fs::create_directories(out);  // the page's directory: report does not make it
     arguments += " --out " + (out / "report.html").string();
@@ -68,7 +77,8 @@ TEST_P(DamagedRunDirectoryTest, ExitsWithAClearMessage) {
   // The report still makes its page (it notes the damage); every other command writes nothing.
   if (c.command != "report") {
     EXPECT_FALSE(fs::exists(out)) << out << " was written";
-    EXPECT_FALSE(fs::exists(out.string() + ".mp4")) << out << ".mp4 was written";
+    EXPECT_FALSE(fs::exists(beside(out, ".mp4"))) << out << ".mp4 was written";
+    EXPECT_FALSE(fs::exists(beside(out, ".xml"))) << out << ".xml was written";
   }
 }
 
@@ -88,6 +98,8 @@ const std::vector<DamagedRunDirectory>& damaged_run_directories() {
       {"metrics_unknown_status", "check",
        {"metrics.json: status: expected one of completed, fell, diverged, track_limit, interrupted, got \"done\""}},
       {"metrics_value_not_a_number", "check", {"metrics.json: metrics.theta_peak_abs: expected a number or null, got \"big\""}},
+      {"metrics_nested_too_deep", "check", {"metrics_nested_too_deep/metrics.json: nested more than 64 levels deep"}},
+      {"metrics_nested_too_deep", "report", {"metrics_nested_too_deep/metrics.json: nested more than 64 levels deep"}},
       {"metrics_section_not_an_object", "check", {"metrics.json: metrics: expected an object, got array"}},
       {"run_json_not_json", "plot", {"run_json_not_json/run.json: not valid JSON", "line 1, column 1"}},
       {"run_json_not_json", "report", {"run_json_not_json: damaged run directory (the page notes it)", "run.json: not valid JSON"}},

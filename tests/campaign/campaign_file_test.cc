@@ -94,6 +94,10 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
               HasSubstr(":4: pass.status: unknown run status 'complete' (did you mean 'completed'?)"));
   EXPECT_THAT(load_error("bad_two_kinds.yaml"), HasSubstr("needs exactly one of values, linspace"));
   EXPECT_THAT(load_error("bad_missing_base.yaml"), HasSubstr(":1: base: no scenario file at"));
+  EXPECT_THAT(load_error("bad_alias_inside_itself.yaml"),
+              HasSubstr(":4: vary[0].values[0].values[0]"));
+  EXPECT_THAT(load_error("bad_alias_inside_itself.yaml"),
+              HasSubstr("nested more than 64 levels deep (an alias inside the node it names?)"));
   EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
 }
 

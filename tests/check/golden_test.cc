@@ -85,6 +85,16 @@ TEST(GoldenTest, NumberBeyondDoubleRangeIsAnError) {
   }
 }
 
+// Found by a hostile try: 60 000 nested arrays ran the parser and the tree's walks out of stack.
+TEST(GoldenTest, NestingPastTheDepthBoundIsAnError) {
+  try {
+    load_golden("tests/data/goldens/nested_too_deep.json");
+    FAIL() << "expected cartpole::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("tests/data/goldens/nested_too_deep.json: nested more than 64 levels deep"));
+  }
+}
+
 TEST(GoldenTest, MissingFileIsAnError) {
   EXPECT_THROW(load_golden("tests/golden/no_such_golden.json"), Error);
 }
