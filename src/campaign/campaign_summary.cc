@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "cartpole/core/error.h"
 #include "cartpole/io/atomic_file.h"
@@ -21,15 +22,35 @@ struct Bound {
   std::optional<double> min, max;
 };
 
+// A number the campaign table holds as text: a damaged database is an Error naming the key
+// (found by tests/fuzz/campaign_database_fuzz: std::stoll's exception escaped).
+template <typename Number>
+Number meta_number(const CampaignDatabase& db, const std::string& key, const std::string& text) {
+  try {
+    size_t used = 0;
+    const Number value = std::is_integral_v<Number> ? static_cast<Number>(std::stoll(text, &used)) : static_cast<Number>(std::stod(text, &used));
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw Error(db.path() + ": campaign table, " + key + ": expected a number, got '" + text.substr(0, 40) +
+              "' (a damaged campaign database?)");
+}
+
 std::vector<Bound> bounds_of(const CampaignDatabase& db) {
   std::vector<Bound> bounds;
   for (const std::string& line : db.meta_lines("pass_bounds")) {
+    // "metric<TAB>min<TAB>max", either bound empty.
+    const size_t t1 = line.find('\t');
+    const size_t t2 = t1 == std::string::npos ? std::string::npos : line.find('\t', t1 + 1);
+    if (t2 == std::string::npos) {
+      throw Error(db.path() + ": campaign table, pass_bounds: expected metric, min and max separated by tabs, got '" +
+                  line.substr(0, 40) + "' (a damaged campaign database?)");
+    }
     Bound b;
-    const size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
     b.metric = line.substr(0, t1);
     const std::string lo = line.substr(t1 + 1, t2 - t1 - 1), hi = line.substr(t2 + 1);
-    if (!lo.empty()) b.min = std::stod(lo);
-    if (!hi.empty()) b.max = std::stod(hi);
+    if (!lo.empty()) b.min = meta_number<double>(db, "pass_bounds", lo);
+    if (!hi.empty()) b.max = meta_number<double>(db, "pass_bounds", hi);
     bounds.push_back(b);
   }
   return bounds;
@@ -147,7 +168,7 @@ nlohmann::ordered_json campaign_summary(const CampaignDatabase& database) {
                               {"description", database.meta("description")},
                               {"file", database.meta("file")},
                               {"digest", database.meta("digest")},
-                              {"runs_planned", std::stoll(database.meta("runs"))},
+                              {"runs_planned", meta_number<long long>(database, "runs", database.meta("runs"))},
                               {"runs_finished", base.size()},
                               {"pass_statuses", database.meta_lines("pass_statuses")}};
   nlohmann::ordered_json criteria = nlohmann::ordered_json::array();

@@ -1,9 +1,31 @@
 #include "cartpole/campaign/campaign_summary.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cartpole/campaign/campaign_database.h"
+#include "cartpole/core/error.h"
 
 namespace cartpole {
 namespace {
+
+// Found by tests/fuzz/campaign_database_fuzz: a database whose campaign table lacks "runs" (a
+// mutated key) made the summary's std::stoll throw std::invalid_argument, which ended the process.
+TEST(CampaignSummary, DamagedCampaignTableIsAnError) {
+  const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) / "damaged_campaign_table";
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  std::filesystem::copy_file("tests/data/campaign_databases/runs_not_a_number.sqlite", directory / "campaign.sqlite");
+  const CampaignDatabase database = CampaignDatabase::open_existing(directory.string());
+  try {
+    (void)campaign_summary(database);
+    FAIL() << "expected cartpole::Error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("campaign.sqlite: campaign table, runs: expected a number, got ''"));
+  }
+}
 
 TEST(WilsonInterval, MatchesTheClosedForm) {
   // 8 of 10: the textbook 95 % Wilson interval is [0.4902, 0.9433].
