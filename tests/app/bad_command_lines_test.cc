@@ -16,6 +16,7 @@
 
 #include "src/app/commands.h"
 #include "tests/support/cartpole_command.h"
+#include "tests/support/temp_files.h"
 
 namespace cartpole {
 namespace {
@@ -29,16 +30,6 @@ struct BadCommandLine {
   std::vector<std::string> message_parts;
 };
 void PrintTo(const BadCommandLine& c, std::ostream* os) { *os << c.arguments; }
-
-// Every path under `root` with its size: what a refused command must leave as it was.
-std::vector<std::string> listing(const fs::path& root) {
-  std::vector<std::string> entries;
-  for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    entries.push_back(entry.path().string() + (entry.is_regular_file() ? " " + std::to_string(entry.file_size()) : "/"));
-  }
-  std::sort(entries.begin(), entries.end());
-  return entries;
-}
 
 void replace_all(std::string& text, const std::string& placeholder, const std::string& value) {
   for (size_t at = text.find(placeholder); at != std::string::npos; at = text.find(placeholder, at + value.size())) {
@@ -74,7 +65,7 @@ TEST_P(BadCommandLineTest, ExitsOneWithAClearMessage) {
   std::string arguments = c.arguments;
   replace_all(arguments, "OUT", out.string());
   replace_all(arguments, "GOOD", good_run_);
-  const std::vector<std::string> good_run_before = listing(good_run_);
+  const std::vector<std::string> good_run_before = testing::directory_listing(good_run_);
   const testing::CommandResult r = testing::run_cartpole(arguments);
   EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
   for (const std::string& part : c.message_parts) {
@@ -82,7 +73,7 @@ TEST_P(BadCommandLineTest, ExitsOneWithAClearMessage) {
   }
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out)) << "a bad command line must not write " << out;
-  EXPECT_EQ(listing(good_run_), good_run_before) << "a bad command line must not write into " << good_run_;
+  EXPECT_EQ(testing::directory_listing(good_run_), good_run_before) << "a bad command line must not write into " << good_run_;
 }
 
 const std::string kRun = "scenarios/lqr_balance.yaml";

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tests/support/cartpole_command.h"
+#include "tests/support/temp_files.h"
 
 namespace cartpole {
 namespace {
@@ -24,17 +25,6 @@ struct DamagedRunDirectory {
   std::vector<std::string> message_parts;
 };
 void PrintTo(const DamagedRunDirectory& c, std::ostream* os) { *os << c.command << " " << c.entry; }
-
-// Every path under `root` with its size: what must not change.
-std::vector<std::string> listing(const fs::path& root) {
-  std::vector<std::string> entries;
-  if (!fs::is_directory(root)) return entries;
-  for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    entries.push_back(entry.path().string() + (entry.is_regular_file() ? " " + std::to_string(entry.file_size()) : "/"));
-  }
-  std::sort(entries.begin(), entries.end());
-  return entries;
-}
 
 // `path` with `suffix` appended: a file beside the scratch directory (appended piecewise: GCC 12's
 // -Wrestrict misfires on string + literal here).
@@ -64,7 +54,7 @@ TEST_P(DamagedRunDirectoryTest, ExitsWithAClearMessage) {
     fs::create_directories(out);  // the page's directory: report does not make it
     arguments += " --out " + (out / "report.html").string();
   }
-  const std::vector<std::string> before = listing(directory);
+  const std::vector<std::string> before = testing::directory_listing(directory);
 
   const testing::CommandResult r = testing::run_cartpole(arguments);
   EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -73,7 +63,7 @@ TEST_P(DamagedRunDirectoryTest, ExitsWithAClearMessage) {
     EXPECT_NE(r.output.find(part), std::string::npos) << "missing '" << part << "' in: " << r.output;
   }
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
-  EXPECT_EQ(listing(directory), before) << "the command changed " << directory;
+  EXPECT_EQ(testing::directory_listing(directory), before) << "the command changed " << directory;
   // The report still makes its page (it notes the damage); every other command writes nothing.
   if (c.command != "report") {
     EXPECT_FALSE(fs::exists(out)) << out << " was written";

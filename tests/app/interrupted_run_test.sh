@@ -44,27 +44,26 @@ no_video_left() {
   if compgen -G "$1/video.mp4*" > /dev/null; then echo "FAIL: $2 left $(ls "$1"/video.mp4*)"; exit 1; fi
 }
 
+# interrupt_encoding SIGNAL PID STDERR_FILE WHAT: once PID's video has a temporary file, send
+# SIGNAL; PID must exit 3 and leave no video (nor temporary) in $out.
+interrupt_encoding() {
+  wait_for "$out/video.mp4.partial-*"
+  kill -"$1" "$2"
+  local rc=0
+  wait "$2" || rc=$?
+  [ "$rc" -eq 3 ] || { cat "$3"; echo "FAIL: SIG$1 $4 gave exit $rc, expected 3"; exit 1; }
+  no_video_left "$out" "SIG$1 $4"
+}
+
 out=$work/video_run
 "$cartpole" run scenarios/paper_case2.yaml --out "$out" --video --quiet 2> "$work/err_video" &
-pid=$!
-wait_for "$out/video.mp4.partial-*"
-kill -TERM "$pid"
-rc=0
-wait "$pid" || rc=$?
-[ "$rc" -eq 3 ] || { cat "$work/err_video"; echo "FAIL: SIGTERM while encoding gave exit $rc, expected 3"; exit 1; }
+interrupt_encoding TERM $! "$work/err_video" "while encoding"
 grep -q "interrupted (SIGTERM): $out/video.mp4: interrupted at frame" "$work/err_video" \
   || { cat "$work/err_video"; echo "FAIL: no interruption message"; exit 1; }
-grep -q '"status": "completed"' "$out/metrics.json" || { echo "FAIL: the run itself completed"; exit 1; }
-no_video_left "$out" "SIGTERM while encoding"
+grep -q '"status": "completed"' "$out/metrics.json" || { echo "FAIL: the run itself should have completed"; exit 1; }
 
 "$cartpole" render "$out" 2> "$work/err_render" > /dev/null &
-pid=$!
-wait_for "$out/video.mp4.partial-*"
-kill -INT "$pid"
-rc=0
-wait "$pid" || rc=$?
-[ "$rc" -eq 3 ] || { cat "$work/err_render"; echo "FAIL: SIGINT during render gave exit $rc, expected 3"; exit 1; }
-no_video_left "$out" "SIGINT during render"
+interrupt_encoding INT $! "$work/err_render" "during render"
 
 # Two signals: the second one is not waited on.
 out=$work/run_twice
