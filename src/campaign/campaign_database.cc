@@ -130,16 +130,44 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
   fs::create_directories(directory, error);
   if (error) throw Error(directory + ": cannot create the campaign directory: " + error.message());
   const std::string path = (fs::path(directory) / kFileName).string();
-  const bool existed = fs::exists(path);
   CampaignDatabase db(open_file(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE), path);
-  if (existed) {
-    CampaignDatabase existing = open_existing(directory);
-    if (existing.meta("digest") != campaign.digest) {
-      throw Error(path + ": holds another campaign ('" + existing.meta("name") + "', from " + existing.meta("file") +
-                  "); use a new --out directory, or the same campaign file to resume");
-    }
-    return existing;
+  // A database without tables is new, or one whose creation was cut short (the tables and the
+  // campaign's description are made in one transaction): either way it is made here.
+  bool has_tables = false;
+  {
+    Statement s(db.db_, "SELECT count(*) FROM sqlite_master", path);
+    has_tables = s.step(path) && sqlite3_column_int64(s.get(), 0) > 0;
   }
+  if (has_tables) {
+    CampaignDatabase existing = open_existing(directory);
+    if (existing.meta("digest") == campaign.digest) return existing;
+    if (existing.meta("resolved") == campaign.resolved_text && existing.meta("base_digest").empty()) {
+      throw Error(path + ": holds this campaign as an earlier cartpole made it, without a digest of its base "
+                  "scenario, so a resume cannot tell whether the base has changed; use a new --out directory");
+    }
+    if (existing.meta("resolved") == campaign.resolved_text) {
+      throw Error(path + ": holds this campaign as it was on another base: " + campaign.base +
+                  " or the model it names has changed since the database was made; use a new --out directory "
+                  "(or restore the base to resume)");
+    }
+    throw Error(path + ": holds another campaign ('" + existing.meta("name") + "', from " + existing.meta("file") +
+                "); use a new --out directory, or the same campaign file to resume");
+  }
+  try {
+    db.create_tables(campaign);
+  } catch (const Error&) {
+    // Nothing half-made stays behind to make the directory unusable.
+    sqlite3_close(db.db_);
+    db.db_ = nullptr;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path + suffix, error);
+    throw;
+  }
+  return db;
+}
+
+void CampaignDatabase::create_tables(const Campaign& campaign) {
+  const std::string& path = path_;
+  CampaignDatabase& db = *this;
   // WAL with synchronous=NORMAL: a committed row survives the process being killed at any point;
   // only an operating-system crash or power loss can lose the last rows (not their consistency).
   // FULL would flush the disk once per run, a quarter of a closed-form run's time.
@@ -156,6 +184,7 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
       {"name", campaign.name},
       {"file", fs::absolute(campaign.file).lexically_normal().string()},
       {"digest", campaign.digest},      {"resolved", campaign.resolved_text},
+      {"base_digest", campaign.base_digest},
       {"runs", std::to_string(campaign.runs())},
       {"description", campaign.description},
       {"compare", campaign.has_compare() ? "1" : "0"},
@@ -169,7 +198,6 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
     s.step(path);
   }
   db.execute("COMMIT");
-  return db;
 }
 
 CampaignDatabase CampaignDatabase::open_existing(const std::string& directory) {

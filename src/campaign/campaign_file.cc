@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -22,6 +24,8 @@ namespace {
 // A campaign of more runs than this is a typo, not a plan (1e8 runs of 10 s is years of CPU).
 constexpr long long kMaxRuns = 100'000'000;
 constexpr long long kMaxAxisValues = 1'000'000;
+// Each axis is checked by loading the base scenario with it; a campaign varies a handful of keys.
+constexpr size_t kMaxAxes = 1000;
 
 std::string yaml_text(const YAML::Node& node) {
   YAML::Emitter out;
@@ -29,12 +33,23 @@ std::string yaml_text(const YAML::Node& node) {
   return out.c_str();
 }
 
-std::vector<std::string> spaced_values(YamlReader& spec, const std::string& key, bool logarithmic) {
+// A grid axis of `count` values after axes making `grid_before` points: refused before its values
+// are made, so that twenty axes of a million values each cannot exhaust memory first.
+void require_grid_fits(YamlReader& spec, const std::string& key, long long count, long long grid_before) {
+  if (count > kMaxRuns / grid_before) {
+    spec.fail(key, std::to_string(count) + " values after axes making " + std::to_string(grid_before) +
+                       " grid points make more than " + std::to_string(kMaxRuns) + " runs");
+  }
+}
+
+std::vector<std::string> spaced_values(YamlReader& spec, const std::string& key, bool logarithmic,
+                                       long long grid_before) {
   YamlReader range = spec.mapping(key);
   const double start = range.number("start", std::nullopt, logarithmic ? Domain::positive : Domain::any);
   const double stop = range.number("stop", std::nullopt, logarithmic ? Domain::positive : Domain::any);
   const long long count = range.integer("count", std::nullopt, 1, kMaxAxisValues);
   range.finish();
+  require_grid_fits(spec, key, count, grid_before);
   if (!std::isfinite(start) || !std::isfinite(stop)) spec.fail(key, "start and stop must be finite");
   if (count == 1 && start != stop) spec.fail(key, "count 1 needs start == stop (got " +
                                                       format_double(start) + " and " + format_double(stop) + ")");
@@ -50,7 +65,41 @@ std::vector<std::string> spaced_values(YamlReader& spec, const std::string& key,
   return values;
 }
 
-CampaignAxis read_axis(YamlReader& spec) {
+// One key path inside the other ("initial_state" and "initial_state.theta", "disturbances" and
+// "disturbances[0].magnitude"), or the same: the two would override each other, one silently.
+bool keys_overlap(const std::string& a, const std::string& b) {
+  const std::string& shorter = a.size() <= b.size() ? a : b;
+  const std::string& longer = a.size() <= b.size() ? b : a;
+  if (longer.compare(0, shorter.size(), shorter) != 0) return false;
+  return longer.size() == shorter.size() || longer[shorter.size()] == '.' || longer[shorter.size()] == '[';
+}
+
+// SQLite's column names ignore ASCII case, and each axis is a column of the results database.
+bool same_ignoring_case(const std::string& a, const std::string& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+// The newest axis against those before it.
+void require_distinct_keys(const std::vector<CampaignAxis>& axes) {
+  const CampaignAxis& last = axes.back();
+  for (size_t i = 0; i + 1 < axes.size(); ++i) {
+    const CampaignAxis& other = axes[i];
+    if (keys_overlap(other.key, last.key)) {
+      throw Error(last.where + ": axis '" + last.key + "' " +
+                  (other.key == last.key ? std::string("is varied twice") : "overlaps axis '" + other.key + "'") +
+                  " (first at " + other.where + "); one of the two would silently override the other");
+    }
+    if (same_ignoring_case(other.key, last.key)) {
+      throw Error(last.where + ": axis '" + last.key + "' differs from axis '" + other.key + "' (" + other.where +
+                  ") only in letter case, which the results database's columns do not tell apart");
+    }
+  }
+}
+
+// `grid_before`: the grid points the axes before this one make.
+CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
   CampaignAxis axis;
   axis.where = spec.where("key");
   axis.key = spec.text("key", std::nullopt);
@@ -73,11 +122,12 @@ CampaignAxis read_axis(YamlReader& spec) {
                           (list.IsSequence() ? std::string("an empty list") : describe_yaml(list)));
     }
     if (list.size() > static_cast<size_t>(kMaxAxisValues)) spec.fail(kind, "more than 1000000 values");
+    if (kind == "values") require_grid_fits(spec, kind, static_cast<long long>(list.size()), grid_before);
     for (const YAML::Node& value : list) axis.values.push_back(yaml_text(value));
     axis.kind = kind == "values" ? AxisKind::values : AxisKind::choice;
     spec.set_resolved(kind, list);
   } else if (kind == "linspace" || kind == "logspace") {
-    axis.values = spaced_values(spec, kind, kind == "logspace");
+    axis.values = spaced_values(spec, kind, kind == "logspace", grid_before);
     axis.kind = AxisKind::values;
   } else {
     YamlReader d = spec.mapping(kind);
@@ -148,6 +198,18 @@ void read_pass(YamlReader& r, Campaign& c) {
   pass.finish();
 }
 
+// The base scenario file's bytes and those of the model file it names, in one SHA-256.
+std::string base_inputs_digest(const std::string& base, const std::string& where) {
+  Scenario scenario;
+  try {
+    scenario = load_scenario(base);
+  } catch (const Error& e) {
+    throw Error(where + ": the base scenario alone: " + e.what());
+  }
+  return sha256_hex(sha256_hex_of_file(base) + " " + base + "\n" + sha256_hex_of_file(scenario.model_path) + " " +
+                    scenario.model_path + "\n");
+}
+
 }  // namespace
 
 long long Campaign::grid_points() const {
@@ -179,7 +241,17 @@ Campaign load_campaign(const std::string& path) {
   c.base = fs::absolute(base_path).lexically_normal().string();
   resolved["base"] = c.base;
   c.seed = static_cast<std::uint64_t>(r.integer("seed", std::nullopt, 0));
-  for (YamlReader& spec : r.sequence_of_mappings("vary")) c.axes.push_back(read_axis(spec));
+  long long grid = 1;
+  std::vector<YamlReader> specs = r.sequence_of_mappings("vary");
+  if (specs.size() > kMaxAxes) {
+    r.fail("vary", std::to_string(specs.size()) + " axes; a campaign varies at most " + std::to_string(kMaxAxes) +
+                       " keys");
+  }
+  for (YamlReader& spec : specs) {
+    c.axes.push_back(read_axis(spec, grid));
+    if (c.axes.back().grid()) grid *= static_cast<long long>(c.axes.back().values.size());
+    require_distinct_keys(c.axes);
+  }
   c.samples = r.integer("samples", 0, 0, kMaxRuns);
   for (const CampaignAxis& axis : c.axes) {
     if (!axis.grid() && c.samples == 0) {
@@ -193,6 +265,8 @@ Campaign load_campaign(const std::string& path) {
     if (!compare.IsMap() || compare.size() == 0) {
       r.fail("compare", "expected a mapping of scenario keys for the second configuration, got " + describe_yaml(compare));
     }
+    // Applied after the axis values: a compare key covering a varied one (controller over
+    // controller.q_theta) replaces it in the second configuration, by design.
     for (const auto& entry : compare) c.compare.emplace_back(entry.first.Scalar(), yaml_text(entry.second));
     resolved["compare"] = compare;
   }
@@ -236,7 +310,10 @@ Campaign load_campaign(const std::string& path) {
   YAML::Emitter text;
   text << resolved;
   c.resolved_text = text.c_str();
-  c.digest = sha256_hex(c.resolved_text);
+  c.base_digest = base_inputs_digest(c.base, r.where("base"));
+  // A resumed campaign must be the same campaign on the same base: the base file is named, not
+  // copied, so its bytes and its model's are part of what identifies the campaign.
+  c.digest = sha256_hex(c.resolved_text + "\nbase " + c.base_digest);
   return c;
 }
 

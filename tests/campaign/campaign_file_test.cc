@@ -98,6 +98,16 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
               HasSubstr(":4: vary[0].values[0].values[0]"));
   EXPECT_THAT(load_error("bad_alias_inside_itself.yaml"),
               HasSubstr("nested more than 64 levels deep (an alias inside the node it names?)"));
+  EXPECT_THAT(load_error("bad_same_key_twice.yaml"),
+              HasSubstr(":6: vary[1].key: axis 'initial_state.theta' is varied twice (first at "));
+  EXPECT_THAT(load_error("bad_key_inside_another_axis.yaml"),
+              HasSubstr(":6: vary[1].key: axis 'initial_state.theta' overlaps axis 'initial_state' (first at "));
+  EXPECT_THAT(load_error("bad_keys_differ_in_case.yaml"),
+              HasSubstr(":6: vary[1].key: axis 'model_overrides.links.Pole.mass' differs from axis "
+                        "'model_overrides.links.pole.mass' ("));
+  EXPECT_THAT(load_error("bad_grid_beyond_runs_limit.yaml"),
+              HasSubstr(":8: vary[1].linspace: 1000000 values after axes making 1000000 grid points make more "
+                        "than 100000000 runs"));
   EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
 }
 

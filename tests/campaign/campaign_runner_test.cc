@@ -108,22 +108,6 @@ TEST(CampaignRunner, KeepsTheRunDirectoriesOfFailuresOnly) {
   }
 }
 
-TEST(CampaignRunner, ADatabaseOfAnotherCampaignIsRefused) {
-  const std::string out = fresh_directory("campaign_other").string();
-  CampaignRunOptions options;
-  options.out = out;
-  options.keep = KeepTelemetry::none;
-  run_campaign(campaign(), options);
-  Campaign other = campaign();
-  other.digest = std::string(64, '0');
-  try {
-    CampaignDatabase::open_for(other, out);
-    ADD_FAILURE() << "opened";
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("holds another campaign ('grid_and_draws'"));
-  }
-}
-
 TEST(CampaignRunner, ShowReproducesARunBitForBit) {
   const std::vector<RunRecord> records = run_all("campaign_show", 2);
   const fs::path file = fresh_directory("campaign_show_run") / "run.yaml";

@@ -35,7 +35,9 @@ struct RunRecord {
 class CampaignDatabase {
  public:
   // Opens DIR/campaign.sqlite, creating it for `campaign` if it does not exist. Throws
-  // cartpole::Error if it holds a different campaign (another digest) or is not a campaign database.
+  // cartpole::Error if it holds a different campaign (another digest: another campaign text, or the
+  // same text on a changed base scenario or model), or is not a campaign database. A creation that
+  // fails removes the file it began.
   static CampaignDatabase open_for(const Campaign& campaign, const std::string& directory);
   // Opens an existing database for reading or merging.
   static CampaignDatabase open_existing(const std::string& directory);
@@ -63,6 +65,8 @@ class CampaignDatabase {
   void copy_to(const std::string& directory) const;
 
  private:
+  // The tables and the campaign's description, in one transaction.
+  void create_tables(const Campaign& campaign);
   CampaignDatabase(sqlite3* db, std::string path);
   void execute(const std::string& sql) const;
 

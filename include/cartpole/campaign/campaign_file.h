@@ -44,7 +44,8 @@ struct Campaign {
   // compare: overrides (key, YAML text) that make the second configuration of each paired run.
   std::vector<std::pair<std::string, std::string>> compare;
   std::string resolved_text;  // the resolved campaign, YAML; its digest identifies the campaign
-  std::string digest;         // SHA-256 of resolved_text
+  std::string base_digest;    // SHA-256 of the base scenario file's and its model file's bytes
+  std::string digest;         // SHA-256 of resolved_text and base_digest: identifies the campaign
 
   long long grid_points() const;  // product of the grid axes' sizes (1 with none)
   long long runs() const;         // per configuration: grid_points × max(samples, 1)
