@@ -1,5 +1,10 @@
 #include "cartpole/config/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -200,9 +205,24 @@ long long YamlReader::integer(const std::string& key, std::optional<long long> d
     if (!default_value) fail(key, "required: expected " + expected + ", got nothing");
     v = *default_value;
   } else {
-    try {
-      v = value.as<long long>();
-    } catch (const YAML::Exception&) {
+    if (!value.IsScalar()) fail(key, "expected " + expected + ", got " + describe_yaml(value));
+    // Decimal digits only, parsed here: yaml-cpp reads 010 as octal 8 and 0x10 as 16 (YAML 1.1),
+    // YAML 1.2 reads 010 as 10, and a number key (double) reads neither; no reading is guessed.
+    const std::string& text = value.Scalar();
+    const size_t digits = text.find_first_not_of("+-") == 1 ? 1 : 0;
+    if (text.size() > digits + 1 && text[digits] == '0' && std::isdigit(static_cast<unsigned char>(text[digits + 1]))) {
+      fail(key, "expected " + expected + " in decimal, got " + describe_yaml(value) +
+                    " (a leading zero is octal in YAML 1.1 and decimal in YAML 1.2: write it without)");
+    }
+    if (text.size() > digits + 1 && text[digits] == '0' && std::isalpha(static_cast<unsigned char>(text[digits + 1]))) {
+      fail(key, "expected " + expected + " in decimal, got " + describe_yaml(value));
+    }
+    const char* first = text.data() + (digits == 1 && text[0] == '+' ? 1 : 0);
+    const auto [end, error] = std::from_chars(first, text.data() + text.size(), v);
+    if (error == std::errc::result_out_of_range) {
+      fail(key, "expected " + expected + ", got " + describe_yaml(value) + " (beyond a 64-bit integer)");
+    }
+    if (error != std::errc() || end != text.data() + text.size()) {
       fail(key, "expected " + expected + ", got " + describe_yaml(value));
     }
     if (v < min_value || v > max_value) fail(key, "expected " + expected + ", got " + describe_yaml(value));
@@ -387,19 +407,72 @@ void YamlReader::finish() const {
   }
 }
 
+namespace {
+
+// Records where a document's first node is, and whether it has any besides a lone null (an empty
+// document: a trailing '---' or '...').
+class FirstNodeOfDocument : public YAML::EventHandler {
+ public:
+  bool has_content() const { return content_; }
+  const YAML::Mark& mark() const { return mark_; }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { note(mark, depth_ > 0); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { note(mark, true); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    note(mark, true);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark, true);
+    ++depth_;
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark, true);
+    ++depth_;
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void note(const YAML::Mark& mark, bool content) {
+    if (content && !content_) mark_ = mark;
+    content_ = content_ || content;
+  }
+  bool content_ = false;
+  int depth_ = 0;
+  YAML::Mark mark_ = YAML::Mark::null_mark();
+};
+
+// yaml-cpp 0.7 (Debian 12) returns an empty document forever on some malformed input (a lone ','
+// after the first document; its YAML::LoadAll loops and allocates until memory runs out, fixed
+// upstream in 2024): so the documents after the first are walked here, and a run of more empty
+// ones than any file has is called malformed.
+constexpr int kMaxEmptyDocuments = 1000;
+
+}  // namespace
+
 YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& what) {
   const std::string contents = read_input_file(path, what + " file");
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(contents);
-    for (size_t d = 1; d < documents.size(); ++d) {
-      if (documents[d].IsNull()) continue;  // a trailing '---' or '...'
-      const YAML::Mark mark = documents[d].Mark();
-      throw Error(path + (mark.is_null() ? std::string() : ":" + std::to_string(mark.line + 1)) +
-                  ": a second YAML document (after '---'): a " + what +
-                  " file holds one, and the rest would be ignored");
+    root = YAML::Load(contents);
+    std::istringstream stream(contents);
+    YAML::Parser parser(stream);
+    FirstNodeOfDocument first;
+    parser.HandleNextDocument(first);
+    for (int empty = 0;; ++empty) {
+      FirstNodeOfDocument next;
+      if (!parser.HandleNextDocument(next)) break;
+      if (next.has_content()) {
+        throw Error(path + (next.mark().is_null() ? std::string() : ":" + std::to_string(next.mark().line + 1)) +
+                    ": a second YAML document (after '---'): a " + what +
+                    " file holds one, and the rest would be ignored");
+      }
+      if (empty == kMaxEmptyDocuments) {
+        throw Error(path + ": malformed YAML: the parser makes no progress (more than " +
+                    std::to_string(kMaxEmptyDocuments) + " empty documents; a ',' at the start of a line?)");
+      }
     }
-    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": malformed YAML: " + e.msg);

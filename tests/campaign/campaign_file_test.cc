@@ -108,6 +108,8 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
   EXPECT_THAT(load_error("bad_grid_beyond_runs_limit.yaml"),
               HasSubstr(":8: vary[1].linspace: 1000000 values after axes making 1000000 grid points make more "
                         "than 100000000 runs"));
+  EXPECT_THAT(load_error("bad_comma_at_the_start_of_a_line.yaml"),
+              HasSubstr("bad_comma_at_the_start_of_a_line.yaml: malformed YAML: the parser makes no progress"));
   EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
 }
 

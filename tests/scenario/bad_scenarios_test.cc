@@ -57,6 +57,8 @@ const std::vector<BadScenario>& bad_scenarios() {
                     {":6: initial_state.x.x.x", "nested more than 64 levels deep (an alias inside the node it names?)"}},
         BadScenario{"second_yaml_document.yaml",
                     {":7: a second YAML document (after '---'): a scenario file holds one, and the rest would be ignored"}},
+        BadScenario{"comma_at_the_start_of_a_line.yaml",
+                    {"comma_at_the_start_of_a_line.yaml: malformed YAML: the parser makes no progress"}},
         BadScenario{"name_not_utf8.yaml", {"name_not_utf8.yaml: scenario file is not UTF-8 text: line 5, column 13 (byte 0xE9)"}},
         BadScenario{"disturbance_label_with_comma.yaml",
                     {":6: disturbances[0].label", "expected letters, digits", "got 'push, big'"}},
@@ -242,7 +244,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadOverride{"decimation_above_int", kNoDisturbances, "outputs.telemetry_decimation=2147483648",
                     {"--set outputs.telemetry_decimation: expected an integer from 1 to 2147483647"}},
         BadOverride{"video_width_above_bound", kNoDisturbances, "outputs.video.width=2147483648",
-                    {"--set outputs.video.width: expected an integer from 1 to 2147483647, got '2147483648'"}}),
+                    {"--set outputs.video.width: expected an integer from 1 to 2147483647, got '2147483648'"}},
+        BadOverride{"integer_with_a_leading_zero", kNoDisturbances, "seed=010",
+                    {"--set seed: expected an integer >= 0 in decimal, got '010'",
+                     "a leading zero is octal in YAML 1.1 and decimal in YAML 1.2"}},
+        BadOverride{"integer_in_hexadecimal", kNoDisturbances, "outputs.telemetry_decimation=0x10",
+                    {"--set outputs.telemetry_decimation: expected an integer from 1 to 2147483647 in decimal, "
+                     "got '0x10'"}},
+        BadOverride{"integer_beyond_64_bits", kNoDisturbances, "seed=99999999999999999999",
+                    {"--set seed: expected an integer >= 0, got '99999999999999999999' (beyond a 64-bit integer)"}},
+        BadOverride{"integer_written_as_a_fraction", kNoDisturbances, "seed=1.5",
+                    {"--set seed: expected an integer >= 0, got '1.5'"}}),
     [](const ::testing::TestParamInfo<BadOverride>& param) { return param.param.name; });
 
 TEST(RunCommand, ShorteningARunOnTheCommandLineCutsItsSchedule) {
