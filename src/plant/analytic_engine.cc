@@ -23,7 +23,7 @@ class AnalyticRecipe final : public PlantRecipe {
   void print_audit(const ModelDescription&, const PlantSettings& settings, std::ostream& out) const override {
     out << "Closed-form plant: Lagrange's equations of the cart and pole above, RK4 at dt "
         << format_audit_number(settings.dt) << " s; no engine defaults; joint limits are not enforced (a run on a "
-        << "finite track ends with track_limit).\n";
+        << "finite track ends with track_limit; a scenario whose pole could reach its joint's stops is refused).\n";
   }
 };
 

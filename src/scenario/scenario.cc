@@ -497,6 +497,53 @@ std::vector<std::string> read_package_paths(YamlReader& r, const std::string& sc
   return paths;
 }
 
+// Where the run starts must be a state it can run from: a start past the fall angle or off the
+// track ends the run at t = 0 (as `fell` or `track_limit`, which reads as the controller's doing),
+// and a pole joint's limits the closed-form plant does not enforce would part it from the model.
+struct StartWhere {
+  std::string x, theta, fall_angle;
+};
+
+void require_start_inside_limits(const Scenario& s, const StartWhere& where) {
+  const double theta = s.initial_state.theta, x = s.initial_state.x;
+  if (std::abs(theta) > s.fall_angle) {
+    throw Error(where.theta + ": " + format_double(theta) + " rad is beyond termination.fall_angle = " +
+                format_double(s.fall_angle) + " rad: the run would end 'fell' at t = 0");
+  }
+  const Joint& cart = s.model.cart_joint_description();
+  if (cart.limits) {
+    const double lower = std::abs(cart.limits->lower) < kUnboundedJointLimit ? cart.limits->lower + s.track_margin
+                                                                             : -std::numeric_limits<double>::infinity();
+    const double upper = std::abs(cart.limits->upper) < kUnboundedJointLimit ? cart.limits->upper - s.track_margin
+                                                                             : std::numeric_limits<double>::infinity();
+    if (!(x > lower && x < upper)) {
+      throw Error(where.x + ": " + format_double(x) + " m is off the track: the cart joint '" + cart.name +
+                  "' allows " + format_double(cart.limits->lower) + " to " + format_double(cart.limits->upper) +
+                  " m, less termination.track_margin = " + format_double(s.track_margin) +
+                  " m at each end: the run would end 'track_limit' at t = 0");
+    }
+  }
+  const Joint& pole = s.model.pole_joint_description();
+  if (pole.type != JointType::revolute || !pole.limits) return;
+  const double lower = pole.limits->lower, upper = pole.limits->upper;
+  const double q = s.model.pole_angle.joint_angle(theta);
+  const std::string limits = "the pole joint '" + pole.name + "' allows joint angles " + format_double(lower) +
+                             " to " + format_double(upper) + " rad";
+  if (q < lower || q > upper) {
+    throw Error(where.theta + ": " + format_double(theta) + " rad is the joint angle " + format_double(q) +
+                " rad, outside the joint's limits: " + limits);
+  }
+  // The joint angles the run can visit before it ends as fell: theta in [-fall_angle, fall_angle].
+  const double q_a = s.model.pole_angle.joint_angle(-s.fall_angle), q_b = s.model.pole_angle.joint_angle(s.fall_angle);
+  const bool reaches_a_stop = std::min(q_a, q_b) < lower || std::max(q_a, q_b) > upper;
+  if (reaches_a_stop && s.engine == "analytic") {
+    throw Error(where.fall_angle + ": with fall_angle = " + format_double(s.fall_angle) +
+                " rad the pole can reach its stops (" + limits +
+                "), which the analytic engine does not enforce: lower the fall angle to within the limits, make "
+                "the joint continuous, or use engine: bullet");
+  }
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
@@ -570,8 +617,11 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
   s.gravity = r.number("gravity", s.gravity, Domain::non_negative, "m/s^2");
   if (!std::isfinite(s.gravity)) r.fail("gravity", "expected a finite non-negative number [m/s^2], got '.inf'");
+  StartWhere start_where;
   {
     YamlReader q = r.mapping("initial_state");
+    start_where.x = q.where("x");
+    start_where.theta = q.where("theta");
     s.initial_state.x = q.number("x", s.initial_state.x, Domain::any, "m");
     if (!std::isfinite(s.initial_state.x)) q.fail("x", "expected a finite number [m], got infinity");
     s.initial_state.x_dot = q.number("x_dot", s.initial_state.x_dot, Domain::any, "m/s");
@@ -683,8 +733,10 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     YamlReader t = r.mapping("termination");
     s.fall_angle = t.number("fall_angle", s.fall_angle, Domain::positive, "rad");
     s.track_margin = t.number("track_margin", s.track_margin, Domain::non_negative, "m");
+    start_where.fall_angle = t.where("fall_angle");
     t.finish();
   }
+  require_start_inside_limits(s, start_where);
   {
     YamlReader m = r.mapping("metrics");
     s.metrics.settling_band = m.number("settling_band", s.metrics.settling_band, Domain::positive, "rad");
