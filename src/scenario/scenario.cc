@@ -270,6 +270,57 @@ void fit_schedule_to_run(const YamlReader& entry, DisturbanceSpec& spec, YAML::N
   resolved["windows"] = kept;
 }
 
+// A scheduled disturbance switches only at the start of a physics step (it acts over the step
+// [t_k, t_k + dt) when t_k is in a window): a window edge between two steps would silently move to
+// the next step, and a window between two steps would never act. Windows that overlap are one
+// window written twice. So windows are whole steps and apart. (An empty list stays valid: it is
+// how the resolved scenario of a run shortened with --set duration writes a schedule cut to nothing.)
+void require_schedule_on_steps(const YamlReader& entry, const YAML::Node& node, const DisturbanceSpec& spec,
+                               double dt) {
+  if (!disturbance_registry().get(spec.kind, entry.where("kind")).scheduled || spec.schedule.always) return;
+  const auto suggestion = [&](double value) {
+    const double steps = value / dt;
+    return format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt);
+  };
+  if (entry.has("pulse_train")) {
+    const YAML::Node train = node["pulse_train"];
+    for (const char* key : {"start", "period", "width"}) {
+      if (!train[key].IsDefined() || train[key].IsNull()) continue;
+      const double value = train[key].as<double>();
+      if (!whole_steps(value, dt)) {
+        entry.fail("pulse_train", std::string(key) + " = " + format_double(value) +
+                                      " s is not a whole number of physics steps of plant.dt = " + format_double(dt) +
+                                      " s (a disturbance switches only at a step's start): use " + suggestion(value) +
+                                      " s, or a shorter plant.dt");
+      }
+    }
+    return;
+  }
+  const std::vector<Schedule::Window>& windows = spec.schedule.windows;
+  for (size_t i = 0; i < windows.size(); ++i) {
+    const Schedule::Window& w = windows[i];
+    const std::string key = "windows[" + std::to_string(i) + "]";
+    const std::string text = "[" + format_double(w.start) + ", " + format_double(w.end) + "]";
+    for (const double edge : {w.start, w.end}) {
+      if (whole_steps(edge, dt)) continue;
+      const double from = std::ceil(w.start / dt - 1e-9) * dt, to = std::ceil(w.end / dt - 1e-9) * dt;
+      const long long steps = std::llround((to - from) / dt);
+      entry.fail(key, "the window " + text + ": " + format_double(edge) +
+                          " s is not a whole number of physics steps of plant.dt = " + format_double(dt) +
+                          " s; a disturbance switches only at a step's start, so it would " +
+                          (steps > 0 ? "act over [" + format_double(from) + ", " + format_double(to) + ")" : "never act") +
+                          ": use " + suggestion(edge) + " s, or a shorter plant.dt");
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (w.start < windows[j].end && windows[j].start < w.end) {
+        entry.fail(key, "the window " + text + " overlaps windows[" + std::to_string(j) + "] [" +
+                            format_double(windows[j].start) + ", " + format_double(windows[j].end) +
+                            "]: a disturbance is on or off, so the overlap would act once; merge the two");
+      }
+    }
+  }
+}
+
 // A pulse train is expanded into its windows when the entry is read: bound the number of pulses
 // by the run's physics steps first (a pulse per step is the most a run can show), so that a tiny
 // period or a huge count is an error, not an exhausted memory or a count that wraps.
@@ -719,6 +770,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     for (size_t i = 0; i < entries.size(); ++i) {
       require_pulse_train_fits(entries[i], static_cast<const YAML::Node&>(root)["disturbances"][i], s.duration, s.dt);
       s.disturbances.push_back(read_disturbance(entries[i], i, s.duration));
+      require_schedule_on_steps(entries[i], static_cast<const YAML::Node&>(root)["disturbances"][i],
+                                s.disturbances.back(), s.dt);
       fit_schedule_to_run(entries[i], s.disturbances.back(), s.resolved["disturbances"][i], s.duration,
                           source->command_line_keys.count("duration") != 0);
       for (size_t j = 0; j < i; ++j) {

@@ -71,6 +71,17 @@ const std::vector<BadScenario>& bad_scenarios() {
         BadScenario{"fall_angle_reaches_pole_stops_on_analytic.yaml",
                     {":5: termination.fall_angle: with fall_angle = 2 rad the pole can reach its stops",
                      "which the analytic engine does not enforce"}},
+        BadScenario{"window_between_two_steps.yaml",
+                    {":7: disturbances[0].windows[0]: the window [0.0105, 0.0108]: 0.0105 s is not a whole number of "
+                     "physics steps of plant.dt = 0.001 s", "so it would never act: use 0.01 or 0.011 s"}},
+        BadScenario{"window_edge_between_steps.yaml",
+                    {":7: disturbances[0].windows[0]: the window [0.02, 0.0305]: 0.0305 s is not a whole number",
+                     "so it would act over [0.02, 0.031): use 0.03 or 0.031 s"}},
+        BadScenario{"windows_overlapping.yaml",
+                    {":7: disturbances[0].windows[1]: the window [0.02, 0.04] overlaps windows[0] [0.01, 0.03]"}},
+        BadScenario{"pulse_width_not_whole_steps.yaml",
+                    {":7: disturbances[0].pulse_train: width = 0.0015 s is not a whole number of physics steps of "
+                     "plant.dt = 0.001 s", "use 0.001 or 0.002 s"}},
         BadScenario{"name_not_utf8.yaml", {"name_not_utf8.yaml: scenario file is not UTF-8 text: line 5, column 13 (byte 0xE9)"}},
         BadScenario{"disturbance_label_with_comma.yaml",
                     {":6: disturbances[0].label", "expected letters, digits", "got 'push, big'"}},
