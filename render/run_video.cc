@@ -14,54 +14,10 @@
 #include "cartpole/core/text.h"
 
 namespace cartpole {
-namespace {
-
-constexpr int min_size = 16;
-constexpr int max_size = 8192;
-constexpr double max_fps = 240.0;
-
-const std::vector<std::string>& x264_presets() {
-  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
-                                                   "medium",    "slow",      "slower",   "veryslow", "placebo"};
-  return presets;
-}
-
-
-}  // namespace
 
 void validate_video_settings(const VideoSettings& s) {
-  auto size_check = [](const char* field, int value) {
-    if (value < min_size || value > max_size) {
-      throw Error(std::string("video.") + field + ": expected " + std::to_string(min_size) + "-" +
-                  std::to_string(max_size) + " pixels, got " + std::to_string(value));
-    }
-  };
-  size_check("width", s.width);
-  size_check("height", s.height);
-  if (s.format != "mp4" && s.format != "png") {
-    throw Error("video.format: expected mp4 or png, got '" + s.format + "'");
-  }
-  if (s.format == "mp4" && (s.width % 2 != 0 || s.height % 2 != 0)) {
-    throw Error("video.width/height: H.264 yuv420p needs even sizes, got " + std::to_string(s.width) + "x" +
-                std::to_string(s.height) + " (odd sizes are refused, not padded; format png takes any size)");
-  }
-  if (!(s.fps > 0.0) || s.fps > max_fps) {
-    throw Error("video.fps: expected more than 0 and at most " + std::to_string(static_cast<int>(max_fps)) +
-                " frames per second, got " + std::to_string(s.fps));
-  }
-  if (s.camera != "follow" && s.camera != "fixed") {
-    throw Error("video.camera: expected follow or fixed, got '" + s.camera + "'");
-  }
-  if (!(s.fov_deg > 0.0 && s.fov_deg < 170.0)) {
-    throw Error("video.fov_deg: expected a vertical field of view in (0, 170) degrees, got " + std::to_string(s.fov_deg));
-  }
-  if (!(s.distance > 0.0 && std::isfinite(s.distance))) {
-    throw Error("video.distance: expected a positive distance in m, got " + std::to_string(s.distance));
-  }
-  if (s.crf < 0 || s.crf > 51) throw Error("video.crf: expected 0-51, got " + std::to_string(s.crf));
-  const auto& presets = x264_presets();
-  if (std::find(presets.begin(), presets.end(), s.preset) == presets.end()) {
-    throw Error("video.preset: expected one of " + join(presets) + ", got '" + s.preset + "'");
+  if (const std::optional<VideoSettingsProblem> problem = find_video_settings_problem(s)) {
+    throw Error("video." + problem->field + ": " + problem->message);
   }
 }
 

@@ -155,15 +155,22 @@ void execute(const RunOptions& options) {
     std::fprintf(stderr, "%s: %s at t = %.6g s: %s\n", options.scenario.c_str(), to_string(run.result.status).c_str(),
                  run.result.t_end, run.result.message.c_str());
   }
+  // A run that ended at its first step (diverged at t = 0) has one telemetry row: nothing to plot
+  // or animate, which is the run's outcome (exit 3 below), not a bad input.
+  const bool single_row = run.result.tape.rows() < 2;
+  if (single_row && (options.plots || video)) {
+    std::fprintf(stderr, "%s: plots and video skipped: the run ended at t = 0 s with a single telemetry row\n",
+                 options.scenario.c_str());
+  }
 #if CARTPOLE_WITH_PLOTS
-  if (options.plots) {
+  if (options.plots && !single_row) {
     const std::vector<std::string> plots =
         write_run_plots(run.result.tape, run.scenario.name, (std::filesystem::path(options.out) / "plots").string());
     if (!options.quiet) std::printf("plots      %zu files in %s/plots\n", plots.size(), options.out.c_str());
   }
 #endif
 #if CARTPOLE_WITH_RENDER
-  if (video) {
+  if (video && !single_row) {
     const std::string path =
         options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
     const VideoStatistics stats =

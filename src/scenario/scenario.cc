@@ -814,6 +814,11 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     video.distance = v.number("distance", video.distance, Domain::positive, "m");
     video.crf = static_cast<int>(v.integer("crf", video.crf, 0, 51));  // x264's range
     video.preset = v.text("preset", video.preset);
+    // Checked whether or not this run makes a video: the run directory's scenario.yaml must be
+    // one that `cartpole render` takes.
+    if (const std::optional<VideoSettingsProblem> problem = find_video_settings_problem(video)) {
+      v.fail(problem->field, problem->message);
+    }
     v.finish();
     o.finish();
   }

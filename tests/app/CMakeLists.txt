@@ -67,6 +67,12 @@ if(CARTPOLE_WITH_RENDER)
   set_tests_properties(app.mesh_video_with_scenario_package_paths PROPERTIES LABELS unit)
 endif()
 
+if(CARTPOLE_WITH_RENDER AND CARTPOLE_WITH_PLOTS)
+  cartpole_add_test(NAME run_command_test SOURCES run_command_test.cc LIBS cartpole::commands LABELS integration)
+  target_compile_definitions(run_command_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+  add_dependencies(run_command_test cartpole)
+endif()
+
 # Signals during a run and a second writer into the same directory (issue 13).
 add_test(NAME app.interrupted_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_run_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run

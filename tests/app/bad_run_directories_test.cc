@@ -98,7 +98,7 @@ const std::vector<DamagedRunDirectory>& damaged_run_directories() {
       {"model_copy_changed", "report", {"damaged run directory (the page notes it)", "SHA-256 differs"}},
       {"scenario_unknown_key", "plot", {"scenario_unknown_key/scenario.yaml:21: sead: unknown key (did you mean 'seed'?)"}},
       {"scenario_video_width_odd", "render",
-       {"scenario_video_width_odd/scenario.yaml: outputs.video.width/height: H.264 yuv420p needs even sizes, got 641x480"}},
+       {"scenario_video_width_odd/scenario.yaml:84: outputs.video.width: H.264 yuv420p needs even sizes, got 641x480"}},
       {"scenario_lists_a_disturbance_the_telemetry_lacks", "plot",
        {": scenario.yaml lists 1 disturbances but telemetry.csv has 0 disturbance columns"}},
       {"telemetry_empty", "plot", {"telemetry_empty/telemetry.csv:1: empty telemetry file, expected a header row"}},

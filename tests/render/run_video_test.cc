@@ -90,7 +90,7 @@ TEST_F(RunVideoTest, BadOptionsGiveTheirMessagesAndLeaveNoFile) {
   EXPECT_NE(error_with([](VideoSettings& s) { s.width = 129; }).find("needs even sizes, got 129x96"), std::string::npos);
   EXPECT_EQ(error_with([](VideoSettings& s) { s.camera = "orbit"; }),
             "video.camera: expected follow or fixed, got 'orbit'");
-  EXPECT_NE(error_with([](VideoSettings& s) { s.fps = 0.0; }).find("video.fps: expected more than 0"), std::string::npos);
+  EXPECT_NE(error_with([](VideoSettings& s) { s.fps = 0.0; }).find("video.fps: expected 1 to 240 frames per second of sim time, got 0"), std::string::npos);
   EXPECT_NE(error_with([](VideoSettings& s) { s.preset = "warp"; }).find("video.preset: expected one of ultrafast"),
             std::string::npos);
   EXPECT_EQ(error_with([](VideoSettings& s) { s.crf = 60; }), "video.crf: expected 0-51, got 60");

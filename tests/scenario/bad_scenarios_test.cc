@@ -126,6 +126,11 @@ const std::vector<BadScenario>& bad_scenarios() {
         BadScenario{"video_width_above_bound.yaml", {":5: outputs.video.width", "from 1 to 2147483647", "got '4294967296'"}},
         BadScenario{"video_height_above_bound.yaml", {":5: outputs.video.height", "from 1 to 2147483647", "got '2147483648'"}},
         BadScenario{"video_crf_above_bound.yaml", {":5: outputs.video.crf", "from 0 to 51", "got '60'"}},
+        // Checked although these runs make no video: `render` would refuse their scenario.yaml.
+        BadScenario{"video_fps_above_bound.yaml",
+                    {":5: outputs.video.fps: expected 1 to 240 frames per second of sim time, got 1000"}},
+        BadScenario{"video_fps_below_one.yaml", {":5: outputs.video.fps: expected 1 to 240", "got 1e-300"}},
+        BadScenario{"video_preset_unknown.yaml", {":5: outputs.video.preset: expected one of ultrafast", "got 'warp'"}},
         BadScenario{"window_after_end_of_run.yaml",
                     {":6: disturbances[0].windows[1]", "[2, 3] starts at 2 s", "after the end of the run (duration = 1 s)"}},
         BadScenario{"pulse_train_after_end_of_run.yaml",

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,5 +23,13 @@ struct VideoSettings {
   // top-level package_paths and `--package-path`; only rendering reads meshes.
   std::vector<std::string> package_paths;
 };
+
+// What the renderer and the encoder can make: checked when a scenario is loaded (so that a run
+// directory's scenario.yaml is never one that `render` refuses) and again before rendering.
+struct VideoSettingsProblem {
+  std::string field;    // under outputs.video: "width", "fps", ...
+  std::string message;  // what was expected and what was found
+};
+std::optional<VideoSettingsProblem> find_video_settings_problem(const VideoSettings& settings);
 
 }  // namespace cartpole
