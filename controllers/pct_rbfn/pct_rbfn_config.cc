@@ -142,6 +142,26 @@ void PctRbfnConfig::validate() const {
   require_non_negative("weight_leakage", weight_leakage, "1/s");
   require_non_negative("friction_compensation", friction_compensation, "N");
   require_positive("friction_velocity", friction_velocity, "m/s");
+  // A setting the chosen law never reads is a mistake (the run would silently ignore it). Only a
+  // value other than the default counts: a resolved scenario lists every field, defaults included.
+  const PctRbfnConfig defaults;
+  if ((robust_term == RobustTerm::sign || robust_term == RobustTerm::paper_printed) && epsilon != defaults.epsilon) {
+    throw_field_error("epsilon", "applies only to robust_term tanh or sat, and robust_term is " +
+                                     to_string(robust_term) + " (got " + format_real(epsilon) + ")");
+  }
+  if (!outer_loop) {
+    const std::pair<const char*, double> outer[] = {
+        {"outer_kx", outer_kx - defaults.outer_kx},
+        {"outer_kv", outer_kv - defaults.outer_kv},
+        {"outer_filter_time_constant", outer_filter_time_constant - defaults.outer_filter_time_constant},
+        {"outer_theta_limit", outer_theta_limit - defaults.outer_theta_limit}};
+    for (const auto& [field, change] : outer) {
+      if (change != 0.0) throw_field_error(field, "applies only with outer_loop: true, and the outer loop is off");
+    }
+  }
+  if (friction_compensation == 0.0 && friction_velocity != defaults.friction_velocity) {
+    throw_field_error("friction_velocity", "applies only with friction_compensation > 0, and it is 0");
+  }
 }
 
 const std::vector<ConfigField<PctRbfnConfig>>& pct_rbfn_config_fields() {

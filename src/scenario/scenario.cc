@@ -181,11 +181,19 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, doub
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
   c.noise_std = finite_number(r, "noise_std", c.noise_std, Domain::non_negative, unit);
   c.bias = finite_number(r, "bias", c.bias, Domain::any, unit);
-  if (angular && !velocity && r.has("counts_per_revolution")) {
+  const bool counts_given = angular && !velocity && r.has("counts_per_revolution");
+  if (counts_given) {
     const long long counts = r.integer("counts_per_revolution", std::nullopt, 1);
     c.resolution = 2.0 * M_PI / static_cast<double>(counts);
   }
+  const double from_counts = c.resolution;
   c.resolution = finite_number(r, "resolution", c.resolution, Domain::non_negative, unit + " per count");
+  // Both given: the same quantization twice (a resolved scenario writes both, equal), or two that
+  // disagree, of which one would silently win.
+  if (counts_given && c.resolution != from_counts) {
+    r.fail("resolution", format_double(c.resolution) + " " + unit + " disagrees with counts_per_revolution (" +
+                             format_double(from_counts) + " " + unit + " per count): give one of the two");
+  }
   c.delay = finite_number(r, "delay", c.delay, Domain::non_negative, "s");
   if (c.delay >= duration) {
     r.fail("delay", "a delay of " + format_double(c.delay) + " s is not shorter than the run (duration = " +

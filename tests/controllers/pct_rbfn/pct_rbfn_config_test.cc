@@ -87,6 +87,32 @@ TEST(PctRbfnConfig, BadValuesNameTheField) {
               HasSubstr("controller.initial_t_weight"));
 }
 
+// A setting the chosen law never reads would be silently ignored; at its default it is what a
+// resolved scenario lists for every field, and passes.
+TEST(PctRbfnConfig, SettingsTheChosenLawDoesNotReadAreRefused) {
+  auto with = [](auto change) {
+    PctRbfnConfig c;
+    change(c);
+    return validation_error(c);
+  };
+  EXPECT_THAT(with([](PctRbfnConfig& c) { c.robust_term = RobustTerm::sign, c.epsilon = 0.1; }),
+              HasSubstr("controller.epsilon: applies only to robust_term tanh or sat, and robust_term is sign"));
+  EXPECT_THAT(with([](PctRbfnConfig& c) { c.robust_term = RobustTerm::paper_printed, c.epsilon = 0.1; }),
+              HasSubstr("robust_term is paper_printed"));
+  EXPECT_THAT(with([](PctRbfnConfig& c) { c.outer_kv = 0.3; }),
+              HasSubstr("controller.outer_kv: applies only with outer_loop: true, and the outer loop is off"));
+  EXPECT_THAT(with([](PctRbfnConfig& c) { c.outer_theta_limit = 0.2; }), HasSubstr("controller.outer_theta_limit"));
+  EXPECT_THAT(with([](PctRbfnConfig& c) { c.friction_velocity = 0.02; }),
+              HasSubstr("controller.friction_velocity: applies only with friction_compensation > 0"));
+  PctRbfnConfig at_defaults;
+  at_defaults.robust_term = RobustTerm::sign;
+  EXPECT_NO_THROW(at_defaults.validate());
+  PctRbfnConfig with_outer_loop;
+  with_outer_loop.outer_loop = true;
+  with_outer_loop.outer_kv = 0.3;
+  EXPECT_NO_THROW(with_outer_loop.validate());
+}
+
 TEST(PctRbfnConfig, FieldsAreSetByNameFromText) {
   const auto& fields = pct_rbfn_config_fields();
   PctRbfnConfig c;
