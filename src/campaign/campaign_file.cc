@@ -13,6 +13,8 @@
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
+#include "cartpole/core/run_result.h"
+#include "cartpole/core/text.h"
 #include "cartpole/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/scenario/scenario.h"
@@ -158,13 +160,13 @@ void read_pass(YamlReader& r, Campaign& c) {
   pass.require_known_keys({"status", "metrics"});
   if (pass.has("status")) {
     const YAML::Node statuses = pass.raw("status");
-    const std::vector<std::string> known = {"completed", "fell", "diverged", "track_limit", "interrupted"};
+    const std::vector<std::string>& known = run_status_names();
     std::vector<std::string> list;
     auto add = [&](const YAML::Node& node) {
       if (!node.IsScalar()) pass.fail("status", "expected a run status, got " + describe_yaml(node));
       if (std::find(known.begin(), known.end(), node.Scalar()) == known.end()) {
         pass.fail("status", "unknown run status '" + node.Scalar() + "'" + did_you_mean(node.Scalar(), known) +
-                                "; statuses: completed, fell, diverged, track_limit, interrupted");
+                                "; statuses: " + join(known));
       }
       list.push_back(node.Scalar());
     };

@@ -8,7 +8,11 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/input_file.h"
 #include "cartpole/core/number_format.h"
+#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/run_result.h"
+#include "cartpole/core/text.h"
 #include "cartpole/io/json_file.h"
+#include "cartpole/io/run_report.h"
 
 namespace cartpole {
 namespace {
@@ -50,6 +54,9 @@ GoldenMetric parse_metric(const std::string& key, const Json& entry, const std::
       throw Error(where + "." + field + "': unknown field (expected one of expected, abs_tol, rel_tol, why, reference)");
     }
   }
+  // A key no run reports is a mistake in the golden (exit 1), not a metric the run lost (a check
+  // that fails, exit 2).
+  if (const std::string why = why_not_a_metrics_key(key); !why.empty()) throw Error(where + "': " + why);
   GoldenMetric metric;
   metric.key = key;
   if (!entry.contains("expected")) throw Error(where + ".expected': missing (expected a number or null)");
@@ -62,6 +69,11 @@ GoldenMetric parse_metric(const std::string& key, const Json& entry, const std::
   }
   metric.abs_tol = tolerance(entry, "abs_tol", where);
   metric.rel_tol = tolerance(entry, "rel_tol", where);
+  // Beyond 100 % a relative tolerance admits a value of the other sign, or any value: no check.
+  if (metric.rel_tol && *metric.rel_tol > 1.0) {
+    throw Error(where + ".rel_tol': " + format_double(*metric.rel_tol) +
+                " is more than 100 % (then any value of either sign passes); a bound that wide is an abs_tol");
+  }
   if (metric.expected && !metric.abs_tol && !metric.rel_tol) {
     throw Error(where + "': a numeric expectation needs abs_tol and/or rel_tol (found neither)");
   }
@@ -119,6 +131,11 @@ Golden parse_golden(const std::string& text, const std::string& file) {
   }
   golden.scenario = required_string(document, "scenario", file);
   golden.status = required_string(document, "status", file);
+  const std::vector<std::string>& statuses = run_status_names();
+  if (std::find(statuses.begin(), statuses.end(), golden.status) == statuses.end()) {
+    throw Error(file + ": key 'status': unknown run status '" + golden.status + "'" +
+                did_you_mean(golden.status, statuses) + "; statuses: " + join(statuses));
+  }
   if (document.contains("source")) golden.source = required_string(document, "source", file);
   if (!document.contains("metrics")) throw Error(file + ": key 'metrics': missing (expected an object)");
   const Json& metrics = document.at("metrics");

@@ -12,6 +12,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/run_result.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 namespace {
@@ -180,15 +181,9 @@ void require_run_metrics_shape(const Json& document, const std::string& file) {
     throw Error(file + ": no \"status\" (every run's metrics.json has one; is this the output of cartpole run?)");
   }
   const Json& status = document.at("status");
-  const RunStatus statuses[] = {RunStatus::completed, RunStatus::fell, RunStatus::diverged, RunStatus::track_limit,
-                                RunStatus::interrupted};
-  std::string known;
-  bool found = false;
-  for (RunStatus s : statuses) {
-    known += (known.empty() ? "" : ", ") + to_string(s);
-    found = found || (status.is_string() && status.get<std::string>() == to_string(s));
-  }
-  if (!found) throw Error(file + ": status: expected one of " + known + ", got " + status.dump());
+  const std::vector<std::string>& known = run_status_names();
+  const bool found = status.is_string() && std::find(known.begin(), known.end(), status.get<std::string>()) != known.end();
+  if (!found) throw Error(file + ": status: expected one of " + join(known) + ", got " + status.dump());
   if (!document.contains("metrics")) return;
   const Json& metrics = document.at("metrics");
   if (!metrics.is_object()) throw Error(file + ": metrics: expected an object, got " + kind(metrics));

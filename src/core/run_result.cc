@@ -13,4 +13,11 @@ std::string to_string(RunStatus status) {
   return "unknown";
 }
 
+const std::vector<std::string>& run_status_names() {
+  static const std::vector<std::string> names = {to_string(RunStatus::completed), to_string(RunStatus::fell),
+                                                 to_string(RunStatus::diverged), to_string(RunStatus::track_limit),
+                                                 to_string(RunStatus::interrupted)};
+  return names;
+}
+
 }  // namespace cartpole

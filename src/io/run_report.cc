@@ -1,8 +1,12 @@
 #include "cartpole/io/run_report.h"
 
-
+#include <algorithm>
 #include <fstream>
 #include <string>
+
+#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/text.h"
+#include "cartpole/metrics/metric_registry.h"
 
 #include "src/io/build_info.h"
 
@@ -47,6 +51,26 @@ nlohmann::ordered_json metrics_json(const RunResult& result, const BalanceMetric
   for (const auto& [name, value] : m.controller_final) controller[name] = value;
   j["controller"] = controller;
   return j;
+}
+
+std::string why_not_a_metrics_key(const std::string& key) {
+  const std::vector<std::string> names = metric_registry().names();
+  if (key == "t_end" || std::find(names.begin(), names.end(), key) != names.end()) return "";
+  if (key.rfind("controller.", 0) == 0 && key.size() > 11) return "";
+  const std::string listing = "; a run reports t_end, " + join(names) + ", windows[i]." +
+                              join(window_metric_fields(), "|windows[i].") + " and controller.<channel>";
+  if (key.rfind("windows[", 0) == 0) {
+    const size_t close = key.find(']');
+    const std::string digits = close == std::string::npos ? "" : key.substr(8, close - 8);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) {
+      return "expected windows[<index>].<field>" + listing;
+    }
+    const std::string field = key.compare(close + 1, 1, ".") == 0 ? key.substr(close + 2) : "";
+    const std::vector<std::string>& fields = window_metric_fields();
+    if (std::find(fields.begin(), fields.end(), field) != fields.end()) return "";
+    return "no window metric '" + field + "'" + did_you_mean(field, fields) + listing;
+  }
+  return "no run reports such a metric" + did_you_mean(key, names) + listing;
 }
 
 nlohmann::ordered_json provenance_json(const Provenance& p) {

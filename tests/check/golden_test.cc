@@ -37,8 +37,8 @@ TEST(GoldenTest, ParsesMetricsInFileOrderWithTolerances) {
 
 TEST(GoldenTest, BothTolerancesGiveTheLooserBound) {
   const Golden g = parse_golden(R"({"scenario": "s", "status": "completed", "metrics": {
-      "x": {"expected": 100, "abs_tol": 0.5, "rel_tol": 0.01, "why": "w"},
-      "y": {"expected": 1, "abs_tol": 0.5, "rel_tol": 0.01, "why": "w"}}})", "g.json");
+      "force_max_abs": {"expected": 100, "abs_tol": 0.5, "rel_tol": 0.01, "why": "w"},
+      "theta_rms": {"expected": 1, "abs_tol": 0.5, "rel_tol": 0.01, "why": "w"}}})", "g.json");
   EXPECT_DOUBLE_EQ(g.metrics[0].allowed_deviation(), 1.0);
   EXPECT_DOUBLE_EQ(g.metrics[1].allowed_deviation(), 0.5);
 }
@@ -53,23 +53,38 @@ TEST(GoldenTest, MalformedGoldensNameFileAndKey) {
               HasSubstr("bad.json: key 'metric': unknown"));
   EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {}})"),
               HasSubstr("bad.json: key 'metrics': expected a non-empty object"));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": 1}})"),
-              HasSubstr("bad.json: key 'metrics.a': expected an object"));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "why": "w"}}})"),
-              HasSubstr("bad.json: key 'metrics.a': a numeric expectation needs abs_tol and/or rel_tol"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": 1}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms': expected an object"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms': a numeric expectation needs abs_tol and/or rel_tol"));
   EXPECT_THAT(
-      error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "rel_tol": -1, "why": "w"}}})"),
-      HasSubstr("bad.json: key 'metrics.a.rel_tol': expected a finite number >= 0, got number -1"));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": "1", "abs_tol": 1, "why": "w"}}})"),
-              HasSubstr("bad.json: key 'metrics.a.expected': expected a number or null, got string \"1\""));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1}}})"),
-              HasSubstr("bad.json: key 'metrics.a.why': missing or empty"));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1, "why": "w", "tol": 2}}})"),
-              HasSubstr("bad.json: key 'metrics.a.tol': unknown field"));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": 1, "abs_tol": 1, "why": "w", "reference": 1}}})"),
-              HasSubstr("bad.json: key 'metrics.a.reference': expected true or false, got number 1"));
-  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"a": {"expected": null, "abs_tol": 1, "why": "w"}}})"),
-              HasSubstr("bad.json: key 'metrics.a': a null expectation takes no tolerance"));
+      error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "rel_tol": -1, "why": "w"}}})"),
+      HasSubstr("bad.json: key 'metrics.theta_rms.rel_tol': expected a finite number >= 0, got number -1"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": "1", "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms.expected': expected a number or null, got string \"1\""));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "abs_tol": 1}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms.why': missing or empty"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "abs_tol": 1, "why": "w", "tol": 2}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms.tol': unknown field"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "abs_tol": 1, "why": "w", "reference": 1}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms.reference': expected true or false, got number 1"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": null, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms': a null expectation takes no tolerance"));
+  // Mistakes in the golden itself, not a run that fails it (exit 1, not 2).
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "complete", "metrics": {"theta_rms": {"expected": 1, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'status': unknown run status 'complete' (did you mean 'completed'?)"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rsm": {"expected": 1, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rsm': no run reports such a metric (did you mean 'theta_rms'?)"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"windows[0].peak": {"expected": 1, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.windows[0].peak': no window metric 'peak'"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"windows[x].end": {"expected": 1, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.windows[x].end': expected windows[<index>].<field>"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "rel_tol": 1e308, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms.rel_tol': 1e+308 is more than 100 %"));
+  EXPECT_THAT(error_of(R"({"scenario": "s", "status": "completed", "metrics": {"theta_rms": {"expected": 1, "abs_tol": 1, "why": "w"}, "theta_rms": {"expected": 2, "abs_tol": 1, "why": "w"}}})"),
+              HasSubstr("bad.json: key 'metrics.theta_rms' appears twice in its object"));
+  EXPECT_EQ(error_of(R"({"scenario": "s", "status": "fell", "metrics": {"controller.eta_hat": {"expected": 1, "abs_tol": 1, "why": "w"}, "t_end": {"expected": 2, "abs_tol": 1, "why": "w"}, "windows[12].recovery_time": {"expected": null, "why": "w"}}})"),
+            "(no error)");
 }
 
 // Found by tests/fuzz/golden_reader_fuzz: a number beyond a double's range is valid JSON that

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "cartpole/core/tape.h"
 
@@ -9,6 +10,8 @@ namespace cartpole {
 
 enum class RunStatus { completed, fell, diverged, track_limit, interrupted };
 std::string to_string(RunStatus status);
+// Every status's name, in the enum's order: what metrics.json, goldens and campaigns may name.
+const std::vector<std::string>& run_status_names();
 
 struct RunResult {
   RunStatus status = RunStatus::completed;

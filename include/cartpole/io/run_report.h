@@ -15,6 +15,15 @@ namespace cartpole {
 
 nlohmann::ordered_json metrics_json(const RunResult& result, const BalanceMetrics& metrics);
 
+// The keys a metrics.json can hold, as a golden names them (cartpole/check/golden.h): "t_end",
+// each registered metric, "windows[i].<field>" with a field below, and "controller.<channel>"
+// (the channels depend on the controller). Returns "" when `key` is one, else why not.
+inline const std::vector<std::string>& window_metric_fields() {
+  static const std::vector<std::string> fields = {"disturbance", "start", "end", "theta_peak_abs", "recovery_time"};
+  return fields;
+}
+std::string why_not_a_metrics_key(const std::string& key);
+
 struct Provenance {
   std::string scenario_name;
   std::string scenario_file;
