@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <regex>
+#include <set>
 
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
@@ -192,6 +193,23 @@ void add_campaign_command(CLI::App& app) {
     std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", sources.size(),
                 target.path().c_str(), added);
     report_after_campaign(*merge_out, false);  // DIR/report.html
+    // A shard left out or unfinished: the merged results are partial, and say so (exit 3).
+    const long long runs = std::stoll(target.meta("runs"));
+    const long long configurations = target.meta("compare") == "1" ? 2 : 1;
+    const std::set<std::pair<long long, std::string>> rows = target.finished();
+    if (static_cast<long long>(rows.size()) < runs * configurations) {
+      std::string first_missing;
+      for (long long i = 0; i < runs && first_missing.empty(); ++i) {
+        if (rows.count({i, "base"}) == 0 || (configurations == 2 && rows.count({i, "compare"}) == 0)) {
+          first_missing = std::to_string(i);
+        }
+      }
+      std::fprintf(stderr,
+                   "%s: incomplete: %zu of %lld rows (the first run missing is %s): a shard is missing or "
+                   "unfinished; run it (the same command resumes it) and merge again\n",
+                   target.path().c_str(), rows.size(), runs * configurations, first_missing.c_str());
+      throw CLI::RuntimeError(3);
+    }
   });
 
   auto show_dir = std::make_shared<std::string>();

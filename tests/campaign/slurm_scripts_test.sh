@@ -22,3 +22,17 @@ if ! cmp "$work/local/summary.json" "$work/cluster/summary.json"; then
   exit 1
 fi
 echo "ok: 3 shards merged = one process ($(grep -c '"run"' "$work/local/summary.json") worst-run entries compared)"
+
+# A shard left out of the merge: the merged results are partial and say so (exit 3), naming the
+# first run missing.
+shards=("$work"/cluster/shards/*)
+set +e
+"$cartpole" campaign merge --out "$work/partial" "${shards[0]}" "${shards[1]}" > "$work/partial.txt" 2>&1
+code=$?
+set -e
+if [ "$code" -ne 3 ] || ! grep -q "incomplete: 32 of 48 rows (the first run missing is 2): a shard is missing" "$work/partial.txt"; then
+  cat "$work/partial.txt" >&2
+  echo "FAIL: merging 2 of 3 shards exited $code without the incompleteness message" >&2
+  exit 1
+fi
+echo "ok: a merge missing a shard exits 3 and says which run is missing"
