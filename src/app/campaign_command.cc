@@ -134,7 +134,7 @@ void add_campaign_command(CLI::App& app) {
   campaign->add_option("--out,-o", options->out, "Output directory (created if missing; rerun to resume)")
       ->check(non_empty_path());
   campaign->add_option("--workers,-j", options->workers, "Worker threads (default: the machine's cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 4096));
   campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
   campaign->add_option("--keep-telemetry", options->keep, "Run directories to keep: none, failures (default), all")
       ->check(CLI::IsMember({"none", "failures", "all"}));

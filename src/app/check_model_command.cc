@@ -170,7 +170,22 @@ void add_check_model_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--integrator", arguments->integrator, "Integrator the audit assumes (default: the engine's)");
   command->add_option("--dt", arguments->dt, "Physics step [s] the audit assumes")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            double dt = 0.0;
+            try {
+              size_t used = 0;
+              dt = std::stod(text, &used);
+              if (used != text.size()) return "expected a physics step in seconds, got '" + text + "'";
+            } catch (const std::exception&) {
+              return "expected a physics step in seconds, got '" + text + "'";
+            }
+            if (!(dt >= kMinPhysicsStep && dt <= kMaxPhysicsStep)) {
+              return "expected a physics step from 1e-09 to 1 s, got " + text;
+            }
+            return "";
+          },
+          "SECONDS"))
       ->capture_default_str();
   command->callback([arguments] {
     const ModelDescription model = load_model(arguments->urdf_path, arguments->options);

@@ -78,6 +78,13 @@ BalanceMetrics BalanceMetricsAccumulator::finish() const {
   return m;
 }
 
+void BalanceMetrics::forget_settling_of_an_early_end() {
+  for (auto& [name, value] : values) {
+    if (name == "settling_time") value.reset();
+  }
+  for (WindowMetrics& window : windows) window.recovery_time.reset();
+}
+
 BalanceMetrics compute_balance_metrics(const Tape& tape, double settling_band,
                                        const std::vector<std::string>& disturbance_labels) {
   BalanceMetricsAccumulator accumulator(tape, settling_band, disturbance_labels);

@@ -162,7 +162,7 @@ void register_builtin_metrics(MetricRegistry& r) {
   r.add(metric<Integral>("theta_ise", "rad^2*s", "∫θ² dt", [](const Tape& t, size_t k) { return theta(t, k) * theta(t, k); }));
   r.add(metric<Integral>("theta_itae", "rad*s^2", "∫t|θ| dt",
                          [](const Tape& t, size_t k) { return t.t[k] * std::abs(theta(t, k)); }));
-  r.add({"settling_time", "s", "first time after which |θ| stays within settling_band; null if never",
+  r.add({"settling_time", "s", "first time after which |θ| stays within settling_band; null if never, or if the run ended early",
          [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
            return std::make_unique<Settling>(context.settling_band);
          }});

@@ -1,4 +1,5 @@
 #include "cartpole/plant/bullet_plant.h"
+#include "cartpole/plant/engine_registry.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -103,7 +104,7 @@ class JointDynamicsWorld final : public btMultiBodyDynamicsWorld {
 }  // namespace
 
 void validate(const BulletPlantConfig& config) {
-  if (!std::isfinite(config.dt) || config.dt < 1e-9 || config.dt > 1.0) {
+  if (!std::isfinite(config.dt) || config.dt < kMinPhysicsStep || config.dt > kMaxPhysicsStep) {
     throw Error("BulletPlantConfig.dt: expected a finite physics step in [1e-9, 1] s, got " +
                 format(config.dt));
   }

@@ -74,6 +74,7 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
     run.result = simulator.run(scenario.initial_state, interrupt, progress);
     run.metrics = compute_balance_metrics(run.result.tape, scenario.metrics.settling_band, run.disturbance_labels);
   }
+  if (run.result.status != RunStatus::completed) run.metrics.forget_settling_of_an_early_end();
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.controller_type = controller.type();
   run.scenario = std::move(scenario);

@@ -662,6 +662,9 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     const PlantEngine& engine = engines.get(s.engine, p.where("engine"));
     s.dt = p.number("dt", s.dt, Domain::positive, "s");
     dt_where = p.where("dt");
+    if (!(s.dt >= kMinPhysicsStep && s.dt <= kMaxPhysicsStep)) {
+      p.fail("dt", "expected a physics step from 1e-09 to 1 s, got " + format_double(s.dt));
+    }
     // The rest of the section is the engine's own settings, named by its field table.
     std::vector<std::string> known = {"engine", "dt"};
     for (const FieldInfo& field : engine.fields) known.push_back(field.name);

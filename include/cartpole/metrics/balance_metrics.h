@@ -31,6 +31,10 @@ struct BalanceMetrics {
   std::vector<WindowMetrics> windows;
   std::vector<std::pair<std::string, double>> controller_final;
 
+  // For a run that ended early (fell, diverged, track_limit, interrupted): "stays within the band
+  // until the end" says nothing when the end is not the scenario's, so settling_time and every
+  // window's recovery_time become null (a run diverging at t = 1 ms had "settled" at 0).
+  void forget_settling_of_an_early_end();
   // The metric `name`, or nullopt when it has no value. Throws cartpole::Error for a name that is
   // not registered.
   std::optional<double> find(const std::string& name) const;

@@ -20,6 +20,11 @@
 
 namespace cartpole {
 
+// The physics steps every engine takes (a scenario's plant.dt, check-model --dt): below 1 ns the
+// step is lost in the time's rounding, above 1 s it is no simulation of a balancing pole.
+inline constexpr double kMinPhysicsStep = 1e-9;  // s
+inline constexpr double kMaxPhysicsStep = 1.0;   // s
+
 // What every engine is given, whatever its own settings.
 struct PlantSettings {
   double dt = 1e-3;                           // s, physics step
