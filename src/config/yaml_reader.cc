@@ -117,6 +117,12 @@ std::string YamlReader::full_key(const std::string& key) const {
 std::string YamlReader::where(const std::string& key) const {
   const std::string full = full_key(key);
   if (source_->command_line_keys.count(full) != 0) return source_->file + ": --set " + full;
+  // Inside a value given whole on the command line (--set disturbances=[...]): its line in the
+  // file would be the override text's, so the --set key names it instead.
+  for (size_t end = full.find_first_of(".["); end != std::string::npos; end = full.find_first_of(".[", end + 1)) {
+    const std::string prefix = full.substr(0, end);
+    if (source_->command_line_keys.count(prefix) != 0) return source_->file + ": --set " + prefix + ": " + full;
+  }
   std::ostringstream out;
   out << source_->file;
   // Copy-construct: assigning a missing key's (invalid) node would throw.
