@@ -12,10 +12,14 @@ cd "$(dirname "$0")/.."
 top=$(pwd)
 budget=${1:-2000}
 shift || true
+# A wall-clock bound on each target as well: libFuzzer's own limits act from a watchdog thread,
+# which once left a process whose main thread looped inside yaml-cpp running for 90 minutes.
 if [[ $budget =~ ^[0-9]+s$ ]]; then
   limit=(-max_total_time="${budget%s}")
+  wall=$((${budget%s} + 300))
 elif [[ $budget =~ ^[0-9]+$ ]]; then
   limit=(-runs="$budget")
+  wall=$((600 + budget / 50))
 else
   echo "fuzz.sh: expected a number of executions (2000) or of seconds (60s), got '$budget'" >&2
   exit 1
@@ -44,7 +48,7 @@ for target in "${targets[@]}"; do
   cp tests/fuzz/corpus/"$target"/* "$work/corpus/$target/"
   log=$work/$target.log
   echo "fuzz: $target (${limit[*]})"
-  if TMPDIR=$work "$build/tests/fuzz/${target}_fuzz" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
+  if TMPDIR=$work timeout --kill-after=10 "$wall" "$build/tests/fuzz/${target}_fuzz" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
       -artifact_prefix="$findings/$target-" "$@" "$work/corpus/$target" >"$log" 2>&1; then
     grep -E '^Done [0-9]+ runs' "$log" | sed "s/^/fuzz: $target: /"
   else
