@@ -194,7 +194,8 @@ void add_campaign_command(CLI::App& app) {
                 target.path().c_str(), added);
     report_after_campaign(*merge_out, false);  // DIR/report.html
     // A shard left out or unfinished: the merged results are partial, and say so (exit 3).
-    const long long runs = std::stoll(target.meta("runs"));
+    // The planned count as the summary reads it (checked: a damaged database is an Error there).
+    const long long runs = campaign_summary(target).at("runs_planned").get<long long>();
     const long long configurations = target.meta("compare") == "1" ? 2 : 1;
     const std::set<std::pair<long long, std::string>> rows = target.finished();
     if (static_cast<long long>(rows.size()) < runs * configurations) {

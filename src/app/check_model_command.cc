@@ -10,6 +10,7 @@
 
 #include "cartpole/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
+#include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/plant/engine_registry.h"
 
@@ -169,25 +170,12 @@ void add_check_model_command(CLI::App& app) {
   command->add_option("--engine", arguments->engine, "Plant engine whose settings are audited (cartpole list engines)")
       ->capture_default_str();
   command->add_option("--integrator", arguments->integrator, "Integrator the audit assumes (default: the engine's)");
-  command->add_option("--dt", arguments->dt, "Physics step [s] the audit assumes")
-      ->check(CLI::Validator(
-          [](const std::string& text) -> std::string {
-            double dt = 0.0;
-            try {
-              size_t used = 0;
-              dt = std::stod(text, &used);
-              if (used != text.size()) return "expected a physics step in seconds, got '" + text + "'";
-            } catch (const std::exception&) {
-              return "expected a physics step in seconds, got '" + text + "'";
-            }
-            if (!(dt >= kMinPhysicsStep && dt <= kMaxPhysicsStep)) {
-              return "expected a physics step from 1e-09 to 1 s, got " + text;
-            }
-            return "";
-          },
-          "SECONDS"))
+  command->add_option("--dt", arguments->dt, "Physics step [s] the audit assumes (1e-09 to 1)")
       ->capture_default_str();
   command->callback([arguments] {
+    if (!(arguments->dt >= kMinPhysicsStep && arguments->dt <= kMaxPhysicsStep)) {
+      throw Error("--dt: expected a physics step from 1e-09 to 1 s, got " + format_double(arguments->dt));
+    }
     const ModelDescription model = load_model(arguments->urdf_path, arguments->options);
     const PlantEngine& engine = engine_registry().get(arguments->engine, "--engine");
     // --integrator goes to engines that have the setting; for the others it must stay unset.

@@ -1,5 +1,8 @@
 #include "cartpole/model/model_description.h"
 
+#include <cmath>
+#include <limits>
+
 namespace cartpole {
 
 const char* to_string(JointType type) {
@@ -10,6 +13,18 @@ const char* to_string(JointType type) {
     case JointType::continuous: return "continuous";
   }
   return "?";
+}
+
+double ModelDescription::track_lower() const {
+  const std::optional<JointLimits>& limits = cart_joint_description().limits;
+  return limits && std::abs(limits->lower) < kUnboundedJointLimit ? limits->lower
+                                                                  : -std::numeric_limits<double>::infinity();
+}
+
+double ModelDescription::track_upper() const {
+  const std::optional<JointLimits>& limits = cart_joint_description().limits;
+  return limits && std::abs(limits->upper) < kUnboundedJointLimit ? limits->upper
+                                                                  : std::numeric_limits<double>::infinity();
 }
 
 int ModelDescription::find_link(const std::string& link_name) const {

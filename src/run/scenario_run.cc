@@ -48,11 +48,8 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
   sim.control_steps = scenario.control_steps;
   sim.fall_angle = scenario.fall_angle;
   sim.track_margin = scenario.track_margin;
-  const Joint& cart_joint = run.model.cart_joint_description();
-  if (cart_joint.limits) {
-    if (std::abs(cart_joint.limits->lower) < kUnboundedJointLimit) sim.track_lower = cart_joint.limits->lower;
-    if (std::abs(cart_joint.limits->upper) < kUnboundedJointLimit) sim.track_upper = cart_joint.limits->upper;
-  }
+  sim.track_lower = run.model.track_lower();
+  sim.track_upper = run.model.track_upper();
 
   run.streamed = scenario.stream_tape;
   if (run.streamed) sim.chunk_rows = kStreamChunkRows;

@@ -176,6 +176,12 @@ bool whole_steps(double value, double dt) {
   return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
 }
 
+// The two whole-step values either side of `value`, for a message: "0.03 or 0.031".
+std::string nearest_whole_steps(double value, double dt) {
+  const double steps = value / dt;
+  return format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt);
+}
+
 SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, double duration, double dt) {
   SensorChannelConfig c;
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
@@ -204,8 +210,7 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, doub
     const double steps = c.delay / dt;
     r.fail("delay", "a delay of " + format_double(c.delay) + " s is not a whole number of physics steps of plant.dt = " +
                         format_double(dt) + " s (" + format_double(steps) + " steps): use " +
-                        format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt) +
-                        " s, or a shorter plant.dt");
+                        nearest_whole_steps(c.delay, dt) + " s, or a shorter plant.dt");
   }
   c.rate_hz = finite_number(r, "rate_hz", c.rate_hz, Domain::non_negative, "Hz");
   if (velocity) {
@@ -286,10 +291,6 @@ void fit_schedule_to_run(const YamlReader& entry, DisturbanceSpec& spec, YAML::N
 void require_schedule_on_steps(const YamlReader& entry, const YAML::Node& node, const DisturbanceSpec& spec,
                                double dt) {
   if (!disturbance_registry().get(spec.kind, entry.where("kind")).scheduled || spec.schedule.always) return;
-  const auto suggestion = [&](double value) {
-    const double steps = value / dt;
-    return format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt);
-  };
   if (entry.has("pulse_train")) {
     const YAML::Node train = node["pulse_train"];
     for (const char* key : {"start", "period", "width"}) {
@@ -298,7 +299,7 @@ void require_schedule_on_steps(const YamlReader& entry, const YAML::Node& node, 
       if (!whole_steps(value, dt)) {
         entry.fail("pulse_train", std::string(key) + " = " + format_double(value) +
                                       " s is not a whole number of physics steps of plant.dt = " + format_double(dt) +
-                                      " s (a disturbance switches only at a step's start): use " + suggestion(value) +
+                                      " s (a disturbance switches only at a step's start): use " + nearest_whole_steps(value, dt) +
                                       " s, or a shorter plant.dt");
       }
     }
@@ -317,7 +318,7 @@ void require_schedule_on_steps(const YamlReader& entry, const YAML::Node& node, 
                           " s is not a whole number of physics steps of plant.dt = " + format_double(dt) +
                           " s; a disturbance switches only at a step's start, so it would " +
                           (steps > 0 ? "act over [" + format_double(from) + ", " + format_double(to) + ")" : "never act") +
-                          ": use " + suggestion(edge) + " s, or a shorter plant.dt");
+                          ": use " + nearest_whole_steps(edge, dt) + " s, or a shorter plant.dt");
     }
     for (size_t j = 0; j < i; ++j) {
       if (w.start < windows[j].end && windows[j].start < w.end) {
@@ -571,10 +572,8 @@ void require_start_inside_limits(const Scenario& s, const StartWhere& where) {
   }
   const Joint& cart = s.model.cart_joint_description();
   if (cart.limits) {
-    const double lower = std::abs(cart.limits->lower) < kUnboundedJointLimit ? cart.limits->lower + s.track_margin
-                                                                             : -std::numeric_limits<double>::infinity();
-    const double upper = std::abs(cart.limits->upper) < kUnboundedJointLimit ? cart.limits->upper - s.track_margin
-                                                                             : std::numeric_limits<double>::infinity();
+    // The simulator's test (track_limit when x is within track_margin of an end).
+    const double lower = s.model.track_lower() + s.track_margin, upper = s.model.track_upper() - s.track_margin;
     if (!(x > lower && x < upper)) {
       throw Error(where.x + ": " + format_double(x) + " m is off the track: the cart joint '" + cart.name +
                   "' allows " + format_double(cart.limits->lower) + " to " + format_double(cart.limits->upper) +
@@ -707,8 +706,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     const double steps = s.duration / s.dt;
     throw Error(length_where() + ": duration = " + format_double(s.duration) +
                 " s is not a whole number of physics steps of plant.dt = " + format_double(s.dt) + " s (" +
-                format_double(steps) + " steps): use " + format_double(std::floor(steps) * s.dt) + " or " +
-                format_double(std::ceil(steps) * s.dt) + " s");
+                format_double(steps) + " steps): use " + nearest_whole_steps(s.duration, s.dt) + " s");
   }
   if (s.dt > s.duration) {
     throw Error(dt_where + ": the physics step " + format_double(s.dt) + " s is longer than the run (duration = " +

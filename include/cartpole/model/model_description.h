@@ -123,6 +123,10 @@ struct ModelDescription {
   const Link& pole() const { return links.at(static_cast<size_t>(pole_link)); }
   const Joint& cart_joint_description() const { return joints.at(static_cast<size_t>(cart_joint)); }
   const Joint& pole_joint_description() const { return joints.at(static_cast<size_t>(pole_joint)); }
+  // The ends of the cart's track (m): the cart joint's limits, -inf/+inf where it has none or
+  // they are at or beyond kUnboundedJointLimit.
+  double track_lower() const;
+  double track_upper() const;
   // Index of the link with this name, or -1.
   int find_link(const std::string& link_name) const;
   // The body a link moves with: cart_link, pole_link, or base_link for the fixed base chain.
