@@ -2,7 +2,7 @@
 # controller can only see the sensed state it is given. tests/controllers/ checks the #include
 # lines of every file here against the same boundary (controller_include_boundary test).
 cartpole_add_library(controllers
-  SOURCES config_field.cc
+  SOURCES controller.cc config_field.cc
           pct_rbfn/rbf_network.cc pct_rbfn/pct_rbfn_config.cc pct_rbfn/pct_rbfn_controller.cc
           baselines/cart_pole_linear_model.cc baselines/riccati.cc baselines/lqr_controller.cc
           baselines/pd_controller.cc baselines/zero_force_controller.cc

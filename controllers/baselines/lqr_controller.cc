@@ -109,6 +109,13 @@ const std::vector<std::string>& LqrController::channel_names() const {
 
 std::vector<double> LqrController::channel_values() const { return last_; }
 
+std::optional<ControllerSnapshot> LqrController::snapshot() const { return ControllerSnapshot{type(), last_}; }
+
+void LqrController::restore(const ControllerSnapshot& snapshot) {
+  check_snapshot_shape(snapshot, type(), last_.size());
+  last_ = snapshot.values;
+}
+
 Eigen::Vector4cd LqrController::closed_loop_eigenvalues() const {
   const Eigen::Matrix4d closed = config_.design == LqrDesign::continuous
                                      ? Eigen::Matrix4d(linear_.A - linear_.B * gain_)

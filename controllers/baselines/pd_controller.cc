@@ -53,6 +53,13 @@ const std::vector<std::string>& PdController::channel_names() const {
 
 std::vector<double> PdController::channel_values() const { return last_; }
 
+std::optional<ControllerSnapshot> PdController::snapshot() const { return ControllerSnapshot{type(), last_}; }
+
+void PdController::restore(const ControllerSnapshot& snapshot) {
+  check_snapshot_shape(snapshot, type(), last_.size());
+  last_ = snapshot.values;
+}
+
 ControllerType pd_controller_type() {
   return table_controller_type<PdConfig, PdController>(
       "pd", "PD feedback on the pole angle (and optionally the cart)", pd_config_fields());

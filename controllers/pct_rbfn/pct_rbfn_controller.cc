@@ -200,6 +200,42 @@ std::vector<double> PctRbfnController::channel_values() const {
   return values;
 }
 
+namespace {
+// The signals of the last update, in a fixed order, for snapshots.
+constexpr double PctRbfnSignals::*kSignalFields[] = {
+    &PctRbfnSignals::zeta1,     &PctRbfnSignals::sigma1,        &PctRbfnSignals::sigma2,
+    &PctRbfnSignals::sigma3,    &PctRbfnSignals::f_hat,         &PctRbfnSignals::g_hat,
+    &PctRbfnSignals::divisor,   &PctRbfnSignals::u_r,           &PctRbfnSignals::eta_hat,
+    &PctRbfnSignals::u,         &PctRbfnSignals::force,         &PctRbfnSignals::clamp_active,
+    &PctRbfnSignals::projection_active, &PctRbfnSignals::P_norm, &PctRbfnSignals::T_norm,
+    &PctRbfnSignals::theta_ref, &PctRbfnSignals::theta_ref_dot};
+constexpr size_t kScalarStates = 4;  // zeta1, eta_hat, theta_ref, theta_ref_started
+}  // namespace
+
+std::optional<ControllerSnapshot> PctRbfnController::snapshot() const {
+  ControllerSnapshot snapshot{type(), {zeta1_, eta_hat_, theta_ref_, theta_ref_started_ ? 1.0 : 0.0}};
+  std::vector<double>& v = snapshot.values;
+  v.insert(v.end(), p_hat_.data(), p_hat_.data() + p_hat_.size());
+  v.insert(v.end(), t_hat_.data(), t_hat_.data() + t_hat_.size());
+  for (const auto field : kSignalFields) v.push_back(last_.*field);
+  return snapshot;
+}
+
+void PctRbfnController::restore(const ControllerSnapshot& snapshot) {
+  const auto nodes = static_cast<size_t>(network_.node_count());
+  check_snapshot_shape(snapshot, type(), kScalarStates + 2 * nodes + std::size(kSignalFields));
+  const std::vector<double>& v = snapshot.values;
+  zeta1_ = v[0];
+  eta_hat_ = v[1];
+  theta_ref_ = v[2];
+  theta_ref_started_ = v[3] != 0.0;
+  const double* next = v.data() + kScalarStates;
+  p_hat_ = Eigen::Map<const Eigen::VectorXd>(next, static_cast<Eigen::Index>(nodes));
+  t_hat_ = Eigen::Map<const Eigen::VectorXd>(next + nodes, static_cast<Eigen::Index>(nodes));
+  next += 2 * nodes;
+  for (const auto field : kSignalFields) last_.*field = *next++;
+}
+
 ControllerType pct_rbfn_controller_type() {
   return table_controller_type<PctRbfnConfig, PctRbfnController>(
       "pct_rbfn", "PCT-RBFN adaptive cascade of Rahmani et al. (2021), corrected (docs/controller.md)",

@@ -11,6 +11,7 @@ add_library(cartpole_commands
   render_command.cc
   report_command.cc
   run_command.cc
+  run_state_options.cc
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands

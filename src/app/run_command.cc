@@ -13,6 +13,7 @@
 #include "src/app/check_command.h"
 #include "src/app/interruption.h"
 #include "src/app/optional_modules.h"
+#include "src/app/run_state_options.h"
 #include "cartpole/check/golden.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
@@ -40,6 +41,7 @@ struct RunOptions {
   bool plots = false;         // --plots: write DIR/plots/
   bool video = false;         // --video [PATH]: write the run's video (default DIR/video.mp4)
   std::string video_path;
+  RunStateCommandLine states;  // --save-state-at, --from-state
 };
 
 void print_summary(const ScenarioRun& run, const std::string& out) {
@@ -55,6 +57,13 @@ void print_summary(const ScenarioRun& run, const std::string& out) {
   std::printf("speed      %.3g s simulated in %.3g s (%.0fx real time)\n", run.result.t_end, run.wall_time,
               run.wall_time > 0 ? run.result.t_end / run.wall_time : 0.0);
   std::printf("outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", out.c_str());
+  if (run.continued_from) {
+    std::printf("state      continued from %s at t = %.6g s (telemetry and metrics from there on)\n",
+                run.continued_from->file.c_str(), run.continued_from->time);
+  }
+  for (const RunStateFileUse& saved : run.saved_states) {
+    std::printf("state      saved at t = %.6g s to %s\n", saved.time, saved.file.c_str());
+  }
 }
 
 std::string format_seconds(double seconds) {
@@ -126,6 +135,7 @@ void execute(const RunOptions& options) {
     if (options.plots) throw Error("--plots: " + why);
     if (video) throw Error((options.video ? std::string("--video") : scenario.file + ": outputs.video.enabled") + ": " + why);
   }
+  const RunStatePlan states(options.states, scenario, options.out);
   check_room_for_telemetry(scenario, options.out);
   if (interrupted()) throw Interrupted(options.scenario + ": before the run started: nothing was written");
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
@@ -139,8 +149,14 @@ void execute(const RunOptions& options) {
   // stops at the next frame and leaves no video file.
   std::optional<StreamedTelemetry> telemetry;
   if (scenario.stream_tape) telemetry.emplace(scenario, options.out);
-  ScenarioRun run =
-      run_scenario(std::move(scenario), &interruption_flag(), progress, telemetry ? telemetry->rows() : RowSink{});
+  ScenarioRun run;
+  try {
+    run = run_scenario(std::move(scenario), nullptr, states.options(), &interruption_flag(), progress,
+                       telemetry ? telemetry->rows() : RowSink{});
+  } catch (const RunStateMismatch& mismatch) {
+    states.refuse(mismatch.what());
+  }
+  states.finish(run);
   if (show_progress) std::fprintf(stderr, "\r%20s\r", "");
   if (telemetry) telemetry->commit();
   write_run_outputs(run, options.out);
@@ -211,6 +227,7 @@ void add_run_command(CLI::App& app) {
   CLI::Option* video = run->add_option("--video", options->video_path,
                                        "Also write the run's video (outputs.video settings) to PATH, "
                                        "default DIR/video.mp4")->expected(0, 1);
+  add_run_state_options(*run, options->states);
   run->callback([options, video] {
     options->video = video->count() > 0;
     execute(*options);

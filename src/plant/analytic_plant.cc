@@ -26,6 +26,23 @@ void AnalyticPlant::set_state(const JointState& state) {
   }
 }
 
+PlantSnapshot AnalyticPlant::snapshot() const {
+  PlantSnapshot s;
+  s.engine = name();
+  s.state = state_;
+  s.coordinates = {state_.x, state_.x_dot, state_.theta, state_.theta_dot};
+  s.time = time_;
+  s.joint_forces = joint_forces_;
+  return s;
+}
+
+void AnalyticPlant::restore(const PlantSnapshot& s) {
+  check_snapshot_engine(s, name(), 4);
+  state_ = JointState{s.coordinates[0], s.coordinates[1], s.coordinates[2], s.coordinates[3]};
+  time_ = s.time;
+  joint_forces_ = s.joint_forces;
+}
+
 Eigen::Matrix2d AnalyticPlant::mass_matrix(const JointState& state) { return mass_matrix_of(state); }
 
 Eigen::Matrix2d AnalyticPlant::mass_matrix_of(const JointState& state) const {

@@ -684,6 +684,31 @@ void BulletPlant::set_state(const JointState& state) {
 
 JointState BulletPlant::state() const { return impl_->read_state(); }
 
+PlantSnapshot BulletPlant::snapshot() const {
+  const btMultiBody& body = *impl_->multibody;
+  PlantSnapshot s;
+  s.engine = name();
+  s.state = impl_->read_state();
+  s.coordinates = {body.getJointPos(kCartLink), body.getJointPos(kPoleLink), body.getJointVel(kCartLink),
+                   body.getJointVel(kPoleLink)};
+  s.time = impl_->time;
+  s.joint_forces = impl_->joint_forces;
+  return s;
+}
+
+void BulletPlant::restore(const PlantSnapshot& s) {
+  check_snapshot_engine(s, name(), 4);
+  impl_->multibody->clearForcesAndTorques();
+  impl_->multibody->clearConstraintForces();
+  impl_->multibody->setJointPos(kCartLink, s.coordinates[0]);
+  impl_->multibody->setJointPos(kPoleLink, s.coordinates[1]);
+  impl_->multibody->setJointVel(kCartLink, s.coordinates[2]);
+  impl_->multibody->setJointVel(kPoleLink, s.coordinates[3]);
+  impl_->update_collider_transforms();
+  impl_->time = s.time;
+  impl_->joint_forces = s.joint_forces;
+}
+
 void BulletPlant::step(const PlantInput& input) {
   if (impl_->dynamics.any()) {
     impl_->step_with_joint_dynamics(input);

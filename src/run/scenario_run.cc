@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/model_conventions_json.h"
 #include "cartpole/io/run_report.h"
@@ -17,15 +18,22 @@
 namespace cartpole {
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress, const RowSink& on_rows) {
-  const std::unique_ptr<Controller> controller = scenario.controller->make();
-  ScenarioRun run = run_scenario(std::move(scenario), *controller, interrupt, progress, on_rows);
-  run.controller_from_scenario = true;
-  return run;
+  return run_scenario(std::move(scenario), nullptr, RunStateOptions{}, interrupt, progress, on_rows);
 }
 
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress, const RowSink& on_rows) {
+  return run_scenario(std::move(scenario), &controller, RunStateOptions{}, interrupt, progress, on_rows);
+}
+
+ScenarioRun run_scenario(Scenario scenario, Controller* caller_controller, const RunStateOptions& states,
+                         const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
+                         const RowSink& on_rows) {
+  std::unique_ptr<Controller> own_controller;
+  if (caller_controller == nullptr) own_controller = scenario.controller->make();
+  Controller& controller = caller_controller != nullptr ? *caller_controller : *own_controller;
   ScenarioRun run;
+  run.controller_from_scenario = caller_controller == nullptr;
   // The scenario's model (model_overrides applied); a hand-built Scenario may leave it empty.
   run.model = scenario.model.links.empty() ? load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint})
                                            : scenario.model;
@@ -54,6 +62,11 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
   run.streamed = scenario.stream_tape;
   if (run.streamed) sim.chunk_rows = kStreamChunkRows;
   Simulator simulator(*plant, sensors, controller, actuator, disturbances, sim);
+  if (!states.capture.steps.empty()) simulator.capture_states(states.capture);
+  auto simulate = [&](const std::function<void(const Tape&)>& rows) {
+    return states.from != nullptr ? simulator.run_from(*states.from, interrupt, progress, rows)
+                                  : simulator.run(scenario.initial_state, interrupt, progress, rows);
+  };
   const auto start = std::chrono::steady_clock::now();
   if (run.streamed) {
     // The metrics see each chunk as it leaves the tape: constant memory for any duration.
@@ -62,13 +75,13 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
     layout.disturbance_schedules = disturbances.schedules();
     layout.controller_channels = controller.channel_names();
     BalanceMetricsAccumulator metrics(layout, scenario.metrics.settling_band, run.disturbance_labels);
-    run.result = simulator.run(scenario.initial_state, interrupt, progress, [&](const Tape& chunk) {
+    run.result = simulate([&](const Tape& chunk) {
       metrics.add_rows(chunk);
       if (on_rows) on_rows(chunk);
     });
     run.metrics = metrics.finish();
   } else {
-    run.result = simulator.run(scenario.initial_state, interrupt, progress);
+    run.result = simulate({});
     run.metrics = compute_balance_metrics(run.result.tape, scenario.metrics.settling_band, run.disturbance_labels);
   }
   if (run.result.status != RunStatus::completed) run.metrics.forget_settling_of_an_early_end();
@@ -135,6 +148,24 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
     run_json["controller_nominal"] = {{"source", run.scenario.nominal.source},
                                       {"matches_plant", run.scenario.nominal.matches_plant()},
                                       {"parameters", run.scenario.nominal.summary_lines()}};
+  }
+  if (run.continued_from || !run.saved_states.empty()) {
+    auto use_json = [](const RunStateFileUse& use) {
+      nlohmann::ordered_json j = {{"file", use.file}, {"sha256", use.sha256}, {"step", use.step}, {"time", use.time}};
+      if (!use.origin.empty()) j["origin"] = use.origin;
+      return j;
+    };
+    nlohmann::ordered_json states = nlohmann::ordered_json::object();
+    if (run.continued_from) {
+      states["continued_from"] = use_json(*run.continued_from);
+      states["note"] = "the run continued from this state: telemetry and metrics cover t >= " +
+                       format_double(run.continued_from->time) + " s only";
+    }
+    if (!run.saved_states.empty()) {
+      states["saved"] = nlohmann::ordered_json::array();
+      for (const RunStateFileUse& use : run.saved_states) states["saved"].push_back(use_json(use));
+    }
+    run_json["run_state"] = states;
   }
   write_file_atomically((dir / "run.json").string(), json_text(run_json));
 }

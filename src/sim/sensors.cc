@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "cartpole/core/error.h"
@@ -54,13 +55,7 @@ void Sensors::reset() {
                       static_cast<std::uint32_t>(i)};
     c.rng.seed(seq);
     c.normal.reset();
-    c.next_sample_time = 0.0;
-    c.has_sample = false;
-    c.held = 0.0;
-    c.last_position_sample = 0.0;
-    c.last_position_time = 0.0;
-    c.has_position_sample = false;
-    c.filtered = 0.0;
+    c.hold = SensorHold{};
   }
 }
 
@@ -98,32 +93,74 @@ double Sensors::corrupt(Channel& channel, double value) {
 
 void Sensors::sample_position(Channel& channel, int index, double t) {
   const SensorChannelConfig& c = channel.config;
-  if (c.rate_hz > 0.0 && channel.has_sample && t + 1e-12 < channel.next_sample_time) return;
-  channel.held = corrupt(channel, delayed(index, channel.delay_steps));
+  SensorHold& hold = channel.hold;
+  if (c.rate_hz > 0.0 && hold.has_sample && t + 1e-12 < hold.next_sample_time) return;
+  hold.held = corrupt(channel, delayed(index, channel.delay_steps));
   if (c.rate_hz > 0.0) {
     // Next sample on the channel's own grid k / rate, never drifting with physics steps.
     const double period = 1.0 / c.rate_hz;
-    channel.next_sample_time = (std::floor(t / period + 1e-9) + 1.0) * period;
+    hold.next_sample_time = (std::floor(t / period + 1e-9) + 1.0) * period;
   }
-  channel.has_sample = true;
+  hold.has_sample = true;
   // A finite-difference velocity channel that depends on this position channel updates now.
   if (index == kX || index == kTheta) {
     Channel& velocity = channels_[index + 1];
     if (velocity.config.source == VelocitySource::finite_difference) {
-      if (channel.has_position_sample && t > channel.last_position_time) {
-        const double raw = (channel.held - channel.last_position_sample) / (t - channel.last_position_time);
+      SensorHold& v = velocity.hold;
+      if (hold.has_position_sample && t > hold.last_position_time) {
+        const double raw = (hold.held - hold.last_position_sample) / (t - hold.last_position_time);
         const double tau = velocity.config.filter_time_constant;
-        const double h = t - channel.last_position_time;
+        const double h = t - hold.last_position_time;
         const double alpha = tau > 0.0 ? h / (tau + h) : 1.0;  // backward-Euler first-order filter
-        velocity.filtered = velocity.has_sample ? velocity.filtered + alpha * (raw - velocity.filtered) : raw;
-        velocity.held = velocity.filtered;
-        velocity.has_sample = true;
+        v.filtered = v.has_sample ? v.filtered + alpha * (raw - v.filtered) : raw;
+        v.held = v.filtered;
+        v.has_sample = true;
       }
-      channel.last_position_sample = channel.held;
-      channel.last_position_time = t;
-      channel.has_position_sample = true;
+      hold.last_position_sample = hold.held;
+      hold.last_position_time = t;
+      hold.has_position_sample = true;
     }
   }
+}
+
+SensorsSnapshot Sensors::snapshot() const {
+  SensorsSnapshot s;
+  for (int i = 0; i < 4; ++i) {
+    const Channel& c = channels_[i];
+    SensorChannelSnapshot& out = s.channels[static_cast<size_t>(i)];
+    std::ostringstream generator, distribution;
+    generator << c.rng;
+    distribution << c.normal;
+    out.generator = generator.str();
+    out.distribution = distribution.str();
+    out.hold = c.hold;
+  }
+  s.history.assign(history_.begin(), history_.end());
+  s.t = t_;
+  return s;
+}
+
+void Sensors::restore(const SensorsSnapshot& s) {
+  // A longer saved delay line is cut to the newest states this one keeps (what it would hold);
+  // whether a shorter one is enough is the caller's to check (it knows the step: Simulator).
+  static const char* const kNames[4] = {"x", "x_dot", "theta", "theta_dot"};
+  Channel restored[4];
+  for (int i = 0; i < 4; ++i) {
+    const SensorChannelSnapshot& in = s.channels[static_cast<size_t>(i)];
+    Channel& c = restored[i];
+    c = channels_[i];
+    std::istringstream generator(in.generator), distribution(in.distribution);
+    generator >> c.rng;
+    distribution >> c.normal;
+    if (generator.fail() || distribution.fail()) {
+      throw Error(std::string("sensor state: channel ") + kNames[i] + ": the noise generator's state does not parse");
+    }
+    c.hold = in.hold;
+  }
+  for (int i = 0; i < 4; ++i) channels_[i] = restored[i];
+  history_.assign(s.history.begin(), s.history.end());
+  while (static_cast<int>(history_.size()) > max_delay_steps_ + 1) history_.pop_front();
+  t_ = s.t;
 }
 
 SensedState Sensors::read() {
@@ -136,10 +173,10 @@ SensedState Sensors::read() {
   }
   SensedState s;
   s.t = t_;
-  s.x = channels_[kX].held;
-  s.x_dot = channels_[kXDot].held;  // finite difference: 0 until two position samples exist
-  s.theta = channels_[kTheta].held;
-  s.theta_dot = channels_[kThetaDot].held;
+  s.x = channels_[kX].hold.held;
+  s.x_dot = channels_[kXDot].hold.held;  // finite difference: 0 until two position samples exist
+  s.theta = channels_[kTheta].hold.held;
+  s.theta_dot = channels_[kThetaDot].hold.held;
   return s;
 }
 

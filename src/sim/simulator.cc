@@ -1,7 +1,11 @@
 #include "cartpole/sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 
 namespace cartpole {
 
@@ -32,6 +36,85 @@ bool finite(const JointState& s) {
 RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* interrupt,
                          const std::function<void(double)>& progress,
                          const std::function<void(const Tape&)>& on_rows) {
+  // Every stateful part starts from its initial state, so two runs on the same objects give the
+  // same tape (the plant's state is set from `initial`).
+  controller_.reset();
+  sensors_.reset();
+  actuator_.reset();
+  plant_.set_state(initial);
+  RunState state;
+  state.dt = plant_.dt();
+  state.control_steps = config_.control_steps;
+  state.channels.assign(controller_.channel_names().size(), 0.0);
+  state.disturbance_values.assign(disturbances_.column_names().size(), 0.0);
+  return loop(std::move(state), interrupt, progress, on_rows);
+}
+
+RunResult Simulator::run_from(const RunState& state, const std::atomic<bool>* interrupt,
+                              const std::function<void(double)>& progress,
+                              const std::function<void(const Tape&)>& on_rows) {
+  const double dt = plant_.dt();
+  const long long total_steps = std::llround(config_.duration / dt);
+  auto refuse = [](const std::string& what) { throw RunStateMismatch("cannot continue from this state: " + what); };
+  if (state.dt != dt) {
+    refuse("it was taken at a physics step of " + format_double(state.dt) + " s, this run steps " + format_double(dt) + " s");
+  }
+  if (state.step < 0 || state.step > total_steps) {
+    refuse("it is at t = " + format_double(state.time()) + " s (step " + std::to_string(state.step) +
+           "), outside this run of " + format_double(config_.duration) + " s");
+  }
+  if (state.channels.size() != controller_.channel_names().size()) {
+    refuse("its controller had " + std::to_string(state.channels.size()) + " telemetry channels, this one has " +
+           std::to_string(controller_.channel_names().size()));
+  }
+  if (state.disturbance_values.size() != disturbances_.column_names().size()) {
+    refuse("it had " + std::to_string(state.disturbance_values.size()) + " disturbances, this run has " +
+           std::to_string(disturbances_.column_names().size()));
+  }
+  // Before step k observes, an uninterrupted run's delay line holds min(k, delay + 1) states.
+  const auto needed = static_cast<size_t>(std::min<long long>(state.step, sensors_.delay_line_steps() + 1LL));
+  if (state.sensors.history.size() < needed) {
+    refuse("its sensor delay line holds " + std::to_string(state.sensors.history.size()) +
+           " past states, this run's sensor delay needs " + std::to_string(needed));
+  }
+  controller_.reset();
+  sensors_.reset();
+  actuator_.reset();
+  try {
+    plant_.restore(state.plant);
+    sensors_.restore(state.sensors);
+    actuator_.restore(state.actuator);
+    controller_.restore(state.controller);
+  } catch (const Error& error) {
+    refuse(error.what());
+  }
+  RunState continued = state;
+  continued.control_steps = config_.control_steps;
+  return loop(std::move(continued), interrupt, progress, on_rows);
+}
+
+void Simulator::capture_states(StateCapture capture) {
+  if (!capture.steps.empty()) {
+    if (!plant_.can_snapshot()) throw Error("the '" + plant_.name() + "' engine cannot save a run's state");
+    if (!controller_.snapshot()) {
+      throw Error("controller '" + controller_.type() + "' cannot save its state (it keeps no snapshot)");
+    }
+  }
+  std::sort(capture.steps.begin(), capture.steps.end());
+  capture_ = std::move(capture);
+}
+
+RunState Simulator::captured(const RunState& state) const {
+  RunState s = state;
+  s.plant = plant_.snapshot();
+  s.sensors = sensors_.snapshot();
+  s.actuator = actuator_.snapshot();
+  s.controller = *controller_.snapshot();
+  return s;
+}
+
+RunResult Simulator::loop(RunState s, const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
+                          const std::function<void(const Tape&)>& on_rows) {
   RunResult result;
   Tape& tape = result.tape;
   const double dt = plant_.dt();
@@ -40,14 +123,9 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   const long long total_steps = std::llround(config_.duration / dt);
   tape.disturbance_columns = disturbances_.column_names();
   tape.disturbance_schedules = disturbances_.schedules();
-  // Every stateful part starts from its initial state, so two runs on the same objects give the
-  // same tape (the plant's state is set from `initial` below).
   tape.controller_channels = controller_.channel_names();
-  controller_.reset();
-  sensors_.reset();
-  actuator_.reset();
   const bool streaming = config_.chunk_rows > 0;
-  const size_t reserve = streaming ? config_.chunk_rows : static_cast<size_t>(total_steps + 1);
+  const size_t reserve = streaming ? config_.chunk_rows : static_cast<size_t>(total_steps - s.step + 1);
   tape.t.reserve(reserve);
   tape.true_state.reserve(reserve);
   tape.sensed.reserve(reserve);
@@ -58,13 +136,14 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
   tape.disturbance_values.reserve(reserve * tape.disturbance_columns.size());
   tape.controller_values.reserve(reserve * tape.controller_channels.size());
 
-  plant_.set_state(initial);
-  double command = 0.0;
-  SensedState sensed{};
-  std::vector<double> channels(tape.controller_channels.size(), 0.0);
-  std::vector<double> magnitudes(tape.disturbance_columns.size(), 0.0);
+  // The held command, the last sensed state, channel and disturbance values live in `s`.
+  double& command = s.command;
+  SensedState& sensed = s.sensed;
+  std::vector<double>& channels = s.channels;
+  std::vector<double>& magnitudes = s.disturbance_values;
   PlantInput input;
-  long long next_progress = 0;
+  long long next_progress = s.step;
+  auto next_capture = std::lower_bound(capture_.steps.begin(), capture_.steps.end(), s.step);
 
   auto record = [&](double t, const JointState& state, double applied) {
     tape.t.push_back(t);
@@ -100,7 +179,11 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     return result;
   };
 
-  for (long long k = 0;; ++k) {
+  for (long long& k = s.step;; ++k) {
+    while (next_capture != capture_.steps.end() && *next_capture == k) {
+      capture_.on_state(captured(s));
+      ++next_capture;
+    }
     const double t = static_cast<double>(k) * dt;
     const JointState state = plant_.state();
     if (!finite(state)) {

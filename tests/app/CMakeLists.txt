@@ -78,6 +78,10 @@ add_test(NAME app.interrupted_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_run_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.interrupted_run PROPERTIES LABELS integration TIMEOUT 120)
+add_test(NAME app.run_state_round_trip
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_state_round_trip_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/run_state_round_trip
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.run_state_round_trip PROPERTIES LABELS integration TIMEOUT 120)
 
 # The catalogues of bad command lines and damaged run directories (tests/data/run_directories/),
 # each with its completeness test.

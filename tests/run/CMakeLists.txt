@@ -11,3 +11,4 @@ add_test(NAME run.moved_run_directory
 set_tests_properties(run.moved_run_directory PROPERTIES LABELS integration TIMEOUT 120)
 cartpole_add_test(NAME model_collection_test SOURCES model_collection_test.cc LIBS cartpole::run LABELS integration)
 cartpole_add_test(NAME streamed_run_test SOURCES streamed_run_test.cc LIBS cartpole::run LABELS integration)
+cartpole_add_test(NAME run_state_test SOURCES run_state_test.cc LIBS cartpole::run LABELS integration)

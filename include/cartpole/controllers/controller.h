@@ -4,6 +4,7 @@
 // exposed as named channels for telemetry.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,13 @@ namespace cartpole {
 class ControllerFault : public Error {
  public:
   using Error::Error;
+};
+
+// A controller's internal state as numbers (part of a RunState); their meaning is the
+// controller's own.
+struct ControllerSnapshot {
+  std::string type;  // Controller::type() of the controller it was taken from
+  std::vector<double> values;
 };
 
 class Controller {
@@ -36,6 +44,16 @@ class Controller {
   // the most recent update, in the same order. Before the first update the values are zero.
   virtual const std::vector<std::string>& channel_names() const = 0;
   virtual std::vector<double> channel_values() const = 0;
+
+  // Snapshots (RunState): the internal state after the most recent update, such that restore()
+  // of it on a controller of the same type and configuration makes every later update and channel
+  // value bit-identical. A controller that cannot keeps the defaults: nullopt, and restore throws.
+  // restore() throws cartpole::Error for a snapshot of another type or of the wrong size.
+  virtual std::optional<ControllerSnapshot> snapshot() const { return std::nullopt; }
+  virtual void restore(const ControllerSnapshot& snapshot);
 };
+
+// For restore(): throws cartpole::Error unless the snapshot is of `type` with `size` values.
+void check_snapshot_shape(const ControllerSnapshot& snapshot, const std::string& type, size_t size);
 
 }  // namespace cartpole

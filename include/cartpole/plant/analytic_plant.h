@@ -41,6 +41,10 @@ class AnalyticPlant final : public Plant {
   Eigen::Matrix2d mass_matrix(const JointState& state) override;
   Eigen::Isometry3d link_pose(int link) const override;
   double total_energy() const override;
+  // The state in (x, ẋ, θ, θ̇) is all there is: the integrator keeps nothing between steps.
+  bool can_snapshot() const override { return true; }
+  PlantSnapshot snapshot() const override;
+  void restore(const PlantSnapshot& snapshot) override;
 
   const CartPoleGeometry& geometry() const { return geometry_; }
 

@@ -72,6 +72,12 @@ class BulletPlant final : public Plant {
   // From Bullet's link velocities and COM positions (not from the closed-form equations).
   double total_energy() const override;
   double velocity_limit() const override;
+  // The joints' raw positions and velocities (cart, pole), the clock and the joint forces: the
+  // multibody's whole state here (its colliders never touch, and no constraint row keeps an
+  // impulse from one step to the next). Tested bit for bit against uninterrupted runs.
+  bool can_snapshot() const override { return true; }
+  PlantSnapshot snapshot() const override;
+  void restore(const PlantSnapshot& snapshot) override;
 
   // Every engine default this plant sets explicitly, with the value it uses and why (printed by
   // `cartpole check-model`).

@@ -42,6 +42,17 @@ struct PlantInput {
   std::vector<LinkTorque> link_torques;  // disturbances
 };
 
+// The plant's state between two steps (part of a RunState). `coordinates` are the engine's own
+// (for Bullet its raw joint positions and velocities, whose conversion to θ does not round-trip bit
+// for bit), so restore() reproduces the engine exactly; `state` is the same state as JointState.
+struct PlantSnapshot {
+  std::string engine;               // Plant::name() of the plant it was taken from
+  JointState state;                 // x, ẋ, θ, θ̇
+  std::vector<double> coordinates;  // engine coordinates, in the engine's order
+  double time = 0.0;                // s, the plant's own clock
+  JointDynamicsForces joint_forces;  // as last computed (the tape records them every step)
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -71,6 +82,17 @@ class Plant {
   // The largest joint speed the engine represents (m/s, rad/s): an engine that clamps velocities
   // (Bullet) returns its clamp, and a state at it is no longer physics. Infinity: no clamp.
   virtual double velocity_limit() const { return std::numeric_limits<double>::infinity(); }
+
+  // Snapshots (RunState): everything the next steps depend on; restore() of it on a plant of the
+  // same engine, model and settings makes every later step bit-identical. An engine that cannot
+  // keeps the defaults: can_snapshot() false, the other two throw cartpole::Error saying so.
+  // restore() throws cartpole::Error for a snapshot of another engine or of the wrong size.
+  virtual bool can_snapshot() const { return false; }
+  virtual PlantSnapshot snapshot() const;
+  virtual void restore(const PlantSnapshot& snapshot);
 };
+
+// For restore(): throws cartpole::Error unless the snapshot is of `engine` with `coordinates` values.
+void check_snapshot_engine(const PlantSnapshot& snapshot, const std::string& engine, size_t coordinates);
 
 }  // namespace cartpole

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,15 @@
 #include "cartpole/sim/simulator.h"
 
 namespace cartpole {
+
+// A run state file a run continued from or saved (run.json records it under "run_state").
+struct RunStateFileUse {
+  std::string file;
+  std::string sha256;  // of the file's bytes
+  long long step = 0;  // t = step · dt
+  double time = 0.0;   // s
+  std::string origin;  // continued from: the scenario and plant the state was taken from
+};
 
 struct ScenarioRun {
   Scenario scenario;
@@ -30,6 +40,15 @@ struct ScenarioRun {
   // are of the whole run, and the rows went to run_scenario's `on_rows`.
   bool streamed = false;
   double wall_time = 0.0;  // s spent simulating
+  std::optional<RunStateFileUse> continued_from;  // the tape and metrics start at its time
+  std::vector<RunStateFileUse> saved_states;
+};
+
+// Run states of a run (RunState, cartpole/sim/run_state.h): continue from one instead of the
+// scenario's initial state, and/or capture some at given steps.
+struct RunStateOptions {
+  const RunState* from = nullptr;  // set: the run continues from it (Simulator::run_from)
+  StateCapture capture;
 };
 
 // Rows of a streamed run, in chunks of kStreamChunkRows (every row once, in order).
@@ -46,6 +65,12 @@ ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt =
 // object without registering it.
 ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::atomic<bool>* interrupt = nullptr,
                          const std::function<void(double)>& progress = {}, const RowSink& on_rows = {});
+
+// Either of the above with run states: the scenario's own controller when `controller` is null.
+// Throws cartpole::Error when a state cannot be captured or continued from (naming why).
+ScenarioRun run_scenario(Scenario scenario, Controller* controller, const RunStateOptions& states,
+                         const std::atomic<bool>* interrupt = nullptr, const std::function<void(double)>& progress = {},
+                         const RowSink& on_rows = {});
 
 // Writes DIR/telemetry.csv, metrics.json, run.json, scenario.yaml (the resolved scenario, naming
 // the model copy) and model/ (the model and its meshes, SHA-256 in run.json:

@@ -12,6 +12,12 @@ struct ActuatorConfig {
   double rate_limit = std::numeric_limits<double>::infinity();   // N/s; inf = none
 };
 
+// The actuator's state between two steps (part of a RunState).
+struct ActuatorSnapshot {
+  double applied = 0.0;  // N, the force over the last step (the rate limit starts from it)
+  bool limiting = false;
+};
+
 class Actuator {
  public:
   explicit Actuator(const ActuatorConfig& config) : config_(config) {}
@@ -25,6 +31,12 @@ class Actuator {
   }
   // True when the last apply() changed the command (saturation or rate limit acted).
   bool limiting() const { return limiting_; }
+
+  ActuatorSnapshot snapshot() const { return ActuatorSnapshot{applied_, limiting_}; }
+  void restore(const ActuatorSnapshot& s) {
+    applied_ = s.applied;
+    limiting_ = s.limiting;
+  }
 
  private:
   ActuatorConfig config_;

@@ -6,10 +6,12 @@
 // samples, smoothed by a first-order low-pass filter. The default is an ideal sensor (the paper).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "cartpole/core/signals.h"
 
@@ -32,6 +34,33 @@ struct SensorsConfig {
   SensorChannelConfig x, x_dot, theta, theta_dot;
 };
 
+// A channel's sample-and-hold and finite-difference state.
+struct SensorHold {
+  double next_sample_time = 0.0;
+  bool has_sample = false;
+  double held = 0.0;
+  // finite-difference state (of a position channel, for its velocity channel)
+  double last_position_sample = 0.0;
+  double last_position_time = 0.0;
+  bool has_position_sample = false;
+  double filtered = 0.0;  // of a finite-difference velocity channel
+};
+
+// One channel's state: its generators as the standard library writes them (operator<<, exact,
+// the normal distribution's cached second value included) and its hold.
+struct SensorChannelSnapshot {
+  std::string generator;     // std::mt19937_64
+  std::string distribution;  // std::normal_distribution<double>
+  SensorHold hold;
+};
+
+// The sensors' state between two steps (part of a RunState).
+struct SensorsSnapshot {
+  std::array<SensorChannelSnapshot, 4> channels;  // x, ẋ, θ, θ̇
+  std::vector<JointState> history;                // the delay line, oldest first
+  double t = 0.0;                                 // s, the last observe() time
+};
+
 // The four channels with their delay lines, held samples, noise generators and filters.
 class Sensors {
  public:
@@ -49,6 +78,15 @@ class Sensors {
 
   // Effective delays after rounding to whole steps, for the audit trail.
   double effective_delay(int channel) const;
+  // The longest channel delay in physics steps: the delay line holds this many past states + 1.
+  int delay_line_steps() const { return max_delay_steps_; }
+
+  // Exact: sensors restored from a snapshot give the same readings as the ones it was taken from.
+  // restore() keeps this object's configuration (noise, rates, delays), keeps the newest states of
+  // a longer saved delay line, and throws cartpole::Error for a generator state that does not
+  // parse (nothing is changed then).
+  SensorsSnapshot snapshot() const;
+  void restore(const SensorsSnapshot& snapshot);
 
  private:
   struct Channel {
@@ -56,14 +94,7 @@ class Sensors {
     std::mt19937_64 rng;
     std::normal_distribution<double> normal{0.0, 1.0};
     int delay_steps = 0;
-    double next_sample_time = 0.0;
-    bool has_sample = false;
-    double held = 0.0;
-    // finite-difference state
-    double last_position_sample = 0.0;
-    double last_position_time = 0.0;
-    bool has_position_sample = false;
-    double filtered = 0.0;
+    SensorHold hold;
   };
 
   double corrupt(Channel& channel, double value);

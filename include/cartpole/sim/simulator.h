@@ -1,20 +1,24 @@
 // The simulator owns the clock: a fixed physics step dt, a control period that is an integer
 // multiple of it, zero-order hold on the command, actuation and disturbances re-applied every
 // physics step (docs/data-flow.md). It sees the plant's true state; the controller
-// sees only what the sensors make of it.
+// sees only what the sensors make of it. Everything that changes during a run is a RunState,
+// which can be captured at any step and a run continued from (run_from), bit for bit.
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "cartpole/controllers/controller.h"
+#include "cartpole/core/error.h"
+#include "cartpole/core/run_result.h"
 #include "cartpole/plant/plant.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbances.h"
+#include "cartpole/sim/run_state.h"
 #include "cartpole/sim/sensors.h"
-#include "cartpole/core/run_result.h"
 
 namespace cartpole {
 
@@ -31,6 +35,20 @@ struct SimulationConfig {
   size_t chunk_rows = 0;
 };
 
+// A RunState that does not fit the run it is to continue (Simulator::run_from): its message says
+// what differs, without the state's file, which the caller names.
+class RunStateMismatch : public Error {
+ public:
+  using Error::Error;
+};
+
+// States to capture during a run: at the start of each of `steps` (physics step indices, t = k·dt)
+// that the run reaches, `on_state` receives the whole RunState.
+struct StateCapture {
+  std::vector<long long> steps;
+  std::function<void(const RunState&)> on_state;
+};
+
 class Simulator {
  public:
   Simulator(Plant& plant, Sensors& sensors, Controller& controller, Actuator& actuator,
@@ -43,13 +61,33 @@ class Simulator {
                 const std::function<void(double)>& progress = {},
                 const std::function<void(const Tape&)>& on_rows = {});
 
+  // Continues a run from a captured state: the tape starts at the state's step, and every row is
+  // bit-identical to the uninterrupted run's on the same parts. The parts may be configured
+  // differently (a fork with other gains, noise or forces) where the state still fits; throws
+  // RunStateMismatch naming what does not: another physics step, a step past the run's end,
+  // another controller type or channel count, another number of disturbances, a delay line the
+  // saved one is too short for, or a part that cannot restore.
+  RunResult run_from(const RunState& state, const std::atomic<bool>* interrupt = nullptr,
+                     const std::function<void(double)>& progress = {},
+                     const std::function<void(const Tape&)>& on_rows = {});
+
+  // Captures states in the next run or run_from. Throws cartpole::Error now if the plant or the
+  // controller cannot snapshot.
+  void capture_states(StateCapture capture);
+
  private:
+  RunResult loop(RunState state, const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
+                 const std::function<void(const Tape&)>& on_rows);
+  // `state` with every part's snapshot filled in.
+  RunState captured(const RunState& state) const;
+
   Plant& plant_;
   Sensors& sensors_;
   Controller& controller_;
   Actuator& actuator_;
   const Disturbances& disturbances_;
   SimulationConfig config_;
+  StateCapture capture_;
 };
 
 }  // namespace cartpole

@@ -45,6 +45,9 @@ class LqrController final : public Controller {
   double update(const SensedState& sensed) override;
   const std::vector<std::string>& channel_names() const override;
   std::vector<double> channel_values() const override;
+  // Stateless but for the last update's channel values, which are the snapshot.
+  std::optional<ControllerSnapshot> snapshot() const override;
+  void restore(const ControllerSnapshot& snapshot) override;
 
   const LqrConfig& config() const { return config_; }
   const LinearCartPole& linear_model() const { return linear_; }

@@ -17,6 +17,9 @@ class ZeroForceController final : public Controller {
   double update(const SensedState&) override { return 0.0; }
   const std::vector<std::string>& channel_names() const override;
   std::vector<double> channel_values() const override { return {}; }
+  // Nothing to keep: an empty snapshot.
+  std::optional<ControllerSnapshot> snapshot() const override { return ControllerSnapshot{type(), {}}; }
+  void restore(const ControllerSnapshot& snapshot) override { check_snapshot_shape(snapshot, type(), 0); }
 };
 
 ControllerType zero_force_controller_type();

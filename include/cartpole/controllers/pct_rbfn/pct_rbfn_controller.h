@@ -54,6 +54,9 @@ class PctRbfnController final : public Controller {
   double update(const SensedState& sensed) override;
   const std::vector<std::string>& channel_names() const override;
   std::vector<double> channel_values() const override;
+  // zeta1, eta_hat, the outer loop's filter, P_hat, T_hat and the last update's signals.
+  std::optional<ControllerSnapshot> snapshot() const override;
+  void restore(const ControllerSnapshot& snapshot) override;
 
   const PctRbfnConfig& config() const { return config_; }
   const RbfNetwork& network() const { return network_; }
