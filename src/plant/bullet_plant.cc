@@ -20,6 +20,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/model/cart_pole_geometry.h"
 #include "src/plant/bullet_conversions.h"
+#include "src/plant/bullet_direct_step.h"
 #include "src/plant/featherstone_layout.h"
 
 namespace cartpole {
@@ -79,17 +80,13 @@ class JointDynamicsWorld final : public btMultiBodyDynamicsWorld {
  public:
   using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
 
-  struct Replacement {
-    btMultiBody* body = nullptr;
-    std::array<double, kNumLinks> velocity{};         // joint velocities at the end of the step
-    std::array<double, kNumLinks> position_change{};  // joint coordinate increments over the step
-  };
-  std::optional<Replacement> replacement;
+  btMultiBody* replaced_body = nullptr;
+  std::optional<bullet::StepReplacement> replacement;
 
   void solveExternalForces(btContactSolverInfo& solver_info) override {
     btMultiBodyDynamicsWorld::solveExternalForces(solver_info);
     if (!replacement) return;
-    btMultiBody& body = *replacement->body;
+    btMultiBody& body = *replaced_body;
     // Where btMultiBodyDynamicsWorld's RK4 leaves its position increments (base dofs first).
     btScalar* position_change = const_cast<btScalar*>(body.getVelocityVector()) + 6 +
                                 body.getNumDofs() + body.getNumDofs() * body.getNumDofs();
@@ -149,13 +146,15 @@ struct BulletPlant::Impl {
   // Accelerations (ẍ, θ̈) at a state under an input plus generalized forces `extra` on (x, θ);
   // the multibody's own state is restored.
   Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input, const Eigen::Vector2d& extra);
+  // The same without the restore: the multibody is left at `state` with the forces applied (the
+  // caller writes its state back once, after all its evaluations).
+  Eigen::Vector2d accelerations_at(const JointState& state, const PlantInput& input, const Eigen::Vector2d& extra);
   void step_with_joint_dynamics(const PlantInput& input);
   void update_collider_transforms();
   // One step of dt, either through the world (stepSimulation) or, when nothing but the multibody's
-  // own integration can happen in it, directly (direct_rk4_step). `replacement`: see
-  // JointDynamicsWorld.
-  void world_step(const std::optional<JointDynamicsWorld::Replacement>& replacement);
-  void direct_rk4_step(const std::optional<JointDynamicsWorld::Replacement>& replacement);
+  // own integration can happen in it, directly (src/plant/bullet_direct_step.h). `replacement`:
+  // see JointDynamicsWorld.
+  void world_step(const std::optional<bullet::StepReplacement>& replacement);
 
   const ModelDescription model;
   BulletPlantConfig config;
@@ -187,13 +186,12 @@ struct BulletPlant::Impl {
   btAlignedObjectArray<btMatrix3x3> scratch_m;
   btAlignedObjectArray<btQuaternion> scratch_world_to_local;
   btAlignedObjectArray<btVector3> scratch_local_origin;
+  bullet::DirectStepScratch direct_scratch;
 
-  // RK4 with no multibody constraint (no joint limit, no friction motor) and no joint feedback:
-  // the world's pipeline has nothing to do but the multibody's integration, which
-  // direct_rk4_step() then performs itself (see there).
+  // No multibody constraint (no joint limit, no friction motor), no typed constraint and no joint
+  // feedback: the world's pipeline has nothing to do but the multibody's integration, which
+  // world_step() then performs itself (bullet_direct_step.h), for either integrator.
   bool direct = false;
-  // Bullet's RK4 buffers (btMultiBodyDynamicsWorld::solveExternalForces allocates them per step).
-  btAlignedObjectArray<btScalar> rk4_scratch;
 
   double time = 0.0;
   int last_substeps = -1;  // what the last stepSimulation call returned; -1 before the first
@@ -209,8 +207,7 @@ BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletP
   X_LB = {layout.cart.X_LB, layout.pole.X_LB};
   build_multibody();
   apply_engine_settings();
-  direct = config.direct_stepping && config.integrator == BulletIntegrator::rk4 &&
-           world->getNumMultiBodyConstraints() == 0 &&
+  direct = config.direct_stepping && world->getNumMultiBodyConstraints() == 0 &&
            world->getNumConstraints() == 0 && !multibody->internalNeedsJointFeedback();
   write_state(JointState{});  // potential energy is zero upright, at x = 0
   for (int link = 0; link < kNumLinks; ++link) {
@@ -476,6 +473,14 @@ Eigen::Vector2d BulletPlant::Impl::articulated_body_accelerations() {
 Eigen::Vector2d BulletPlant::Impl::accelerations(const JointState& state, const PlantInput& input,
                                                  const Eigen::Vector2d& extra) {
   const JointState saved = read_state();
+  const Eigen::Vector2d acceleration = accelerations_at(state, input, extra);
+  multibody->clearForcesAndTorques();
+  write_state(saved);
+  return acceleration;
+}
+
+Eigen::Vector2d BulletPlant::Impl::accelerations_at(const JointState& state, const PlantInput& input,
+                                                    const Eigen::Vector2d& extra) {
   multibody->clearForcesAndTorques();
   write_state(state);
   apply_gravity();
@@ -484,8 +489,6 @@ Eigen::Vector2d BulletPlant::Impl::accelerations(const JointState& state, const 
   multibody->addJointTorque(kPoleLink, model.pole_angle.theta_sign * extra[1]);
   Eigen::Vector2d acceleration = articulated_body_accelerations();
   acceleration[1] *= model.pole_angle.theta_sign;
-  multibody->clearForcesAndTorques();
-  write_state(saved);
   return acceleration;
 }
 
@@ -493,17 +496,19 @@ void BulletPlant::Impl::step_with_joint_dynamics(const PlantInput& input) {
   const int sign = model.pole_angle.theta_sign;
   if (config.integrator == BulletIntegrator::rk4) {
     // The step's result from FrictionalStepper over Bullet's own articulated-body accelerations,
-    // then Bullet's step, which takes it in place of its RK4 increments (JointDynamicsWorld).
+    // then Bullet's step, which takes it in place of its RK4 increments (JointDynamicsWorld). The
+    // evaluations leave the multibody at their stage state; it is written back once, after them.
     const JointState start = read_state();
     JointState end = start;
     joint_forces = stepper.step(end, config.dt, [&](const JointState& q, const Eigen::Vector2d& extra) -> Eigen::Vector2d {
-      return accelerations(q, input, extra);
+      return accelerations_at(q, input, extra);
     });
-    JointDynamicsWorld::Replacement replacement;
-    replacement.body = multibody.get();
+    multibody->clearForcesAndTorques();
+    write_state(start);
+    bullet::StepReplacement replacement;
     replacement.velocity = {end.x_dot, sign * end.theta_dot};
     replacement.position_change = {end.x - start.x, sign * (end.theta - start.theta)};
-    apply_input(input);
+    if (!direct) apply_input(input);  // the world's RK4 runs on them before the replacement
     world_step(replacement);
     return;
   }
@@ -528,131 +533,27 @@ void BulletPlant::Impl::step_with_joint_dynamics(const PlantInput& input) {
   }
 }
 
-void BulletPlant::Impl::world_step(const std::optional<JointDynamicsWorld::Replacement>& replacement) {
+void BulletPlant::Impl::world_step(const std::optional<bullet::StepReplacement>& replacement) {
   if (direct) {
-    direct_rk4_step(replacement);
+    bullet::DirectStepSettings settings;
+    settings.dt = config.dt;
+    settings.gravity = world->getGravity();
+    settings.joint_feedback_in_world_space = world->getSolverInfo().m_jointFeedbackInWorldSpace;
+    settings.joint_feedback_in_joint_frame = world->getSolverInfo().m_jointFeedbackInJointFrame;
+    if (config.integrator == BulletIntegrator::semi_implicit) {
+      bullet::direct_semi_implicit_step(*multibody, settings, direct_scratch);
+    } else if (replacement) {
+      bullet::direct_replaced_rk4_step(*multibody, settings, *replacement, direct_scratch);
+    } else {
+      bullet::direct_rk4_step(*multibody, settings, direct_scratch);
+    }
     last_substeps = 1;  // what stepSimulation(dt, 0) returns
     return;
   }
+  world->replaced_body = multibody.get();
   world->replacement = replacement;
   last_substeps = world->stepSimulation(config.dt, setting::kMaxSubSteps);
   world->replacement.reset();
-}
-
-// What stepSimulation(dt, 0) does to this world when it holds one awake multibody (RK4, fixed base,
-// no joint feedback), no multibody constraint and colliders that never pair — the same Bullet
-// calls on the multibody in the same order, so the state after the step is the same to the bit
-// (tests/golden/output_digests.txt), without the parts that have nothing to act on:
-//  - predictUnconstraintMotion: only the interpolation transforms used by continuous collision;
-//  - createPredictiveContacts, performDiscreteCollisionDetection (AABBs, broadphase, dispatch):
-//    no collider pair can form (filter mask 0), so no manifold exists;
-//  - calculateSimulationIslands, the island callback and the constraint solver: with no contact
-//    and no constraint, solveMultiBodyGroup has no row to solve and leaves every deltaV zero;
-//  - the last articulated-body pass of btMultiBodyDynamicsWorld's RK4 ("ugly hack which resets
-//    the cached data to t0 (needed for constraint solver)"): its results are read only by the
-//    constraint solver; the position update below recomputes every link cache from the new
-//    joint positions;
-//  - the world's per-step heap allocations of its RK4 buffers (kept here in rk4_scratch).
-void BulletPlant::Impl::direct_rk4_step(const std::optional<JointDynamicsWorld::Replacement>& replacement) {
-  btMultiBody& body = *multibody;
-  const btScalar h = config.dt;
-  // btMultiBodyDynamicsWorld::solveExternalForces, in its order.
-  body.forwardKinematics(scratch_world_to_local, scratch_local_origin);
-  body.clearConstraintForces();
-  const btVector3 gravity = world->getGravity();
-  body.addBaseForce(gravity * body.getBaseMass());
-  for (int j = 0; j < body.getNumLinks(); ++j) body.addLinkForce(j, gravity * body.getLinkMass(j));
-
-  const int num_dofs = body.getNumDofs() + 6;
-  const int num_pos_vars = body.getNumPosVars() + 7;
-  rk4_scratch.resize(2 * num_pos_vars + 8 * num_dofs + 2 * num_dofs);
-  btScalar* memory = &rk4_scratch[0];
-  btScalar* q0 = memory;
-  btScalar* qx = q0 + num_pos_vars;
-  btScalar* qd0 = qx + num_pos_vars;
-  btScalar* qd1 = qd0 + num_dofs;
-  btScalar* qd2 = qd1 + num_dofs;
-  btScalar* qd3 = qd2 + num_dofs;
-  btScalar* qdd0 = qd3 + num_dofs;
-  btScalar* qdd1 = qdd0 + num_dofs;
-  btScalar* qdd2 = qdd1 + num_dofs;
-  btScalar* qdd3 = qdd2 + num_dofs;
-  btScalar* delta_q = qdd3 + num_dofs;
-  btScalar* delta_qd = delta_q + num_dofs;
-
-  q0[0] = body.getWorldToBaseRot().x();
-  q0[1] = body.getWorldToBaseRot().y();
-  q0[2] = body.getWorldToBaseRot().z();
-  q0[3] = body.getWorldToBaseRot().w();
-  q0[4] = body.getBasePos().x();
-  q0[5] = body.getBasePos().y();
-  q0[6] = body.getBasePos().z();
-  for (int link = 0; link < body.getNumLinks(); ++link) {
-    for (int dof = 0; dof < body.getLink(link).m_posVarCount; ++dof) {
-      q0[7 + body.getLink(link).m_cfgOffset + dof] = body.getLink(link).m_jointPos[dof];
-    }
-  }
-  for (int dof = 0; dof < num_dofs; ++dof) qd0[dof] = body.getVelocityVector()[dof];
-
-  auto reset_qx = [&] {
-    for (int i = 0; i < num_pos_vars; ++i) qx[i] = q0[i];
-  };
-  auto euler = [](btScalar dt, const btScalar* derivative, const btScalar* current, btScalar* value, int size) {
-    for (int i = 0; i < size; ++i) value[i] = current[i] + dt * derivative[i];
-  };
-  auto set_velocities = [&](const btScalar* data) {
-    btScalar* velocity = const_cast<btScalar*>(body.getVelocityVector());
-    for (int i = 0; i < num_dofs; ++i) velocity[i] = data[i];
-  };
-  auto accelerations_into = [&](btScalar* qdd) {
-    body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0., scratch_r, scratch_v, scratch_m,
-                                                             /*isConstraintPass=*/false,
-                                                             world->getSolverInfo().m_jointFeedbackInWorldSpace,
-                                                             world->getSolverInfo().m_jointFeedbackInJointFrame);
-    const btScalar* output = &scratch_r[body.getNumDofs()];
-    for (int i = 0; i < num_dofs; ++i) qdd[i] = output[i];
-  };
-
-  accelerations_into(qdd0);
-  reset_qx();
-  body.stepPositionsMultiDof(btScalar(.5) * h, qx, qd0);
-  euler(btScalar(.5) * h, qdd0, qd0, qd1, num_dofs);
-  set_velocities(qd1);
-  accelerations_into(qdd1);
-  reset_qx();
-  body.stepPositionsMultiDof(btScalar(.5) * h, qx, qd1);
-  euler(btScalar(.5) * h, qdd1, qd0, qd2, num_dofs);
-  set_velocities(qd2);
-  accelerations_into(qdd2);
-  reset_qx();
-  body.stepPositionsMultiDof(h, qx, qd2);
-  euler(h, qdd2, qd0, qd3, num_dofs);
-  set_velocities(qd3);
-  accelerations_into(qdd3);
-  for (int i = 0; i < num_dofs; ++i) {
-    delta_q[i] = h / btScalar(6.) * (qd0[i] + 2 * qd1[i] + 2 * qd2[i] + qd3[i]);
-    delta_qd[i] = h / btScalar(6.) * (qdd0[i] + 2 * qdd1[i] + 2 * qdd2[i] + qdd3[i]);
-  }
-  set_velocities(qd0);
-  body.applyDeltaVeeMultiDof(delta_qd, 1);
-  // Where the world's RK4 leaves its position increments, read by the position update below.
-  btScalar* position_change = const_cast<btScalar*>(body.getVelocityVector()) + 6 + body.getNumDofs() +
-                              body.getNumDofs() * body.getNumDofs();
-  for (int i = 0; i < num_dofs; ++i) position_change[i] = delta_q[i];
-  body.clearForcesAndTorques();
-  if (replacement) {  // JointDynamicsWorld::solveExternalForces
-    for (int link = 0; link < kNumLinks; ++link) {
-      body.setJointVel(link, replacement->velocity[static_cast<size_t>(link)]);
-      position_change[6 + link] = replacement->position_change[static_cast<size_t>(link)];
-    }
-  }
-  // btMultiBodyDynamicsWorld::solveInternalConstraints: the (zero) solver impulses.
-  body.processDeltaVeeMultiDof2();
-  // integrateMultiBodyTransforms.
-  body.stepPositionsMultiDof(1, nullptr, position_change);
-  update_collider_transforms();
-  // updateActivationState (can_sleep = false: stays awake).
-  body.checkMotionAndSleepIfRequired(h);
 }
 
 void BulletPlant::Impl::update_collider_transforms() {
@@ -763,5 +664,6 @@ std::vector<EngineSetting> BulletPlant::engine_settings_in_effect() const {
 
 bool BulletPlant::has_track_limits() const { return impl_->track_limit != nullptr; }
 bool BulletPlant::has_pole_limits() const { return impl_->pole_limit != nullptr; }
+bool BulletPlant::steps_directly() const { return impl_->direct; }
 
 }  // namespace cartpole

@@ -155,8 +155,10 @@ JointDynamicsForces FrictionalStepper::forces_at(const JointState& state,
   forces.damping = -dynamics_.damping.cwiseProduct(v);
   if ((dynamics_.friction.array() == 0.0).all()) return forces;
   const Mode mode = decide_mode(state, accelerations);
-  Eigen::Vector2d lambda;
-  derivative(to_vector(state), mode, accelerations, &lambda);
+  // The holding force matters only for a stuck joint (a slipping one gets -f·direction): no
+  // evaluation of the dynamics when both slip.
+  Eigen::Vector2d lambda = Eigen::Vector2d::Zero();
+  if (mode[0] == 0 || mode[1] == 0) derivative(to_vector(state), mode, accelerations, &lambda);
   for (int j = 0; j < 2; ++j) {
     const int m = mode[static_cast<size_t>(j)];
     forces.stuck[static_cast<size_t>(j)] = m == 0;

@@ -25,10 +25,11 @@ struct BulletPlantConfig {
   double dt = 1e-3;                              // s, physics step, in [1e-9, 1]
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.8};     // m/s², the paper's g0 = 9.8
   BulletIntegrator integrator = BulletIntegrator::semi_implicit;
-  // With RK4 and no constraint that could act (no joint limit, no friction motor), step the
-  // multibody with Bullet's own RK4 sequence directly instead of through stepSimulation's whole
-  // pipeline (collision detection, islands, an empty solve): bit-identical, 1.7x faster. False
-  // forces the world pipeline (tests compare the two). Not a scenario key.
+  // With no constraint that could act (no joint limit, no friction motor), step the multibody with
+  // Bullet's own RK4 or semi-implicit sequence directly instead of through stepSimulation's whole
+  // pipeline (collision detection, islands, an empty solve): bit-identical, faster
+  // (bench/plant_step_bench). False forces the world pipeline (tests compare the two). Not a
+  // scenario key.
   bool direct_stepping = true;
 };
 
@@ -84,6 +85,9 @@ class BulletPlant final : public Plant {
   // True when the pole joint is revolute with limits, held by a joint-limit constraint. (The
   // closed-form plant enforces no limits: compare the two only away from them.)
   bool has_pole_limits() const;
+  // True when step() bypasses the world's pipeline (BulletPlantConfig.direct_stepping and no
+  // constraint that could act); an end stop or a semi-implicit friction motor keeps the world.
+  bool steps_directly() const;
 
  private:
   struct Impl;
