@@ -1,7 +1,11 @@
-// Raw stepping rate at 1 ms of the Bullet plant (semi-implicit Euler and RK4) and of the
-// closed-form plant, each step reading the state and applying a simple feedback force (what the
-// simulator does every physics step). Prints steps/s and the ratio against the Bullet
-// semi-implicit baseline measured in the same run.
+// Raw stepping rate at 1 ms of the Bullet plant (semi-implicit Euler and RK4, each stepped
+// directly and through the whole btMultiBodyDynamicsWorld pipeline) and of the closed-form plant,
+// each step reading the state and applying a simple feedback force (what the simulator does every
+// physics step). Prints steps/s, the ratio against the Bullet semi-implicit world-pipeline
+// baseline measured in the same run, and the issue-25 targets as ratios of the same run:
+//   - direct semi-implicit >= 2x the world pipeline's semi-implicit step;
+//   - RK4 on a damped, frictional model (cart damping 0.5, friction 0.2, pole damping 0.002)
+//     >= 0.9x the frictionless model's RK4 step.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -23,6 +27,27 @@ const ModelDescription& table1_model() {
   return model;
 }
 
+// The issue's lab model: Table 1 with cart damping 0.5 N·s/m and friction 0.2 N, pole damping
+// 0.002 N·m·s/rad.
+const ModelDescription& damped_frictional_model() {
+  static const ModelDescription model = [] {
+    ModelDescription m = table1_model();
+    Joint& cart = m.joints.at(static_cast<size_t>(m.cart_joint));
+    Joint& pole = m.joints.at(static_cast<size_t>(m.pole_joint));
+    cart.damping = 0.5;
+    cart.friction = 0.2;
+    pole.damping = 0.002;
+    return m;
+  }();
+  return model;
+}
+
+BulletPlantConfig bullet_config(BulletIntegrator integrator, bool direct) {
+  BulletPlantConfig config{1e-3, {0, 0, -9.8}, integrator};
+  config.direct_stepping = direct;
+  return config;
+}
+
 // Keeps the pole up for a while (PD on theta, saturated); restarts every 2 s of simulated time so
 // the run never drifts into a different regime.
 void step_with_feedback(benchmark::State& state, Plant& plant) {
@@ -40,11 +65,23 @@ void step_with_feedback(benchmark::State& state, Plant& plant) {
 }
 
 void BM_BulletSemiImplicit(benchmark::State& state) {
-  BulletPlant plant(table1_model(), BulletPlantConfig{1e-3, {0, 0, -9.8}, BulletIntegrator::semi_implicit});
+  BulletPlant plant(table1_model(), bullet_config(BulletIntegrator::semi_implicit, true));
+  step_with_feedback(state, plant);
+}
+void BM_BulletSemiImplicitWorld(benchmark::State& state) {
+  BulletPlant plant(table1_model(), bullet_config(BulletIntegrator::semi_implicit, false));
   step_with_feedback(state, plant);
 }
 void BM_BulletRk4(benchmark::State& state) {
-  BulletPlant plant(table1_model(), BulletPlantConfig{1e-3, {0, 0, -9.8}, BulletIntegrator::rk4});
+  BulletPlant plant(table1_model(), bullet_config(BulletIntegrator::rk4, true));
+  step_with_feedback(state, plant);
+}
+void BM_BulletRk4World(benchmark::State& state) {
+  BulletPlant plant(table1_model(), bullet_config(BulletIntegrator::rk4, false));
+  step_with_feedback(state, plant);
+}
+void BM_BulletRk4DampedFrictional(benchmark::State& state) {
+  BulletPlant plant(damped_frictional_model(), bullet_config(BulletIntegrator::rk4, true));
   step_with_feedback(state, plant);
 }
 void BM_AnalyticRk4(benchmark::State& state) {
@@ -52,8 +89,11 @@ void BM_AnalyticRk4(benchmark::State& state) {
   step_with_feedback(state, plant);
 }
 
+BENCHMARK(BM_BulletSemiImplicitWorld);
 BENCHMARK(BM_BulletSemiImplicit);
+BENCHMARK(BM_BulletRk4World);
 BENCHMARK(BM_BulletRk4);
+BENCHMARK(BM_BulletRk4DampedFrictional);
 BENCHMARK(BM_AnalyticRk4);
 
 // Collects steps/s per benchmark while printing the usual console report.
@@ -77,7 +117,7 @@ int main(int argc, char** argv) {
   RateCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
-  const auto baseline = collector.rates.find("BM_BulletSemiImplicit");
+  const auto baseline = collector.rates.find("BM_BulletSemiImplicitWorld");
   std::printf("\n%-24s %14s %12s\n", "plant (1 ms step)", "steps/s", "vs baseline");
   for (const auto& [name, rate] : collector.rates) {
     if (baseline != collector.rates.end()) {
@@ -86,6 +126,18 @@ int main(int argc, char** argv) {
       std::printf("%-24s %14.0f %12s\n", name.c_str(), rate, "n/a");
     }
   }
-  std::printf("baseline: BM_BulletSemiImplicit, same run\n");
+  std::printf("baseline: BM_BulletSemiImplicitWorld (the world pipeline), same run\n");
+  auto target = [&](const char* what, const char* numerator, const char* denominator, double at_least) {
+    const auto n = collector.rates.find(numerator), d = collector.rates.find(denominator);
+    if (n == collector.rates.end() || d == collector.rates.end()) {
+      std::printf("target %s: not measured\n", what);
+      return;
+    }
+    const double ratio = n->second / d->second;
+    std::printf("target %s: %.2fx (%s / %s, target >= %.2fx): %s\n", what, ratio, numerator, denominator, at_least,
+                ratio >= at_least ? "met" : "NOT met");
+  };
+  target("semi-implicit direct vs world", "BM_BulletSemiImplicit", "BM_BulletSemiImplicitWorld", 2.0);
+  target("damped frictional RK4 vs frictionless RK4", "BM_BulletRk4DampedFrictional", "BM_BulletRk4", 0.9);
   return 0;
 }

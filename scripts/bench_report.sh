@@ -7,6 +7,9 @@
 #   - in-process video generation vs the render -> ffmpeg-pipe method
 #   - campaigns: per-run overhead over the simulator's own run cost, 2 workers vs 1, runs/s of the
 #     1,000-run Monte Carlo of paper case 1 (bench/campaign_bench, --quick: shard 1/10 of it)
+#   - the issue-25 targets, one line each saying met or not, from ratios of the same run
+#   - "cartpole vs the anchors on this machine": a pure-Python cart-pole step (the classic gym
+#     CartPole equations in plain Python, timed here by python3) measured, MuJoCo quoted
 # A benchmark that is missing, fails to build or fails to run is reported as "not measured".
 #
 # Usage: scripts/bench_report.sh [OUT_DIR]        (default bench/report)
@@ -26,7 +29,9 @@ mkdir -p "$raw"
 log() { echo "bench_report: $*" >&2; }
 
 if [ -z "${REPORT_ONLY:-}" ]; then
-rm -f "$raw"/*.json "$raw"/*.log "$raw"/*.txt "$raw"/*.steps
+rm -f "$raw"/*.json "$raw"/*.log "$raw"/*.txt "$raw"/*.steps "$raw"/loadavg.*
+# The machine may be shared: the load around the run goes into the report.
+cp /proc/loadavg "$raw/loadavg.before" 2>/dev/null || true
 
 # A fresh build directory is configured for Release without tests; an existing one keeps its cache.
 configure=(cmake -S "$top" -B "$build")
@@ -92,7 +97,59 @@ if [ -n "$cartpole" ]; then
   done
 fi
 
+# The pure-Python anchor: the classic gym CartPole step (its equations and Euler update, written in
+# plain Python as gym's CartPoleEnv.step does per call), with the Table 1 parameters at 1 ms and
+# the same saturated PD force as bench/plant_step_bench; and the same equations under classical RK4.
+log "timing the pure-Python cart-pole step (python3)"
+if ! /usr/bin/python3 - "$raw/python_cartpole_anchor.json" <<'PY' >"$raw/python_anchor.log" 2>&1; then
+import json, math, sys, time
+
+G, M_CART, M_POLE, HALF_LENGTH, DT = 9.8, 0.5, 0.2, 0.5, 1e-3
+TOTAL, POLEMASS_LENGTH = M_CART + M_POLE, M_POLE * HALF_LENGTH
+
+def accelerations(x_dot, theta, theta_dot, force):  # gym's CartPoleEnv equations (Florian 2007)
+    costheta, sintheta = math.cos(theta), math.sin(theta)
+    temp = (force + POLEMASS_LENGTH * theta_dot * theta_dot * sintheta) / TOTAL
+    thetaacc = (G * sintheta - costheta * temp) / (HALF_LENGTH * (4.0 / 3.0 - M_POLE * costheta * costheta / TOTAL))
+    return temp - POLEMASS_LENGTH * thetaacc * costheta / TOTAL, thetaacc
+
+def euler(s, force):  # gym's "euler" kinematics integrator
+    x, x_dot, theta, theta_dot = s
+    xacc, thetaacc = accelerations(x_dot, theta, theta_dot, force)
+    return (x + DT * x_dot, x_dot + DT * xacc, theta + DT * theta_dot, theta_dot + DT * thetaacc)
+
+def rk4(s, force):
+    def f(s):
+        xacc, thetaacc = accelerations(s[1], s[2], s[3], force)
+        return (s[1], xacc, s[3], thetaacc)
+    k1 = f(s)
+    k2 = f(tuple(a + 0.5 * DT * b for a, b in zip(s, k1)))
+    k3 = f(tuple(a + 0.5 * DT * b for a, b in zip(s, k2)))
+    k4 = f(tuple(a + DT * b for a, b in zip(s, k3)))
+    return tuple(a + DT / 6.0 * (b + 2 * c + 2 * d + e) for a, b, c, d, e in zip(s, k1, k2, k3, k4))
+
+def rate(step, seconds=0.3):
+    start, steps, s = (0.0, 0.0, 0.05, 0.0), 0, (0.0, 0.0, 0.05, 0.0)
+    begin = time.process_time()  # CPU time, as the report's other figures
+    while True:
+        for _ in range(2000):  # restart every 2 s of simulated time, as plant_step_bench does
+            x, x_dot, theta, theta_dot = s
+            force = min(10.0, max(-10.0, 25.0 * theta + 4.0 * theta_dot + 0.5 * x + 1.0 * x_dot))
+            s = step(s, force)
+        steps += 2000
+        s = start
+        elapsed = time.process_time() - begin
+        if elapsed >= seconds:
+            return steps / elapsed
+
+json.dump({"python": sys.version.split()[0], "euler_steps_per_s": rate(euler), "rk4_steps_per_s": rate(rk4)},
+          open(sys.argv[1], "w"))
+PY
+  status_lines+=("pure-Python anchor RUN FAILED (see $raw/python_anchor.log)")
+fi
+
 printf '%s\n' "${status_lines[@]}" >"$raw/status.txt"
+cp /proc/loadavg "$raw/loadavg.after" 2>/dev/null || true
 fi  # REPORT_ONLY
 /usr/bin/python3 - "$raw" "$out" <<'PY'
 import glob, json, os, re, statistics, sys
@@ -141,7 +198,13 @@ for scenario in ("paper_case1", "paper_case1_analytic", "paper_case2", "paper_ca
     rtf[scenario] = {"median": statistics.median(values), "runs": len(values)} if values else None
 
 report = {"ratios": {}, "benchmarks": {}, "real_time_factor": rtf}
-lines = ["# Benchmark report", "", "Produced by `scripts/bench_report.sh` (Release build, %s)." % os.uname().nodename, ""]
+lines = ["# Benchmark report", "", "Produced by `scripts/bench_report.sh` (Release build, %s)." % os.uname().nodename]
+def load_average(when):
+    path = os.path.join(raw, "loadavg." + when)
+    return " ".join(open(path).read().split()[:3]) if os.path.exists(path) else "unknown"
+report["load_average"] = {"before": load_average("before"), "after": load_average("after")}
+lines += ["Load average (1, 5, 15 min) before the benchmarks: %s; after: %s (on %d cores)." % (
+    report["load_average"]["before"], report["load_average"]["after"], os.cpu_count() or 0), ""]
 
 def ratio(key, title, numerator, denominator, meaning):
     entry = {"title": title, "numerator": numerator, "denominator": denominator}
@@ -246,6 +309,65 @@ for name in sorted(counters):
         value = counters[name]["real_time_factor"]
         report["ratios"]["real_time_factor_" + name] = {"title": "real-time factor, " + name, "value": value}
         lines.append("| real-time factor, %s (Google Benchmark, CPU time) | %.0fx |" % (name, value))
+
+# Issue 25's targets, each a ratio of two benchmarks of this run (bench ns/step: smaller is faster).
+lines += ["", "## Issue 25 targets", ""]
+report["targets"] = {}
+def target(key, title, faster, slower, bound, at_least, meaning):
+    """speed ratio bench[slower]/bench[faster] when at_least, else cost ratio bench[faster]/bench[slower]."""
+    entry = {"title": title, "bound": bound, "at_least": at_least, "value": None, "met": None}
+    if faster in bench and slower in bench:
+        value = bench[slower] / bench[faster] if at_least else bench[faster] / bench[slower]
+        entry.update(value=value, met=value >= bound if at_least else value <= bound)
+        lines.append("- %s: %.2fx (target %s %.2fx): **%s** — %s; %s %.0f, %s %.0f %s" % (
+            title, value, ">=" if at_least else "<=", bound, "met" if entry["met"] else "NOT met", meaning,
+            faster, bench[faster], slower, bench[slower], per[faster]))
+    else:
+        missing = [name for name in (faster, slower) if name not in bench]
+        lines.append("- %s: not measured (no benchmark %s)" % (title, ", ".join(missing)))
+    report["targets"][key] = entry
+target("semi_implicit_direct_vs_world", "semi-implicit without the world (direct / world-pipeline steps per s)",
+       "BM_BulletSemiImplicit", "BM_BulletSemiImplicitWorld", 2.0, True, "plant_step_bench, Table 1 model")
+target("damped_frictional_vs_frictionless_rk4", "joint dynamics without wasted work (damped, frictional / frictionless RK4 steps per s)",
+       "BM_BulletRk4", "BM_BulletRk4DampedFrictional", 0.9, True,
+       "plant_step_bench, cart damping 0.5, friction 0.2, pole damping 0.002")
+target("closed_loop_overhead_rk4", "closed-loop overhead, RK4 (loop / raw step cost)",
+       "BM_ClosedLoopBulletRk4", "BM_RawBulletRk4", 1.25, False, "closed_loop_bench")
+target("closed_loop_overhead_semi_implicit", "closed-loop overhead, semi-implicit (loop / raw step cost)",
+       "BM_ClosedLoopBulletSemiImplicit", "BM_RawBulletSemiImplicit", 1.25, False, "closed_loop_bench")
+# Targets that plain benchmark programs print themselves ("target <what>: <value>: met/NOT met").
+for path in sorted(glob.glob(os.path.join(raw, "*.txt"))):
+    for match in re.finditer(r"^target (.+)$", open(path).read(), re.M):
+        lines.append("- %s (%s)" % (match.group(1), os.path.basename(path)[:-4]))
+
+# cartpole vs the anchors on this machine: the same 1 ms cart-pole step, per second of CPU.
+anchor_path = os.path.join(raw, "python_cartpole_anchor.json")
+anchor = json.load(open(anchor_path)) if os.path.exists(anchor_path) else {}
+python_euler = anchor.get("euler_steps_per_s")
+lines += ["", "## cartpole vs the anchors on this machine", "",
+          "| plant step (1 ms, Table 1 cart-pole) | steps/s | vs pure-Python gym step | source |", "|---|---|---|---|"]
+report["anchors"] = {}
+def anchor_row(title, steps_per_s, source, measured):
+    vs = "%.0fx" % (steps_per_s / python_euler) if steps_per_s and python_euler else "n/a"
+    shown = ("%.0f" % steps_per_s) if isinstance(steps_per_s, float) else (steps_per_s or "not measured")
+    lines.append("| %s | %s | %s | %s |" % (title, shown, vs, source))
+    report["anchors"][title] = {"steps_per_s": steps_per_s, "source": source, "measured_here": measured}
+def bench_rate(name):
+    return 1e9 / bench[name] if name in bench else None
+anchor_row("cartpole, Bullet RK4 (direct step)", bench_rate("BM_BulletRk4"), "plant_step_bench, this run", True)
+anchor_row("cartpole, Bullet semi-implicit (direct step)", bench_rate("BM_BulletSemiImplicit"), "plant_step_bench, this run", True)
+anchor_row("cartpole, Bullet semi-implicit (world pipeline)", bench_rate("BM_BulletSemiImplicitWorld"), "plant_step_bench, this run", True)
+anchor_row("cartpole, closed form RK4", bench_rate("BM_AnalyticRk4"), "plant_step_bench, this run", True)
+anchor_row("cartpole, closed loop (Bullet RK4, sensors, PCT-RBFN, tape)", bench_rate("BM_ClosedLoopBulletRk4"),
+           "closed_loop_bench, this run", True)
+anchor_row("pure Python, gym CartPole equations, Euler", python_euler,
+           "python3 %s, timed by this script in this run" % anchor.get("python", "?"), True)
+anchor_row("pure Python, gym CartPole equations, RK4", anchor.get("rk4_steps_per_s"),
+           "python3 %s, timed by this script in this run" % anchor.get("python", "?"), True)
+for title, figure in (("MuJoCo (native), RK4", "about 430000"), ("MuJoCo (native), Euler", "about 1300000-1500000")):
+    lines.append("| %s | %s | n/a | quoted, not measured here (no MuJoCo on this machine): issue 25, "
+                 "\"native MuJoCo measured on a 2-core machine of this kind\" |" % (title, figure))
+    report["anchors"][title] = {"steps_per_s": figure, "source": "quoted from issue 25", "measured_here": False}
 
 lines += ["", "## All benchmarks", "", "| benchmark | executable | time | unit |", "|---|---|---|---|"]
 for name in sorted(bench):

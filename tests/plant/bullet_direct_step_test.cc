@@ -1,7 +1,8 @@
 // The direct steps (src/plant/bullet_direct_step.h) against Bullet's world pipeline
 // (BulletPlantConfig.direct_stepping = false), to the bit, step after step, for both integrators,
-// on the shipped models, the models built in code and the accepted test URDFs, with and without
-// joint damping and friction; and the world pipeline kept wherever an end stop can act.
+// on the shipped models, the models built in code, the accepted test URDFs and the collected ones,
+// with and without joint damping and friction; and the world pipeline kept wherever an end stop
+// can act.
 #include "src/plant/bullet_direct_step.h"
 
 #include <gtest/gtest.h>
@@ -47,6 +48,11 @@ std::vector<NamedModel> all_models() {
                            "pitched_joint_frame.urdf", "point_mass_pole.urdf", "tip_mass_welded_to_pole.urdf",
                            "massless_tip_and_sensor_links.urdf"}) {
     const std::string path = std::string("tests/data/urdf/accepted/") + file;
+    models.push_back({path, load_model(path)});
+  }
+  for (const char* file : {"bullet3_data_cartpole.urdf", "bullet3_pybullet_data_cartpole.urdf", "tiny_diff_sim_cartpole.urdf",
+                           "trajopt_jl_cartpole.urdf", "jaxsim_cartpole_y_axis.urdf"}) {
+    const std::string path = std::string("tests/data/urdf/collected/") + file;
     models.push_back({path, load_model(path)});
   }
   // The damped, frictional lab model, and damping alone (which semi-implicit steps directly).
