@@ -28,7 +28,9 @@ std::string number(double value) { return format_real(value); }
 }  // namespace
 
 PctRbfnController::PctRbfnController(const PctRbfnConfig& config)
-    : config_(validated(config)), network_(centre_matrix(config_), config_.rbf_width) {
+    : config_(validated(config)),
+      network_(centre_matrix(config_), config_.rbf_width),
+      outer_filter_gain_(-std::expm1(-config_.dt / config_.outer_filter_time_constant)) {
   reset();
 }
 
@@ -89,7 +91,7 @@ double PctRbfnController::update(const SensedState& sensed) {
     s.theta_ref = theta_ref_;
     s.theta_ref_dot = (command - theta_ref_) / c.outer_filter_time_constant;
     // Exact discretization of tau dr/dt = command - r over one control period.
-    theta_ref_ += (command - theta_ref_) * -std::expm1(-c.dt / c.outer_filter_time_constant);
+    theta_ref_ += (command - theta_ref_) * outer_filter_gain_;
   }
   const double nu1 = zeta1_;
   const double nu2 = sensed.theta - s.theta_ref;
@@ -101,12 +103,14 @@ double PctRbfnController::update(const SensedState& sensed) {
   s.sigma3 = nu3 + c.k1 * nu2 + c.k2 * s.sigma2;
 
   // RBFN (1) on the selected errors.
-  Eigen::VectorXd z(static_cast<Eigen::Index>(c.rbf_inputs.size()));
+  Eigen::VectorXd& z = rbf_input_;
+  z.resize(static_cast<Eigen::Index>(c.rbf_inputs.size()));
   for (std::size_t i = 0; i < c.rbf_inputs.size(); ++i) {
     const RbfInput input = c.rbf_inputs[i];
     z[static_cast<Eigen::Index>(i)] = input == RbfInput::zeta1 ? nu1 : input == RbfInput::theta ? nu2 : nu3;
   }
-  const Eigen::VectorXd h = network_.activations(z);
+  network_.activations(z, activations_);
+  const Eigen::VectorXd& h = activations_;
   s.f_hat = p_hat_.dot(h);
   s.g_hat = t_hat_.dot(h);
   s.eta_hat = eta_hat_;
@@ -142,7 +146,8 @@ double PctRbfnController::update(const SensedState& sensed) {
   // Adaptive laws (23), forward Euler at the control period; with weight_leakage, each weight
   // also decays toward its initial value (sigma-modification, Ioannou & Kokotovic 1983).
   p_hat_ += (c.dt * c.r1 * s.sigma3) * h;
-  Eigen::VectorXd delta_t_hat = (c.dt * c.r2 * s.sigma3 * s.u) * h;
+  Eigen::VectorXd& delta_t_hat = delta_t_hat_;
+  delta_t_hat = (c.dt * c.r2 * s.sigma3 * s.u) * h;
   if (c.weight_leakage > 0.0) {
     p_hat_ -= (c.dt * c.weight_leakage) * (p_hat_ - Eigen::VectorXd::Constant(p_hat_.size(), c.initial_p_weight));
     delta_t_hat -= (c.dt * c.weight_leakage) * (t_hat_ - Eigen::VectorXd::Constant(t_hat_.size(), c.initial_t_weight));

@@ -22,13 +22,18 @@ RbfNetwork::RbfNetwork(Eigen::MatrixXd centres, double width)
 }
 
 Eigen::VectorXd RbfNetwork::activations(const Eigen::VectorXd& z) const {
+  Eigen::VectorXd h(centres_.rows());
+  activations(z, h);
+  return h;
+}
+
+void RbfNetwork::activations(const Eigen::VectorXd& z, Eigen::VectorXd& h) const {
   CARTPOLE_DEMAND(z.size() == centres_.cols());
   const double two_b_squared = 2.0 * width_ * width_;
-  Eigen::VectorXd h(centres_.rows());
+  h.resize(centres_.rows());
   for (Eigen::Index j = 0; j < centres_.rows(); ++j) {
     h[j] = std::exp(-(z.transpose() - centres_.row(j)).squaredNorm() / two_b_squared);
   }
-  return h;
 }
 
 }  // namespace cartpole

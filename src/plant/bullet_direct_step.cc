@@ -3,11 +3,10 @@
 namespace cartpole::bullet {
 namespace {
 
-// btMultiBodyDynamicsWorld::solveExternalForces up to the integration: forward kinematics, the
-// cleared constraint forces, gravity added after the forces already applied.
-void begin_step(btMultiBody& body, const DirectStepSettings& settings, DirectStepScratch& scratch,
-                bool add_gravity) {
-  body.forwardKinematics(scratch.world_to_local, scratch.local_origin);
+// btMultiBodyDynamicsWorld::solveExternalForces up to the integration: the cleared constraint
+// forces, gravity added after the forces already applied. (Its forwardKinematics only caches each
+// link's world transform for the constraints and the debug drawer, of which there are none.)
+void begin_step(btMultiBody& body, const DirectStepSettings& settings, bool add_gravity) {
   body.clearConstraintForces();
   if (!add_gravity) return;  // forces that no pass reads: cleared again below, unread
   body.addBaseForce(settings.gravity * body.getBaseMass());
@@ -31,25 +30,22 @@ btScalar* rk4_position_change(btMultiBody& body) {
 
 // The rest of stepSimulation: solveInternalConstraints applies the (zero) solver impulses;
 // integrateMultiBodyTransforms steps the positions, from the RK4 increments when given, else from
-// the velocities, and moves the colliders; updateActivationState (can_sleep false: stays awake).
-void end_step(btMultiBody& body, const DirectStepSettings& settings, DirectStepScratch& scratch,
-              btScalar* position_change) {
+// the velocities; updateActivationState (can_sleep false: stays awake). Its move of the colliders
+// (updateCollisionObjectWorldTransforms) feeds only the broadphase, which never runs here.
+void end_step(btMultiBody& body, const DirectStepSettings& settings, btScalar* position_change) {
   body.processDeltaVeeMultiDof2();
   if (position_change) {
     body.stepPositionsMultiDof(1, nullptr, position_change);
   } else {
     body.stepPositionsMultiDof(settings.dt);
   }
-  scratch.world_to_local.resize(body.getNumLinks() + 1);
-  scratch.local_origin.resize(body.getNumLinks() + 1);
-  body.updateCollisionObjectWorldTransforms(scratch.world_to_local, scratch.local_origin);
   body.checkMotionAndSleepIfRequired(settings.dt);
 }
 
 }  // namespace
 
 void direct_rk4_step(btMultiBody& body, const DirectStepSettings& settings, DirectStepScratch& scratch) {
-  begin_step(body, settings, scratch, /*add_gravity=*/true);
+  begin_step(body, settings, /*add_gravity=*/true);
   const btScalar h = settings.dt;
   const int num_dofs = body.getNumDofs() + 6;
   const int num_pos_vars = body.getNumPosVars() + 7;
@@ -123,12 +119,11 @@ void direct_rk4_step(btMultiBody& body, const DirectStepSettings& settings, Dire
   btScalar* position_change = rk4_position_change(body);
   for (int i = 0; i < num_dofs; ++i) position_change[i] = delta_q[i];
   body.clearForcesAndTorques();
-  end_step(body, settings, scratch, position_change);
+  end_step(body, settings, position_change);
 }
 
-void direct_replaced_rk4_step(btMultiBody& body, const DirectStepSettings& settings, const StepReplacement& replacement,
-                              DirectStepScratch& scratch) {
-  begin_step(body, settings, scratch, /*add_gravity=*/false);
+void direct_replaced_rk4_step(btMultiBody& body, const DirectStepSettings& settings, const StepReplacement& replacement) {
+  begin_step(body, settings, /*add_gravity=*/false);
   // Bullet's RK4 would leave the fixed base's velocity at zero (its accelerations are zero) and
   // the base increments zero; every link's velocity and increment is then overwritten.
   btScalar* position_change = rk4_position_change(body);
@@ -138,14 +133,14 @@ void direct_replaced_rk4_step(btMultiBody& body, const DirectStepSettings& setti
     position_change[6 + link] = replacement.position_change[static_cast<size_t>(link)];
   }
   body.clearForcesAndTorques();
-  end_step(body, settings, scratch, position_change);
+  end_step(body, settings, position_change);
 }
 
 void direct_semi_implicit_step(btMultiBody& body, const DirectStepSettings& settings, DirectStepScratch& scratch) {
-  begin_step(body, settings, scratch, /*add_gravity=*/true);
+  begin_step(body, settings, /*add_gravity=*/true);
   articulated_body_pass(body, settings.dt, settings, scratch);
   body.clearForcesAndTorques();
-  end_step(body, settings, scratch, nullptr);
+  end_step(body, settings, nullptr);
 }
 
 }  // namespace cartpole::bullet

@@ -3,10 +3,14 @@
 // base, no joint feedback, no multibody or typed constraint (no joint limit, no friction motor),
 // colliders that never pair (filter mask 0). Each function makes the same Bullet calls on the
 // multibody, in the same order and with the same floating-point operations, as stepSimulation(dt, 0)
-// does in that world, so the state after the step is the world's to the bit
+// does in that world, so the multibody's state after the step is the world's to the bit
 // (tests/plant/bullet_direct_step_test.cc compares them step by step). What they leave out has
 // nothing to act on:
 //  - predictUnconstraintMotion: only the interpolation transforms used by continuous collision;
+//  - forwardKinematics and updateCollisionObjectWorldTransforms: the links' cached world
+//    transforms and the colliders' transforms, read only by constraints, the debug drawer and the
+//    broadphase (BulletPlant reads link poses from the joint coordinates, and moves the colliders
+//    in set_state);
 //  - createPredictiveContacts, performDiscreteCollisionDetection (AABBs, broadphase, dispatch):
 //    no collider pair can form, so no manifold exists;
 //  - calculateSimulationIslands, the island callback and the constraint solver: with no contact
@@ -25,8 +29,6 @@ struct DirectStepScratch {
   btAlignedObjectArray<btScalar> r;
   btAlignedObjectArray<btVector3> v;
   btAlignedObjectArray<btMatrix3x3> m;
-  btAlignedObjectArray<btQuaternion> world_to_local;
-  btAlignedObjectArray<btVector3> local_origin;
   btAlignedObjectArray<btScalar> rk4;  // btMultiBodyDynamicsWorld allocates these per step
 };
 
@@ -55,8 +57,7 @@ void direct_rk4_step(btMultiBody& body, const DirectStepSettings& settings, Dire
 // The same step when JointDynamicsWorld replaces the RK4 result of every link by `replacement`:
 // Bullet's RK4 passes, whose link results would all be overwritten, are skipped (with a fixed base
 // the base rows of its increments are zero, as written here).
-void direct_replaced_rk4_step(btMultiBody& body, const DirectStepSettings& settings, const StepReplacement& replacement,
-                              DirectStepScratch& scratch);
+void direct_replaced_rk4_step(btMultiBody& body, const DirectStepSettings& settings, const StepReplacement& replacement);
 
 // stepSimulation with Bullet's default integrator (semi-implicit Euler): one articulated-body pass
 // that adds dt times the accelerations to the velocities, then the positions from the new

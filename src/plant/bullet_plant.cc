@@ -543,7 +543,7 @@ void BulletPlant::Impl::world_step(const std::optional<bullet::StepReplacement>&
     if (config.integrator == BulletIntegrator::semi_implicit) {
       bullet::direct_semi_implicit_step(*multibody, settings, direct_scratch);
     } else if (replacement) {
-      bullet::direct_replaced_rk4_step(*multibody, settings, *replacement, direct_scratch);
+      bullet::direct_replaced_rk4_step(*multibody, settings, *replacement);
     } else {
       bullet::direct_rk4_step(*multibody, settings, direct_scratch);
     }

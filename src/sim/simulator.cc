@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace cartpole {
 
@@ -97,7 +98,9 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     result.status = status;
     result.t_end = t;
     result.message = std::move(message);
-    return result;
+    // Moved, not copied: `result` is this function's, and every caller returns straight away (a
+    // copy of the whole tape per run cost more than the loop's own work).
+    return std::move(result);
   };
 
   for (long long k = 0;; ++k) {

@@ -73,6 +73,8 @@ class PctRbfnController final : public Controller {
 
   PctRbfnConfig config_;
   RbfNetwork network_;
+  // -expm1(-dt/tau): the outer loop's low-pass over one control period, a constant of the config.
+  double outer_filter_gain_;
   double zeta1_ = 0.0;
   Eigen::VectorXd p_hat_;
   Eigen::VectorXd t_hat_;
@@ -82,6 +84,10 @@ class PctRbfnController final : public Controller {
   double theta_ref_ = 0.0;
   bool theta_ref_started_ = false;
   PctRbfnSignals last_;
+  // Scratch of update(), kept between calls so a control period allocates nothing.
+  Eigen::VectorXd rbf_input_;    // z
+  Eigen::VectorXd activations_;  // h(z)
+  Eigen::VectorXd delta_t_hat_;
 };
 
 // The registry entry (controllers/builtin_controllers.cc).

@@ -21,6 +21,9 @@ class RbfNetwork {
 
   // h(z), eq. (1). z must have input_count() entries.
   Eigen::VectorXd activations(const Eigen::VectorXd& z) const;
+  // The same into h, resized to node_count(): no allocation when it has that size already (the
+  // controller calls this every control period).
+  void activations(const Eigen::VectorXd& z, Eigen::VectorXd& h) const;
 
  private:
   Eigen::MatrixXd centres_;
