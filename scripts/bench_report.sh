@@ -15,7 +15,9 @@
 # Usage: scripts/bench_report.sh [OUT_DIR]        (default bench/report)
 # Environment: BUILD_DIR (default build/bench-report), BENCH_ARGS (default --benchmark_min_time=0.2),
 #              RUNS (cartpole runs per scenario for the real-time factor, median taken; default 3),
-#              REPORT_ONLY=1 (rewrite the report from OUT_DIR/raw without building or running).
+#              REPORT_ONLY=1 (rewrite the report from OUT_DIR/raw without building or running),
+#              BENCH_TARGETS="plant_step_bench closed_loop_bench" (only these benchmarks, for a brief
+#              run on a shared machine; the others are then "not measured").
 set -uo pipefail
 
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -46,6 +48,18 @@ fi
 # Benchmark executables: every add_executable() in bench/CMakeLists.txt; the Google Benchmark ones
 # are those linked with benchmark::benchmark.
 mapfile -t targets < <(sed -n 's/^[[:space:]]*add_executable(\([A-Za-z0-9_]*\).*/\1/p' "$top/bench/CMakeLists.txt")
+if [ -n "${BENCH_TARGETS:-}" ]; then
+  selected=()
+  for target in $BENCH_TARGETS; do
+    if printf '%s\n' "${targets[@]}" | grep -qx "$target"; then
+      selected+=("$target")
+    else
+      echo "bench_report: BENCH_TARGETS: '$target' is not a benchmark in bench/CMakeLists.txt (expected one of: ${targets[*]})" >&2
+      exit 1
+    fi
+  done
+  targets=("${selected[@]}")
+fi
 is_google_benchmark() {
   tr '\n' ' ' <"$top/bench/CMakeLists.txt" | grep -Eq "target_link_libraries\($1 [^)]*benchmark::benchmark"
 }
@@ -343,12 +357,15 @@ for path in sorted(glob.glob(os.path.join(raw, "*.txt"))):
 # cartpole vs the anchors on this machine: the same 1 ms cart-pole step, per second of CPU.
 anchor_path = os.path.join(raw, "python_cartpole_anchor.json")
 anchor = json.load(open(anchor_path)) if os.path.exists(anchor_path) else {}
-python_euler = anchor.get("euler_steps_per_s")
+python_euler, python_rk4 = anchor.get("euler_steps_per_s"), anchor.get("rk4_steps_per_s")
 lines += ["", "## cartpole vs the anchors on this machine", "",
-          "| plant step (1 ms, Table 1 cart-pole) | steps/s | vs pure-Python gym step | source |", "|---|---|---|---|"]
+          "Steps per second of CPU time; the last column divides by the pure-Python step of the same order "
+          "(RK4 rows by the Python RK4, first-order rows by the Python Euler step).", "",
+          "| plant step (1 ms, Table 1 cart-pole) | steps/s | vs pure Python, same order | source |", "|---|---|---|---|"]
 report["anchors"] = {}
 def anchor_row(title, steps_per_s, source, measured):
-    vs = "%.0fx" % (steps_per_s / python_euler) if steps_per_s and python_euler else "n/a"
+    reference = python_rk4 if "RK4" in title else python_euler
+    vs = "%.2fx" % (steps_per_s / reference) if steps_per_s and reference else "n/a"
     shown = ("%.0f" % steps_per_s) if isinstance(steps_per_s, float) else (steps_per_s or "not measured")
     lines.append("| %s | %s | %s | %s |" % (title, shown, vs, source))
     report["anchors"][title] = {"steps_per_s": steps_per_s, "source": source, "measured_here": measured}
