@@ -98,8 +98,8 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
     result.status = status;
     result.t_end = t;
     result.message = std::move(message);
-    // Moved, not copied: `result` is this function's, and every caller returns straight away (a
-    // copy of the whole tape per run cost more than the loop's own work).
+    // Moved, not copied: every caller returns it straight away, and a copy of the whole tape at
+    // the end of each run cost its allocation and a page fault per 4 KiB of it.
     return std::move(result);
   };
 
