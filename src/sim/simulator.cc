@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
@@ -176,7 +177,9 @@ RunResult Simulator::loop(RunState s, const std::atomic<bool>* interrupt, const 
     result.status = status;
     result.t_end = t;
     result.message = std::move(message);
-    return result;
+    // Moved, not copied: every caller returns it straight away, and a copy of the whole tape at
+    // the end of each run cost its allocation and a page fault per 4 KiB of it.
+    return std::move(result);
   };
 
   for (long long& k = s.step;; ++k) {
