@@ -140,6 +140,39 @@ double PluginController::update(const SensedState& sensed) {
   return force;
 }
 
+std::optional<ControllerSnapshot> PluginController::snapshot() const {
+  const PluginEntryPoints& plugin = library_->entry_points();
+  if (!plugin.can_save_state()) return std::nullopt;
+  size_t count = 0;
+  log_.clear();
+  if (plugin.state_size(instance_, &count) != CARTPOLE_PLUGIN_OK) {
+    throw Error(plugin_label(*library_) + ": state_size() failed: " + logged());
+  }
+  ControllerSnapshot snapshot{type(), std::vector<double>(count)};
+  log_.clear();
+  if (count > 0 && plugin.save_state(instance_, snapshot.values.data(), count) != CARTPOLE_PLUGIN_OK) {
+    throw Error(plugin_label(*library_) + ": save_state() failed: " + logged());
+  }
+  snapshot.values.insert(snapshot.values.end(), channel_values_.begin(), channel_values_.end());
+  return snapshot;
+}
+
+void PluginController::restore(const ControllerSnapshot& snapshot) {
+  const PluginEntryPoints& plugin = library_->entry_points();
+  if (!plugin.can_save_state()) Controller::restore(snapshot);
+  size_t count = 0;
+  log_.clear();
+  if (plugin.state_size(instance_, &count) != CARTPOLE_PLUGIN_OK) {
+    throw Error(plugin_label(*library_) + ": state_size() failed: " + logged());
+  }
+  check_snapshot_shape(snapshot, type(), count + channel_values_.size());
+  log_.clear();
+  if (count > 0 && plugin.load_state(instance_, snapshot.values.data(), count) != CARTPOLE_PLUGIN_OK) {
+    throw Error(plugin_label(*library_) + ": load_state() rejected the saved state: " + logged());
+  }
+  channel_values_.assign(snapshot.values.begin() + static_cast<std::ptrdiff_t>(count), snapshot.values.end());
+}
+
 ControllerType plugin_controller_type() {
   ControllerType type;
   type.name = "plugin";

@@ -6,7 +6,8 @@
  * -2, -2.5, -3 and -3.5 rad/s (Ackermann's formula), which also brings the cart back to x = 0.
  *
  * It needs nothing of cartpole but the header cartpole/controller_plugin.h. Telemetry: the force
- * contributed by each term (ctrl_force_x, ...).
+ * contributed by each term (ctrl_force_x, ...). Its run state (ABI version 2: state_size,
+ * save_state, load_state) is those four contributions: a static gain has no other memory.
  */
 #include <cartpole/controller_plugin.h>
 
@@ -146,3 +147,28 @@ CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_channel_values(con
 }
 
 CARTPOLE_PLUGIN_EXPORT void cartpole_plugin_destroy(cartpole_plugin_instance* instance) { free(instance); }
+
+CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_state_size(const cartpole_plugin_instance* instance,
+                                                                         size_t* count) {
+  (void)instance;
+  *count = GAIN_COUNT;
+  return CARTPOLE_PLUGIN_OK;
+}
+
+CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_save_state(const cartpole_plugin_instance* instance,
+                                                                         double* values, size_t count) {
+  if (count != GAIN_COUNT) return CARTPOLE_PLUGIN_ERROR;
+  memcpy(values, instance->contribution, sizeof instance->contribution);
+  return CARTPOLE_PLUGIN_OK;
+}
+
+CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_load_state(cartpole_plugin_instance* instance,
+                                                                         const double* values, size_t count) {
+  if (count != GAIN_COUNT) {
+    report(instance->logger, instance->host_context, "a state of %lu values; this plugin keeps %d",
+           (unsigned long)count, GAIN_COUNT);
+    return CARTPOLE_PLUGIN_ERROR;
+  }
+  memcpy(instance->contribution, values, sizeof instance->contribution);
+  return CARTPOLE_PLUGIN_OK;
+}

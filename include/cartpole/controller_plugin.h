@@ -22,9 +22,17 @@
  * logger (one or more calls); the host shows that text with the error. Text logged by a call that
  * returns OK is discarded. A plugin must not let a C++ exception or a Rust panic escape a call.
  *
- * ABI versioning: CARTPOLE_PLUGIN_ABI_VERSION changes whenever any declaration below changes
- * incompatibly. The host loads only plugins whose cartpole_plugin_abi_version() returns the
- * version it was built with.
+ * ABI versioning: CARTPOLE_PLUGIN_ABI_VERSION changes whenever a declaration below changes. The
+ * host loads plugins of this version and of every earlier one it still supports: version 2 added
+ * the optional run-state entry points (state_size, save_state, load_state), so a version 1 plugin
+ * loads as before and is one that cannot save its state.
+ *
+ * Run states (`cartpole run --save-state-at` / `--from-state`, snapshots of a run): a plugin that
+ * can save its state exports all three of state_size, save_state and load_state (one or two of
+ * them is a load error); one that cannot exports none, and a run that needs its state says so.
+ * The state is a fixed number of doubles per instance (integers up to 2^53 are exact in a double):
+ * everything later updates and channel values depend on, so that an instance given load_state()
+ * of it continues bit-identical to the one it was saved from.
  */
 #ifndef CARTPOLE_CONTROLLER_PLUGIN_H
 #define CARTPOLE_CONTROLLER_PLUGIN_H
@@ -36,7 +44,9 @@
 extern "C" {
 #endif
 
-#define CARTPOLE_PLUGIN_ABI_VERSION 1
+#define CARTPOLE_PLUGIN_ABI_VERSION 2
+/* The oldest plugin ABI version the host still loads. */
+#define CARTPOLE_PLUGIN_OLDEST_ABI_VERSION 1
 
 /* Status of a call. An int, not an enum, so its size is the same in every language. */
 typedef int cartpole_plugin_status;
@@ -108,6 +118,18 @@ CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_channel_values(
 /* Frees the instance. No status: the host calls it while tearing down and could not act on one. */
 CARTPOLE_PLUGIN_EXPORT void cartpole_plugin_destroy(cartpole_plugin_instance* instance);
 
+/* Version 2, optional (all three or none): the run state. state_size stores in *count the number
+ * of doubles the state takes, fixed for the instance's lifetime. save_state writes the state after
+ * the most recent update (or reset) into values[0 .. count-1]; load_state replaces the instance's
+ * state with one save_state wrote (on an instance made with the same parameters), and reports an
+ * error for values it cannot take (a NaN where none can be, say). */
+CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_state_size(const cartpole_plugin_instance* instance,
+                                                                         size_t* count);
+CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_save_state(const cartpole_plugin_instance* instance,
+                                                                         double* values, size_t count);
+CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_load_state(cartpole_plugin_instance* instance,
+                                                                         const double* values, size_t count);
+
 /* The same entry points as pointer types, for hosts that resolve them with dlsym. */
 typedef int32_t (*cartpole_plugin_abi_version_fn)(void);
 typedef cartpole_plugin_status (*cartpole_plugin_create_fn)(const char* const*, const char* const*, size_t, double,
@@ -122,6 +144,9 @@ typedef cartpole_plugin_status (*cartpole_plugin_channel_name_fn)(const cartpole
 typedef cartpole_plugin_status (*cartpole_plugin_channel_values_fn)(const cartpole_plugin_instance*, double*,
                                                                     size_t);
 typedef void (*cartpole_plugin_destroy_fn)(cartpole_plugin_instance*);
+typedef cartpole_plugin_status (*cartpole_plugin_state_size_fn)(const cartpole_plugin_instance*, size_t*);
+typedef cartpole_plugin_status (*cartpole_plugin_save_state_fn)(const cartpole_plugin_instance*, double*, size_t);
+typedef cartpole_plugin_status (*cartpole_plugin_load_state_fn)(cartpole_plugin_instance*, const double*, size_t);
 
 #ifdef __cplusplus
 }

@@ -196,8 +196,60 @@ TEST(PluginLoadErrors, AbiVersionMismatchSaysExpectedAndFound) {
   const std::string library = plugin("abi_version_mismatch");
   const std::string scenario = write_scenario("abi_mismatch", {"library: " + library});
   EXPECT_EQ(load_error(scenario), line_of(scenario, 0, "library") + ": controller plugin '" + library +
-                                      "' was built for plugin ABI version 2, expected version 1 (rebuild it "
-                                      "against this cartpole's cartpole/controller_plugin.h)");
+                                      "' was built for plugin ABI version 3, expected version 1 to 2 (rebuild "
+                                      "it against this cartpole's cartpole/controller_plugin.h)");
+}
+
+TEST(PluginLoadErrors, SomeButNotAllRunStateEntryPointsAreNamed) {
+  const std::string library = plugin("state_entry_points_incomplete");
+  const std::string scenario = write_scenario("state_incomplete", {"library: " + library});
+  EXPECT_EQ(load_error(scenario), line_of(scenario, 0, "library") + ": controller plugin '" + library +
+                                      "' exports some of the run-state entry points but not cartpole_plugin_save_state, "
+                                      "cartpole_plugin_load_state (a plugin that saves its state exports all three, one "
+                                      "that cannot exports none)");
+}
+
+// Run states: the example plugin (ABI version 2) saves its state, and a run continued from one is
+// the rest of the uninterrupted run bit for bit; a version 1 plugin still runs, and a run that
+// needs its state says it cannot.
+TEST(PluginRunState, ExamplePluginContinuesBitIdentical) {
+  std::vector<std::string> lines = kExampleGains;
+  lines.insert(lines.begin(), "library: " + kExamplePlugin);
+  const std::string scenario = write_scenario("run_state", lines);
+  const std::vector<std::string> noisy = {"plant.engine=bullet", "sensors.theta.noise_std=0.001", "duration=2"};
+  const ScenarioRun whole = run_scenario(load_scenario(scenario, noisy));
+  ASSERT_EQ(whole.result.status, RunStatus::completed) << whole.result.message;
+  std::vector<RunState> states;
+  RunStateOptions capture;
+  capture.capture = StateCapture{{733}, [&](const RunState& s) { states.push_back(s); }};
+  run_scenario(load_scenario(scenario, noisy), nullptr, capture);
+  ASSERT_EQ(states.size(), 1u);
+  EXPECT_EQ(states[0].controller.values.size(), 8u);  // 4 plugin values, 4 channels
+  RunStateOptions from;
+  from.from = &states[0];
+  const ScenarioRun rest = run_scenario(load_scenario(scenario, noisy), nullptr, from);
+  const Tape& a = whole.result.tape;
+  const Tape& b = rest.result.tape;
+  ASSERT_EQ(b.rows() + 733, a.rows());
+  for (size_t i = 0; i < b.rows(); ++i) {
+    ASSERT_EQ(b.true_state[i].theta, a.true_state[i + 733].theta) << "row " << i + 733;
+    ASSERT_EQ(b.force_applied[i], a.force_applied[i + 733]) << "row " << i + 733;
+    for (size_t c = 0; c < 4; ++c) ASSERT_EQ(b.controller_values[i * 4 + c], a.controller_values[(i + 733) * 4 + c]);
+  }
+}
+
+TEST(PluginRunState, AVersion1PluginRunsButCannotSaveItsState) {
+  const std::string scenario = write_scenario("abi_1", {"library: " + plugin("abi_version_1")});
+  const ScenarioRun run = run_scenario(load_scenario(scenario));
+  EXPECT_EQ(run.result.status, RunStatus::fell);  // F = 0 from 0.1 rad
+  RunStateOptions capture;
+  capture.capture = StateCapture{{10}, [](const RunState&) {}};
+  try {
+    run_scenario(load_scenario(scenario), nullptr, capture);
+    ADD_FAILURE() << "a state was captured from a plugin that cannot save one";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "controller 'plugin' cannot save its state (it keeps no snapshot)");
+  }
 }
 
 TEST(PluginLoadErrors, CreateFailureCarriesThePluginsLoggedText) {

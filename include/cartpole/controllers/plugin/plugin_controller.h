@@ -10,6 +10,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ class PluginController final : public Controller {
   double update(const SensedState& sensed) override;
   const std::vector<std::string>& channel_names() const override { return channel_names_; }
   std::vector<double> channel_values() const override { return channel_values_; }
+  // The plugin's own state (ABI version 2's save_state) and the last channel values; nullopt for a
+  // plugin that exports no run-state entry points (a version 1 plugin). snapshot() throws
+  // cartpole::Error with the plugin's logged text when a state call fails.
+  std::optional<ControllerSnapshot> snapshot() const override;
+  void restore(const ControllerSnapshot& snapshot) override;
 
   const PluginLibrary& library() const { return *library_; }
 
@@ -48,7 +54,7 @@ class PluginController final : public Controller {
 
   std::shared_ptr<const PluginLibrary> library_;
   cartpole_plugin_instance* instance_ = nullptr;
-  std::string log_;           // text logged during the current call
+  mutable std::string log_;   // text logged during the current call (const calls log too)
   std::string reset_failure_; // reset() cannot end a run; the next update() reports this
   std::vector<std::string> channel_names_;
   std::vector<double> channel_values_;  // of the most recent update

@@ -18,14 +18,19 @@ struct PluginEntryPoints {
   cartpole_plugin_channel_name_fn channel_name = nullptr;
   cartpole_plugin_channel_values_fn channel_values = nullptr;
   cartpole_plugin_destroy_fn destroy = nullptr;
+  // ABI version 2, optional: all set (the plugin can save its run state) or all null.
+  cartpole_plugin_state_size_fn state_size = nullptr;
+  cartpole_plugin_save_state_fn save_state = nullptr;
+  cartpole_plugin_load_state_fn load_state = nullptr;
+  bool can_save_state() const { return state_size != nullptr; }
 };
 
 class PluginLibrary {
  public:
   // Loads the library at `path` (passed to dlopen as is). Throws cartpole::Error, prefixed with
   // `where` (e.g. "scenario.yaml:12: controller.library"), when it cannot be loaded (with the path
-  // and dlerror()), lacks an entry point (named), or was built for another ABI version (expected
-  // and found).
+  // and dlerror()), lacks an entry point (named), exports some but not all of the run-state entry
+  // points, or was built for an ABI version this host does not load (expected and found).
   static std::shared_ptr<const PluginLibrary> open(const std::string& path, const std::string& where);
 
   ~PluginLibrary();
@@ -34,6 +39,7 @@ class PluginLibrary {
 
   const std::string& path() const { return path_; }
   const PluginEntryPoints& entry_points() const { return entry_points_; }
+  int abi_version() const { return abi_version_; }
 
  private:
   PluginLibrary(std::string path, void* handle);
@@ -41,6 +47,7 @@ class PluginLibrary {
   std::string path_;
   void* handle_;  // from dlopen
   PluginEntryPoints entry_points_;
+  int abi_version_ = 0;
 };
 
 }  // namespace cartpole
