@@ -8,8 +8,8 @@
 #include <iostream>
 #include <memory>
 #include <regex>
-#include <set>
 
+#include "cartpole/campaign/campaign_merge.h"
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/campaign/slurm_submission.h"
@@ -166,49 +166,19 @@ void add_campaign_command(CLI::App& app) {
       ->check(non_empty_path());
   merge->add_option("shards", *merge_inputs, "Shard output directories")->required();
   merge->callback([merge_out, merge_inputs] {
-    // Every input is opened and checked (one campaign) before anything is written.
-    std::vector<CampaignDatabase> sources;
-    for (const std::string& input : *merge_inputs) {
-      sources.push_back(CampaignDatabase::open_existing(input));
-      if (sources.back().meta("digest") != sources.front().meta("digest")) {
-        throw Error(sources.back().path() + ": holds another campaign than " + sources.front().path() + " ('" +
-                    sources.back().meta("name") + "' vs '" + sources.front().meta("name") +
-                    "'): only shards of one campaign merge");
-      }
-    }
-    const std::filesystem::path target_file = std::filesystem::path(*merge_out) / "campaign.sqlite";
-    if (std::filesystem::exists(target_file)) {
-      const CampaignDatabase existing = CampaignDatabase::open_existing(*merge_out);
-      if (existing.meta("digest") != sources.front().meta("digest")) {
-        throw Error(existing.path() + ": holds another campaign ('" + existing.meta("name") + "') than the shards ('" +
-                    sources.front().meta("name") + "')");
-      }
-    } else {
-      sources.front().copy_to(*merge_out);
-    }
-    CampaignDatabase target = CampaignDatabase::open_existing(*merge_out);
-    long long added = 0;
-    for (const CampaignDatabase& source : sources) added += target.merge_from(source);
+    const MergeOutcome merged = merge_campaign_shards(*merge_inputs, *merge_out);
+    const CampaignDatabase target = CampaignDatabase::open_existing(*merge_out);
     write_campaign_summary(target, *merge_out);
-    std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", sources.size(),
-                target.path().c_str(), added);
+    std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", merge_inputs->size(),
+                merged.path.c_str(), merged.added);
     report_after_campaign(*merge_out, false);  // DIR/report.html
     // A shard left out or unfinished: the merged results are partial, and say so (exit 3).
-    // The planned count as the summary reads it (checked: a damaged database is an Error there).
-    const long long runs = campaign_summary(target).at("runs_planned").get<long long>();
-    const long long configurations = target.meta("compare") == "1" ? 2 : 1;
-    const std::set<std::pair<long long, std::string>> rows = target.finished();
-    if (static_cast<long long>(rows.size()) < runs * configurations) {
-      std::string first_missing;
-      for (long long i = 0; i < runs && first_missing.empty(); ++i) {
-        if (rows.count({i, "base"}) == 0 || (configurations == 2 && rows.count({i, "compare"}) == 0)) {
-          first_missing = std::to_string(i);
-        }
-      }
+    if (merged.missing > 0) {
       std::fprintf(stderr,
-                   "%s: incomplete: %zu of %lld rows (the first run missing is %s): a shard is missing or "
+                   "%s: incomplete: %lld of %lld rows (the first run missing is %lld%s): a shard is missing or "
                    "unfinished; run it (the same command resumes it) and merge again\n",
-                   target.path().c_str(), rows.size(), runs * configurations, first_missing.c_str());
+                   merged.path.c_str(), merged.expected - merged.missing, merged.expected, merged.first_missing.first,
+                   merged.first_missing.second == "compare" ? ", compare" : "");
       throw CLI::RuntimeError(3);
     }
   });

@@ -91,6 +91,10 @@ void check_room_for_telemetry(const Scenario& scenario, const std::string& out) 
 
 void execute(const RunOptions& options) {
   // The command line's own files first: a typo there must not cost a run.
+  if (std::filesystem::exists(std::filesystem::path(options.out) / "campaign.sqlite")) {
+    throw Error("--out " + options.out + ": holds a cartpole campaign (campaign.sqlite); a run's files would mix "
+                "with it: use another directory");
+  }
   require_directories("--package-path", options.package_paths);
   if (!options.check_golden.empty()) load_golden(options.check_golden);
   if (!options.update_golden.empty()) load_golden(options.update_golden);

@@ -1,7 +1,11 @@
 #include "cartpole/campaign/campaign_database.h"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -9,7 +13,11 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/text.h"
+#include "cartpole/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"
+#include "cartpole/campaign/run_plan.h"
+#include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/stored_axis_value.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -17,6 +25,9 @@ namespace {
 
 constexpr const char* kFileName = "campaign.sqlite";
 constexpr int kBusyTimeoutMs = 60'000;  // shards on a shared file system may hold the lock briefly
+// The layout of the runs table. 2: varied numbers stored as numbers (1, unrecorded: as text).
+constexpr const char* kFormat = "2";
+constexpr const char* kDamaged = " (a damaged or foreign campaign database)";
 
 std::string quoted(const std::string& identifier) {
   std::string q = "\"";
@@ -59,16 +70,53 @@ class Statement {
   sqlite3_stmt* statement_ = nullptr;
 };
 
-sqlite3* open_file(const std::string& path, int flags) {
+sqlite3* open_connection(const std::string& path, const std::string& name, int flags) {
   sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(name.c_str(), &db, flags, nullptr) != SQLITE_OK) {
     const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
     throw Error(path + ": cannot open the campaign database: " + message);
   }
   sqlite3_busy_timeout(db, kBusyTimeoutMs);
-  sqlite3_exec(db, "PRAGMA synchronous=NORMAL", nullptr, nullptr, nullptr);  // see open_for()
+  if ((flags & SQLITE_OPEN_READONLY) == 0) {
+    sqlite3_exec(db, "PRAGMA synchronous=NORMAL", nullptr, nullptr, nullptr);  // see create_tables()
+  }
   return db;
+}
+
+// A file: URI of `path`, every byte outside the unreserved set percent-escaped.
+std::string file_uri(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (const char c : fs::absolute(path).string()) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '/' || c == '.' || c == '_' || c == '-' || c == '~') {
+      uri += c;
+    } else {
+      uri += '%';
+      uri += hex[u >> 4];
+      uri += hex[u & 15];
+    }
+  }
+  return uri;
+}
+
+// For reading: the file as it is where its directory can be written (SQLite then cleans up its
+// -wal and -shm files on closing), else read-only, and immutable when SQLite could not make the
+// -shm file WAL reading needs: only when no -wal file holds writes not yet in the database.
+sqlite3* open_for_reading(const std::string& path) {
+  const std::string directory = fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path().string();
+  if (::access(directory.c_str(), W_OK) == 0 && ::access(path.c_str(), W_OK) == 0) {
+    sqlite3* db = open_connection(path, path, SQLITE_OPEN_READWRITE);
+    sqlite3_exec(db, "PRAGMA query_only=1", nullptr, nullptr, nullptr);
+    return db;
+  }
+  std::error_code error;
+  const auto wal_size = fs::file_size(path + "-wal", error);
+  if (!error && wal_size > 0) {
+    return open_connection(path, path, SQLITE_OPEN_READONLY);  // needs the -shm file: fails clearly if absent
+  }
+  return open_connection(path, file_uri(path) + "?immutable=1", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
 }
 
 std::vector<std::string> metric_names() { return metric_registry().names(); }
@@ -95,11 +143,16 @@ CampaignDatabase::CampaignDatabase(sqlite3* db, std::string path) : db_(db), pat
 
 CampaignDatabase::CampaignDatabase(CampaignDatabase&& other) noexcept
     : db_(other.db_), path_(std::move(other.path_)), axis_keys_(std::move(other.axis_keys_)),
-      metric_names_(std::move(other.metric_names_)) {
+      metric_names_(std::move(other.metric_names_)), campaign_(std::move(other.campaign_)) {
   other.db_ = nullptr;
 }
 
 CampaignDatabase::~CampaignDatabase() { sqlite3_close(db_); }
+
+void CampaignDatabase::close() {
+  sqlite3_close(db_);
+  db_ = nullptr;
+}
 
 void CampaignDatabase::execute(const std::string& sql) const {
   char* message = nullptr;
@@ -130,7 +183,7 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
   fs::create_directories(directory, error);
   if (error) throw Error(directory + ": cannot create the campaign directory: " + error.message());
   const std::string path = (fs::path(directory) / kFileName).string();
-  CampaignDatabase db(open_file(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE), path);
+  CampaignDatabase db(open_connection(path, path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE), path);
   // A database without tables is new, or one whose creation was cut short (the tables and the
   // campaign's description are made in one transaction): either way it is made here.
   bool has_tables = false;
@@ -139,12 +192,9 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
     has_tables = s.step(path) && sqlite3_column_int64(s.get(), 0) > 0;
   }
   if (has_tables) {
-    CampaignDatabase existing = open_existing(directory);
+    db.close();
+    CampaignDatabase existing = open_existing(directory, Access::write);
     if (existing.meta("digest") == campaign.digest) return existing;
-    if (existing.meta("resolved") == campaign.resolved_text && existing.meta("base_digest").empty()) {
-      throw Error(path + ": holds this campaign as an earlier cartpole made it, without a digest of its base "
-                  "scenario, so a resume cannot tell whether the base has changed; use a new --out directory");
-    }
     if (existing.meta("resolved") == campaign.resolved_text) {
       throw Error(path + ": holds this campaign as it was on another base: " + campaign.base +
                   " or the model it names has changed since the database was made; use a new --out directory "
@@ -157,11 +207,11 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
     db.create_tables(campaign);
   } catch (const Error&) {
     // Nothing half-made stays behind to make the directory unusable.
-    sqlite3_close(db.db_);
-    db.db_ = nullptr;
+    db.close();
     for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path + suffix, error);
     throw;
   }
+  db.campaign_ = campaign;
   return db;
 }
 
@@ -174,8 +224,10 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
   db.execute("PRAGMA journal_mode=WAL");
   for (const CampaignAxis& axis : campaign.axes) db.axis_keys_.push_back(axis.key);
   db.metric_names_ = metric_names();
+  // The varied columns have no declared type: a number is stored as the INTEGER or REAL it is
+  // bound as, a list as its text (a TEXT column would turn numbers into text).
   std::string columns = "run_index INTEGER NOT NULL, configuration TEXT NOT NULL, seed INTEGER NOT NULL";
-  for (const std::string& key : db.axis_keys_) columns += ", " + quoted("vary." + key) + " TEXT";
+  for (const std::string& key : db.axis_keys_) columns += ", " + quoted("vary." + key);
   columns += ", status TEXT NOT NULL, passed INTEGER NOT NULL, wall_time_s REAL NOT NULL, message TEXT NOT NULL";
   for (const std::string& name : db.metric_names_) columns += ", " + quoted("metric." + name) + " REAL";
   db.execute("BEGIN; CREATE TABLE campaign (key TEXT PRIMARY KEY, value TEXT NOT NULL); CREATE TABLE runs (" +
@@ -183,6 +235,7 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
   const std::vector<std::pair<std::string, std::string>> meta = {
       {"name", campaign.name},
       {"file", fs::absolute(campaign.file).lexically_normal().string()},
+      {"format", kFormat},
       {"digest", campaign.digest},      {"resolved", campaign.resolved_text},
       {"base_digest", campaign.base_digest},
       {"runs", std::to_string(campaign.runs())},
@@ -200,19 +253,71 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
   db.execute("COMMIT");
 }
 
-CampaignDatabase CampaignDatabase::open_existing(const std::string& directory) {
+CampaignDatabase CampaignDatabase::open_existing(const std::string& directory, Access access) {
   const std::string path = (fs::path(directory) / kFileName).string();
   if (!fs::is_regular_file(path)) throw Error(directory + ": no campaign database (" + kFileName + ") here");
-  CampaignDatabase db(open_file(path, SQLITE_OPEN_READWRITE), path);
+  return open_file(path, access);
+}
+
+CampaignDatabase CampaignDatabase::open_file(const std::string& path, Access access) {
+  CampaignDatabase db(access == Access::read ? open_for_reading(path) : open_connection(path, path, SQLITE_OPEN_READWRITE),
+                      path);
   try {
     const std::string digest = db.meta("digest");
     if (digest.empty()) throw Error("no digest");
   } catch (const Error&) {
     throw Error(path + ": not a cartpole campaign database");
   }
-  db.axis_keys_ = db.meta_lines("axes");
-  db.metric_names_ = db.meta_lines("metrics");
+  db.check_campaign_table();
+  (void)db.read_rows(false);
   return db;
+}
+
+void CampaignDatabase::check_campaign_table() {
+  const std::string format = meta("format");
+  if (format.empty()) {
+    throw Error(path_ + ": made by an earlier cartpole, which stored varied values as text and did not check its "
+                "rows against the plan; rerun the campaign into a new --out directory");
+  }
+  if (format != kFormat) {
+    throw Error(path_ + ": campaign table, format: expected " + kFormat + ", got '" + format.substr(0, 40) +
+                "' (made by another version of cartpole?)");
+  }
+  const std::string resolved = meta("resolved");
+  if (sha256_hex(resolved + "\nbase " + meta("base_digest")) != meta("digest")) {
+    throw Error(path_ + ": campaign table: the digest does not match the campaign text and base digest it keeps" +
+                kDamaged);
+  }
+  try {
+    campaign_ = read_resolved_campaign(resolved, path_ + ": campaign table, resolved");
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + kDamaged);
+  }
+  campaign_.file = meta("file");
+  campaign_.digest = meta("digest");
+  campaign_.base_digest = meta("base_digest");
+  campaign_.resolved_text = resolved;
+  auto require = [&](const std::string& key, const std::string& found, const std::string& expected) {
+    if (found != expected) {
+      throw Error(path_ + ": campaign table, " + key + ": '" + found.substr(0, 80) + "', but the campaign text it " +
+                  "keeps gives '" + expected.substr(0, 80) + "'" + kDamaged);
+    }
+  };
+  require("runs", meta("runs"), std::to_string(campaign_.runs()));
+  require("compare", meta("compare"), campaign_.has_compare() ? "1" : "0");
+  std::vector<std::string> keys;
+  for (const CampaignAxis& axis : campaign_.axes) keys.push_back(axis.key);
+  require("axes", meta("axes"), join(keys, "\n"));
+  require("pass_statuses", meta("pass_statuses"), join(campaign_.pass_statuses, "\n"));
+  require("pass_bounds", meta("pass_bounds"), encode_bounds(campaign_.pass));
+  axis_keys_ = keys;
+  metric_names_ = meta_lines("metrics");
+  for (const MetricBound& bound : campaign_.pass) {
+    if (std::find(metric_names_.begin(), metric_names_.end(), bound.metric) == metric_names_.end()) {
+      throw Error(path_ + ": campaign table, metrics: no column for '" + bound.metric + "', which the pass criteria "
+                  "bound" + kDamaged);
+    }
+  }
 }
 
 void CampaignDatabase::insert(const RunRecord& r) {
@@ -230,7 +335,7 @@ void CampaignDatabase::insert(const RunRecord& r) {
     for (const auto& [k, v] : r.values) {
       if (k == key) value = v;
     }
-    s.bind(i++, value);
+    bind_axis_value(s.get(), i++, stored_axis_value(value));
   }
   s.bind(i++, r.status);
   s.bind(i++, static_cast<long long>(r.passed ? 1 : 0));
@@ -253,42 +358,102 @@ std::set<std::pair<long long, std::string>> CampaignDatabase::finished() const {
   return keys;
 }
 
-std::vector<RunRecord> CampaignDatabase::records() const {
+std::vector<RunRecord> CampaignDatabase::records() const { return read_rows(true); }
+
+std::vector<RunRecord> CampaignDatabase::read_rows(bool keep) const {
   std::string names = "run_index, configuration, seed";
   for (const std::string& key : axis_keys_) names += ", " + quoted("vary." + key);
   names += ", status, passed, wall_time_s, message";
   for (const std::string& name : metric_names_) names += ", " + quoted("metric." + name);
   Statement s(db_, "SELECT " + names + " FROM runs ORDER BY run_index, configuration", path_);
+  sqlite3_stmt* row = s.get();
+  const std::vector<std::string>& statuses = recorded_run_statuses();
+  const long long planned = campaign_.runs();
+  // Stored forms of list and mapping values, which take a YAML parse: a grid repeats them.
+  std::map<std::string, StoredAxisValue> stored_lists;
   std::vector<RunRecord> records;
+  std::pair<long long, std::string> previous{-1, ""};
   while (s.step(path_)) {
     RunRecord r;
     int c = 0;
-    r.index = sqlite3_column_int64(s.get(), c++);
+    std::string where = "a row";
+    auto fail = [&](const std::string& what) { throw Error(path_ + ": " + where + ": " + what + kDamaged); };
+    auto is_number = [&](int column) {
+      const int type = sqlite3_column_type(row, column);
+      return type == SQLITE_INTEGER || type == SQLITE_FLOAT;
+    };
+    if (sqlite3_column_type(row, c) != SQLITE_INTEGER) fail("run_index is not an integer ('" + s.text(c) + "')");
+    r.index = sqlite3_column_int64(row, c++);
+    if (sqlite3_column_type(row, c) != SQLITE_TEXT) fail("configuration is not text");
     r.configuration = s.text(c++);
-    r.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s.get(), c++));
-    for (const std::string& key : axis_keys_) r.values.emplace_back(key, s.text(c++));
+    where = "run " + std::to_string(r.index) + " (" + r.configuration.substr(0, 40) + ")";
+    if (r.index < 0 || r.index >= planned) {
+      fail("run index outside the plan (runs 0 to " + std::to_string(planned - 1) + ")");
+    }
+    if (r.configuration != "base" && r.configuration != "compare") {
+      fail("unknown configuration '" + r.configuration.substr(0, 40) + "' (expected base or compare)");
+    }
+    if (r.configuration == "compare" && !campaign_.has_compare()) {
+      fail("configuration compare, but the campaign has no compare");
+    }
+    if (previous == std::make_pair(r.index, r.configuration)) fail("appears twice");
+    previous = {r.index, r.configuration};
+    const PlannedRun plan = plan_run(campaign_, r.index);
+    if (sqlite3_column_type(row, c) != SQLITE_INTEGER) fail("seed is not an integer");
+    r.seed = static_cast<std::uint64_t>(sqlite3_column_int64(row, c++));
+    if (r.seed != plan.seed) {
+      fail("seed " + std::to_string(r.seed) + ", but the plan gives " + std::to_string(plan.seed));
+    }
+    for (size_t a = 0; a < axis_keys_.size(); ++a, ++c) {
+      const std::string& planned_text = plan.values[a].second;
+      StoredAxisValue expected;
+      if (!planned_text.empty() && (planned_text.front() == '[' || planned_text.front() == '{')) {
+        auto found = stored_lists.find(planned_text);
+        if (found == stored_lists.end()) found = stored_lists.emplace(planned_text, stored_axis_value(planned_text)).first;
+        expected = found->second;
+      } else {
+        expected = stored_axis_value(planned_text);
+      }
+      bool ok = false;
+      const StoredAxisValue stored = read_axis_value(row, c, ok);
+      if (!ok || !(stored == expected)) {
+        fail("vary." + axis_keys_[a] + " is " + (ok ? stored.description() : std::string("NULL or a blob")) +
+             ", but the plan gives " + expected.description());
+      }
+    }
+    r.values = plan.values;
+    if (sqlite3_column_type(row, c) != SQLITE_TEXT) fail("status is not text");
     r.status = s.text(c++);
-    r.passed = sqlite3_column_int64(s.get(), c++) != 0;
-    r.wall_time = sqlite3_column_double(s.get(), c++);
+    if (std::find(statuses.begin(), statuses.end(), r.status) == statuses.end()) {
+      fail("unknown status '" + r.status.substr(0, 40) + "' (a row holds one of: " + join(statuses) + ")");
+    }
+    if (sqlite3_column_type(row, c) != SQLITE_INTEGER || (sqlite3_column_int64(row, c) != 0 && sqlite3_column_int64(row, c) != 1)) {
+      fail("passed is not 0 or 1 ('" + s.text(c) + "')");
+    }
+    r.passed = sqlite3_column_int64(row, c++) != 0;
+    if (!is_number(c)) fail("wall_time_s is not a number ('" + s.text(c).substr(0, 40) + "')");
+    r.wall_time = sqlite3_column_double(row, c++);
+    if (sqlite3_column_type(row, c) != SQLITE_TEXT) fail("message is not text");
     r.message = s.text(c++);
     for (const std::string& name : metric_names_) {
-      const bool null = sqlite3_column_type(s.get(), c) == SQLITE_NULL;
-      r.metrics.emplace_back(name, null ? std::nullopt : std::optional<double>(sqlite3_column_double(s.get(), c)));
+      const bool null = sqlite3_column_type(row, c) == SQLITE_NULL;
+      if (!null && !is_number(c)) fail("metric." + name + " is not a number ('" + s.text(c).substr(0, 40) + "')");
+      r.metrics.emplace_back(name, null ? std::nullopt : std::optional<double>(sqlite3_column_double(row, c)));
       ++c;
     }
-    records.push_back(std::move(r));
+    if (meets_pass_criteria(campaign_, r.status, r.metrics) != r.passed) {
+      fail(std::string("passed is ") + (r.passed ? "1" : "0") + ", but the campaign's criteria give " +
+           (r.passed ? "0" : "1") + " for its status and metrics");
+    }
+    if (keep) records.push_back(std::move(r));
   }
   return records;
 }
 
-void CampaignDatabase::copy_to(const std::string& directory) const {
-  std::error_code error;
-  fs::create_directories(directory, error);
-  if (error) throw Error(directory + ": cannot create the campaign directory: " + error.message());
-  const std::string target = (fs::path(directory) / kFileName).string();
-  if (fs::exists(target)) throw Error(target + ": already exists");
+void CampaignDatabase::copy_to_file(const std::string& path) const {
+  if (fs::exists(path)) throw Error(path + ": already exists");
   Statement s(db_, "VACUUM INTO ?", path_);
-  s.bind(1, target);
+  s.bind(1, path);
   s.step(path_);
 }
 

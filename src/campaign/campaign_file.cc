@@ -224,8 +224,12 @@ long long Campaign::grid_points() const {
 
 long long Campaign::runs() const { return grid_points() * std::max<long long>(samples, 1); }
 
-Campaign load_campaign(const std::string& path) {
-  const YAML::Node root = load_yaml_mapping_file(path, "campaign");
+namespace {
+
+// `against_base`: also check the base scenario (it exists, takes every varied key) and digest it;
+// without, only the campaign's own text is read (a results database's copy of it: the plan and
+// the criteria need nothing else).
+Campaign read_campaign(const YAML::Node& root, const std::string& path, bool against_base) {
   auto source = std::make_shared<YamlSource>();
   source->file = path;
   YAML::Node resolved(YAML::NodeType::Map);
@@ -239,7 +243,7 @@ Campaign load_campaign(const std::string& path) {
   const std::string base = r.text("base", std::nullopt);
   const fs::path base_path = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;
   std::error_code error;
-  if (!fs::is_regular_file(base_path, error)) r.fail("base", "no scenario file at '" + base_path.string() + "'");
+  if (against_base && !fs::is_regular_file(base_path, error)) r.fail("base", "no scenario file at '" + base_path.string() + "'");
   c.base = fs::absolute(base_path).lexically_normal().string();
   resolved["base"] = c.base;
   c.seed = static_cast<std::uint64_t>(r.integer("seed", std::nullopt, 0));
@@ -284,6 +288,12 @@ Campaign load_campaign(const std::string& path) {
     throw Error(path + ": the campaign has " + format_double(run_count) + " runs per configuration (more than " +
                 std::to_string(kMaxRuns) + ")");
   }
+  if (!against_base) {
+    YAML::Emitter text;
+    text << resolved;
+    c.resolved_text = text.c_str();
+    return c;
+  }
   for (const CampaignAxis& axis : c.axes) {
     // A value the axis can take: its first listed value, else the distribution's centre.
     std::string value;
@@ -317,6 +327,23 @@ Campaign load_campaign(const std::string& path) {
   // copied, so its bytes and its model's are part of what identifies the campaign.
   c.digest = sha256_hex(c.resolved_text + "\nbase " + c.base_digest);
   return c;
+}
+
+}  // namespace
+
+Campaign load_campaign(const std::string& path) {
+  return read_campaign(load_yaml_mapping_file(path, "campaign"), path, true);
+}
+
+Campaign read_resolved_campaign(const std::string& resolved_text, const std::string& where) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(resolved_text);
+  } catch (const YAML::Exception& e) {
+    throw Error(where + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw Error(where + ": expected a mapping, got " + describe_yaml(root));
+  return read_campaign(root, where, false);
 }
 
 }  // namespace cartpole

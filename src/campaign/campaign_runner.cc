@@ -9,7 +9,10 @@
 #include <thread>
 #include <vector>
 
+#include "cartpole/campaign/campaign_merge.h"
+#include "cartpole/campaign/run_verdict.h"
 #include "cartpole/core/error.h"
+#include "cartpole/io/atomic_file.h"
 #include "cartpole/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
 
@@ -19,22 +22,6 @@ namespace {
 
 constexpr const char* kBase = "base";
 constexpr const char* kCompare = "compare";
-
-bool passes(const Campaign& campaign, const RunRecord& r) {
-  if (std::find(campaign.pass_statuses.begin(), campaign.pass_statuses.end(), r.status) == campaign.pass_statuses.end()) {
-    return false;
-  }
-  for (const MetricBound& bound : campaign.pass) {
-    std::optional<double> value;
-    for (const auto& [name, v] : r.metrics) {
-      if (name == bound.metric) value = v;
-    }
-    if (!value) return false;  // no value (never settled): the criterion is not met
-    if (bound.min && !(*value >= *bound.min)) return false;
-    if (bound.max && !(*value <= *bound.max)) return false;
-  }
-  return true;
-}
 
 Scenario scenario_of_run(const Campaign& campaign, const PlannedRun& plan, bool compare) {
   Scenario scenario = load_scenario(campaign.base, plan.overrides(campaign, compare));
@@ -63,7 +50,7 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
   try {
     scenario = scenario_of_run(campaign, plan, compare);
   } catch (const Error& e) {
-    record.status = "invalid";
+    record.status = kInvalidRunStatus;
     record.message = e.what();
     return record;
   }
@@ -72,7 +59,7 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
   record.status = to_string(run.result.status);
   record.message = run.result.message;
   record.metrics = run.metrics.values;
-  record.passed = passes(campaign, record);
+  record.passed = meets_pass_criteria(campaign, record.status, record.metrics);
   const bool kept = keep == KeepTelemetry::all || (keep == KeepTelemetry::failures && !record.passed);
   if (kept && !keep_directory.empty() && run.result.status != RunStatus::interrupted) {
     write_run_outputs(run, keep_directory);
@@ -95,7 +82,15 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
                 std::to_string(options.shards));
   }
   if (options.workers < 0) throw Error("--workers: expected a positive number, got " + std::to_string(options.workers));
+  require_not_a_run_directory("--out", options.out);
   const DirectoryLock directory_lock(options.out, "cartpole campaign " + campaign.file);
+  // A process killed before (SIGKILL, a node lost) may have left the temporaries of its last
+  // files; holding the lock, the ones whose writer is gone are removed.
+  remove_stale_temporaries(options.out);
+  std::error_code listing_error;
+  for (const auto& entry : fs::directory_iterator(fs::path(options.out) / "runs", listing_error)) {
+    if (entry.is_directory(listing_error)) remove_stale_temporaries(entry.path().string());
+  }
   CampaignDatabase database = CampaignDatabase::open_for(campaign, options.out);
   const auto finished = database.finished();
   struct Task {

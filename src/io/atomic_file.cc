@@ -1,7 +1,9 @@
 #include "cartpole/io/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,8 +13,6 @@
 
 namespace cartpole {
 
-namespace {
-
 std::string temporary_path(const std::string& path) {
   const std::filesystem::path target(path);
   std::string temporary_name = target.filename().string();
@@ -21,7 +21,45 @@ std::string temporary_path(const std::string& path) {
   return (target.parent_path() / temporary_name).string();
 }
 
+namespace {
+
+// The writer's pid of a temporary name ".NAME.tmp.PID", optionally followed by a suffix SQLite
+// adds to a database's name ("-journal", "-wal", "-shm"); 0 for any other name.
+long temporary_writer(const std::string& name) {
+  if (name.size() < 2 || name[0] != '.') return 0;
+  std::string rest = name;
+  for (const char* suffix : {"-journal", "-wal", "-shm"}) {
+    const std::string s = suffix;
+    if (rest.size() > s.size() && rest.compare(rest.size() - s.size(), s.size(), s) == 0) {
+      rest.resize(rest.size() - s.size());
+      break;
+    }
+  }
+  const size_t at = rest.rfind(".tmp.");
+  if (at == std::string::npos || at < 2) return 0;
+  const std::string digits = rest.substr(at + 5);
+  if (digits.empty() || digits.size() > 9) return 0;
+  for (const char c : digits) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) return 0;
+  }
+  return std::stol(digits);
+}
+
 }  // namespace
+
+int remove_stale_temporaries(const std::string& directory) {
+  int removed = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    if (!entry.is_regular_file(error)) continue;
+    const long pid = temporary_writer(entry.path().filename().string());
+    if (pid <= 0 || pid == static_cast<long>(::getpid())) continue;
+    // Alive, or not ours to ask about (EPERM): it may still be writing.
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (std::filesystem::remove(entry.path(), error)) ++removed;
+  }
+  return removed;
+}
 
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), temporary_(temporary_path(path_)) {
   file_ = std::fopen(temporary_.c_str(), "wb");

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "cartpole/campaign/campaign_merge.h"
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
@@ -414,9 +416,49 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
   return html.finish();
 }
 
+namespace {
+
+// The page must not replace what it is made from: the database and SQLite's files beside it, the
+// summary, the lock, the kept runs and shards, the campaign file and its base scenario.
+void require_not_an_input(const std::string& page, const std::string& directory) {
+  if (page.empty()) return;
+  const fs::path dir(directory);
+  std::vector<std::pair<std::string, std::string>> inputs;  // path, what it is
+  for (const char* file : {"campaign.sqlite", "campaign.sqlite-wal", "campaign.sqlite-shm", "campaign.sqlite-journal",
+                           "summary.json", ".cartpole.lock"}) {
+    inputs.emplace_back((dir / file).string(), std::string("the campaign's own ") + file);
+  }
+  try {
+    const CampaignDatabase database = CampaignDatabase::open_existing(directory);
+    inputs.emplace_back(database.meta("file"), "the campaign file");
+    inputs.emplace_back(database.campaign().base, "the campaign's base scenario");
+  } catch (const Error&) {
+    // The report itself names what is wrong with the database.
+  }
+  for (const auto& [input, what] : inputs) {
+    if (same_file_system_entry(page, input)) {
+      throw Error("--out " + page + ": is " + what + " (" + input + "); a report never overwrites its inputs: write "
+                  "it elsewhere");
+    }
+  }
+  std::error_code error;
+  const fs::path target = fs::weakly_canonical(fs::absolute(page), error);
+  for (const char* folder : {"runs", "shards", "slurm"}) {
+    const fs::path inside = fs::weakly_canonical(fs::absolute(dir / folder), error);
+    if (error) continue;
+    const auto [end, unused] = std::mismatch(inside.begin(), inside.end(), target.begin(), target.end());
+    if (end == inside.end()) {
+      throw Error("--out " + page + ": is inside the campaign's " + folder + "/ (its inputs): write it elsewhere");
+    }
+  }
+}
+
+}  // namespace
+
 CampaignReportOutcome write_campaign_report(const std::string& directory, const CampaignReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CampaignReportOutcome outcome;
+  require_not_an_input(options.out, directory);
   const std::string text = campaign_report_html(directory, options, &outcome);
   outcome.path = options.out.empty() ? (fs::path(directory) / "report.html").string() : options.out;
   write_file_atomically(outcome.path, text);

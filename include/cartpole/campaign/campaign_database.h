@@ -1,9 +1,16 @@
 // The campaign's results in an embedded SQLite database (DIR/campaign.sqlite): one row per run
 // and configuration, committed on its own, so a killed campaign loses at most the runs in flight
 // and never counts one twice. Table `runs`: run_index, configuration ("base" or "compare"), seed,
-// one column per varied key (its value as YAML text), status, passed, wall_time_s, message, and
-// one REAL column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the
-// resolved campaign text and its digest, which resuming and merging check.
+// one column per varied key ("vary.<key>": INTEGER or REAL for numbers, a list or mapping as its
+// JSON text, other values as their YAML text), status, passed, wall_time_s, message, and one REAL
+// column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the resolved
+// campaign text and its digest, which resuming and merging check.
+//
+// A database is data from outside: every open checks it whole, in one pass, before anything is
+// read from it: its campaign table against the campaign text it keeps, and every row against that
+// campaign's plan and criteria (run index within the plan, configuration, status, seed and varied
+// values as the plan gives them, metrics numbers or NULL, `passed` as the criteria give it). The
+// first fault is a cartpole::Error naming the database, the row and what is wrong.
 #pragma once
 
 #include <optional>
@@ -39,8 +46,13 @@ class CampaignDatabase {
   // same text on a changed base scenario or model), or is not a campaign database. A creation that
   // fails removes the file it began.
   static CampaignDatabase open_for(const Campaign& campaign, const std::string& directory);
-  // Opens an existing database for reading or merging.
-  static CampaignDatabase open_existing(const std::string& directory);
+  enum class Access { read, write };
+  // Opens and checks an existing database. Access::read never writes, and also reads a database
+  // on a read-only file system (SQLite's WAL needs a writable -shm file otherwise: it is opened
+  // immutable there when no unfinished writes wait in its -wal file).
+  static CampaignDatabase open_existing(const std::string& directory, Access access = Access::read);
+  // The same for the database file `path` (a merge's temporary).
+  static CampaignDatabase open_file(const std::string& path, Access access);
   ~CampaignDatabase();
   CampaignDatabase(CampaignDatabase&& other) noexcept;
   CampaignDatabase& operator=(CampaignDatabase&&) = delete;
@@ -50,8 +62,11 @@ class CampaignDatabase {
   void insert(const RunRecord& record);
   // (run_index, configuration) of every committed row.
   std::set<std::pair<long long, std::string>> finished() const;
-  // Every row, ordered by run_index then configuration.
+  // Every row, ordered by run_index then configuration, each checked as on opening.
   std::vector<RunRecord> records() const;
+  // The campaign the database's own campaign table describes (read_resolved_campaign), whose
+  // plan and criteria its rows are checked against.
+  const Campaign& campaign() const { return campaign_; }
   std::string meta(const std::string& key) const;
   // A list-valued meta entry ("axes", "metrics", "pass_statuses", "pass_bounds"): one item a line.
   std::vector<std::string> meta_lines(const std::string& key) const;
@@ -60,20 +75,27 @@ class CampaignDatabase {
   // Adds every row of `source` (same campaign digest) that this one lacks; a row present in both
   // must be identical (else cartpole::Error naming it). Returns the number of rows added.
   long long merge_from(const CampaignDatabase& source);
-  // Writes a consistent copy of this database to DIR/campaign.sqlite (SQLite's VACUUM INTO), which
+  // Writes a consistent copy of this database to the file `path` (SQLite's VACUUM INTO), which
   // must not exist yet.
-  void copy_to(const std::string& directory) const;
+  void copy_to_file(const std::string& path) const;
+  // Closes the connection (SQLite checkpoints its WAL); the object is then unusable.
+  void close();
 
  private:
   // The tables and the campaign's description, in one transaction.
   void create_tables(const Campaign& campaign);
   CampaignDatabase(sqlite3* db, std::string path);
   void execute(const std::string& sql) const;
+  // The campaign table against the campaign text it keeps; sets campaign_, axis_keys_, metric_names_.
+  void check_campaign_table();
+  // Reads every row, checking each; `keep` false only checks.
+  std::vector<RunRecord> read_rows(bool keep) const;
 
   sqlite3* db_ = nullptr;
   std::string path_;
   std::vector<std::string> axis_keys_;
   std::vector<std::string> metric_names_;
+  Campaign campaign_;
 };
 
 }  // namespace cartpole

@@ -55,4 +55,9 @@ struct Campaign {
 // Throws cartpole::Error "file:line: key: what was expected, what was found" for every mistake.
 Campaign load_campaign(const std::string& path);
 
+// The campaign a results database describes, from the resolved text it keeps (`where` names it in
+// messages): axes, samples, seed, criteria and compare, with no check against the base scenario
+// (which may be gone or changed where the results are read) and no digest.
+Campaign read_resolved_campaign(const std::string& resolved_text, const std::string& where);
+
 }  // namespace cartpole

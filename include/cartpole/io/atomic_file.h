@@ -7,6 +7,15 @@
 
 namespace cartpole {
 
+// The temporary a writer of `path` in this process uses: ".NAME.tmp.PID" beside it.
+std::string temporary_path(const std::string& path);
+
+// Removes the temporaries in `directory` (named as temporary_path() names them, also with the
+// suffixes SQLite adds: -journal, -wal, -shm) whose writing process is no longer alive: what a
+// killed process leaves behind. Returns how many were removed. Call it only while holding the
+// directory's lock (another host's process cannot be asked whether it is alive).
+int remove_stale_temporaries(const std::string& directory);
+
 // Writes `contents` to `path` atomically. Throws cartpole::Error naming the path and the reason.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
