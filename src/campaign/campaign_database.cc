@@ -452,9 +452,14 @@ std::vector<RunRecord> CampaignDatabase::read_rows(bool keep) const {
 
 void CampaignDatabase::copy_to_file(const std::string& path) const {
   if (fs::exists(path)) throw Error(path + ": already exists");
+  // VACUUM INTO writes only the new file; query_only (of a connection opened for reading) refuses
+  // it all the same.
+  const bool query_only = sqlite3_exec(db_, "PRAGMA query_only", nullptr, nullptr, nullptr) == SQLITE_OK;
+  execute("PRAGMA query_only=0");
   Statement s(db_, "VACUUM INTO ?", path_);
   s.bind(1, path);
   s.step(path_);
+  if (query_only) execute("PRAGMA query_only=1");
 }
 
 long long CampaignDatabase::merge_from(const CampaignDatabase& source) {

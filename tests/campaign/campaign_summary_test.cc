@@ -13,17 +13,18 @@ namespace {
 
 // Found by tests/fuzz/campaign_database_fuzz: a database whose campaign table lacks "runs" (a
 // mutated key) made the summary's std::stoll throw std::invalid_argument, which ended the process.
+// Opening the database now checks the planned count against the campaign text it keeps.
 TEST(CampaignSummary, DamagedCampaignTableIsAnError) {
   const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) / "damaged_campaign_table";
   std::filesystem::remove_all(directory);
   std::filesystem::create_directories(directory);
   std::filesystem::copy_file("tests/data/campaign_databases/runs_not_a_number.sqlite", directory / "campaign.sqlite");
-  const CampaignDatabase database = CampaignDatabase::open_existing(directory.string());
   try {
-    (void)campaign_summary(database);
+    (void)campaign_summary(CampaignDatabase::open_existing(directory.string()));
     FAIL() << "expected cartpole::Error";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("campaign.sqlite: campaign table, runs: expected a number, got ''"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("campaign.sqlite: campaign table, runs: '', but the campaign text it "
+                                               "keeps gives '24' (a damaged or foreign campaign database)"));
   }
 }
 
