@@ -13,3 +13,10 @@ add_test(NAME campaign.slurm_scripts_by_hand
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(campaign.slurm_scripts_by_hand PROPERTIES LABELS "integration;threads" TIMEOUT 300)
 add_dependencies(threads_tests cartpole)
+foreach(script campaign_commands read_only_campaign)
+  add_test(NAME campaign.${script}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_test.sh $<TARGET_FILE:cartpole>
+      ${CMAKE_CURRENT_BINARY_DIR}/${script}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(campaign.${script} PROPERTIES LABELS "integration;threads" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
