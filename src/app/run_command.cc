@@ -91,7 +91,8 @@ void check_room_for_telemetry(const Scenario& scenario, const std::string& out) 
 
 void execute(const RunOptions& options) {
   // The command line's own files first: a typo there must not cost a run.
-  if (std::filesystem::exists(std::filesystem::path(options.out) / "campaign.sqlite")) {
+  std::error_code no_such_path;  // a name the file system refuses is reported when the directory is made
+  if (std::filesystem::exists(std::filesystem::path(options.out) / "campaign.sqlite", no_such_path)) {
     throw Error("--out " + options.out + ": holds a cartpole campaign (campaign.sqlite); a run's files would mix "
                 "with it: use another directory");
   }

@@ -255,7 +255,8 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
 
 CampaignDatabase CampaignDatabase::open_existing(const std::string& directory, Access access) {
   const std::string path = (fs::path(directory) / kFileName).string();
-  if (!fs::is_regular_file(path)) throw Error(directory + ": no campaign database (" + kFileName + ") here");
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) throw Error(directory + ": no campaign database (" + kFileName + ") here");
   return open_file(path, access);
 }
 
@@ -451,7 +452,8 @@ std::vector<RunRecord> CampaignDatabase::read_rows(bool keep) const {
 }
 
 void CampaignDatabase::copy_to_file(const std::string& path) const {
-  if (fs::exists(path)) throw Error(path + ": already exists");
+  std::error_code error;
+  if (fs::exists(path, error)) throw Error(path + ": already exists");
   // VACUUM INTO writes only the new file; query_only (of a connection opened for reading) refuses
   // it all the same.
   const bool query_only = sqlite3_exec(db_, "PRAGMA query_only", nullptr, nullptr, nullptr) == SQLITE_OK;

@@ -84,7 +84,8 @@ MergeOutcome merge_campaign_shards(const std::vector<std::string>& shard_directo
     }
   }
   TemporaryDatabase temporary(temporary_path(target));
-  if (fs::exists(target)) {
+  std::error_code absent;
+  if (fs::exists(target, absent)) {
     const CampaignDatabase existing = CampaignDatabase::open_existing(out_directory);
     if (existing.meta("digest") != sources.front().meta("digest")) {
       throw Error(existing.path() + ": holds another campaign ('" + existing.meta("name") + "') than the shards ('" +
