@@ -2,6 +2,7 @@ find_package(SQLite3 REQUIRED)  # the database tests change databases by hand
 cartpole_add_test(NAME campaign_file_test SOURCES campaign_file_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME campaign_database_test SOURCES campaign_database_test.cc LIBS cartpole::campaign SQLite::SQLite3
   LABELS unit)
+cartpole_add_test(NAME stored_axis_value_test SOURCES stored_axis_value_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME run_plan_test SOURCES run_plan_test.cc LIBS cartpole::campaign LABELS unit)
 # Label `threads`: campaigns with 2 workers (the tsan preset runs these).
 cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign
