@@ -243,7 +243,9 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
   const std::string base = r.text("base", std::nullopt);
   const fs::path base_path = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;
   std::error_code error;
-  if (against_base && !fs::is_regular_file(base_path, error)) r.fail("base", "no scenario file at '" + base_path.string() + "'");
+  if (against_base && !fs::is_regular_file(base_path, error)) {
+    r.fail("base", "no scenario file at '" + base_path.string() + "'");
+  }
   c.base = fs::absolute(base_path).lexically_normal().string();
   resolved["base"] = c.base;
   c.seed = static_cast<std::uint64_t>(r.integer("seed", std::nullopt, 0));
