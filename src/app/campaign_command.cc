@@ -84,6 +84,7 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
 
 void execute_campaign(const CampaignOptions& o) {
   const Campaign campaign = load_campaign(o.file);
+  require_not_a_run_directory("--out", o.out);  // also for --slurm, whose scripts go into DIR/slurm
   if (o.slurm) {
     submit_campaign(campaign, o);
     return;

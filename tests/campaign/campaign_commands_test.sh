@@ -73,5 +73,7 @@ expect_error 1 "--out $work/c: holds a cartpole campaign (campaign.sqlite); a ru
 "$cartpole" run tests/data/campaigns/short_lqr_scenario.yaml --out "$work/run" --quiet
 expect_error 1 "--out $work/run: holds the outputs of a cartpole run (run.json); a campaign's files would mix with them" \
   "$cartpole" campaign "$campaign" --out "$work/run" --quiet
-[ ! -e "$work/run/campaign.sqlite" ] || { echo "FAIL: a campaign wrote into a run directory" >&2; exit 1; }
+expect_error 1 "--out $work/run: holds the outputs of a cartpole run (run.json)" \
+  "$cartpole" campaign "$campaign" --out "$work/run" --slurm --dry-run
+[ ! -e "$work/run/campaign.sqlite" ] && [ ! -e "$work/run/slurm" ] || { echo "FAIL: a campaign wrote into a run directory" >&2; exit 1; }
 echo "ok: a run and a campaign never share a directory"
