@@ -8,8 +8,8 @@
 #include <iostream>
 #include <memory>
 #include <regex>
-#include <set>
 
+#include "cartpole/campaign/campaign_merge.h"
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/campaign/slurm_submission.h"
@@ -84,6 +84,7 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
 
 void execute_campaign(const CampaignOptions& o) {
   const Campaign campaign = load_campaign(o.file);
+  require_not_a_run_directory("--out", o.out);  // also for --slurm, whose scripts go into DIR/slurm
   if (o.slurm) {
     submit_campaign(campaign, o);
     return;
@@ -166,49 +167,19 @@ void add_campaign_command(CLI::App& app) {
       ->check(non_empty_path());
   merge->add_option("shards", *merge_inputs, "Shard output directories")->required();
   merge->callback([merge_out, merge_inputs] {
-    // Every input is opened and checked (one campaign) before anything is written.
-    std::vector<CampaignDatabase> sources;
-    for (const std::string& input : *merge_inputs) {
-      sources.push_back(CampaignDatabase::open_existing(input));
-      if (sources.back().meta("digest") != sources.front().meta("digest")) {
-        throw Error(sources.back().path() + ": holds another campaign than " + sources.front().path() + " ('" +
-                    sources.back().meta("name") + "' vs '" + sources.front().meta("name") +
-                    "'): only shards of one campaign merge");
-      }
-    }
-    const std::filesystem::path target_file = std::filesystem::path(*merge_out) / "campaign.sqlite";
-    if (std::filesystem::exists(target_file)) {
-      const CampaignDatabase existing = CampaignDatabase::open_existing(*merge_out);
-      if (existing.meta("digest") != sources.front().meta("digest")) {
-        throw Error(existing.path() + ": holds another campaign ('" + existing.meta("name") + "') than the shards ('" +
-                    sources.front().meta("name") + "')");
-      }
-    } else {
-      sources.front().copy_to(*merge_out);
-    }
-    CampaignDatabase target = CampaignDatabase::open_existing(*merge_out);
-    long long added = 0;
-    for (const CampaignDatabase& source : sources) added += target.merge_from(source);
+    const MergeOutcome merged = merge_campaign_shards(*merge_inputs, *merge_out);
+    const CampaignDatabase target = CampaignDatabase::open_existing(*merge_out);
     write_campaign_summary(target, *merge_out);
-    std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", sources.size(),
-                target.path().c_str(), added);
+    std::printf("merged     %zu databases into %s (%lld rows added to the first)\n", merge_inputs->size(),
+                merged.path.c_str(), merged.added);
     report_after_campaign(*merge_out, false);  // DIR/report.html
     // A shard left out or unfinished: the merged results are partial, and say so (exit 3).
-    // The planned count as the summary reads it (checked: a damaged database is an Error there).
-    const long long runs = campaign_summary(target).at("runs_planned").get<long long>();
-    const long long configurations = target.meta("compare") == "1" ? 2 : 1;
-    const std::set<std::pair<long long, std::string>> rows = target.finished();
-    if (static_cast<long long>(rows.size()) < runs * configurations) {
-      std::string first_missing;
-      for (long long i = 0; i < runs && first_missing.empty(); ++i) {
-        if (rows.count({i, "base"}) == 0 || (configurations == 2 && rows.count({i, "compare"}) == 0)) {
-          first_missing = std::to_string(i);
-        }
-      }
+    if (merged.missing > 0) {
       std::fprintf(stderr,
-                   "%s: incomplete: %zu of %lld rows (the first run missing is %s): a shard is missing or "
+                   "%s: incomplete: %lld of %lld rows (the first run missing is %lld%s): a shard is missing or "
                    "unfinished; run it (the same command resumes it) and merge again\n",
-                   target.path().c_str(), rows.size(), runs * configurations, first_missing.c_str());
+                   merged.path.c_str(), merged.expected - merged.missing, merged.expected, merged.first_missing.first,
+                   merged.first_missing.second == "compare" ? ", compare" : "");
       throw CLI::RuntimeError(3);
     }
   });
@@ -227,6 +198,10 @@ void add_campaign_command(CLI::App& app) {
     if (ran.digest != database.meta("digest")) {
       throw Error(*show_dir + ": the campaign file " + file + " changed since the campaign ran; its runs cannot be "
                   "reproduced from it");
+    }
+    if (*show_compare && !ran.has_compare()) {
+      throw Error("--compare: campaign '" + ran.name + "' (" + file + ") has no compare configuration; leave "
+                  "--compare out for its base runs");
     }
     std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare);
   });

@@ -1,9 +1,15 @@
+find_package(SQLite3 REQUIRED)  # the database tests change databases by hand
 cartpole_add_test(NAME campaign_file_test SOURCES campaign_file_test.cc LIBS cartpole::campaign LABELS unit)
-cartpole_add_test(NAME campaign_database_test SOURCES campaign_database_test.cc LIBS cartpole::campaign LABELS unit)
+cartpole_add_test(NAME campaign_database_test SOURCES campaign_database_test.cc LIBS cartpole::campaign SQLite::SQLite3
+  LABELS unit)
+cartpole_add_test(NAME stored_axis_value_test SOURCES stored_axis_value_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME run_plan_test SOURCES run_plan_test.cc LIBS cartpole::campaign LABELS unit)
 # Label `threads`: campaigns with 2 workers (the tsan preset runs these).
 cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign
   LABELS integration threads)
+cartpole_add_test(NAME campaign_merge_test SOURCES campaign_merge_test.cc LIBS cartpole::campaign
+  LABELS integration threads)
+cartpole_add_test(NAME run_verdict_test SOURCES run_verdict_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME campaign_summary_test SOURCES campaign_summary_test.cc LIBS cartpole::campaign LABELS unit)
 add_test(NAME campaign.slurm_scripts_by_hand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts_test.sh $<TARGET_FILE:cartpole>
@@ -11,3 +17,10 @@ add_test(NAME campaign.slurm_scripts_by_hand
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(campaign.slurm_scripts_by_hand PROPERTIES LABELS "integration;threads" TIMEOUT 300)
 add_dependencies(threads_tests cartpole)
+foreach(script campaign_commands read_only_campaign)
+  add_test(NAME campaign.${script}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_test.sh $<TARGET_FILE:cartpole>
+      ${CMAKE_CURRENT_BINARY_DIR}/${script}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(campaign.${script} PROPERTIES LABELS "integration;threads" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()

@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "cartpole/campaign/campaign_summary.h"
@@ -60,7 +63,7 @@ TEST(CampaignRunner, WorkersAndShardsDoNotChangeAnyRow) {
   }
   const fs::path merged = fresh_directory("campaign_merged");
   fs::copy_file(fs::path(shard_dirs[2]) / "campaign.sqlite", merged / "campaign.sqlite");
-  CampaignDatabase target = CampaignDatabase::open_existing(merged.string());
+  CampaignDatabase target = CampaignDatabase::open_existing(merged.string(), CampaignDatabase::Access::write);
   EXPECT_EQ(target.merge_from(CampaignDatabase::open_existing(shard_dirs[0])), 16);
   EXPECT_EQ(target.merge_from(CampaignDatabase::open_existing(shard_dirs[1])), 16);
   EXPECT_EQ(target.merge_from(CampaignDatabase::open_existing(shard_dirs[1])), 0);  // idempotent
@@ -118,6 +121,46 @@ TEST(CampaignRunner, ShowReproducesARunBitForBit) {
   ASSERT_EQ(recorded.configuration, "compare");
   EXPECT_EQ(to_string(again.result.status), recorded.status);
   EXPECT_EQ(again.metrics.values, recorded.metrics);
+}
+
+// After SIGKILL a run's temporary telemetry file stays in runs/: the resume removes the
+// temporaries whose writer is gone, and keeps those of a live process and other files.
+TEST(CampaignRunner, AResumeRemovesTheTemporariesOfAKilledProcess) {
+  CampaignRunOptions options;
+  options.out = fresh_directory("campaign_stale_temporaries").string();
+  options.workers = 2;
+  options.keep = KeepTelemetry::none;
+  run_campaign(campaign(), options);
+  const pid_t child = fork();  // a pid that was a process and is one no more
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);
+  const fs::path run = fs::path(options.out) / "runs" / "3";
+  const std::string dead = std::to_string(child), alive = std::to_string(getppid());
+  for (const std::string& name : {".telemetry.csv.tmp." + dead, ".metrics.json.tmp." + alive, "notes.tmp." + dead}) {
+    cartpole::testing::write_file(run / name, "partial");
+  }
+  cartpole::testing::write_file(fs::path(options.out) / (".summary.json.tmp." + dead), "partial");
+  run_campaign(campaign(), options);  // everything done already: only the cleaning
+  EXPECT_FALSE(fs::exists(run / (".telemetry.csv.tmp." + dead)));
+  EXPECT_FALSE(fs::exists(fs::path(options.out) / (".summary.json.tmp." + dead)));
+  EXPECT_TRUE(fs::exists(run / (".metrics.json.tmp." + alive)));
+  EXPECT_TRUE(fs::exists(run / ("notes.tmp." + dead)));  // not a name this program gives its temporaries
+}
+
+// A campaign into the directory of a `cartpole run` would mix their files.
+TEST(CampaignRunner, RefusesARunDirectory) {
+  CampaignRunOptions options;
+  options.out = fresh_directory("campaign_into_run_directory").string();
+  cartpole::testing::write_file(fs::path(options.out) / "run.json", "{}");
+  try {
+    run_campaign(campaign(), options);
+    FAIL() << "ran";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "--out " + options.out + ": holds the outputs of a cartpole run (run.json); a "
+                                     "campaign's files would mix with them: use another directory");
+  }
+  EXPECT_FALSE(fs::exists(fs::path(options.out) / "campaign.sqlite"));
 }
 
 }  // namespace
