@@ -11,6 +11,8 @@ add_library(cartpole_commands
   render_command.cc
   report_command.cc
   run_command.cc
+  shard_list.cc
+  usage_errors.cc
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands

@@ -1,9 +1,14 @@
 #include "src/app/argument_checks.h"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
+#include <optional>
 
+#include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/shell_words.h"
+#include "cartpole/core/text.h"
 
 namespace cartpole {
 
@@ -13,6 +18,65 @@ CLI::Validator non_empty_path() {
         return value.empty() ? std::string("expected a path, got an empty one") : std::string();
       },
       "PATH");
+}
+
+CLI::Validator one_line_path() {
+  return CLI::Validator(
+      [](const std::string& value) {
+        const std::string problem = control_character_problem(value);
+        return problem.empty() ? std::string()
+                               : "expected a path on one line, without control characters; it " + problem;
+      },
+      "");
+}
+
+namespace {
+
+std::optional<long long> whole_number(const std::string& text) {
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || at != end || text.empty()) return std::nullopt;
+  return value;
+}
+
+CLI::Validator whole_number_check(long long low, std::optional<long long> high) {
+  const std::string range = high ? "from " + std::to_string(low) + " to " + std::to_string(*high)
+                                 : std::to_string(low) + " or more";
+  return CLI::Validator(
+      [low, high, range](const std::string& text) {
+        const std::optional<long long> value = whole_number(text);
+        if (value && *value >= low && (!high || *value <= *high)) return std::string();
+        return "expected a whole number " + range + ", got '" + text + "'";
+      },
+      high ? std::to_string(low) + "-" + std::to_string(*high) : ">=" + std::to_string(low));
+}
+
+}  // namespace
+
+CLI::Validator whole_number_in(long long low, long long high) { return whole_number_check(low, high); }
+
+CLI::Validator whole_number_at_least(long long low) { return whole_number_check(low, std::nullopt); }
+
+CLI::Validator one_of(const std::vector<std::string>& names) {
+  return CLI::Validator(
+      [names](const std::string& text) {
+        if (std::find(names.begin(), names.end(), text) != names.end()) return std::string();
+        return "expected one of " + join(names) + ", got '" + text + "'" + did_you_mean(text, names);
+      },
+      join(names, "|"));
+}
+
+void require_given_with(const CLI::Option* option, const CLI::Option* needed, const std::string& why) {
+  if (option->count() > 0 && needed->count() == 0) {
+    throw Error(option->get_name() + ": only with " + needed->get_name() + " (" + why + ")");
+  }
+}
+
+void require_not_given_with(const CLI::Option* option, const CLI::Option* other, const std::string& why) {
+  if (option->count() > 0 && other->count() > 0) {
+    throw Error(option->get_name() + ": not with " + other->get_name() + " (" + why + ")");
+  }
 }
 
 void require_directories(const std::string& option, const std::vector<std::string>& paths) {

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <regex>
 #include <set>
 
 #include "cartpole/campaign/campaign_runner.h"
@@ -15,9 +14,11 @@
 #include "cartpole/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
+#include "cartpole/core/shell_words.h"
 #include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 #include "src/app/report_command.h"
+#include "src/app/shard_list.h"
 
 namespace cartpole {
 namespace {
@@ -73,8 +74,8 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
   std::printf("slurm      %s (array of %d shards)\n           %s (merge, after the array)\n",
               scripts.shard_script.c_str(), slurm.array, scripts.merge_script.c_str());
   if (o.dry_run) {
-    std::printf("dry run    submit with: jobid=$(sbatch --parsable %s) && sbatch --dependency=afterok:$jobid %s\n",
-                scripts.shard_script.c_str(), scripts.merge_script.c_str());
+    std::printf("dry run    submit with: jobid=$(sbatch --parsable %s) && sbatch --dependency=afterok:\"$jobid\" %s\n",
+                shell_quoted(scripts.shard_script).c_str(), shell_quoted(scripts.merge_script).c_str());
     return;
   }
   const SlurmSubmission submission = submit_slurm_scripts(scripts);
@@ -88,7 +89,6 @@ void execute_campaign(const CampaignOptions& o) {
     submit_campaign(campaign, o);
     return;
   }
-  if (o.dry_run) throw Error("--dry-run: only with --slurm");
   CampaignRunOptions options;
   options.out = o.out;
   options.workers = o.workers;
@@ -130,42 +130,53 @@ void execute_campaign(const CampaignOptions& o) {
 void add_campaign_command(CLI::App& app) {
   auto options = std::make_shared<CampaignOptions>();
   CLI::App* campaign = app.add_subcommand("campaign", "Run a validation campaign (parameter sweeps, Monte Carlo)");
-  campaign->add_option("campaign", options->file, "Campaign file (YAML)");
+  // The campaign file's path and --out reach the batch scripts of --slurm and printed commands.
+  campaign->add_option("campaign", options->file, "Campaign file (YAML)")->check(one_line_path());
   campaign->add_option("--out,-o", options->out, "Output directory (created if missing; rerun to resume)")
-      ->check(non_empty_path());
+      ->check(non_empty_path())
+      ->check(one_line_path());
   campaign->add_option("--workers,-j", options->workers, "Worker threads (default: the machine's cores)")
-      ->check(CLI::Range(1, 4096));
-  campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
+      ->check(whole_number_in(1, 4096));
+  CLI::Option* shard = campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
   campaign->add_option("--keep-telemetry", options->keep, "Run directories to keep: none, failures (default), all")
-      ->check(CLI::IsMember({"none", "failures", "all"}));
+      ->check(one_of({"none", "failures", "all"}));
   campaign->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
-  campaign->add_flag("--slurm", options->slurm, "Submit to Slurm: a job array of shards and a dependent merge job");
-  campaign->add_option("--array", options->slurm_options.array, "With --slurm: array tasks (shards), default 4")
-      ->check(CLI::Range(1, 1000000));
-  campaign->add_option("--partition", options->slurm_options.partition, "With --slurm: the partition")
+  CLI::Option* slurm =
+      campaign->add_flag("--slurm", options->slurm, "Submit to Slurm: a job array of shards and a dependent merge job");
+  CLI::Option* array =
+      campaign->add_option("--array", options->slurm_options.array, "With --slurm: array tasks (shards), default 4")
+          ->check(whole_number_in(1, 1000000));
+  CLI::Option* partition =
+      campaign->add_option("--partition", options->slurm_options.partition, "With --slurm: the partition")
       ->check([](const std::string& name) {
         return name.empty() ? std::string("expected a partition name, got an empty one (leave --partition out for "
                                           "the cluster's default)")
                             : std::string();
       });
-  campaign->add_option("--time", options->slurm_options.time_limit, "With --slurm: time limit per task (e.g. 1:00:00)")
-      ->check([](const std::string& time) {
-        // sbatch's forms: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, or UNLIMITED.
-        static const std::regex slurm_time(R"(\d+(:\d{1,2}){0,2}|\d+-\d+(:\d{1,2}){0,2}|UNLIMITED|unlimited|infinite)");
-        return std::regex_match(time, slurm_time)
-                   ? std::string()
-                   : "expected a Slurm time limit (minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S or UNLIMITED), got '" +
-                         time + "'";
-      });
-  campaign->add_flag("--dry-run", options->dry_run, "With --slurm: write the batch scripts, do not submit");
+  CLI::Option* time =
+      campaign->add_option("--time", options->slurm_options.time_limit, "With --slurm: time limit per task (e.g. 1:00:00)")
+          ->check(CLI::Validator(slurm_time_limit_problem, "TIME"));
+  CLI::Option* dry_run =
+      campaign->add_flag("--dry-run", options->dry_run, "With --slurm: write the batch scripts, do not submit");
 
   auto merge_out = std::make_shared<std::string>();
   auto merge_inputs = std::make_shared<std::vector<std::string>>();
+  auto merge_list = std::make_shared<std::string>();
   CLI::App* merge = campaign->add_subcommand("merge", "Combine shard databases of one campaign into --out");
   merge->add_option("--out,-o", *merge_out, "Directory of the merged database")->required()
       ->check(non_empty_path());
-  merge->add_option("shards", *merge_inputs, "Shard output directories")->required();
-  merge->callback([merge_out, merge_inputs] {
+  merge->add_option("shards", *merge_inputs, "Shard output directories");
+  merge->add_option("--shard-list", *merge_list,
+                    "A file naming shard directories, one a line (for more than a command line holds)")
+      ->check(non_empty_path());
+  merge->callback([merge_out, merge_inputs, merge_list] {
+    if (!merge_list->empty()) {
+      const std::vector<std::string> listed = read_shard_list(*merge_list);
+      merge_inputs->insert(merge_inputs->end(), listed.begin(), listed.end());
+    }
+    if (merge_inputs->empty()) {
+      throw Error("campaign merge: expected shard directories (SHARD_DIR... or --shard-list FILE), got none");
+    }
     // Every input is opened and checked (one campaign) before anything is written.
     std::vector<CampaignDatabase> sources;
     for (const std::string& input : *merge_inputs) {
@@ -231,10 +242,16 @@ void add_campaign_command(CLI::App& app) {
     std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare);
   });
 
-  campaign->callback([campaign, options] {
+  campaign->callback([campaign, options, shard, slurm, array, partition, time, dry_run] {
     if (!campaign->get_subcommands().empty()) return;  // merge or show ran
     if (options->file.empty()) throw CLI::RequiredError("campaign FILE");
     if (options->out.empty()) throw CLI::RequiredError("--out");
+    const std::string slurm_only = "only --slurm submits jobs";
+    require_given_with(array, slurm, "it sets the size of the Slurm job array; " + slurm_only);
+    require_given_with(partition, slurm, "the Slurm partition of the jobs; " + slurm_only);
+    require_given_with(time, slurm, "the Slurm time limit of each array task; " + slurm_only);
+    require_given_with(dry_run, slurm, "it writes the Slurm batch scripts without submitting them");
+    require_not_given_with(shard, slurm, "with --slurm the array tasks are the shards: --array N sets their number");
     execute_campaign(*options);
   });
 }

@@ -10,6 +10,7 @@
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/plant/engine_registry.h"
 #include "cartpole/sim/disturbance_registry.h"
+#include "src/app/argument_checks.h"
 
 namespace cartpole {
 namespace {
@@ -110,7 +111,7 @@ void add_list_command(CLI::App& app) {
   CLI::App* list = app.add_subcommand("list", "List the registered controllers, engines, disturbances and metrics");
   list->add_option("kind", options->kind, "controllers | engines | disturbances | metrics | all")->capture_default_str();
   list->add_option("--format", options->format, "text or markdown")
-      ->check(CLI::IsMember({"text", "markdown"}))
+      ->check(one_of({"text", "markdown"}))
       ->capture_default_str();
   list->callback([options] { std::cout << registry_listing(options->kind, options->format == "markdown"); });
 }

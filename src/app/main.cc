@@ -12,6 +12,7 @@
 
 #include "src/app/commands.h"
 #include "src/app/interruption.h"
+#include "src/app/usage_errors.h"
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help: prints it, exit 0
   } catch (const CLI::ParseError& e) {
-    // A usage error is bad input like any other: CLI11's message, and exit 1 (README, exit codes).
-    app.exit(e);
+    // A usage error is bad input like any other: said in the tool's words, exit 1 (README, exit codes).
+    std::cerr << "error: " << cartpole::usage_error_message(app, e) << "\n";
     return 1;
   } catch (const cartpole::Interrupted& e) {
     std::cerr << "interrupted (" << cartpole::interrupting_signal_name() << "): " << e.what() << "\n";

@@ -56,7 +56,7 @@ void add_plot_command(CLI::App& app) {
       ->check(non_empty_path());
   plot->add_option("--size", options->size, "Plot size in pixels, WIDTHxHEIGHT")->capture_default_str();
   plot->add_option("--format", options->formats, "Formats to write (repeatable)")
-      ->check(CLI::IsMember({"png", "svg"}))
+      ->check(one_of({"png", "svg"}))
       ->capture_default_str();
   plot->callback([options] {
 #if !CARTPOLE_WITH_PLOTS

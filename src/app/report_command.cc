@@ -73,7 +73,7 @@ void add_report_command(CLI::App& app) {
   campaign_report->add_option("--out,-o", options->out, "The page (default DIR/report.html)")
       ->check(non_empty_path());
   campaign_report->add_option("--worst", options->media_runs, "Worst runs shown with plots and video")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number_at_least(0))
       ->capture_default_str();
   campaign_report->add_flag("--no-video", *no_video, "Plots only for the worst runs, no videos");
   campaign_report->callback([options, directory, no_video] {

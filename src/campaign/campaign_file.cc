@@ -14,6 +14,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/run_result.h"
+#include "cartpole/core/shell_words.h"
 #include "cartpole/core/text.h"
 #include "cartpole/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"
@@ -225,6 +226,10 @@ long long Campaign::grid_points() const {
 long long Campaign::runs() const { return grid_points() * std::max<long long>(samples, 1); }
 
 Campaign load_campaign(const std::string& path) {
+  // The path and the name reach batch scripts, a printed scenario's comment and messages: one line.
+  if (const std::string problem = control_character_problem(path); !problem.empty()) {
+    throw Error("the campaign file's path " + problem + ": rename the file");
+  }
   const YAML::Node root = load_yaml_mapping_file(path, "campaign");
   auto source = std::make_shared<YamlSource>();
   source->file = path;
@@ -235,6 +240,9 @@ Campaign load_campaign(const std::string& path) {
   Campaign c;
   c.file = path;
   c.name = r.text("name", fs::path(path).stem().string());
+  if (const std::string problem = control_character_problem(c.name); !problem.empty()) {
+    r.fail("name", "expected a name on one line, without control characters; it " + problem);
+  }
   c.description = r.text("description", "");
   const std::string base = r.text("base", std::nullopt);
   const fs::path base_path = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;

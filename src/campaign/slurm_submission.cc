@@ -1,64 +1,140 @@
 #include "cartpole/campaign/slurm_submission.h"
 
-#include <sys/wait.h>
-
-#include <array>
+#include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
+#include <regex>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/shell_words.h"
 #include "cartpole/io/atomic_file.h"
+#include "cartpole/io/child_process.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
 namespace {
 
-// Single-quoted for the shell: every ' becomes '\''.
-std::string shell_quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
-  }
-  return q + "'";
+bool is_slurm_word(const std::string& text, const std::string& also) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [&](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || also.find(c) != std::string::npos;
+  });
 }
 
-bool is_slurm_safe(const std::string& text) {
-  for (const char c : text) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == ':' || c == '.')) return false;
-  }
-  return true;
+// sbatch blanks these words on any #SBATCH line (its heterogeneous-job separators), so a value
+// holding one would arrive cut.
+bool has_job_separator_word(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text.find("hetjob") != std::string::npos || text.find("packjob") != std::string::npos;
 }
 
-std::string run_sbatch(const std::string& arguments) {
-  const std::string command = "sbatch --parsable " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw Error("cannot run sbatch: " + command);
-  std::string output;
-  std::array<char, 512> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error("sbatch failed (" + (WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status)) : "killed") +
-                "): " + (output.empty() ? "no output" : output) + " [command: " + command + "]");
+// A path as the value of `#SBATCH --output=`: a filename pattern (man sbatch, "filename pattern":
+// %% is a literal %; a backslash anywhere turns every pattern off, so none can be expressed), then
+// a directive value (sbatch splits a #SBATCH line at blanks and at an unquoted #, and reads
+// "..." with \" inside as one word).
+std::string sbatch_output_value(const std::string& option, const fs::path& directory, const std::string& file_pattern) {
+  const std::string text = directory.string();
+  if (text.find('\\') != std::string::npos) {
+    throw Error(option + " " + shell_quoted(text) + ": a backslash cannot be written in sbatch's --output (it turns "
+                "off the %a that names each shard's log): choose a directory without one");
   }
-  // --parsable prints "jobid" or "jobid;cluster".
-  return output.substr(0, output.find(';'));
+  if (has_job_separator_word(text)) {
+    throw Error(option + " " + shell_quoted(text) + ": sbatch removes the words 'hetjob' and 'packjob' from "
+                "#SBATCH lines, so the log path would arrive cut: choose a directory without them");
+  }
+  std::string value = "\"";
+  for (const char c : text + "/") {
+    if (c == '%') value += "%%";
+    else if (c == '"') value += "\\\"";
+    else value += c;
+  }
+  return value + file_pattern + "\"";
+}
+
+void require_one_line(const std::string& what, const std::string& text) {
+  if (const std::string problem = control_character_problem(text); !problem.empty()) {
+    throw Error(what + " " + problem + ": a batch script cannot carry it");
+  }
+}
+
+std::string sbatch_failure(const std::vector<std::string>& argv, const ChildProcessResult& r) {
+  std::string why;
+  if (!r.started) why = "cannot run sbatch: " + r.err + " (is Slurm's sbatch on PATH?)";
+  else if (r.signal != 0) why = "sbatch was ended by signal " + std::to_string(r.signal);
+  else why = "sbatch failed (exit " + std::to_string(r.exit_code) + ")";
+  std::string err = r.started ? r.err : "";
+  while (!err.empty() && std::isspace(static_cast<unsigned char>(err.back())) != 0) err.pop_back();
+  return why + (err.empty() ? "" : ": " + err) + " [command: " + shell_command(argv) + "]";
+}
+
+// `sbatch --parsable ...`: its stdout is "jobid" or "jobid;cluster"; anything else (a wrapper's
+// chatter, an empty line) is not a job id and is refused rather than passed on to --dependency.
+std::string submit(const std::vector<std::string>& arguments) {
+  std::vector<std::string> argv = {"sbatch", "--parsable"};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  const ChildProcessResult r = run_child_process(argv);
+  if (!r.started || r.signal != 0 || r.exit_code != 0) throw Error(sbatch_failure(argv, r));
+  std::string out = r.out;
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  static const std::regex job_id(R"(([0-9]+)(;[A-Za-z0-9_.-]+)?)");
+  std::smatch match;
+  if (!std::regex_match(out, match, job_id)) {
+    throw Error("sbatch printed " + shell_quoted(out) + " on stdout, not a job id (digits, optionally ;cluster) [command: " +
+                shell_command(argv) + "]");
+  }
+  return match[1].str();
 }
 
 }  // namespace
 
+std::string slurm_time_limit_problem(const std::string& time) {
+  const std::string expected =
+      "expected a Slurm time limit: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS (minutes and seconds "
+      "below 60 and hours below 24 after another field), or UNLIMITED, got '" + time + "'";
+  static const std::regex form(R"((?:([0-9]{1,9})-)?([0-9]{1,9})(?::([0-9]{1,2}))?(?::([0-9]{1,2}))?)");
+  if (time == "UNLIMITED" || time == "unlimited" || time == "INFINITE" || time == "infinite") return "";
+  std::smatch m;
+  if (!std::regex_match(time, m, form)) return expected;
+  const bool days = m[1].matched;
+  // Without days the fields are M, M:S or H:M:S; with days H, H:M or H:M:S.
+  const int fields = 1 + (m[3].matched ? 1 : 0) + (m[4].matched ? 1 : 0);
+  const char* names[3] = {nullptr, nullptr, nullptr};
+  if (days) names[0] = "hours", names[1] = "minutes", names[2] = "seconds";
+  else if (fields == 2) names[0] = "minutes", names[1] = "seconds";
+  else names[0] = "hours", names[1] = "minutes", names[2] = "seconds";
+  for (int i = 0; i < fields; ++i) {
+    const bool follows_another = days || i > 0;
+    if (!follows_another) continue;
+    const long value = std::stol(m[2 + i].str());
+    const long limit = std::string(names[i]) == "hours" ? 24 : 60;
+    if (value >= limit) return expected + " (" + names[i] + " " + m[2 + i].str() + " is not below " + std::to_string(limit) + ")";
+  }
+  return "";
+}
+
 SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& out, const SlurmOptions& o) {
-  if (o.array < 1 || o.array > 1'000'000) throw Error("--array: expected 1 to 1000000 tasks, got " + std::to_string(o.array));
+  if (o.array < 1 || o.array > 1'000'000) {
+    throw Error("--array: expected 1 to 1000000 array tasks, got " + std::to_string(o.array));
+  }
   if (o.cpus_per_task < 1) throw Error("--workers: expected at least 1 per array task");
-  if (!o.partition.empty() && !is_slurm_safe(o.partition)) throw Error("--partition: not a partition name: '" + o.partition + "'");
-  if (!o.time_limit.empty() && !is_slurm_safe(o.time_limit)) throw Error("--time: not a Slurm time: '" + o.time_limit + "'");
+  // A partition list is names and commas; nothing else is a partition.
+  if (!o.partition.empty() && (!is_slurm_word(o.partition, "_-.,") || has_job_separator_word(o.partition))) {
+    throw Error("--partition: expected a partition name (letters, digits, _ - . and , between names), got " +
+                shell_quoted(o.partition));
+  }
+  if (!o.time_limit.empty()) {
+    if (const std::string problem = slurm_time_limit_problem(o.time_limit); !problem.empty()) {
+      throw Error("--time: " + problem);
+    }
+  }
   if (o.cartpole_binary.empty()) throw Error("the cartpole executable's path is unknown");
+  require_one_line("--out: the output directory's path", out);
+  require_one_line("the campaign file's path", campaign.file);
+  require_one_line("the campaign's name", campaign.name);
+  require_one_line("the cartpole executable's path", o.cartpole_binary);
   const fs::path dir = fs::absolute(out).lexically_normal();
   const fs::path slurm = dir / "slurm";
+  const std::string shard_log = sbatch_output_value("--out", slurm, "shard_%a.log");
+  const std::string merge_log = sbatch_output_value("--out", slurm, "merge.log");
   std::error_code error;
   fs::create_directories(slurm, error);
   if (error) throw Error(slurm.string() + ": cannot create: " + error.message());
@@ -67,39 +143,51 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
   std::string header = "#!/bin/bash\n";
   if (!o.partition.empty()) header += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.time_limit.empty()) header += "#SBATCH --time=" + o.time_limit + "\n";
+  const bool plain_name = is_slurm_word(campaign.name, "_-.") && !has_job_separator_word(campaign.name);
 
   SlurmScripts scripts;
   scripts.shard_script = (slurm / "shards.sbatch").string();
   scripts.merge_script = (slurm / "merge.sbatch").string();
+  scripts.shard_list = (slurm / "shards.txt").string();
+  // The array task's shard directory: the quoted prefix, then the task id bash expands.
+  const std::string shard_out = shell_quoted((dir / "shards").string() + "/") + "\"$SLURM_ARRAY_TASK_ID\"";
   write_file_atomically(
       scripts.shard_script,
-      header + "#SBATCH --job-name=cartpole-" + (is_slurm_safe(campaign.name) ? campaign.name : "campaign") +
-          "\n#SBATCH --array=1-" + n + "\n#SBATCH --cpus-per-task=" + std::to_string(o.cpus_per_task) +
-          "\n#SBATCH --output=" + (slurm / "shard_%a.log").string() +
-          "\n# One shard of campaign '" + campaign.name + "' per array task, each in its own database.\n"
+      header + "#SBATCH --job-name=cartpole-" + (plain_name ? campaign.name : "campaign") + "\n#SBATCH --array=1-" + n +
+          "\n#SBATCH --cpus-per-task=" + std::to_string(o.cpus_per_task) + "\n#SBATCH --output=" + shard_log +
+          "\n# One shard of the campaign " + shell_quoted(campaign.name) +
+          " per array task, each in its own database.\n"
           "set -euo pipefail\n"
-          "exec " + shell_quoted(o.cartpole_binary) + " campaign " + shell_quoted(campaign_file) +
-          " --out " + shell_quoted((dir / "shards").string()) + "/\"$SLURM_ARRAY_TASK_ID\"" +
-          " --shard \"$SLURM_ARRAY_TASK_ID\"/" + n + " --workers " + std::to_string(o.cpus_per_task) +
-          " --keep-telemetry " + o.keep_telemetry + " --quiet\n");
-  std::string shard_dirs;
-  for (int k = 1; k <= o.array; ++k) {
-    shard_dirs.append(" ").append(shell_quoted((dir / "shards" / std::to_string(k)).string()));
-  }
+          "exec " + shell_command({o.cartpole_binary, "campaign", campaign_file, "--out"}) + " " + shard_out +
+          " --shard \"$SLURM_ARRAY_TASK_ID\"/" + n + " " +
+          shell_command({"--workers", std::to_string(o.cpus_per_task), "--keep-telemetry", o.keep_telemetry, "--quiet"}) +
+          "\n");
+  // The merge reads the shard directories from a file: N paths as arguments would pass ARG_MAX
+  // for a large array.
+  std::string shard_list;
+  for (int k = 1; k <= o.array; ++k) shard_list += (dir / "shards" / std::to_string(k)).string() + "\n";
+  write_file_atomically(scripts.shard_list, shard_list);
   write_file_atomically(scripts.merge_script,
-                        header + "#SBATCH --job-name=cartpole-merge\n#SBATCH --output=" + (slurm / "merge.log").string() +
+                        header + "#SBATCH --job-name=cartpole-merge\n#SBATCH --output=" + merge_log +
                             "\n# Submitted with --dependency=afterok:<the shards' array job>.\n"
                             "set -euo pipefail\n"
-                            "exec " + shell_quoted(o.cartpole_binary) + " campaign merge --out " +
-                            shell_quoted(dir.string()) + shard_dirs + "\n");
+                            "exec " +
+                            shell_command({o.cartpole_binary, "campaign", "merge", "--out", dir.string(), "--shard-list",
+                                           scripts.shard_list}) +
+                            "\n");
   return scripts;
 }
 
 SlurmSubmission submit_slurm_scripts(const SlurmScripts& scripts) {
   SlurmSubmission submission;
-  submission.array_job_id = run_sbatch(shell_quoted(scripts.shard_script));
-  submission.merge_job_id =
-      run_sbatch("--dependency=afterok:" + submission.array_job_id + " " + shell_quoted(scripts.merge_script));
+  submission.array_job_id = submit({scripts.shard_script});
+  try {
+    submission.merge_job_id = submit({"--dependency=afterok:" + submission.array_job_id, scripts.merge_script});
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + "; the shards' array job " + submission.array_job_id +
+                " was submitted: cancel it (scancel " + submission.array_job_id +
+                ") or submit the merge by hand when it ends");
+  }
   return submission;
 }
 

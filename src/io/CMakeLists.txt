@@ -10,7 +10,7 @@ configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/generated/src/io/build_info
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 cartpole_add_library(io
-  SOURCES atomic_file.cc directory_lock.cc file_digest.cc json_file.cc model_conventions_json.cc run_model_files.cc
+  SOURCES atomic_file.cc child_process.cc directory_lock.cc file_digest.cc json_file.cc model_conventions_json.cc run_model_files.cc
           run_report.cc telemetry_csv.cc
   PUBLIC cartpole::metrics cartpole::model nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto)

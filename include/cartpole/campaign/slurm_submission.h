@@ -3,6 +3,12 @@
 // and a merge job that depends on the whole array (afterok) and writes DIR/campaign.sqlite and
 // the summary. The scripts are plain sbatch files in DIR/slurm/, readable and resubmittable by
 // hand; resubmitting resumes every shard where it stopped.
+//
+// Nothing the user wrote reaches them unquoted: paths and names with control characters are
+// refused; in the scripts' commands every word is shell-quoted; in `#SBATCH --output=` the
+// directory is escaped as sbatch reads a directive (a double-quoted value) and a filename pattern
+// (a literal % is %%), and what neither can express (a backslash) is refused. sbatch is run with
+// an argument vector, never a shell.
 #pragma once
 
 #include <string>
@@ -24,9 +30,11 @@ struct SlurmOptions {
 struct SlurmScripts {
   std::string shard_script;  // DIR/slurm/shards.sbatch
   std::string merge_script;  // DIR/slurm/merge.sbatch
+  std::string shard_list;    // DIR/slurm/shards.txt: the shard directories, one a line (merge --shard-list)
 };
 
-// Writes the two scripts (atomically). Throws cartpole::Error for bad options.
+// Writes the two scripts and the shard list (atomically). Throws cartpole::Error for bad options
+// and for an output directory, campaign or executable path the scripts cannot carry.
 SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& out, const SlurmOptions& options);
 
 struct SlurmSubmission {
@@ -34,8 +42,15 @@ struct SlurmSubmission {
   std::string merge_job_id;
 };
 
-// Submits the array, then the merge job with --dependency=afterok:<array>. Throws cartpole::Error
-// with sbatch's own message when it fails (no sbatch, no controller, a bad partition).
+// Submits the array, then the merge job with --dependency=afterok:<array>, each as
+// `sbatch --parsable SCRIPT` with an argument vector; the job id is sbatch's stdout, which must be
+// digits (optionally ";cluster"). Throws cartpole::Error with sbatch's stderr when it fails (no
+// sbatch, no controller, a bad partition).
 SlurmSubmission submit_slurm_scripts(const SlurmScripts& scripts);
+
+// "" for a time limit sbatch accepts (minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS, with
+// minutes and seconds below 60 and hours below 24 where they follow another field; or UNLIMITED),
+// else what is wrong with it, for "--time: expected ..., got '...'".
+std::string slurm_time_limit_problem(const std::string& time);
 
 }  // namespace cartpole
