@@ -58,11 +58,12 @@ void add_check_command(CLI::App& app) {
   check->add_option("--golden,-g", options->golden, "Golden file (JSON) with expected values and tolerances")
       ->required()
       ->check(non_empty_path());
-  check->add_option("--junit", options->junit, "Also write the result as JUnit XML to this file")
+  CLI::Option* junit = check->add_option("--junit", options->junit, "Also write the result as JUnit XML to this file")
       ->check(non_empty_path());
-  check->add_flag("--update", options->update,
+  CLI::Option* update = check->add_flag("--update", options->update,
                   "Rewrite the golden's expected values from this run (tolerances and 'why' are kept)");
-  check->callback([options] {
+  check->callback([options, junit, update] {
+    require_not_given_with(junit, update, "--update rewrites the golden and checks nothing, so there is no result to write");
     if (options->update) {
       update_golden_from_run(options->run_directory, options->golden);
       return;

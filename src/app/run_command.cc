@@ -102,6 +102,10 @@ void execute(const RunOptions& options) {
   std::vector<std::string>& package_paths = scenario.outputs.video.package_paths;
   package_paths.insert(package_paths.end(), options.package_paths.begin(), options.package_paths.end());
   const bool video = options.video || scenario.outputs.video.enabled;
+  if (!video && !options.package_paths.empty()) {
+    throw Error("--package-path: only with a video (--video, or outputs.video.enabled in the scenario): the run itself "
+                "reads no meshes");
+  }
   // Fail before simulating.
 #if CARTPOLE_WITH_RENDER
   if (video) {

@@ -73,7 +73,8 @@ std::string usage_error_message(const CLI::App& app, const CLI::ParseError& erro
     static const std::regex is_required(R"((.+) is required)");
     if (std::regex_match(text, m, is_required)) return m[1].str() + ": required, not given" + help_hint(path);
   }
-  if (kind == "ExtrasError") {
+  // Not by kind: CLI11 names an ExtrasError after the subcommand that raised it.
+  {
     static const std::regex extras(R"(The following arguments? (?:was|were) not expected: (\S+)[\s\S]*)");
     if (std::regex_match(text, m, extras)) {
       std::string word = m[1].str();

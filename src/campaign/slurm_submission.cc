@@ -31,23 +31,26 @@ bool has_job_separator_word(std::string text) {
 // %% is a literal %; a backslash anywhere turns every pattern off, so none can be expressed), then
 // a directive value (sbatch splits a #SBATCH line at blanks and at an unquoted #, and reads
 // "..." with \" inside as one word).
-std::string sbatch_output_value(const std::string& option, const fs::path& directory, const std::string& file_pattern) {
-  const std::string text = directory.string();
-  if (text.find('\\') != std::string::npos) {
-    throw Error(option + " " + shell_quoted(text) + ": a backslash cannot be written in sbatch's --output (it turns "
-                "off the %a that names each shard's log): choose a directory without one");
-  }
-  if (has_job_separator_word(text)) {
-    throw Error(option + " " + shell_quoted(text) + ": sbatch removes the words 'hetjob' and 'packjob' from "
-                "#SBATCH lines, so the log path would arrive cut: choose a directory without them");
-  }
+std::string sbatch_output_value(const fs::path& directory, const std::string& file_pattern) {
   std::string value = "\"";
-  for (const char c : text + "/") {
+  for (const char c : directory.string() + "/") {
     if (c == '%') value += "%%";
     else if (c == '"') value += "\\\"";
     else value += c;
   }
   return value + file_pattern + "\"";
+}
+
+// What sbatch's --output cannot carry, refused naming --out as the user gave it.
+void require_expressible_in_sbatch_output(const std::string& out, const fs::path& directory) {
+  if (directory.string().find('\\') != std::string::npos) {
+    throw Error("--out " + shell_quoted(out) + ": a backslash cannot be written in sbatch's --output (it turns off "
+                "the %a that names each shard's log): choose a directory without one");
+  }
+  if (has_job_separator_word(directory.string())) {
+    throw Error("--out " + shell_quoted(out) + ": sbatch removes the words 'hetjob' and 'packjob' from #SBATCH "
+                "lines, so the log path would arrive cut: choose a directory without them");
+  }
 }
 
 void require_one_line(const std::string& what, const std::string& text) {
@@ -133,8 +136,9 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
   require_one_line("the cartpole executable's path", o.cartpole_binary);
   const fs::path dir = fs::absolute(out).lexically_normal();
   const fs::path slurm = dir / "slurm";
-  const std::string shard_log = sbatch_output_value("--out", slurm, "shard_%a.log");
-  const std::string merge_log = sbatch_output_value("--out", slurm, "merge.log");
+  require_expressible_in_sbatch_output(out, slurm);
+  const std::string shard_log = sbatch_output_value(slurm, "shard_%a.log");
+  const std::string merge_log = sbatch_output_value(slurm, "merge.log");
   std::error_code error;
   fs::create_directories(slurm, error);
   if (error) throw Error(slurm.string() + ": cannot create: " + error.message());

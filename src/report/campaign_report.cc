@@ -13,6 +13,7 @@
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/shell_words.h"
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/json_file.h"
 #include "cartpole/report/charts.h"
@@ -63,20 +64,20 @@ std::string values_text(const Json& values) {
   return text;
 }
 
-std::string reproduce_command(const Json& entry, const std::string& directory) {
-  std::string command = entry.value("reproduce", std::string());
-  const size_t at = command.find(" DIR ");
-  if (at != std::string::npos) command.replace(at + 1, 3, directory);
-  const size_t out = command.find("RUN_DIR");
-  if (out != std::string::npos) command.replace(out, 7, "run_" + std::to_string(entry.value("run", 0LL)));
-  return command;
-}
-
 struct WorstRun {
   long long index = 0;
   bool compare = false;
   Json entry;
 };
+
+// Made from the run's index and configuration, never from summary.json's text (data read back):
+// a command to copy into a shell, with the directory shell-quoted.
+std::string reproduce_command(const WorstRun& run, const std::string& directory) {
+  std::vector<std::string> show = {"cartpole", "campaign", "show", directory, "--run", std::to_string(run.index)};
+  if (run.compare) show.emplace_back("--compare");
+  return shell_command(show) + " > run.yaml && " +
+         shell_command({"cartpole", "run", "run.yaml", "--out", "run_" + std::to_string(run.index)});
+}
 
 void write_pass_rates(HtmlWriter& html, const Json& summary, const std::vector<std::string>& configurations) {
   html.open("table").open("thead").open("tr");
@@ -153,7 +154,7 @@ void write_worst_run_media(HtmlWriter& html, const WorstRun& worst, const std::s
   html.element("h3", "Run " + std::to_string(worst.index) + " (" + (worst.compare ? "compare" : "base") + "): " +
                          worst.entry.value("status", std::string("?")));
   html.open("p").text(values_text(worst.entry.value("values", Json::object()))).close();
-  html.open("p").text("Reproduce: ").element("code", reproduce_command(worst.entry, directory)).close();
+  html.open("p").text("Reproduce: ").element("code", reproduce_command(worst, directory)).close();
   const TemporaryDirectory scratch("cartpole_report_run_");
   std::string run_directory = (fs::path(directory) / "runs" / name).string();
   try {
@@ -398,7 +399,7 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
           .element("td", w.entry.value("status", std::string()))
           .element("td", w.entry.contains("value") ? json_scalar_text(w.entry["value"]) : "", {{"class", "num"}})
           .element("td", values_text(w.entry.value("values", Json::object())))
-          .open("td").element("code", reproduce_command(w.entry, directory)).close()
+          .open("td").element("code", reproduce_command(w, directory)).close()
           .close();
     }
   }

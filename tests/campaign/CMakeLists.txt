@@ -11,3 +11,9 @@ add_test(NAME campaign.slurm_scripts_by_hand
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(campaign.slurm_scripts_by_hand PROPERTIES LABELS "integration;threads" TIMEOUT 300)
 add_dependencies(threads_tests cartpole)
+# Hostile campaign names and paths through --slurm with a fake sbatch and a stub cartpole (issue 23).
+add_test(NAME campaign.slurm_hostile_names
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_hostile_names_test.sh $<TARGET_FILE:cartpole>
+    ${CMAKE_CURRENT_BINARY_DIR}/slurm_hostile_names
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaign.slurm_hostile_names PROPERTIES LABELS integration TIMEOUT 300)

@@ -110,6 +110,12 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
                         "than 100000000 runs"));
   EXPECT_THAT(load_error("bad_comma_at_the_start_of_a_line.yaml"),
               HasSubstr("bad_comma_at_the_start_of_a_line.yaml: malformed YAML: the parser makes no progress"));
+  EXPECT_THAT(load_error("bad_name_with_a_newline.yaml"),
+              HasSubstr("bad_name_with_a_newline.yaml:2: name: expected a name on one line, without control "
+                        "characters; it holds a newline at byte 6 ($'sweep\\ntouch /tmp/pwned')"));
+  EXPECT_THAT(load_error("bad_name_with_an_escape.yaml"),
+              HasSubstr("bad_name_with_an_escape.yaml:2: name: expected a name on one line, without control "
+                        "characters; it holds byte 0x1B at byte 7"));
   EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
 }
 
