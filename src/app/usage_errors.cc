@@ -57,7 +57,11 @@ std::string usage_error_message(const CLI::App& app, const CLI::ParseError& erro
   if (kind == "ConversionError") {
     static const std::regex could_not_convert(R"(Could not convert: (\S+) = ([\s\S]*))");
     if (std::regex_match(text, m, could_not_convert)) {
-      return m[1].str() + ": expected " + kind_in_words(find_option(where, m[1].str())) + ", got '" + m[2].str() + "'";
+      const CLI::Option* option = find_option(where, m[1].str());
+      if (option != nullptr && option->get_items_expected_max() == 0) {
+        return m[1].str() + ": expected no value (it is a flag), got '" + m[2].str() + "'";
+      }
+      return m[1].str() + ": expected " + kind_in_words(option) + ", got '" + m[2].str() + "'";
     }
     static const std::regex flag_value(R"((\S+): (too many inputs for a flag|Should be true/false or a number))");
     if (std::regex_match(text, m, flag_value)) return m[1].str() + ": expected no value (it is a flag), got one";
@@ -75,7 +79,8 @@ std::string usage_error_message(const CLI::App& app, const CLI::ParseError& erro
   }
   // Not by kind: CLI11 names an ExtrasError after the subcommand that raised it.
   {
-    static const std::regex extras(R"(The following arguments? (?:was|were) not expected: (\S+)[\s\S]*)");
+    // CLI11 lists the extra arguments last first: the last word is the first one given.
+    static const std::regex extras(R"(The following arguments? (?:was|were) not expected: (?:[\s\S]* )?(\S+))");
     if (std::regex_match(text, m, extras)) {
       std::string word = m[1].str();
       if (word.rfind("--", 0) == 0) {
