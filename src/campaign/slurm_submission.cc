@@ -20,13 +20,6 @@ bool is_slurm_word(const std::string& text, const std::string& also) {
   });
 }
 
-// sbatch blanks these words on any #SBATCH line (its heterogeneous-job separators), so a value
-// holding one would arrive cut.
-bool has_job_separator_word(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text.find("hetjob") != std::string::npos || text.find("packjob") != std::string::npos;
-}
-
 // A path as the value of `#SBATCH --output=`: a filename pattern (man sbatch, "filename pattern":
 // %% is a literal %; a backslash anywhere turns every pattern off, so none can be expressed), then
 // a directive value (sbatch splits a #SBATCH line at blanks and at an unquoted #, and reads
@@ -46,10 +39,6 @@ void require_expressible_in_sbatch_output(const std::string& out, const fs::path
   if (directory.string().find('\\') != std::string::npos) {
     throw Error("--out " + shell_quoted(out) + ": a backslash cannot be written in sbatch's --output (it turns off "
                 "the %a that names each shard's log): choose a directory without one");
-  }
-  if (has_job_separator_word(directory.string())) {
-    throw Error("--out " + shell_quoted(out) + ": sbatch removes the words 'hetjob' and 'packjob' from #SBATCH "
-                "lines, so the log path would arrive cut: choose a directory without them");
   }
 }
 
@@ -120,7 +109,7 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
   }
   if (o.cpus_per_task < 1) throw Error("--workers: expected at least 1 per array task");
   // A partition list is names and commas; nothing else is a partition.
-  if (!o.partition.empty() && (!is_slurm_word(o.partition, "_-.,") || has_job_separator_word(o.partition))) {
+  if (!o.partition.empty() && !is_slurm_word(o.partition, "_-.,")) {
     throw Error("--partition: expected a partition name (letters, digits, _ - . and , between names), got " +
                 shell_quoted(o.partition));
   }
@@ -147,7 +136,7 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
   std::string header = "#!/bin/bash\n";
   if (!o.partition.empty()) header += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.time_limit.empty()) header += "#SBATCH --time=" + o.time_limit + "\n";
-  const bool plain_name = is_slurm_word(campaign.name, "_-.") && !has_job_separator_word(campaign.name);
+  const bool plain_name = is_slurm_word(campaign.name, "_-.");
 
   SlurmScripts scripts;
   scripts.shard_script = (slurm / "shards.sbatch").string();

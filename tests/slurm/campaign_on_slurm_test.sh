@@ -28,3 +28,22 @@ if ! cmp "$work/local/summary.json" "$work/cluster/summary.json"; then
   exit 1
 fi
 echo "PASSED: 4 array tasks + merge on Slurm = one process"
+
+# The same campaign into a directory whose name sbatch and a shell would both read as code or
+# patterns: the logs land at their literal paths (sbatch read "%%" as % and the quoted value as
+# one path), nothing hostile runs, and the merge equals one process.
+hostile="$work/out dir %j %a 100% 'q' \"d\" \$(touch $work/PWNED_1) \`touch $work/PWNED_2\`; touch $work/PWNED_3 #x"
+"$cartpole" campaign "$campaign" --out "$hostile" --slurm --array 2 --keep-telemetry none | tee "$work/hostile_submit.txt"
+grep -q "^submitted  array job" "$work/hostile_submit.txt"
+deadline=$((SECONDS + JOB_TIMEOUT))
+while [ -n "$(squeue -h -o %i)" ]; do
+  [ $SECONDS -lt $deadline ] || { squeue; echo "FAIL: jobs still queued after ${JOB_TIMEOUT}s"; exit 1; }
+  sleep 0.5
+done
+for log in shard_1.log shard_2.log merge.log; do
+  [ -f "$hostile/slurm/$log" ] || { find "$work" -name '*.log'; echo "FAIL: no $log at its literal path"; exit 1; }
+done
+if compgen -G "$work/PWNED*" > /dev/null || [ -d "$work/PWNED_1)" ]; then echo "FAIL: a hostile name was executed"; exit 1; fi
+cmp "$work/local/summary.json" "$hostile/summary.json" ||
+  { cat "$hostile/slurm/merge.log"; echo "FAIL: the hostile-named campaign on Slurm differs from one process"; exit 1; }
+echo "PASSED: a hostile output directory on Slurm: logs at their literal paths, nothing executed, merge = one process"
