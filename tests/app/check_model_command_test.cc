@@ -148,11 +148,11 @@ TEST(CheckModelCommand, JointFlagsSelectAndRefuse) {
                                    "cart_slide (prismatic), pole_hinge (continuous))"));
 }
 
-// Usage errors are bad input: CLI11's message, exit 1 as the README says (not CLI11's 100+ codes).
-TEST(CheckModelCommand, UsageErrorsExitOneWithCli11sMessage) {
+// Usage errors are bad input: in the tool's words, exit 1 as the README says (not CLI11's 100+ codes).
+TEST(CheckModelCommand, UsageErrorsExitOneInTheToolsWords) {
   const CommandResult r = run_cartpole("check-model");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.err, HasSubstr("file is required"));
+  EXPECT_THAT(r.err, HasSubstr("error: file: required, not given (cartpole check-model --help)"));
   const CommandResult range = run_cartpole("check-model models/cartpole.urdf --dt -1");
   EXPECT_EQ(range.exit_code, 1);
   const CommandResult unknown = run_cartpole("runn scenarios/paper_case1.yaml");
