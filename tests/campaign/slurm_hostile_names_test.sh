@@ -102,6 +102,24 @@ cmp "$work/local/summary.json" "$out/summary.json" || fail "the merged hostile-n
 no_pwned "running the campaign"
 echo "ok: 3 shards in a hostile directory merged = one process"
 
+# The report's "reproduce" command, pasted into a shell, runs `cartpole campaign show` on the
+# hostile directory as one argument (cartpole here a function that records its argv).
+command=$(grep -o 'cartpole campaign show [^<]*' "$out/report.html" |
+  sed -n -e "s/&#39;/'/g" -e 's/&quot;/"/g' -e 's/&lt;/</g' -e 's/&gt;/>/g' -e 's/&amp;/\&/g' -e 1p)
+[ -n "$command" ] || fail "the report shows no reproduce command"
+mkdir -p "$work/paste"
+(
+  cd "$work/paste"
+  calls=0
+  cartpole() { calls=$((calls + 1)); printf '%s\0' "$@" > "reproduce_$calls"; }
+  eval "$command"
+)
+run_index=$(printf '%s' "$command" | sed -E 's/.* --run ([0-9]+).*/\1/')
+expect_argv "$work/paste/reproduce_1" campaign show "$out" --run "$run_index"
+expect_argv "$work/paste/reproduce_2" run run.yaml --out "run_$run_index"
+no_pwned "pasting the report's command"
+echo "ok: the report's reproduce command, pasted into bash, passes the hostile directory intact"
+
 # What cannot be carried is refused, naming the option or field; nothing is submitted.
 expect_refusal() {
   local message=$1
