@@ -252,6 +252,8 @@ void add_campaign_command(CLI::App& app) {
     require_given_with(time, slurm, "the Slurm time limit of each array task; " + slurm_only);
     require_given_with(dry_run, slurm, "it writes the Slurm batch scripts without submitting them");
     require_not_given_with(shard, slurm, "with --slurm the array tasks are the shards: --array N sets their number");
+    // `--no-report` (registered by add_report_command) reaches the merge job's command line.
+    options->slurm_options.no_report = campaign->get_option("--no-report")->count() > 0;
     execute_campaign(*options);
   });
 }

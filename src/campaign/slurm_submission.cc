@@ -167,7 +167,7 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
                             "exec " +
                             shell_command({o.cartpole_binary, "campaign", "merge", "--out", dir.string(), "--shard-list",
                                            scripts.shard_list}) +
-                            "\n");
+                            (o.no_report ? " --no-report" : "") + "\n");
   return scripts;
 }
 

@@ -153,4 +153,7 @@ echo "ok: a newline, a backslash in the log path, a job id that is not one and a
 "$cartpole" campaign "$campaign" --out "$work/many" --slurm --array 20000 --dry-run > /dev/null
 [ "$(wc -c < "$work/many/slurm/merge.sbatch")" -lt 1000 ] || fail "merge.sbatch grows with the array"
 [ "$(wc -l < "$work/many/slurm/shards.txt")" -eq 20000 ] || fail "shards.txt does not list 20000 shards"
+"$cartpole" campaign "$campaign" --out "$work/many" --slurm --array 2 --dry-run --no-report > /dev/null
+grep -q -- "--shard-list $work/many/slurm/shards.txt --no-report\$" "$work/many/slurm/merge.sbatch" ||
+  fail "campaign --slurm --no-report did not reach the merge job"
 echo "ok: an array of 20000 shards gives a merge.sbatch under 1000 bytes"

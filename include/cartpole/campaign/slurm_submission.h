@@ -25,6 +25,7 @@ struct SlurmOptions {
   int cpus_per_task = 1;         // each shard runs this many workers
   std::string keep_telemetry = "failures";
   std::string cartpole_binary;   // absolute path of the cartpole executable the jobs run
+  bool no_report = false;        // the merge job writes no DIR/report.html (campaign --no-report)
 };
 
 struct SlurmScripts {
