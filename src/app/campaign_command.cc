@@ -164,8 +164,9 @@ void add_campaign_command(CLI::App& app) {
   auto merge_list = std::make_shared<std::string>();
   CLI::App* merge = campaign->add_subcommand("merge", "Combine shard databases of one campaign into --out");
   merge->add_option("--out,-o", *merge_out, "Directory of the merged database")->required()
-      ->check(non_empty_path());
-  merge->add_option("shards", *merge_inputs, "Shard output directories");
+      ->check(non_empty_path())
+      ->check(one_line_path());
+  merge->add_option("shards", *merge_inputs, "Shard output directories")->check(one_line_path());
   merge->add_option("--shard-list", *merge_list,
                     "A file naming shard directories, one a line (for more than a command line holds)")
       ->check(non_empty_path());

@@ -6,6 +6,8 @@ target_compile_definitions(check_model_command_test PRIVATE
   CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
 add_dependencies(check_model_command_test cartpole)
 
+cartpole_add_test(NAME usage_errors_test SOURCES usage_errors_test.cc LIBS cartpole::commands LABELS unit)
+
 # Built without render/ or src/plot/, the commands and flags that need them exit 1 with a message.
 function(cartpole_add_refusal name message arguments)
   add_test(NAME app.${name}

@@ -5,6 +5,7 @@ cartpole_add_test(NAME run_plan_test SOURCES run_plan_test.cc LIBS cartpole::cam
 cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign
   LABELS integration threads)
 cartpole_add_test(NAME campaign_summary_test SOURCES campaign_summary_test.cc LIBS cartpole::campaign LABELS unit)
+cartpole_add_test(NAME slurm_submission_test SOURCES slurm_submission_test.cc LIBS cartpole::campaign LABELS unit)
 add_test(NAME campaign.slurm_scripts_by_hand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts_test.sh $<TARGET_FILE:cartpole>
     ${CMAKE_CURRENT_BINARY_DIR}/slurm_scripts_by_hand
