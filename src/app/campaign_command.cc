@@ -74,7 +74,7 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
   std::printf("slurm      %s (array of %d shards)\n           %s (merge, after the array)\n",
               scripts.shard_script.c_str(), slurm.array, scripts.merge_script.c_str());
   if (o.dry_run) {
-    std::printf("dry run    submit with: jobid=$(sbatch --parsable %s) && sbatch --dependency=afterok:\"$jobid\" %s\n",
+    std::printf("dry run    submit with: jobid=$(sbatch --parsable %s) && sbatch --dependency=afterok:\"${jobid%%%%;*}\" %s\n",
                 shell_quoted(scripts.shard_script).c_str(), shell_quoted(scripts.merge_script).c_str());
     return;
   }

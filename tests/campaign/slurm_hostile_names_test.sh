@@ -69,6 +69,17 @@ expect_argv "$SBATCH_CALLS/1" --parsable "$out/slurm/shards.sbatch"
 expect_argv "$SBATCH_CALLS/2" --parsable --dependency=afterok:4242 "$out/slurm/merge.sbatch"
 echo "ok: sbatch was run with an argument vector; the job id came from stdout alone (4242 of '4242;cluster_a')"
 
+# The command --dry-run prints, pasted into bash, submits the same two scripts the same way.
+rm -rf "$SBATCH_CALLS"/*
+"$hostile_cartpole" campaign "$campaign" --out "$out" --slurm --array 3 --keep-telemetry none --dry-run > "$work/dry_run.txt"
+submit=$(sed -n 's/^dry run    submit with: //p' "$work/dry_run.txt")
+[ -n "$submit" ] || { cat "$work/dry_run.txt"; fail "--dry-run printed no submit command"; }
+bash -c "$submit" > /dev/null 2>&1
+expect_argv "$SBATCH_CALLS/1" --parsable "$out/slurm/shards.sbatch"
+expect_argv "$SBATCH_CALLS/2" --dependency=afterok:4242 "$out/slurm/merge.sbatch"
+no_pwned "pasting the --dry-run command"
+echo "ok: the command --dry-run prints, pasted into bash, submits the hostile-named scripts intact"
+
 for script in shards merge; do bash -n "$out/slurm/$script.sbatch" || fail "$script.sbatch is not valid bash"; done
 # The log path as sbatch reads a directive: one double-quoted value, \" for a quote, %% for a %.
 escaped=${out//%/%%}
