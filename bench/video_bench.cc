@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/core/shell_words.h"
 #include "cartpole/render/frame_sampler.h"
 #include "cartpole/render/run_video.h"
 #include "cartpole/render/scene_renderer.h"
@@ -160,7 +161,7 @@ int bench(const std::string& self, const std::string& scenario_path, bool render
     for (size_t i = 0, n = 640 * 480; i < n; ++i) std::memcpy(&rgb[3 * i], &rgba[4 * i], 3);
   };
   auto open_pipe = [&](const std::string& file) {
-    FILE* pipe = ::popen((ffmpeg + out_dir + "/" + file).c_str(), "w");
+    FILE* pipe = ::popen((ffmpeg + shell_quoted(out_dir + "/" + file)).c_str(), "w");
     if (pipe == nullptr) throw Error("cannot start ffmpeg");
     return pipe;
   };
