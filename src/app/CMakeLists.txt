@@ -12,6 +12,8 @@ add_library(cartpole_commands
   report_command.cc
   run_command.cc
   run_state_options.cc
+  shard_list.cc
+  usage_errors.cc
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands

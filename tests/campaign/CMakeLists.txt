@@ -11,6 +11,7 @@ cartpole_add_test(NAME campaign_merge_test SOURCES campaign_merge_test.cc LIBS c
   LABELS integration threads)
 cartpole_add_test(NAME run_verdict_test SOURCES run_verdict_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME campaign_summary_test SOURCES campaign_summary_test.cc LIBS cartpole::campaign LABELS unit)
+cartpole_add_test(NAME slurm_submission_test SOURCES slurm_submission_test.cc LIBS cartpole::campaign LABELS unit)
 add_test(NAME campaign.slurm_scripts_by_hand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts_test.sh $<TARGET_FILE:cartpole>
     ${CMAKE_CURRENT_BINARY_DIR}/slurm_scripts_by_hand
@@ -24,3 +25,9 @@ foreach(script campaign_commands read_only_campaign)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(campaign.${script} PROPERTIES LABELS "integration;threads" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+# Hostile campaign names and paths through --slurm with a fake sbatch and a stub cartpole (issue 23).
+add_test(NAME campaign.slurm_hostile_names
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_hostile_names_test.sh $<TARGET_FILE:cartpole>
+    ${CMAKE_CURRENT_BINARY_DIR}/slurm_hostile_names
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaign.slurm_hostile_names PROPERTIES LABELS integration TIMEOUT 300)
