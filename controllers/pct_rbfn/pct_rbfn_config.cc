@@ -1,6 +1,7 @@
 #include "cartpole/controllers/pct_rbfn/pct_rbfn_config.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace cartpole {
@@ -161,6 +162,46 @@ void PctRbfnConfig::validate() const {
   }
   if (friction_compensation == 0.0 && friction_velocity != defaults.friction_velocity) {
     throw_field_error("friction_velocity", "applies only with friction_compensation > 0, and it is 0");
+  }
+}
+
+namespace {
+// Three significant digits: the derived quantities of a stability message (0.667 m, not 0.6666666666666667).
+std::string three_digits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+}  // namespace
+
+void PctRbfnConfig::validate_on_plant(const NominalCartPole& plant) const {
+  if (!outer_loop) return;
+  const double m = plant.pole_mass, l = plant.pole_com_distance;
+  if (!(m > 0.0 && l > 0.0)) return;  // no pendulum to lean: nothing the outer loop's design assumes
+  // The pole's non-minimum-phase lever: J_pivot / (m·l), 0.667 m on Table 1.
+  const double lever = (plant.pole_inertia_com + m * l * l) / (m * l);
+  const std::string on_plant = " with L = J_pivot/(m l) = " + three_digits(lever) +
+                               " m of the plant, the outer loop is unstable (docs/controller-extensions.md: "
+                               "characteristic polynomial (tau_f - L k_v) s^3 + (1 - L k_x) s^2 + g k_v s + g k_x)";
+  if (!(lever * outer_kx < 1.0)) {
+    throw_field_error("outer_kx", "L * outer_kx = " + three_digits(lever * outer_kx) + " must be < 1:" + on_plant +
+                                      " (got outer_kx " + format_real(outer_kx) + " rad/m; < " +
+                                      three_digits(1.0 / lever) + " needed)");
+  }
+  if (!(outer_filter_time_constant > lever * outer_kv)) {
+    throw_field_error("outer_filter_time_constant",
+                      "must exceed L * outer_kv = " + three_digits(lever * outer_kv) + " s:" + on_plant + " (got " +
+                          format_real(outer_filter_time_constant) + " s)");
+  }
+  if (outer_kx > 0.0 &&
+      !((1.0 - lever * outer_kx) * outer_kv > (outer_filter_time_constant - lever * outer_kv) * outer_kx)) {
+    throw_field_error("outer_filter_time_constant",
+                      "(1 - L k_x) k_v = " + three_digits((1.0 - lever * outer_kx) * outer_kv) +
+                          " must exceed (tau_f - L k_v) k_x = " +
+                          three_digits((outer_filter_time_constant - lever * outer_kv) * outer_kx) +
+                          " (Routh):" + on_plant + " (got outer_filter_time_constant " +
+                          format_real(outer_filter_time_constant) + " s, outer_kv " + format_real(outer_kv) +
+                          " rad s/m, outer_kx " + format_real(outer_kx) + " rad/m)");
   }
 }
 

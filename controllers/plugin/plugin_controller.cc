@@ -34,6 +34,8 @@ class PluginRecipe final : public ControllerRecipe {
     return out;
   }
 
+  std::vector<std::string> input_files() const override { return {library_->path()}; }
+
  private:
   std::shared_ptr<const PluginLibrary> library_;
   std::vector<ControllerParameter> parameters_;  // the plugin's own, `library` excluded

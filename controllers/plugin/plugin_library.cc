@@ -1,6 +1,6 @@
 #include "cartpole/controllers/plugin/plugin_library.h"
 
-// dlopen/dlsym: the one system header of the controllers library (the include boundary allows it
+// dlopen/dlsym: a system header of the controllers library (the include boundary allows it
 // for this purpose only).
 #include <dlfcn.h>
 
@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "cartpole/controllers/plugin/plugin_output.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {
@@ -40,11 +41,16 @@ Function resolve(void* handle, const char* symbol, const std::string& path, cons
 
 PluginLibrary::PluginLibrary(std::string path, void* handle) : path_(std::move(path)), handle_(handle) {}
 
-PluginLibrary::~PluginLibrary() { dlclose(handle_); }
+PluginLibrary::~PluginLibrary() {
+  const PluginOutputToStderr output;  // the library's destructors may print
+  dlclose(handle_);
+}
 
 std::shared_ptr<const PluginLibrary> PluginLibrary::open(const std::string& path, const std::string& where) {
   // RTLD_NOW: a plugin with an unresolved dependency fails here, not in the middle of a run.
   // RTLD_LOCAL: two plugins may export the same entry-point names.
+  // The library's constructors and its abi_version() may print.
+  const PluginOutputToStderr output;
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     throw Error(where + ": cannot load controller plugin library '" + path + "': " + last_dl_error());

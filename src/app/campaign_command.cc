@@ -225,8 +225,11 @@ void add_campaign_command(CLI::App& app) {
     const std::string file = database.meta("file");
     const Campaign ran = load_campaign(file);
     if (ran.digest != database.meta("digest")) {
-      throw Error(*show_dir + ": the campaign file " + file + " changed since the campaign ran; its runs cannot be "
-                  "reproduced from it");
+      const std::string changed = ran.resolved_text == database.meta("resolved")
+                                      ? changed_input_file(ran, database.meta("input_files"))
+                                      : "the campaign file " + file + " changed";
+      throw Error(*show_dir + ": " + (changed.empty() ? "a file the runs read changed" : changed) +
+                  " since the campaign ran; its runs cannot be reproduced from it");
     }
     std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare);
   });

@@ -3,7 +3,7 @@
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 cartpole_add_library(campaign
-  SOURCES campaign_file.cc run_plan.cc campaign_database.cc campaign_runner.cc campaign_summary.cc
+  SOURCES campaign_file.cc campaign_inputs.cc run_plan.cc campaign_database.cc campaign_runner.cc campaign_summary.cc
           slurm_submission.cc
   PUBLIC cartpole::run cartpole::config nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3 Threads::Threads)

@@ -146,9 +146,13 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
                   "scenario, so a resume cannot tell whether the base has changed; use a new --out directory");
     }
     if (existing.meta("resolved") == campaign.resolved_text) {
-      throw Error(path + ": holds this campaign as it was on another base: " + campaign.base +
-                  " or the model it names has changed since the database was made; use a new --out directory "
-                  "(or restore the base to resume)");
+      // Which file: one of those the runs read (the base, a model, a plugin named anywhere).
+      const std::string recorded = existing.meta("input_files");
+      const std::string changed = recorded.empty() ? std::string() : changed_input_file(campaign, recorded);
+      throw Error(path + ": holds this campaign as it was on other input files: " +
+                  (changed.empty() ? campaign.base + " or a file its runs read has changed" : changed) +
+                  " since the database was made, so its rows were made with what is no longer there; use a new "
+                  "--out directory (or restore the file to resume)");
     }
     throw Error(path + ": holds another campaign ('" + existing.meta("name") + "', from " + existing.meta("file") +
                 "); use a new --out directory, or the same campaign file to resume");
@@ -184,7 +188,7 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
       {"name", campaign.name},
       {"file", fs::absolute(campaign.file).lexically_normal().string()},
       {"digest", campaign.digest},      {"resolved", campaign.resolved_text},
-      {"base_digest", campaign.base_digest},
+      {"base_digest", campaign.inputs_digest}, {"input_files", campaign.input_files_json()},
       {"runs", std::to_string(campaign.runs())},
       {"description", campaign.description},
       {"compare", campaign.has_compare() ? "1" : "0"},

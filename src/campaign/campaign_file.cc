@@ -18,6 +18,7 @@
 #include "cartpole/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/scenario/scenario.h"
+#include "src/campaign/campaign_inputs.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -28,6 +29,45 @@ constexpr long long kMaxRuns = 100'000'000;
 constexpr long long kMaxAxisValues = 1'000'000;
 // Each axis is checked by loading the base scenario with it; a campaign varies a handful of keys.
 constexpr size_t kMaxAxes = 1000;
+// |z| of a Box–Muller draw from two 53-bit uniforms never exceeds sqrt(-2 ln 2^-54) = 8.65
+// (run_plan.cc): the bound that keeps every normal and lognormal draw finite.
+constexpr double kMaxStandardNormal = 8.7;
+
+// A number that must be finite (YAML's .inf reads as a number, and Domain::positive admits it).
+double finite_number(YamlReader& r, const std::string& key, Domain domain) {
+  const double v = r.number(key, std::nullopt, domain);
+  if (!std::isfinite(v)) {
+    r.fail(key, std::string("expected a finite ") + (domain == Domain::positive ? "positive number" : "number") +
+                    ", got '" + (v > 0 ? ".inf" : "-.inf") + "'");
+  }
+  return v;
+}
+
+// A null (`~`, `null`, or a key with nothing after its colon) anywhere in a campaign is refused at
+// its line: a scenario reads a null as "not given", so an axis, choice or compare value of null
+// would silently run the key's default, and elsewhere it hides a value the user meant to write.
+[[noreturn]] void fail_null(const std::string& file, int line, const std::string& path) {
+  throw Error(file + ":" + std::to_string(line) + ": " + path +
+              ": expected a value, got nothing (null): a null given to a scenario key silently becomes the key's "
+              "default; write the value, or leave an optional key out");
+}
+
+void refuse_nulls(const YAML::Node& node, const std::string& file, const std::string& path, int line) {
+  if (!node.Mark().is_null()) line = node.Mark().line + 1;
+  if (node.IsNull()) fail_null(file, line, path);
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) refuse_nulls(node[i], file, path + "[" + std::to_string(i) + "]", line);
+  } else if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("(a non-scalar key)");
+      const std::string full = path.empty() ? key : path + "." + key;
+      const int key_line = entry.first.Mark().is_null() ? line : entry.first.Mark().line + 1;
+      // At the key's line: the mark of a value left empty points past it.
+      if (entry.second.IsNull()) fail_null(file, key_line, full);
+      refuse_nulls(entry.second, file, full, key_line);
+    }
+  }
+}
 
 std::string yaml_text(const YAML::Node& node) {
   YAML::Emitter out;
@@ -53,6 +93,11 @@ std::vector<std::string> spaced_values(YamlReader& spec, const std::string& key,
   range.finish();
   require_grid_fits(spec, key, count, grid_before);
   if (!std::isfinite(start) || !std::isfinite(stop)) spec.fail(key, "start and stop must be finite");
+  // The values between are start + f·(stop − start): a span beyond the double range would make them inf.
+  if (!std::isfinite(stop - start)) {
+    spec.fail(key, "stop - start (" + format_double(stop) + " - " + format_double(start) +
+                       ") is beyond the range of a double: the values between would be infinite");
+  }
   if (count == 1 && start != stop) spec.fail(key, "count 1 needs start == stop (got " +
                                                       format_double(start) + " and " + format_double(stop) + ")");
   std::vector<std::string> values;
@@ -65,15 +110,6 @@ std::vector<std::string> spaced_values(YamlReader& spec, const std::string& key,
     values.push_back(format_double(v));
   }
   return values;
-}
-
-// One key path inside the other ("initial_state" and "initial_state.theta", "disturbances" and
-// "disturbances[0].magnitude"), or the same: the two would override each other, one silently.
-bool keys_overlap(const std::string& a, const std::string& b) {
-  const std::string& shorter = a.size() <= b.size() ? a : b;
-  const std::string& longer = a.size() <= b.size() ? b : a;
-  if (longer.compare(0, shorter.size(), shorter) != 0) return false;
-  return longer.size() == shorter.size() || longer[shorter.size()] == '.' || longer[shorter.size()] == '[';
 }
 
 // SQLite's column names ignore ASCII case, and each axis is a column of the results database.
@@ -140,19 +176,41 @@ CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
       if (!(axis.a < axis.b) || !std::isfinite(axis.a) || !std::isfinite(axis.b)) {
         spec.fail(kind, "expected finite low < high, got low " + format_double(axis.a) + ", high " + format_double(axis.b));
       }
+      if (!std::isfinite(axis.b - axis.a)) {
+        spec.fail(kind, "high - low is beyond the range of a double: the draws low + (high - low)·u would be infinite");
+      }
     } else if (kind == "normal") {
       axis.kind = AxisKind::normal;
-      axis.a = d.number("mean", std::nullopt);
-      axis.b = d.number("std", std::nullopt, Domain::positive);
+      axis.a = finite_number(d, "mean", Domain::any);
+      axis.b = finite_number(d, "std", Domain::positive);
+      // A draw is mean + std·z with |z| < kMaxStandardNormal.
+      if (!std::isfinite(std::abs(axis.a) + kMaxStandardNormal * axis.b)) {
+        d.fail("std", "a draw reaches mean ± " + format_double(kMaxStandardNormal) + " std, beyond the range of a "
+                      "double (got mean " + format_double(axis.a) + ", std " + format_double(axis.b) + ")");
+      }
     } else {
       axis.kind = AxisKind::lognormal;
-      axis.a = d.number("mu", std::nullopt);
-      axis.b = d.number("sigma", std::nullopt, Domain::positive);
+      axis.a = finite_number(d, "mu", Domain::any);
+      axis.b = finite_number(d, "sigma", Domain::positive);
+      if (!std::isfinite(std::exp(axis.a + kMaxStandardNormal * axis.b))) {
+        d.fail("sigma", "a draw reaches exp(mu + " + format_double(kMaxStandardNormal) + " sigma), beyond the range of "
+                        "a double (got mu " + format_double(axis.a) + ", sigma " + format_double(axis.b) + ")");
+      }
     }
     d.finish();
   }
   spec.finish();
   return axis;
+}
+
+// The run statuses a campaign records a run with, that a pass may name ("invalid", a scenario the
+// draw made unloadable, never passes).
+std::vector<std::string> recorded_statuses() {
+  std::vector<std::string> statuses;
+  for (const std::string& status : run_status_names()) {
+    if (status != to_string(RunStatus::interrupted)) statuses.push_back(status);
+  }
+  return statuses;
 }
 
 void read_pass(YamlReader& r, Campaign& c) {
@@ -167,6 +225,13 @@ void read_pass(YamlReader& r, Campaign& c) {
       if (std::find(known.begin(), known.end(), node.Scalar()) == known.end()) {
         pass.fail("status", "unknown run status '" + node.Scalar() + "'" + did_you_mean(node.Scalar(), known) +
                                 "; statuses: " + join(known));
+      }
+      // A campaign records no interrupted run (an interrupted run is not finished: a rerun does it
+      // again), so a pass on that status alone could never be met, and beside others it means nothing.
+      if (node.Scalar() == to_string(RunStatus::interrupted)) {
+        pass.fail("status", "'interrupted' is a status no campaign run is recorded with (an interrupted run is "
+                            "run again on resume), so it can never pass; statuses a run is recorded with: " +
+                                join(recorded_statuses()));
       }
       list.push_back(node.Scalar());
     };
@@ -185,31 +250,33 @@ void read_pass(YamlReader& r, Campaign& c) {
   }
   YamlReader metrics = pass.mapping("metrics");
   for (auto& [name, node] : metrics.take_remaining()) {
-    metric_registry().get(name, metrics.where(name) + ": pass.metrics");
+    const MetricDefinition& metric = metric_registry().get(name, metrics.where(name) + ": pass.metrics");
     YamlReader bound = metrics.mapping(name);
     MetricBound b;
     b.metric = name;
     b.where = metrics.where(name);
     if (bound.has("min")) b.min = bound.number("min", std::nullopt);
     if (bound.has("max")) b.max = bound.number("max", std::nullopt);
+    // Bounds no finite value can meet.
+    if (b.min && *b.min == std::numeric_limits<double>::infinity()) {
+      bound.fail("min", "a min of .inf can never be met (metric values are finite)");
+    }
+    if (b.max && *b.max == -std::numeric_limits<double>::infinity()) {
+      bound.fail("max", "a max of -.inf can never be met (metric values are finite)");
+    }
+    if (b.max && metric.least && *b.max < *metric.least) {
+      bound.fail("max", "metric '" + name + "' is never below " + format_double(*metric.least) + " [" + metric.unit +
+                            "] (" + metric.definition + "), so a max of " + format_double(*b.max) + " can never be met");
+    }
     bound.finish();
     if (!b.min && !b.max) metrics.fail(name, "expected min and/or max");
-    if (b.min && b.max && !(*b.min <= *b.max)) metrics.fail(name, "min must not exceed max");
+    if (b.min && b.max && !(*b.min <= *b.max)) {
+      metrics.fail(name, "min must not exceed max (got min " + format_double(*b.min) + ", max " + format_double(*b.max) +
+                             "): no value can meet both");
+    }
     c.pass.push_back(b);
   }
   pass.finish();
-}
-
-// The base scenario file's bytes and those of the model file it names, in one SHA-256.
-std::string base_inputs_digest(const std::string& base, const std::string& where) {
-  Scenario scenario;
-  try {
-    scenario = load_scenario(base);
-  } catch (const Error& e) {
-    throw Error(where + ": the base scenario alone: " + e.what());
-  }
-  return sha256_hex(sha256_hex_of_file(base) + " " + base + "\n" + sha256_hex_of_file(scenario.model_path) + " " +
-                    scenario.model_path + "\n");
 }
 
 }  // namespace
@@ -226,6 +293,7 @@ long long Campaign::runs() const { return grid_points() * std::max<long long>(sa
 
 Campaign load_campaign(const std::string& path) {
   const YAML::Node root = load_yaml_mapping_file(path, "campaign");
+  refuse_nulls(root, path, "", 1);
   auto source = std::make_shared<YamlSource>();
   source->file = path;
   YAML::Node resolved(YAML::NodeType::Map);
@@ -267,14 +335,11 @@ Campaign load_campaign(const std::string& path) {
     if (!compare.IsMap() || compare.size() == 0) {
       r.fail("compare", "expected a mapping of scenario keys for the second configuration, got " + describe_yaml(compare));
     }
-    // Applied after the axis values: a compare key covering a varied one (controller over
-    // controller.q_theta) replaces it in the second configuration, by design.
+    // A compare key may not overlap a varied one (check_against_base()).
     for (const auto& entry : compare) c.compare.emplace_back(entry.first.Scalar(), yaml_text(entry.second));
     resolved["compare"] = compare;
   }
   r.finish();
-  // Every key must be one the base scenario takes: load it with each axis's first value (and the
-  // compare overrides), so a misspelled key fails here, at its line, not in run 4711.
   double run_count = 1.0;
   for (const CampaignAxis& axis : c.axes) {
     if (axis.grid()) run_count *= static_cast<double>(axis.values.size());
@@ -284,38 +349,14 @@ Campaign load_campaign(const std::string& path) {
     throw Error(path + ": the campaign has " + format_double(run_count) + " runs per configuration (more than " +
                 std::to_string(kMaxRuns) + ")");
   }
-  for (const CampaignAxis& axis : c.axes) {
-    // A value the axis can take: its first listed value, else the distribution's centre.
-    std::string value;
-    switch (axis.kind) {
-      case AxisKind::values:
-      case AxisKind::choice: value = axis.values.front(); break;
-      case AxisKind::uniform: value = format_double(0.5 * (axis.a + axis.b)); break;
-      case AxisKind::normal: value = format_double(axis.a); break;
-      case AxisKind::lognormal: value = format_double(std::exp(axis.a)); break;
-    }
-    try {
-      load_scenario(c.base, {axis.key + "=" + value});
-    } catch (const Error& e) {
-      throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " on the base scenario: " + e.what());
-    }
-  }
-  if (c.has_compare()) {
-    std::vector<std::string> overrides;
-    for (const auto& [key, value] : c.compare) overrides.push_back(key + "=" + value);
-    try {
-      load_scenario(c.base, overrides);
-    } catch (const Error& e) {
-      throw Error(r.where("compare") + ": compare on the base scenario: " + e.what());
-    }
-  }
   YAML::Emitter text;
   text << resolved;
   c.resolved_text = text.c_str();
-  c.base_digest = base_inputs_digest(c.base, r.where("base"));
-  // A resumed campaign must be the same campaign on the same base: the base file is named, not
-  // copied, so its bytes and its model's are part of what identifies the campaign.
-  c.digest = sha256_hex(c.resolved_text + "\nbase " + c.base_digest);
+  c.input_files = check_against_base(c, r.where("base"), r.where("compare"));
+  // A resumed campaign must be the same campaign on the same files: the scenarios, models and
+  // plugins are named, not copied, so their bytes are part of what identifies the campaign.
+  c.inputs_digest = sha256_hex(c.input_files_json());
+  c.digest = sha256_hex(c.resolved_text + "\ninputs " + c.inputs_digest);
   return c;
 }
 

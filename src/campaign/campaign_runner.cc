@@ -67,6 +67,8 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
     record.message = e.what();
     return record;
   }
+  // The seed the run uses, which a seed axis or the compare configuration may have set.
+  record.seed = scenario.seed;
   const ScenarioRun run = run_scenario(std::move(scenario), interrupt);
   record.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   record.status = to_string(run.result.status);
@@ -81,6 +83,10 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
 }
 
 std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare) {
+  if (compare && !campaign.has_compare()) {
+    throw Error(campaign.file + ": campaign '" + campaign.name + "' has no compare configuration, so run " +
+                std::to_string(index) + " has no compare run to show (leave out --compare for its base run)");
+  }
   const Scenario scenario = load_scenario(campaign.base, plan_run(campaign, index).overrides(campaign, compare));
   YAML::Emitter out;
   out << scenario.resolved;

@@ -1,5 +1,6 @@
 #include "cartpole/campaign/run_plan.h"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -90,6 +91,13 @@ PlannedRun plan_run(const Campaign& campaign, long long index) {
       case AxisKind::lognormal: value = format_double(std::exp(axis.a + axis.b * standard_normal(rng))); break;
     }
     run.values.emplace_back(axis.key, value);
+    // A seed axis sets the run's seed: the plan says the seed the run uses (a value that is not a
+    // seed makes the scenario invalid, and the run records the drawn one).
+    if (axis.key == "seed") {
+      std::uint64_t seed = 0;
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), seed);
+      if (error == std::errc() && end == value.data() + value.size()) run.seed = seed;
+    }
   }
   return run;
 }

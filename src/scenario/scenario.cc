@@ -170,6 +170,15 @@ double finite_number(YamlReader& r, const std::string& key, double default_value
   return v;
 }
 
+// Sensor ranges (README "Scenarios"): the full scale of each channel bounds its noise_std, |bias|
+// and resolution; an encoder has at most 2^32 counts per revolution.
+constexpr double kXFullScale = 100.0;          // m
+constexpr double kXDotFullScale = 100.0;       // m/s
+constexpr double kThetaFullScale = 2.0 * M_PI; // rad: one revolution
+constexpr double kThetaDotFullScale = 1000.0;  // rad/s
+constexpr long long kMaxCountsPerRevolution = 4294967296LL;
+constexpr double kMaxFilterTimeConstant = 10.0;  // s
+
 // Whether `value` is a whole number of steps of `dt`, to within rounding of the decimal input.
 bool whole_steps(double value, double dt) {
   const double steps = value / dt;
@@ -182,18 +191,39 @@ std::string nearest_whole_steps(double value, double dt) {
   return format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt);
 }
 
+// A sensor setting in [low, high]: beyond its channel's full scale a setting models no sensor (a
+// noise of 1e308 m turns the sensed state into inf); README "Scenarios" lists the ranges.
+double sensor_setting(YamlReader& r, const std::string& key, double default_value, double low, double high,
+                      const std::string& unit, const std::string& why) {
+  const double v = finite_number(r, key, default_value, low < 0.0 ? Domain::any : Domain::non_negative, unit);
+  if (v < low || v > high) {
+    r.fail(key, "expected " + format_double(low) + " to " + format_double(high) + " [" + unit + "] (" + why +
+                    "), got " + format_double(v));
+  }
+  return v;
+}
+
+// The full scale of a channel, in its unit: the bound of its noise, bias and resolution.
+double sensor_full_scale(bool velocity, bool angular) {
+  if (angular) return velocity ? kThetaDotFullScale : kThetaFullScale;
+  return velocity ? kXDotFullScale : kXFullScale;
+}
+
 SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, double duration, double dt) {
   SensorChannelConfig c;
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
-  c.noise_std = finite_number(r, "noise_std", c.noise_std, Domain::non_negative, unit);
-  c.bias = finite_number(r, "bias", c.bias, Domain::any, unit);
+  const double scale = sensor_full_scale(velocity, angular);
+  const std::string within_scale = "the channel's full scale is " + (angular && !velocity ? std::string("one revolution, 2π rad")
+                                                                                          : format_double(scale) + " " + unit);
+  c.noise_std = sensor_setting(r, "noise_std", c.noise_std, 0.0, scale, unit, within_scale);
+  c.bias = sensor_setting(r, "bias", c.bias, -scale, scale, unit, within_scale);
   const bool counts_given = angular && !velocity && r.has("counts_per_revolution");
   if (counts_given) {
-    const long long counts = r.integer("counts_per_revolution", std::nullopt, 1);
+    const long long counts = r.integer("counts_per_revolution", std::nullopt, 1, kMaxCountsPerRevolution);
     c.resolution = 2.0 * M_PI / static_cast<double>(counts);
   }
   const double from_counts = c.resolution;
-  c.resolution = finite_number(r, "resolution", c.resolution, Domain::non_negative, unit + " per count");
+  c.resolution = sensor_setting(r, "resolution", c.resolution, 0.0, scale, unit + " per count", within_scale);
   // Both given: the same quantization twice (a resolved scenario writes both, equal), or two that
   // disagree, of which one would silently win.
   if (counts_given && c.resolution != from_counts) {
@@ -213,11 +243,18 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, doub
                         nearest_whole_steps(c.delay, dt) + " s, or a shorter plant.dt");
   }
   c.rate_hz = finite_number(r, "rate_hz", c.rate_hz, Domain::non_negative, "Hz");
+  // A channel samples at most once per physics step (observe() runs once per step).
+  if (c.rate_hz * dt > 1.0 + 1e-9) {
+    r.fail("rate_hz", "expected 0 to " + format_double(1.0 / dt) + " [Hz] (a channel samples at most once per "
+                      "physics step of plant.dt = " + format_double(dt) + " s), got " + format_double(c.rate_hz));
+  }
   if (velocity) {
     c.source = r.choice("source", {"measured", "finite_difference"}, "measured") == "measured"
                    ? VelocitySource::measured
                    : VelocitySource::finite_difference;
-    c.filter_time_constant = finite_number(r, "filter_time_constant", c.filter_time_constant, Domain::non_negative, "s");
+    c.filter_time_constant = sensor_setting(r, "filter_time_constant", c.filter_time_constant, 0.0,
+                                            kMaxFilterTimeConstant, "s",
+                                            "a slower filter than that reports no velocity but a long average");
     // Settings that the chosen source would ignore are errors, not silent no-ops.
     if (c.source == VelocitySource::finite_difference) {
       const std::pair<const char*, double> measured_only[] = {
@@ -748,6 +785,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
       parameters.push_back({key, scalar_text(node), c.where(key)});
     }
     context.control_period = 1.0 / s.control_rate_hz;
+    context.plant = nominal_from_model(s.model, s.gravity);
     context.scenario_file = path;
     context.scenario_directory = fs::absolute(fs::path(path)).parent_path().string();
     s.controller = type.configure(parameters, context);

@@ -27,6 +27,25 @@ bool finite(const JointState& s) {
   return std::isfinite(s.x) && std::isfinite(s.x_dot) && std::isfinite(s.theta) && std::isfinite(s.theta_dot);
 }
 
+bool finite(const SensedState& s) {
+  return std::isfinite(s.x) && std::isfinite(s.x_dot) && std::isfinite(s.theta) && std::isfinite(s.theta_dot);
+}
+
+std::string non_finite_sensed_message(const SensedState& s) {
+  std::ostringstream text;
+  text << "the sensed state became non-finite (";
+  const std::pair<const char*, double> channels[] = {{"x", s.x}, {"x_dot", s.x_dot}, {"theta", s.theta},
+                                                     {"theta_dot", s.theta_dot}};
+  const char* separator = "";
+  for (const auto& [name, value] : channels) {
+    if (std::isfinite(value)) continue;
+    text << separator << "sensors." << name << " reads " << value;
+    separator = ", ";
+  }
+  text << "): no controller can act on it";
+  return text.str();
+}
+
 }  // namespace
 
 RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* interrupt,
@@ -134,6 +153,12 @@ RunResult Simulator::run(const JointState& initial, const std::atomic<bool>* int
 
     if (k % config_.control_steps == 0) {
       sensed = sensors_.read();
+      // As for a non-finite force (ControllerFault): the run ends `diverged`, saying which channel,
+      // before any controller sees the value.
+      if (!finite(sensed)) {
+        record(t, state, actuator_.applied());
+        return end(RunStatus::diverged, t, non_finite_sensed_message(sensed));
+      }
       try {
         command = controller_.update(sensed);
       } catch (const ControllerFault& fault) {

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -61,11 +62,36 @@ TEST(CampaignDatabase, AChangedBaseScenarioIsRefused) {
   cartpole::testing::write_file(dir / "campaign" / "short_lqr_scenario.yaml", base + "# edited\n");
   const Campaign edited = load_campaign(file.string());
   EXPECT_THAT(open_error(edited, out.string()),
-              HasSubstr("holds this campaign as it was on another base: " +
+              HasSubstr("holds this campaign as it was on other input files: " +
                         fs::absolute(dir / "campaign" / "short_lqr_scenario.yaml").lexically_normal().string() +
-                        " or the model it names has changed"));
+                        " has changed (SHA-256 "));
   cartpole::testing::write_file(dir / "campaign" / "short_lqr_scenario.yaml", base);
   EXPECT_NO_THROW(CampaignDatabase::open_for(load_campaign(file.string()), out.string()));
+}
+
+// Every file a run reads identifies the campaign, not only the base's own model: a model named by
+// an axis value that changed between two shards (or before a resume) is refused, by name.
+TEST(CampaignDatabase, AChangedModelNamedByAnAxisValueIsRefusedNamingIt) {
+  const fs::path dir = fresh_directory("database_changed_axis_model") / "campaign";
+  copy_campaign(dir);
+  const std::string urdf = cartpole::testing::read_file("models/cartpole.urdf");
+  cartpole::testing::write_file(dir / "other.urdf", urdf);
+  cartpole::testing::write_file(dir / "models.yaml", "base: short_lqr_scenario.yaml\nseed: 1\nvary:\n  - key: model\n"
+                                                     "    values: [" + fs::absolute("models/cartpole.urdf").string() +
+                                                     ", other.urdf]\n");
+  const std::string other = fs::absolute(dir / "other.urdf").lexically_normal().string();
+  const Campaign campaign = load_campaign((dir / "models.yaml").string());
+  EXPECT_TRUE(std::any_of(campaign.input_files.begin(), campaign.input_files.end(),
+                          [&](const InputFile& f) { return f.path == other; }));
+  const fs::path out = dir.parent_path() / "out";
+  { CampaignDatabase::open_for(campaign, out.string()); }
+  cartpole::testing::write_file(dir / "other.urdf", urdf + "<!-- edited -->\n");
+  const Campaign edited = load_campaign((dir / "models.yaml").string());
+  EXPECT_NE(edited.digest, campaign.digest);
+  EXPECT_THAT(open_error(edited, out.string()),
+              HasSubstr("holds this campaign as it was on other input files: " + other + " has changed (SHA-256 "));
+  cartpole::testing::write_file(dir / "other.urdf", urdf);
+  EXPECT_NO_THROW(CampaignDatabase::open_for(load_campaign((dir / "models.yaml").string()), out.string()));
 }
 
 // A creation SQLite refuses (here two axes the loader would have refused, on one column) leaves

@@ -113,6 +113,63 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
   EXPECT_THAT(load_error("no_such_campaign.yaml"), HasSubstr("cannot open campaign file"));
 }
 
+// A null would reach a scenario key as "not given" and silently run its default; an infinite
+// spread or a span beyond the double range would draw infinities. Each is refused at its line.
+TEST(CampaignFile, NullAndInfiniteValuesAreRefusedAtTheirLine) {
+  const std::string null = ": expected a value, got nothing (null): a null given to a scenario key silently becomes "
+                           "the key's default";
+  EXPECT_THAT(load_error("bad_null_axis_value.yaml"), HasSubstr("bad_null_axis_value.yaml:6: vary[0].values[1]" + null));
+  EXPECT_THAT(load_error("bad_null_inside_a_mapping_value.yaml"),
+              HasSubstr("bad_null_inside_a_mapping_value.yaml:7: vary[0].choice[0].x" + null));
+  EXPECT_THAT(load_error("bad_null_compare_value.yaml"),
+              HasSubstr("bad_null_compare_value.yaml:7: compare.controller.q_theta" + null));
+  EXPECT_THAT(load_error("bad_null_samples.yaml"), HasSubstr("bad_null_samples.yaml:3: samples" + null));
+  EXPECT_THAT(load_error("bad_infinite_std.yaml"),
+              HasSubstr("bad_infinite_std.yaml:5: vary[0].normal.std: expected a finite positive number, got '.inf'"));
+  EXPECT_THAT(load_error("bad_infinite_sigma.yaml"),
+              HasSubstr(":5: vary[0].lognormal.sigma: expected a finite positive number, got '.inf'"));
+  EXPECT_THAT(load_error("bad_infinite_mean.yaml"),
+              HasSubstr(":5: vary[0].normal.mean: expected a finite number, got '-.inf'"));
+  EXPECT_THAT(load_error("bad_normal_draws_beyond_double.yaml"),
+              HasSubstr(":6: vary[0].normal.std: a draw reaches mean ± 8.7 std, beyond the range of a double (got "
+                        "mean 1e+308, std 1e+307)"));
+  EXPECT_THAT(load_error("bad_lognormal_draws_beyond_double.yaml"),
+              HasSubstr(":5: vary[0].lognormal.sigma: a draw reaches exp(mu + 8.7 sigma), beyond the range of a "
+                        "double (got mu 700, sigma 2)"));
+  EXPECT_THAT(load_error("bad_uniform_span_beyond_double.yaml"),
+              HasSubstr(":5: vary[0].uniform: high - low is beyond the range of a double"));
+  EXPECT_THAT(load_error("bad_linspace_span_beyond_double.yaml"),
+              HasSubstr(":5: vary[0].linspace: stop - start (1e+308 - -1e+308) is beyond the range of a double"));
+}
+
+// Criteria no run can meet, and compare configurations no varied value runs with, are refused at
+// load, not discovered as a 0 % pass rate or every compare row invalid.
+TEST(CampaignFile, CriteriaNoRunCanMeetAndComparesNoValueRunsWithAreRefused) {
+  EXPECT_THAT(load_error("bad_pass_status_never_recorded.yaml"),
+              HasSubstr(":5: pass.status: 'interrupted' is a status no campaign run is recorded with (an "
+                        "interrupted run is run again on resume), so it can never pass; statuses a run is recorded "
+                        "with: completed, fell, diverged, track_limit"));
+  EXPECT_THAT(load_error("bad_pass_min_above_max.yaml"),
+              HasSubstr(":5: pass.metrics.theta_rms: min must not exceed max (got min 0.2, max 0.1): no value can "
+                        "meet both"));
+  EXPECT_THAT(load_error("bad_pass_max_below_least.yaml"),
+              HasSubstr(":6: pass.metrics.theta_peak_abs.max: metric 'theta_peak_abs' is never below 0 [rad] (max "
+                        "|θ| over the run (includes θ₀)), so a max of -0.1 can never be met"));
+  EXPECT_THAT(load_error("bad_pass_min_infinite.yaml"),
+              HasSubstr(":5: pass.metrics.cart_x_final.min: a min of .inf can never be met"));
+  EXPECT_THAT(load_error("bad_compare_overlaps_axis.yaml"),
+              HasSubstr(":8: compare.controller: the compare key overlaps axis 'controller.q_theta' (" + kDir +
+                        "bad_compare_overlaps_axis.yaml:5: vary[0].key): one would override the other in the compare "
+                        "runs"));
+  const std::string together = load_error("bad_compare_with_axis_value.yaml");
+  EXPECT_THAT(together, HasSubstr(":5: vary[0].key: vary 'controller.q_theta' = 50 with the compare configuration (" +
+                                  kDir + "bad_compare_with_axis_value.yaml:8: compare): "));
+  EXPECT_THAT(together, HasSubstr("unknown parameter of controller type 'pd'"));
+  const std::string model = load_error("bad_axis_value_names_a_missing_model.yaml");
+  EXPECT_THAT(model, HasSubstr(":5: vary[0].key: vary 'model' = no_such_model.urdf on the base scenario: "));
+  EXPECT_THAT(model, HasSubstr("model file not found"));
+}
+
 // Every bad_*.yaml of the fixtures has its expectation above, so a bad campaign cannot be added
 // without the test of its message; the others are the good fixtures the other tests use.
 TEST(CampaignFile, EveryBadFixtureHasItsTest) {

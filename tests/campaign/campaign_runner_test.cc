@@ -120,5 +120,43 @@ TEST(CampaignRunner, ShowReproducesARunBitForBit) {
   EXPECT_EQ(again.metrics.values, recorded.metrics);
 }
 
+// A campaign file in a fresh directory, on the tests' base scenario.
+Campaign campaign_in(const std::string& name, const std::string& rest) {
+  const fs::path file = fresh_directory(name) / "campaign.yaml";
+  cartpole::testing::write_file(file, "base: " + fs::absolute("tests/data/campaigns/short_lqr_scenario.yaml").string() +
+                                          "\nseed: 3\n" + rest);
+  return load_campaign(file.string());
+}
+
+// The recorded seed is the one the run used: a seed axis's value, or the compare configuration's.
+TEST(CampaignRunner, TheRecordedSeedIsTheSeedTheRunUsed) {
+  const Campaign by_axis = campaign_in("campaign_seed_axis", "vary:\n  - key: seed\n    values: [5, 7]\n");
+  const Scenario five = load_scenario(by_axis.base, {"seed=5"});
+  const RunRecord first = evaluate_run(by_axis, plan_run(by_axis, 0), false);
+  EXPECT_EQ(plan_run(by_axis, 0).seed, 5u);
+  EXPECT_EQ(first.seed, 5u);
+  EXPECT_EQ(first.metrics, run_scenario(five).metrics.values);  // the noise of seed 5, bit for bit
+  EXPECT_EQ(evaluate_run(by_axis, plan_run(by_axis, 1), false).seed, 7u);
+
+  const Campaign by_compare = campaign_in("campaign_seed_compare",
+                                          "vary:\n  - key: initial_state.theta\n    values: [0.1]\ncompare:\n"
+                                          "  seed: 9\n");
+  EXPECT_NE(evaluate_run(by_compare, plan_run(by_compare, 0), false).seed, 9u);
+  EXPECT_EQ(evaluate_run(by_compare, plan_run(by_compare, 0), true).seed, 9u);
+}
+
+TEST(CampaignRunner, ShowRefusesACompareRunOfACampaignWithoutCompare) {
+  const Campaign plain = campaign_in("campaign_show_no_compare", "vary:\n  - key: initial_state.theta\n"
+                                                                 "    values: [0.1]\n");
+  try {
+    resolved_scenario_of_run(plain, 0, true);
+    ADD_FAILURE() << "showed a compare run";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("campaign 'campaign' has no compare configuration, so run 0 has no "
+                                               "compare run to show (leave out --compare for its base run)"));
+  }
+  EXPECT_THAT(resolved_scenario_of_run(plain, 0, false), ::testing::StartsWith("# Run 0 of campaign 'campaign'"));
+}
+
 }  // namespace
 }  // namespace cartpole

@@ -29,7 +29,8 @@ set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "cartpole/c
   "cartpole/controller_plugin.h")
 # System headers beyond the standard library. dlfcn.h: controllers/plugin/ loads controller plugins
 # with dlopen/dlsym; it gives access to no part of the simulator.
-set(allowed_system_headers dlfcn.h)
+# unistd.h: controllers/plugin/plugin_output.cc points fd 1 at stderr while plugin code runs (dup2).
+set(allowed_system_headers dlfcn.h unistd.h)
 
 file(GLOB_RECURSE sources RELATIVE "${SCAN_DIR}" "${SCAN_DIR}/*.h" "${SCAN_DIR}/*.hh" "${SCAN_DIR}/*.hpp"
      "${SCAN_DIR}/*.cc" "${SCAN_DIR}/*.cpp" "${SCAN_DIR}/*.cxx" "${SCAN_DIR}/*.inc")

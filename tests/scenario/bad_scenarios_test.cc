@@ -127,6 +127,22 @@ const std::vector<BadScenario>& bad_scenarios() {
         BadScenario{"sensor_delay_longer_than_run.yaml",
                     {":5: sensors.theta.delay", "1e+09 s is not shorter than the run (duration = 0.1 s)"}},
         BadScenario{"sensor_bias_infinite.yaml", {":5: sensors.x.bias", "expected a finite number [m]", "got '.inf'"}},
+        BadScenario{"sensor_noise_beyond_full_scale.yaml",
+                    {":5: sensors.theta.noise_std: expected 0 to 6.283185307179586 [rad] (the channel's full scale is "
+                     "one revolution, 2π rad), got 1e+308"}},
+        BadScenario{"sensor_rate_above_physics_rate.yaml",
+                    {":5: sensors.x.rate_hz: expected 0 to 1000 [Hz] (a channel samples at most once per physics step "
+                     "of plant.dt = 0.001 s), got 5000"}},
+        BadScenario{"sensor_filter_time_constant_too_long.yaml",
+                    {":5: sensors.x_dot.filter_time_constant: expected 0 to 10 [s]", "got 1e+300"}},
+        BadScenario{"encoder_counts_above_bound.yaml",
+                    {":5: sensors.theta.counts_per_revolution", "from 1 to 4294967296", "got '100000000000'"}},
+        BadScenario{"outer_loop_position_gain_unstable.yaml",
+                    {":8: controller.outer_kx: L * outer_kx = 1.33", "must be < 1: with L = J_pivot/(m l) = 0.667",
+                     "the outer loop is unstable (docs/controller-extensions.md"}},
+        BadScenario{"outer_loop_filter_faster_than_lever.yaml",
+                    {":9: controller.outer_filter_time_constant: must exceed L * outer_kv = 0.2", "s: with L = "
+                     "J_pivot/(m l) = 0.667", "(got 0.1 s)"}},
         BadScenario{"telemetry_decimation_above_int.yaml",
                     {":5: outputs.telemetry_decimation", "from 1 to 2147483647", "got '4294967297'"}},
         BadScenario{"video_width_above_bound.yaml", {":5: outputs.video.width", "from 1 to 2147483647", "got '4294967296'"}},

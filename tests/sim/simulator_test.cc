@@ -98,6 +98,29 @@ TEST(Simulator, ControllerFaultEndsAsDiverged) {
   EXPECT_NEAR(r.t_end, 0.051, 1e-9);
 }
 
+// A sensed value that is not finite (a hand-built sensor beyond the ranges a scenario allows) ends
+// the run `diverged` before any controller sees it, as a non-finite force does, naming the channel.
+TEST(Simulator, ANonFiniteSensedValueEndsAsDivergedNamingTheChannel) {
+  Rig rig;
+  SensorsConfig absurd;
+  absurd.theta.bias = 1e308;
+  absurd.theta.noise_std = 1e308;  // bias + noise overflows to ±inf at the first sample that adds up
+  absurd.theta.resolution = 0.0;
+  Sensors sensors(absurd, 1e-3, 1);
+  ConstantForce controller(0.0);
+  SimulationConfig config;
+  config.duration = 1.0;
+  Simulator sim(rig.plant, sensors, controller, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({0, 0, 0.01, 0});
+  EXPECT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.message.rfind("the sensed state became non-finite (sensors.theta reads ", 0), 0u) << r.message;
+  EXPECT_NE(r.message.find("inf): no controller can act on it"), std::string::npos) << r.message;
+  // The controller never saw it: every update it had came before the last row.
+  ASSERT_FALSE(r.tape.sensed.empty());
+  EXPECT_FALSE(std::isfinite(r.tape.sensed.back().theta));
+  for (double t : controller.times) EXPECT_LT(t, r.t_end);
+}
+
 // The analytic plant with a velocity clamp, as an engine like Bullet has one.
 class ClampedPlant final : public Plant {
  public:

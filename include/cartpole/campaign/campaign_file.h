@@ -31,6 +31,12 @@ struct MetricBound {
   std::string where;
 };
 
+struct InputFile {
+  std::string path;  // absolute
+  std::string sha256;
+  bool operator==(const InputFile&) const = default;
+};
+
 struct Campaign {
   std::string file;
   std::string name;
@@ -44,13 +50,24 @@ struct Campaign {
   // compare: overrides (key, YAML text) that make the second configuration of each paired run.
   std::vector<std::pair<std::string, std::string>> compare;
   std::string resolved_text;  // the resolved campaign, YAML; its digest identifies the campaign
-  std::string base_digest;    // SHA-256 of the base scenario file's and its model file's bytes
-  std::string digest;         // SHA-256 of resolved_text and base_digest: identifies the campaign
+  // Every file a run can read (scenario_input_files() of the base, of the base with each axis
+  // value that is not a number and of the compare configuration: models, nominal URDFs, plugin
+  // libraries named anywhere), sorted by path, with the SHA-256 of its bytes.
+  std::vector<InputFile> input_files;
+  std::string inputs_digest;  // SHA-256 of input_files_json()
+  std::string digest;         // SHA-256 of resolved_text and inputs_digest: identifies the campaign
 
   long long grid_points() const;  // product of the grid axes' sizes (1 with none)
   long long runs() const;         // per configuration: grid_points × max(samples, 1)
   bool has_compare() const { return !compare.empty(); }
+  // input_files as JSON ([[sha256, path], ...]): what a results database records of them.
+  std::string input_files_json() const;
 };
+
+// What changed between the input files a campaign database recorded (input_files_json() of the
+// campaign then) and `campaign`'s now: "FILE has changed" for the first that differs, or that is
+// read now and was not then, or was read then and is not now; "" when they are the same.
+std::string changed_input_file(const Campaign& campaign, const std::string& recorded_json);
 
 // Throws cartpole::Error "file:line: key: what was expected, what was found" for every mistake.
 Campaign load_campaign(const std::string& path);

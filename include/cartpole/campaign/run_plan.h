@@ -17,7 +17,7 @@ namespace cartpole {
 
 struct PlannedRun {
   long long index = 0;
-  std::uint64_t seed = 0;  // the scenario seed of this run (sensor noise, random disturbances)
+  std::uint64_t seed = 0;  // the scenario seed of this run (sensor noise, random disturbances); a seed axis's value
   std::vector<std::pair<std::string, std::string>> values;  // axis key, YAML text, in axis order
   // --set overrides for load_scenario(): every value, then seed (unless an axis sets seed), then
   // the compare overrides when `compare` is true.

@@ -39,6 +39,10 @@ struct ControllerContext {
   // (the include boundary): this is all they get of it. Unset (library use without a scenario):
   // the controller's own default (Table 1).
   std::optional<NominalCartPole> nominal;
+  // The plant's own parameters (the scenario's model and gravity, reduced as for a nominal), for
+  // every controller: not for its law, only to refuse settings the plant makes unstable (PCT-RBFN's
+  // outer loop, docs/controller-extensions.md). Unset without a scenario.
+  std::optional<NominalCartPole> plant;
 };
 
 // A validated controller configuration, made once per scenario load.
@@ -49,6 +53,9 @@ class ControllerRecipe {
   virtual std::unique_ptr<Controller> make() const = 0;
   // Every field with its resolved value, in table order (written to the resolved scenario).
   virtual std::vector<std::pair<std::string, std::string>> resolved_fields() const = 0;
+  // Files every controller made from it reads (absolute paths): a plugin's shared library. What
+  // identifies a campaign includes them (cartpole/campaign/campaign_file.h).
+  virtual std::vector<std::string> input_files() const { return {}; }
 };
 
 struct ControllerType {

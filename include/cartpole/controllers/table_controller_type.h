@@ -143,6 +143,10 @@ ControllerType table_controller_type(std::string name, std::string description,
     // equation), so a scenario that loads can always build its controller.
     try {
       Impl probe(config);
+      // A configuration that is stable or not depending on the plant checks itself against it.
+      if constexpr (requires(const Config& c, const NominalCartPole& plant) { c.validate_on_plant(plant); }) {
+        if (context.plant) config.validate_on_plant(*context.plant);
+      }
     } catch (const Error& e) {
       // The message starts "controller.<field>: ...": point at that field's line when the
       // scenario set it, else say the value is the default.

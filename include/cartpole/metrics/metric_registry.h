@@ -36,6 +36,9 @@ struct MetricDefinition {
   std::string definition;  // one line, as the README shows it
   // A fresh accumulator for a run whose tape has `layout`'s columns (its rows are not read).
   std::function<std::unique_ptr<MetricAccumulator>(const Tape& layout, const MetricContext&)> start;
+  // The least value the metric can take, when known (0 for magnitudes, peaks of |.|, integrals
+  // of squares and times): a campaign refuses a pass bound below it, which no run could meet.
+  std::optional<double> least = std::nullopt;
 };
 
 using MetricRegistry = Registry<MetricDefinition>;

@@ -103,4 +103,9 @@ size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channel
 // was expected and what was found.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// Every file a run of `scenario` reads, as absolute paths in a fixed order: the scenario file, its
+// model, a nominal URDF, the controller's own (a plugin library). Meshes are not among them: only
+// the video reads them, never the physics.
+std::vector<std::string> scenario_input_files(const Scenario& scenario);
+
 }  // namespace cartpole

@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 std::string plugin(const std::string& name) { return std::string(CARTPOLE_TEST_PLUGIN_DIR) + "/lib" + name + ".so"; }
@@ -294,6 +295,47 @@ TEST(PluginCommandLine, ExampleScenarioRunsToCompletion) {
                                                 " --set controller.library=" + kExamplePlugin,
                                             directory);
   EXPECT_EQ(result.exit_code, 0) << result.err;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A plugin that prints to stdout (tests/data/plugins/prints_to_stdout.c): its text goes to stderr,
+// so `campaign show` prints a scenario that loads again, and `run` prints nothing of it on stdout.
+TEST(PluginCommandLine, APluginsPrintingGoesToStderrNeverIntoADataOutput) {
+  const std::string scenario = write_scenario("cli_prints", {"library: " + plugin("prints_to_stdout")});
+  const fs::path dir = fs::path(scenario).parent_path();
+  std::ofstream(dir / "campaign.yaml") << "base: scenario.yaml\nseed: 1\nvary:\n  - key: initial_state.theta\n"
+                                          "    values: [0.05, 0.1]\n";
+  const std::string binary = CARTPOLE_BINARY;
+  const std::string in_dir = "cd " + dir.string() + " && ";
+  ASSERT_EQ(shell(in_dir + binary + " campaign campaign.yaml --out out --workers 2 >campaign.out 2>campaign.err"), 0)
+      << read_text(dir / "campaign.err");
+  EXPECT_THAT(read_text(dir / "campaign.out"), Not(HasSubstr("PLUGIN-STDOUT")));
+  EXPECT_THAT(read_text(dir / "campaign.out"), HasSubstr("pass rate"));  // its own output stays on stdout
+  EXPECT_THAT(read_text(dir / "campaign.err"), HasSubstr("PLUGIN-STDOUT first update"));
+
+  ASSERT_EQ(shell(in_dir + binary + " campaign show out --run 1 >show.yaml 2>show.err"), 0) << read_text(dir / "show.err");
+  const std::string shown = read_text(dir / "show.yaml");
+  EXPECT_THAT(shown, StartsWith("# Run 1 of campaign"));
+  EXPECT_THAT(shown, Not(HasSubstr("PLUGIN-STDOUT")));
+  EXPECT_THAT(read_text(dir / "show.err"), HasSubstr("PLUGIN-STDOUT create, control period 0.001 s"));
+  EXPECT_THAT(read_text(dir / "show.err"), HasSubstr("PLUGIN-STDOUT destroy"));
+  EXPECT_EQ(load_scenario((dir / "show.yaml").string()).initial_state.theta, 0.1);
+
+  ASSERT_EQ(shell(in_dir + binary + " run scenario.yaml --out run >run.out 2>run.err"), 3) << read_text(dir / "run.err");
+  EXPECT_THAT(read_text(dir / "run.out"), Not(HasSubstr("PLUGIN-STDOUT")));
+  EXPECT_THAT(read_text(dir / "run.out"), HasSubstr("status     fell"));
+  EXPECT_THAT(read_text(dir / "run.err"), HasSubstr("PLUGIN-STDOUT first update"));
 }
 
 }  // namespace

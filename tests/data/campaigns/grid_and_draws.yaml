@@ -10,8 +10,8 @@ vary:
     values: [0.1, 0.6]
   - key: sensors.theta.noise_std
     uniform: {low: 0.0, high: 1.0e-3}
-  - key: controller.q_theta
-    choice: [50, 100, 200]
+  - key: initial_state.x
+    choice: [-0.1, 0.0, 0.1]
 samples: 4
 pass:
   status: [completed]

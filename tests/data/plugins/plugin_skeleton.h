@@ -81,6 +81,8 @@ CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_channel_values(con
   return CARTPOLE_PLUGIN_OK;
 }
 
+#ifndef SKELETON_OWN_DESTROY
 CARTPOLE_PLUGIN_EXPORT void cartpole_plugin_destroy(cartpole_plugin_instance* instance) { free(instance); }
+#endif
 
 #endif /* CARTPOLE_TEST_PLUGIN_SKELETON_H */

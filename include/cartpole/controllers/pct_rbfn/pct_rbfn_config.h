@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/controllers/baselines/cart_pole_linear_model.h"
 #include "cartpole/controllers/config_field.h"
 
 namespace cartpole {
@@ -95,6 +96,11 @@ struct PctRbfnConfig {
 
   // Throws cartpole::Error naming the first bad field.
   void validate() const;
+  // With the outer loop on: throws cartpole::Error naming outer_kx or outer_filter_time_constant
+  // when the plant makes the outer loop unstable (docs/controller-extensions.md: with L =
+  // J_pivot/(m·l), stability needs L·outer_kx < 1, outer_filter_time_constant > L·outer_kv and
+  // (1 − L·k_x)·k_v > (τ_f − L·k_v)·k_x).
+  void validate_on_plant(const NominalCartPole& plant) const;
 };
 
 // The table of fields, for setting by name from a scenario and for dumping the resolved config.

@@ -17,6 +17,7 @@
 #include "cartpole/controllers/controller.h"
 #include "cartpole/controllers/controller_registry.h"
 #include "cartpole/controllers/plugin/plugin_library.h"
+#include "cartpole/controllers/plugin/plugin_output.h"
 
 namespace cartpole {
 
@@ -46,6 +47,8 @@ class PluginController final : public Controller {
   std::string logged() const;
   static void log(void* host_context, const char* message) noexcept;
 
+  // From before create() to after destroy(): the plugin's printing goes to stderr.
+  PluginOutputToStderr output_;
   std::shared_ptr<const PluginLibrary> library_;
   cartpole_plugin_instance* instance_ = nullptr;
   std::string log_;           // text logged during the current call

@@ -1,0 +1,153 @@
+#include "src/campaign/campaign_inputs.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
+#include "cartpole/io/file_digest.h"
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole {
+namespace {
+
+// A value the axis can take: its first listed value, else the distribution's centre.
+std::string sample_value(const CampaignAxis& axis) {
+  switch (axis.kind) {
+    case AxisKind::values:
+    case AxisKind::choice: return axis.values.front();
+    case AxisKind::uniform: return format_double(0.5 * (axis.a + axis.b));
+    case AxisKind::normal: return format_double(axis.a);
+    case AxisKind::lognormal: return format_double(std::exp(axis.a));
+  }
+  return "";
+}
+
+// A number or a boolean names no file: loading the base with each of a linspace's million numbers
+// would take minutes and find nothing.
+bool names_no_file(const std::string& text) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  if (!node.IsScalar()) return false;
+  double number = 0.0;
+  bool flag = false;
+  return YAML::convert<double>::decode(node, number) || YAML::convert<bool>::decode(node, flag);
+}
+
+std::string overlap_kind(const std::string& a, const std::string& b) {
+  return a == b ? "is" : "overlaps";
+}
+
+}  // namespace
+
+bool keys_overlap(const std::string& a, const std::string& b) {
+  const std::string& shorter = a.size() <= b.size() ? a : b;
+  const std::string& longer = a.size() <= b.size() ? b : a;
+  if (longer.compare(0, shorter.size(), shorter) != 0) return false;
+  return longer.size() == shorter.size() || longer[shorter.size()] == '.' || longer[shorter.size()] == '[';
+}
+
+std::vector<InputFile> check_against_base(const Campaign& c, const std::string& base_where,
+                                          const std::string& compare_where) {
+  std::vector<std::string> compare_overrides;
+  for (const auto& [key, value] : c.compare) compare_overrides.push_back(key + "=" + value);
+  // A compare key over a varied one replaces the axis value in the second configuration (or the
+  // axis value replaces the compare's): those runs would not be what the row records.
+  for (const auto& [key, value] : c.compare) {
+    for (const CampaignAxis& axis : c.axes) {
+      if (keys_overlap(key, axis.key)) {
+        throw Error(compare_where + "." + key + ": the compare key " + overlap_kind(key, axis.key) + " axis '" +
+                    axis.key + "' (" + axis.where + "): one would override the other in the compare runs, which "
+                    "would then not run the value their row records; compare a key the axes do not vary");
+      }
+    }
+  }
+  std::set<std::string> files;
+  const auto add_files = [&](const Scenario& scenario) {
+    for (const std::string& file : scenario_input_files(scenario)) files.insert(file);
+  };
+  try {
+    add_files(load_scenario(c.base));
+  } catch (const Error& e) {
+    throw Error(base_where + ": the base scenario alone: " + e.what());
+  }
+  for (const CampaignAxis& axis : c.axes) {
+    const std::string value = sample_value(axis);
+    const std::string override = axis.key + "=" + value;
+    try {
+      add_files(load_scenario(c.base, {override}));
+    } catch (const Error& e) {
+      throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " on the base scenario: " + e.what());
+    }
+    if (c.has_compare()) {
+      std::vector<std::string> overrides{override};
+      overrides.insert(overrides.end(), compare_overrides.begin(), compare_overrides.end());
+      try {
+        load_scenario(c.base, overrides);
+      } catch (const Error& e) {
+        throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " with the compare configuration (" +
+                    compare_where + "): " + e.what());
+      }
+    }
+    // Every other value that may name a file: a model, a nominal URDF or a plugin read by some run.
+    std::set<std::string> seen{value};
+    for (const std::string& other : axis.values) {
+      if (!seen.insert(other).second || names_no_file(other)) continue;
+      try {
+        add_files(load_scenario(c.base, {axis.key + "=" + other}));
+      } catch (const Error& e) {
+        throw Error(axis.where + ": vary '" + axis.key + "' = " + other + " on the base scenario: " + e.what());
+      }
+    }
+  }
+  if (c.has_compare()) {
+    try {
+      add_files(load_scenario(c.base, compare_overrides));
+    } catch (const Error& e) {
+      throw Error(compare_where + ": compare on the base scenario: " + e.what());
+    }
+  }
+  std::vector<InputFile> inputs;
+  for (const std::string& file : files) inputs.push_back({file, sha256_hex_of_file(file)});
+  return inputs;
+}
+
+std::string Campaign::input_files_json() const {
+  nlohmann::json list = nlohmann::json::array();
+  for (const InputFile& input : input_files) list.push_back({input.sha256, input.path});
+  return list.dump();
+}
+
+std::string changed_input_file(const Campaign& campaign, const std::string& recorded_json) {
+  std::map<std::string, std::string> then, now;
+  try {
+    const nlohmann::json recorded = nlohmann::json::parse(recorded_json);
+    for (const nlohmann::json& entry : recorded) then[entry.at(1).get<std::string>()] = entry.at(0).get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return "the record of its input files is not readable";
+  }
+  for (const InputFile& file : campaign.input_files) now[file.path] = file.sha256;
+  for (const auto& [path, sha] : now) {
+    const auto earlier = then.find(path);
+    if (earlier == then.end()) return path + " is read now and was not then";
+    if (earlier->second != sha) {
+      return path + " has changed (SHA-256 " + earlier->second.substr(0, 12) + "... then, " + sha.substr(0, 12) +
+             "... now)";
+    }
+  }
+  for (const auto& [path, sha] : then) {
+    if (now.count(path) == 0) return path + " was read then and is not now";
+  }
+  return "";
+}
+
+}  // namespace cartpole
