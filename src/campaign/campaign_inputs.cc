@@ -28,6 +28,10 @@ std::string sample_value(const CampaignAxis& axis) {
   return "";
 }
 
+// Each listed value that is not a number is loaded once with the base (~1 ms each): a campaign
+// lists a handful, and the bound keeps a hostile list of a million strings from taking an hour.
+constexpr int kMaxValuesLoaded = 1000;
+
 // A number or a boolean names no file: loading the base with each of a linspace's million numbers
 // would take minutes and find nothing.
 bool names_no_file(const std::string& text) {
@@ -72,6 +76,7 @@ std::vector<InputFile> check_against_base(const Campaign& c, const std::string& 
     }
   }
   std::set<std::string> files;
+  int values_loaded = 0;
   const auto add_files = [&](const Scenario& scenario) {
     for (const std::string& file : scenario_input_files(scenario)) files.insert(file);
   };
@@ -102,6 +107,12 @@ std::vector<InputFile> check_against_base(const Campaign& c, const std::string& 
     std::set<std::string> seen{value};
     for (const std::string& other : axis.values) {
       if (!seen.insert(other).second || names_no_file(other)) continue;
+      if (++values_loaded > kMaxValuesLoaded) {
+        throw Error(axis.where + ": axis '" + axis.key + "': the campaign lists more than " +
+                    std::to_string(kMaxValuesLoaded) + " distinct values that are not numbers; each is loaded with "
+                    "the base scenario when the campaign loads (it may name a model, a nominal URDF or a plugin its "
+                    "runs read)");
+      }
       try {
         add_files(load_scenario(c.base, {axis.key + "=" + other}));
       } catch (const Error& e) {

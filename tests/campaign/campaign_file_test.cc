@@ -168,6 +168,9 @@ TEST(CampaignFile, CriteriaNoRunCanMeetAndComparesNoValueRunsWithAreRefused) {
   const std::string model = load_error("bad_axis_value_names_a_missing_model.yaml");
   EXPECT_THAT(model, HasSubstr(":5: vary[0].key: vary 'model' = no_such_model.urdf on the base scenario: "));
   EXPECT_THAT(model, HasSubstr("model file not found"));
+  EXPECT_THAT(load_error("bad_too_many_values_to_load.yaml"),
+              HasSubstr(":5: vary[0].key: axis 'description': the campaign lists more than 1000 distinct values that "
+                        "are not numbers; each is loaded with the base scenario when the campaign loads"));
 }
 
 // Every bad_*.yaml of the fixtures has its expectation above, so a bad campaign cannot be added

@@ -1,8 +1,9 @@
 // libFuzzer target: load_campaign() on arbitrary campaign YAML. The campaign file is written
 // beside base.yaml (a short LQR scenario, tests/data/campaigns/short_lqr_scenario.yaml) and three
 // directories below a copy of models/, so the corpus's `base: base.yaml` resolves. Loading a
-// campaign loads the base scenario once per axis; nothing is simulated. A cartpole::Error is a
-// clean rejection; anything else is a finding.
+// campaign loads the base scenario a few times per axis (and once per listed value that is not a
+// number, at most 1000); nothing is simulated. A cartpole::Error is a clean rejection; anything
+// else is a finding.
 #include <string>
 
 #include "cartpole/campaign/campaign_file.h"
