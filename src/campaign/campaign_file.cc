@@ -177,7 +177,8 @@ CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
         spec.fail(kind, "expected finite low < high, got low " + format_double(axis.a) + ", high " + format_double(axis.b));
       }
       if (!std::isfinite(axis.b - axis.a)) {
-        spec.fail(kind, "high - low is beyond the range of a double: the draws low + (high - low)·u would be infinite");
+        spec.fail(kind, "high - low is beyond the range of a double: the draws low + (high - low)·u would be "
+                        "infinite");
       }
     } else if (kind == "normal") {
       axis.kind = AxisKind::normal;
@@ -265,14 +266,15 @@ void read_pass(YamlReader& r, Campaign& c) {
       bound.fail("max", "a max of -.inf can never be met (metric values are finite)");
     }
     if (b.max && metric.least && *b.max < *metric.least) {
-      bound.fail("max", "metric '" + name + "' is never below " + format_double(*metric.least) + " [" + metric.unit +
-                            "] (" + metric.definition + "), so a max of " + format_double(*b.max) + " can never be met");
+      bound.fail("max", "metric '" + name + "' is never below " + format_double(*metric.least) + " [" +
+                            metric.unit + "] (" + metric.definition + "), so a max of " + format_double(*b.max) +
+                            " can never be met");
     }
     bound.finish();
     if (!b.min && !b.max) metrics.fail(name, "expected min and/or max");
     if (b.min && b.max && !(*b.min <= *b.max)) {
-      metrics.fail(name, "min must not exceed max (got min " + format_double(*b.min) + ", max " + format_double(*b.max) +
-                             "): no value can meet both");
+      metrics.fail(name, "min must not exceed max (got min " + format_double(*b.min) + ", max " +
+                             format_double(*b.max) + "): no value can meet both");
     }
     c.pass.push_back(b);
   }

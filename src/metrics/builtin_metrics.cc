@@ -161,31 +161,38 @@ MetricDefinition never_negative(MetricDefinition definition) {
 void register_builtin_metrics(MetricRegistry& r) {
   const RowValue abs_theta = [](const Tape& t, size_t k) { return std::abs(theta(t, k)); };
   r.add(never_negative(metric<Peak>("theta_peak_abs", "rad", "max |θ| over the run (includes θ₀)", abs_theta)));
-  r.add(never_negative(stateful<ThetaUndershoot>("theta_undershoot", "rad",
-                                  "largest excursion opposite in sign to θ₀ (to the first non-zero θ if θ₀ = 0)")));
+  r.add(never_negative(stateful<ThetaUndershoot>(
+      "theta_undershoot", "rad", "largest excursion opposite in sign to θ₀ (to the first non-zero θ if θ₀ = 0)")));
   r.add(never_negative(stateful<ThetaRms>("theta_rms", "rad", "sqrt((1/T) ∫θ² dt)")));
   r.add(never_negative(metric<Integral>("theta_iae", "rad*s", "∫|θ| dt", abs_theta)));
-  r.add(never_negative(metric<Integral>("theta_ise", "rad^2*s", "∫θ² dt", [](const Tape& t, size_t k) { return theta(t, k) * theta(t, k); })));
+  r.add(never_negative(metric<Integral>("theta_ise", "rad^2*s", "∫θ² dt",
+                                        [](const Tape& t, size_t k) { return theta(t, k) * theta(t, k); })));
   r.add(never_negative(metric<Integral>("theta_itae", "rad*s^2", "∫t|θ| dt",
-                         [](const Tape& t, size_t k) { return t.t[k] * std::abs(theta(t, k)); })));
-  r.add(never_negative({"settling_time", "s", "first time after which |θ| stays within settling_band; null if never, or if the run ended early",
-         [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
-           return std::make_unique<Settling>(context.settling_band);
-         }}));
-  r.add(never_negative({"settling_band", "rad", "the band of settling_time and the recovery times (metrics.settling_band)",
-         [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
-           return std::make_unique<Constant>(context.settling_band);
-         }}));
+                                        [](const Tape& t, size_t k) { return t.t[k] * std::abs(theta(t, k)); })));
+  r.add(never_negative(
+      {"settling_time", "s",
+       "first time after which |θ| stays within settling_band; null if never, or if the run ended early",
+       [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
+         return std::make_unique<Settling>(context.settling_band);
+       }}));
+  r.add(never_negative(
+      {"settling_band", "rad", "the band of settling_time and the recovery times (metrics.settling_band)",
+       [](const Tape&, const MetricContext& context) -> std::unique_ptr<MetricAccumulator> {
+         return std::make_unique<Constant>(context.settling_band);
+       }}));
   r.add(never_negative(metric<Peak>("force_max_abs", "N", "max |F| of the applied force",
-                     [](const Tape& t, size_t k) { return std::abs(t.force_applied[k]); })));
-  r.add(never_negative(metric<Integral>("force_sq_integral", "N^2*s", "∫F² dt of the applied force (= ∫u² dt)",
-                         [](const Tape& t, size_t k) { return t.force_applied[k] * t.force_applied[k]; })));
-  r.add(never_negative(metric<Integral>("saturation_time", "s", "total time the actuator's force or rate limit acted",
-                         [](const Tape& t, size_t k) { return t.actuator_limiting[k] != 0 ? 1.0 : 0.0; })));
+                                    [](const Tape& t, size_t k) { return std::abs(t.force_applied[k]); })));
+  const RowValue force_squared = [](const Tape& t, size_t k) { return t.force_applied[k] * t.force_applied[k]; };
+  r.add(never_negative(
+      metric<Integral>("force_sq_integral", "N^2*s", "∫F² dt of the applied force (= ∫u² dt)", force_squared)));
+  const RowValue limiting = [](const Tape& t, size_t k) { return t.actuator_limiting[k] != 0 ? 1.0 : 0.0; };
+  r.add(never_negative(
+      metric<Integral>("saturation_time", "s", "total time the actuator's force or rate limit acted", limiting)));
   r.add(metric<Final>("cart_x_final", "m", "cart position at the end", [](const Tape& t, size_t k) { return t.true_state[k].x; }));
   r.add(metric<Final>("cart_x_dot_final", "m/s", "cart velocity at the end",
                       [](const Tape& t, size_t k) { return t.true_state[k].x_dot; }));
-  r.add(never_negative(metric<Peak>("cart_x_max_abs", "m", "max |x| over the run", [](const Tape& t, size_t k) { return std::abs(t.true_state[k].x); })));
+  r.add(never_negative(metric<Peak>("cart_x_max_abs", "m", "max |x| over the run",
+                                    [](const Tape& t, size_t k) { return std::abs(t.true_state[k].x); })));
   // The adaptive robust gain of (23): whether it stays bounded under noise is what the robust
   // adaptation options are judged by (docs/controller-extensions.md).
   r.add({"eta_hat_peak", "rad/s^2", "max of the controller channel eta_hat (PCT-RBFN's η̂); null for controllers without it",

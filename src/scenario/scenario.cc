@@ -213,8 +213,9 @@ SensorChannelConfig read_channel(YamlReader r, bool velocity, bool angular, doub
   SensorChannelConfig c;
   const std::string unit = angular ? (velocity ? "rad/s" : "rad") : (velocity ? "m/s" : "m");
   const double scale = sensor_full_scale(velocity, angular);
-  const std::string within_scale = "the channel's full scale is " + (angular && !velocity ? std::string("one revolution, 2π rad")
-                                                                                          : format_double(scale) + " " + unit);
+  const std::string within_scale =
+      "the channel's full scale is " +
+      (angular && !velocity ? std::string("one revolution, 2π rad") : format_double(scale) + " " + unit);
   c.noise_std = sensor_setting(r, "noise_std", c.noise_std, 0.0, scale, unit, within_scale);
   c.bias = sensor_setting(r, "bias", c.bias, -scale, scale, unit, within_scale);
   const bool counts_given = angular && !velocity && r.has("counts_per_revolution");
