@@ -7,3 +7,5 @@ cartpole_add_test(NAME controller_nominal_test SOURCES controller_nominal_test.c
   LIBS cartpole::scenario cartpole::plant LABELS unit)
 cartpole_add_test(NAME model_nominal_scenario_test SOURCES model_nominal_scenario_test.cc
   LIBS cartpole::scenario LABELS unit)
+cartpole_add_test(NAME scenario_input_files_test SOURCES scenario_input_files_test.cc
+  LIBS cartpole::scenario LABELS unit)

@@ -131,6 +131,16 @@ TEST(ExamplePlugin, TwoRunsGiveIdenticalTapes) {
   expect_identical_tapes(first.result.tape, fourth.result.tape);
 }
 
+// A campaign's identity covers the plugin library its runs load (scenario_input_files()).
+TEST(ExamplePlugin, TheLibraryIsAFileTheRunReads) {
+  std::vector<std::string> lines = {"library: " + kExamplePlugin};
+  lines.insert(lines.end(), kExampleGains.begin(), kExampleGains.end());
+  const std::string scenario = write_scenario("input_files", lines);
+  const std::vector<std::string> files = scenario_input_files(load_scenario(scenario));
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[2], fs::path(kExamplePlugin).lexically_normal().string());
+}
+
 TEST(ExamplePlugin, LibraryIsRelativeToTheScenarioAndResolvedAbsolute) {
   std::vector<std::string> lines = {"library: lib/liblinear_feedback_plugin.so"};
   lines.insert(lines.end(), kExampleGains.begin(), kExampleGains.end());
