@@ -225,9 +225,10 @@ void add_campaign_command(CLI::App& app) {
     const std::string file = database.meta("file");
     const Campaign ran = load_campaign(file);
     if (ran.digest != database.meta("digest")) {
-      const std::string changed = ran.resolved_text == database.meta("resolved")
-                                      ? changed_input_file(ran, database.meta("input_files"))
-                                      : "the campaign file " + file + " changed";
+      const std::string recorded = database.meta("input_files");  // none from an earlier cartpole
+      const std::string changed = ran.resolved_text != database.meta("resolved") ? "the campaign file " + file + " changed"
+                                  : recorded.empty()                             ? std::string()
+                                                                                 : changed_input_file(ran, recorded);
       throw Error(*show_dir + ": " + (changed.empty() ? "a file the runs read changed" : changed) +
                   " since the campaign ran; its runs cannot be reproduced from it");
     }
