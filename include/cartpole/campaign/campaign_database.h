@@ -3,7 +3,8 @@
 // and never counts one twice. Table `runs`: run_index, configuration ("base" or "compare"), seed,
 // one column per varied key (its value as YAML text), status, passed, wall_time_s, message, and
 // one REAL column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the
-// resolved campaign text and its digest, which resuming and merging check.
+// resolved campaign text, its digest (which resuming and merging check) and the files its runs read
+// with their SHA-256 ("input_files", to name the one that changed).
 #pragma once
 
 #include <optional>
@@ -36,7 +37,7 @@ class CampaignDatabase {
  public:
   // Opens DIR/campaign.sqlite, creating it for `campaign` if it does not exist. Throws
   // cartpole::Error if it holds a different campaign (another digest: another campaign text, or the
-  // same text on a changed base scenario or model), or is not a campaign database. A creation that
+  // same text on a changed file its runs read, named), or is not a campaign database. A creation that
   // fails removes the file it began.
   static CampaignDatabase open_for(const Campaign& campaign, const std::string& directory);
   // Opens an existing database for reading or merging.
