@@ -208,8 +208,12 @@ void add_campaign_command(CLI::App& app) {
     const std::string file = database.meta("file");
     const Campaign ran = load_campaign(file);
     if (ran.digest != database.meta("digest")) {
-      throw Error(*show_dir + ": the campaign file " + file + " changed since the campaign ran; its runs cannot be "
-                  "reproduced from it");
+      const std::string recorded = database.meta("input_files");  // none from an earlier cartpole
+      const std::string changed = ran.resolved_text != database.meta("resolved") ? "the campaign file " + file + " changed"
+                                  : recorded.empty()                             ? std::string()
+                                                                                 : changed_input_file(ran, recorded);
+      throw Error(*show_dir + ": " + (changed.empty() ? "a file the runs read changed" : changed) +
+                  " since the campaign ran; its runs cannot be reproduced from it");
     }
     if (*show_compare && !ran.has_compare()) {
       throw Error("--compare: campaign '" + ran.name + "' (" + file + ") has no compare configuration; leave "

@@ -195,9 +195,13 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
     CampaignDatabase existing = open_existing(directory, Access::write);
     if (existing.meta("digest") == campaign.digest) return existing;
     if (existing.meta("resolved") == campaign.resolved_text) {
-      throw Error(path + ": holds this campaign as it was on another base: " + campaign.base +
-                  " or the model it names has changed since the database was made; use a new --out directory "
-                  "(or restore the base to resume)");
+      // Which file: one of those the runs read (the base, a model, a plugin named anywhere).
+      const std::string recorded = existing.meta("input_files");
+      const std::string changed = recorded.empty() ? std::string() : changed_input_file(campaign, recorded);
+      throw Error(path + ": holds this campaign as it was on other input files: " +
+                  (changed.empty() ? campaign.base + " or a file its runs read has changed" : changed) +
+                  " since the database was made, so its rows were made with what is no longer there; use a new "
+                  "--out directory (or restore the file to resume)");
     }
     throw Error(path + ": holds another campaign ('" + existing.meta("name") + "', from " + existing.meta("file") +
                 "); use a new --out directory, or the same campaign file to resume");
@@ -236,7 +240,8 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
       {"file", fs::absolute(campaign.file).lexically_normal().string()},
       {"format", kFormat},
       {"digest", campaign.digest},      {"resolved", campaign.resolved_text},
-      {"base_digest", campaign.base_digest},
+      // The input files' digest, under the key's first name (it once covered the base alone).
+      {"base_digest", campaign.inputs_digest}, {"input_files", campaign.input_files_json()},
       {"runs", std::to_string(campaign.runs())},
       {"description", campaign.description},
       {"compare", campaign.has_compare() ? "1" : "0"},
@@ -284,8 +289,8 @@ void CampaignDatabase::check_campaign_table() {
                 "' (made by another version of cartpole?)");
   }
   const std::string resolved = meta("resolved");
-  if (sha256_hex(resolved + "\nbase " + meta("base_digest")) != meta("digest")) {
-    throw Error(path_ + ": campaign table: the digest does not match the campaign text and base digest it keeps" +
+  if (campaign_digest(resolved, meta("base_digest")) != meta("digest")) {
+    throw Error(path_ + ": campaign table: the digest does not match the campaign text and input files' digest it keeps" +
                 kDamaged);
   }
   try {
@@ -295,7 +300,7 @@ void CampaignDatabase::check_campaign_table() {
   }
   campaign_.file = meta("file");
   campaign_.digest = meta("digest");
-  campaign_.base_digest = meta("base_digest");
+  campaign_.inputs_digest = meta("base_digest");
   campaign_.resolved_text = resolved;
   auto require = [&](const std::string& key, const std::string& found, const std::string& expected) {
     if (found != expected) {

@@ -4,7 +4,8 @@
 // one column per varied key ("vary.<key>": INTEGER or REAL for numbers, a list or mapping as its
 // JSON text, other values as their YAML text), status, passed, wall_time_s, message, and one REAL
 // column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the resolved
-// campaign text and its digest, which resuming and merging check.
+// campaign text, its digest (which resuming and merging check) and the files its runs read with
+// their SHA-256 ("input_files", to name the one that changed).
 //
 // A database is data from outside: every open checks it whole, in one pass, before anything is
 // read from it: its campaign table against the campaign text it keeps, and every row against that
@@ -43,7 +44,7 @@ class CampaignDatabase {
  public:
   // Opens DIR/campaign.sqlite, creating it for `campaign` if it does not exist. Throws
   // cartpole::Error if it holds a different campaign (another digest: another campaign text, or the
-  // same text on a changed base scenario or model), or is not a campaign database. A creation that
+  // same text on a changed file its runs read, named), or is not a campaign database. A creation that
   // fails removes the file it began.
   static CampaignDatabase open_for(const Campaign& campaign, const std::string& directory);
   enum class Access { read, write };

@@ -18,6 +18,7 @@
 #include "cartpole/controllers/controller.h"
 #include "cartpole/controllers/controller_registry.h"
 #include "cartpole/controllers/plugin/plugin_library.h"
+#include "cartpole/controllers/plugin/plugin_output.h"
 
 namespace cartpole {
 
@@ -52,6 +53,8 @@ class PluginController final : public Controller {
   std::string logged() const;
   static void log(void* host_context, const char* message) noexcept;
 
+  // From before create() to after destroy(): the plugin's printing goes to stderr.
+  PluginOutputToStderr output_;
   std::shared_ptr<const PluginLibrary> library_;
   cartpole_plugin_instance* instance_ = nullptr;
   mutable std::string log_;   // text logged during the current call (const calls log too)
