@@ -1,22 +1,34 @@
-// Video of the 20 s paper case 2 at 30 fps, 640x480: render fps, encode fps and end-to-end time of
-// the in-process pipeline (OSMesa -> swscale -> libx264 -> MP4) against the method of MuJoCo's
-// sample/record.cc measured in the same run: the same frames, read back as RGB24 and piped into
-// `ffmpeg -f rawvideo -pixel_format rgb24 ... -vf vflip -c:v libx264` (same preset and CRF).
-// Then peak memory (VmHWM while making the video, in a child process) of a 60 s video vs a 10 s
-// one: frames are streamed, so it should not grow with length.
+// Video of the 20 s paper case 2 at 30 fps, 640x480, 4x MSAA, HUD, x264 veryfast CRF 23:
+//  - render only (one thread, no encoder) and encode only (no renderer): the per-frame costs
+//    t_render and t_encode, wall and CPU time;
+//  - end to end in-process (write_run_video, OSMesa -> swscale -> libx264 -> MP4) on 1 render
+//    thread and on N (default the machine's cores), and the ratio N / 1;
+//  - the bound on `cores` cores: total CPU per frame is t_render + t_encode, so at most
+//    cores / (t_render + t_encode) frames/s (printed from wall-time costs, as the target is set,
+//    and from CPU-time costs), and the parallel pipeline's fraction of it;
+//  - the method of MuJoCo's sample/record.cc in the same run: the same frames, read back as RGB24
+//    and piped into `ffmpeg -f rawvideo -pixel_format rgb24 ... -vf vflip -c:v libx264`;
+//  - peak memory (VmHWM while making the video, in a child process, on N threads) of a 60 s video
+//    vs a 10 s one: frames are streamed, so it should not grow with length.
+// Each timing is the best of --repeat runs (default 3; the machine is shared, so wall clocks are
+// noisy); the load average is printed before and after.
 //
-//   build/video/bench/video_bench [--quick] [SCENARIO]   (default scenarios/paper_case2.yaml;
-//   --quick: the in-process timings only)
+//   build/video/bench/video_bench [--quick] [--threads N] [--repeat R] [SCENARIO]
+//   (default scenarios/paper_case2.yaml; --quick: the in-process timings only)
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cartpole/render/frame_sampler.h"
@@ -33,6 +45,34 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double process_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
+
+// Wall and process CPU time of one measured piece of work.
+struct Timing {
+  double wall = 0.0, cpu = 0.0;
+};
+template <typename Work>
+Timing timed(Work&& work) {
+  const auto wall = Clock::now();
+  const double cpu = process_cpu_seconds();
+  work();
+  return {seconds_since(wall), process_cpu_seconds() - cpu};
+}
+Timing best_of(const std::vector<Timing>& runs) {
+  return *std::min_element(runs.begin(), runs.end(), [](const Timing& a, const Timing& b) { return a.wall < b.wall; });
+}
 
 long vm_hwm_kib() {
   std::ifstream status("/proc/self/status");
@@ -60,7 +100,7 @@ SceneRenderer make_renderer(const ScenarioRun& r, const VideoSettings& settings)
 }
 
 // Child mode: make a `duration` s video and print the VmHWM growth while doing it (KiB).
-int memory_child(const std::string& scenario_path, double duration, const std::string& out) {
+int memory_child(const std::string& scenario_path, double duration, const std::string& out, int threads) {
   ScenarioRun r = run(scenario_path, duration);
   VideoSettings settings = r.scenario.outputs.video;
   settings.width = 640;
@@ -70,7 +110,8 @@ int memory_child(const std::string& scenario_path, double duration, const std::s
   // Reset the high-water mark to the current RSS so the figure is the video's own peak.
   { std::ofstream("/proc/self/clear_refs") << "5"; }
   const long reset = vm_hwm_kib();
-  const VideoStatistics stats = write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out);
+  const VideoStatistics stats =
+      write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out, nullptr, threads);
   std::printf("%ld %ld %ld %ld\n", stats.frames, before, reset, vm_hwm_kib());
   return 0;
 }
@@ -80,7 +121,7 @@ struct MemoryResult {
 };
 
 MemoryResult measure_memory(const std::string& self, const std::string& scenario_path, double duration,
-                            const std::string& out) {
+                            const std::string& out, int threads) {
   int fds[2];
   if (::pipe(fds) != 0) throw Error("pipe failed");
   posix_spawn_file_actions_t actions;
@@ -88,9 +129,10 @@ MemoryResult measure_memory(const std::string& self, const std::string& scenario
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   const std::string d = std::to_string(duration);
+  const std::string t = std::to_string(threads);
   std::vector<char*> argv = {const_cast<char*>(self.c_str()), const_cast<char*>("--memory-child"),
                              const_cast<char*>(scenario_path.c_str()), const_cast<char*>(d.c_str()),
-                             const_cast<char*>(out.c_str()), nullptr};
+                             const_cast<char*>(out.c_str()), const_cast<char*>(t.c_str()), nullptr};
   pid_t pid = 0;
   if (posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ) != 0) throw Error("spawn failed");
   posix_spawn_file_actions_destroy(&actions);
@@ -109,47 +151,88 @@ MemoryResult measure_memory(const std::string& self, const std::string& scenario
   return m;
 }
 
-int bench(const std::string& self, const std::string& scenario_path, bool render_only) {
+int bench(const std::string& self, const std::string& scenario_path, bool quick, int threads, int repeat) {
   const std::string out_dir = (std::filesystem::temp_directory_path() / ("video_bench_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(out_dir);
-  std::printf("video_bench: %s, 30 fps, 640x480, x264 veryfast crf 23 (2-core machine, shared)\n", scenario_path.c_str());
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::printf("video_bench: %s, 30 fps, 640x480, 4x MSAA, HUD, x264 veryfast crf 23 (%d cores, shared)\n",
+              scenario_path.c_str(), cores);
+  std::printf("  load average before           %s\n", load_average().c_str());
   const auto t_sim = Clock::now();
   const ScenarioRun r = run(scenario_path, 0.0);
   std::printf("  simulation                    %.2f s of sim in %.2f s (not part of the video timings)\n",
               r.result.t_end, seconds_since(t_sim));
   VideoSettings settings = r.scenario.outputs.video;
+  settings.format = "mp4";
   settings.width = 640;
   settings.height = 480;
   settings.fps = 30.0;
   settings.crf = 23;
   settings.preset = "veryfast";
+  const long frames = FrameSampler(r.result.tape, settings.fps).frame_count();
+  const VideoEncoderOptions encoder_options{settings.width, settings.height, settings.fps, settings.crf, settings.preset};
 
-  // 1. In-process, end to end: render, then hand the frame to the encoder (which converts and
-  //    encodes on its worker thread while the next frame renders).
-  double render_s = 0.0;
-  long frames = 0;
-  std::vector<std::vector<std::uint8_t>> clip;  // the first 60 frames, for the encode-only runs
-  const auto t_ours = Clock::now();
+  // The first 60 frames, for the encode-only runs (and the ffmpeg pipe's).
+  std::vector<std::vector<std::uint8_t>> clip;
   {
     SceneRenderer renderer = make_renderer(r, settings);
     FrameSampler sampler(r.result.tape, settings.fps);
-    VideoEncoderOptions options{settings.width, settings.height, settings.fps, settings.crf, settings.preset};
-    VideoEncoder encoder(out_dir + "/inprocess.mp4", options);
-    for (long k = 0; k < sampler.frame_count(); ++k) {
-      const FrameState state = sampler.sample(k);
-      const auto a = Clock::now();
-      renderer.render(state);
-      render_s += seconds_since(a);
-      encoder.write_frame(renderer.rgba());
-      if (clip.size() < 60) clip.emplace_back(renderer.rgba(), renderer.rgba() + 640 * 480 * 4);
+    for (long k = 0; k < std::min(60L, frames); ++k) {
+      renderer.render(sampler.sample(k));
+      clip.emplace_back(renderer.rgba(), renderer.rgba() + 640 * 480 * 4);
     }
-    encoder.finish();
-    frames = sampler.frame_count();
   }
-  const double ours_s = seconds_since(t_ours);
-  if (render_only) {
-    std::printf("  render %.0f fps, end to end %.0f fps\n", static_cast<double>(frames) / render_s,
-                static_cast<double>(frames) / ours_s);
+  std::string gl_renderer;
+  auto end_to_end = [&](int render_threads) {
+    return timed([&] {
+      const VideoStatistics stats = write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape,
+                                                    settings, out_dir + "/inprocess.mp4", nullptr, render_threads);
+      gl_renderer = stats.gl_renderer;
+    });
+  };
+  // Interleaved repetitions, so that a burst of load from elsewhere hits every measure alike.
+  std::vector<Timing> render_runs, encode_runs, single_runs, parallel_runs;
+  for (int rep = 0; rep < repeat; ++rep) {
+    // 1. Render only, one thread, no encoder (the sampler's cost included, as in a video).
+    {
+      SceneRenderer renderer = make_renderer(r, settings);
+      FrameSampler sampler(r.result.tape, settings.fps);
+      render_runs.push_back(timed([&] {
+        for (long k = 0; k < frames; ++k) renderer.render(sampler.sample(k));
+      }));
+    }
+    // 2. Encode only, no renderer: as many frames, cycling through the clip.
+    encode_runs.push_back(timed([&] {
+      VideoEncoder encoder(out_dir + "/encode_only.mp4", encoder_options);
+      for (long k = 0; k < frames; ++k) encoder.write_frame(clip[static_cast<size_t>(k) % clip.size()].data());
+      encoder.finish();
+    }));
+    // 3. End to end on one render thread (the renderer on the caller, the encoder on its worker).
+    single_runs.push_back(end_to_end(1));
+    // 4. End to end on `threads` render threads.
+    parallel_runs.push_back(end_to_end(threads));
+  }
+  const double n = static_cast<double>(frames);
+  const Timing render = best_of(render_runs), encode = best_of(encode_runs);
+  const Timing single = best_of(single_runs), parallel = best_of(parallel_runs);
+  const double bound_wall = cores / ((render.wall + encode.wall) / n);
+  const double bound_cpu = cores / ((render.cpu + encode.cpu) / n);
+  std::printf("  GL renderer                   %s\n", gl_renderer.c_str());
+  std::printf("  frames                        %ld (%.3f s of video), best of %d runs each\n", frames, n / 30.0, repeat);
+  std::printf("  render (OSMesa, 4x MSAA, HUD) %.0f fps   (%.2f ms/frame wall, %.2f ms CPU)\n", n / render.wall,
+              1e3 * render.wall / n, 1e3 * render.cpu / n);
+  std::printf("  encode only, in-process       %.0f fps   (%.2f ms/frame wall, %.2f ms CPU)\n", n / encode.wall,
+              1e3 * encode.wall / n, 1e3 * encode.cpu / n);
+  std::printf("  end to end, in-process        %.2f s = %.0f fps   (1 render thread)\n", single.wall, n / single.wall);
+  std::printf("  end to end, %2d render threads %.2f s = %.0f fps\n", threads, parallel.wall, n / parallel.wall);
+  std::printf("  ratio %d threads / 1 thread    %.2fx end to end (target >= 1.6x)\n", threads, single.wall / parallel.wall);
+  std::printf("  %d-core bound                  %.0f fps = %d / (t_render + t_encode), wall costs; %.0f%% of it reached "
+              "(target >= 90%%)\n", cores, bound_wall, cores, 100.0 * (n / parallel.wall) / bound_wall);
+  std::printf("  %d-core bound, CPU costs       %.0f fps = %d / (CPU per frame rendering + encoding); %.0f%% of it\n",
+              cores, bound_cpu, cores, 100.0 * (n / parallel.wall) / bound_cpu);
+  std::printf("  load average after timings    %s\n", load_average().c_str());
+  if (quick) {
+    std::filesystem::remove_all(out_dir);
     return 0;
   }
 
@@ -157,7 +240,7 @@ int bench(const std::string& self, const std::string& scenario_path, bool render
                              "-framerate 30 -i - -vf vflip -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p ";
   std::vector<std::uint8_t> rgb(640 * 480 * 3);
   auto to_rgb24 = [&rgb](const std::uint8_t* rgba) {  // what record.cc's glReadPixels(GL_RGB) gives
-    for (size_t i = 0, n = 640 * 480; i < n; ++i) std::memcpy(&rgb[3 * i], &rgba[4 * i], 3);
+    for (size_t i = 0, pixels = 640 * 480; i < pixels; ++i) std::memcpy(&rgb[3 * i], &rgba[4 * i], 3);
   };
   auto open_pipe = [&](const std::string& file) {
     FILE* pipe = ::popen((ffmpeg + out_dir + "/" + file).c_str(), "w");
@@ -168,7 +251,7 @@ int bench(const std::string& self, const std::string& scenario_path, bool render
     if (std::fwrite(rgb.data(), 1, rgb.size(), pipe) != rgb.size()) throw Error("ffmpeg pipe closed");
   };
 
-  // 2. The ffmpeg-CLI pipe, end to end: the same frames, read back as RGB24, piped raw.
+  // 5. The ffmpeg-CLI pipe, end to end: the same frames, read back as RGB24, piped raw.
   const auto t_pipe = Clock::now();
   {
     SceneRenderer renderer = make_renderer(r, settings);
@@ -183,15 +266,6 @@ int bench(const std::string& self, const std::string& scenario_path, bool render
   }
   const double pipe_s = seconds_since(t_pipe);
 
-  // 3. Encode only (no rendering): 600 frames cycling through the first 60 rendered ones.
-  const auto t_encode = Clock::now();
-  {
-    VideoEncoderOptions options{settings.width, settings.height, settings.fps, settings.crf, settings.preset};
-    VideoEncoder encoder(out_dir + "/encode_only.mp4", options);
-    for (long k = 0; k < frames; ++k) encoder.write_frame(clip[static_cast<size_t>(k) % clip.size()].data());
-    encoder.finish();
-  }
-  const double encode_s = seconds_since(t_encode);
   const auto t_encode_pipe = Clock::now();
   {
     FILE* pipe = open_pipe("encode_only_pipe.mp4");
@@ -203,22 +277,18 @@ int bench(const std::string& self, const std::string& scenario_path, bool render
   }
   const double encode_pipe_s = seconds_since(t_encode_pipe);
 
-  const double n = static_cast<double>(frames);
-  std::printf("  frames                        %ld (%.3f s of video)\n", frames, n / 30.0);
-  std::printf("  render (OSMesa, 4x MSAA, HUD) %.0f fps\n", n / render_s);
-  std::printf("  encode only, in-process       %.0f fps\n", n / encode_s);
-  std::printf("  encode only, ffmpeg CLI pipe  %.0f fps   ratio %.2fx\n", n / encode_pipe_s, encode_pipe_s / encode_s);
-  std::printf("  end to end, in-process        %.2f s = %.0f fps\n", ours_s, n / ours_s);
+  std::printf("  encode only, ffmpeg CLI pipe  %.0f fps   ratio %.2fx\n", n / encode_pipe_s, encode_pipe_s / encode.wall);
   std::printf("  end to end, ffmpeg CLI pipe   %.2f s = %.0f fps\n", pipe_s, n / pipe_s);
-  std::printf("  ratio pipe / in-process       %.2fx end to end (target >= 1.5x)\n", pipe_s / ours_s);
+  std::printf("  ratio pipe / in-process       %.2fx end to end, 1 render thread (target >= 1.5x)\n", pipe_s / single.wall);
 
-  // 4. Peak memory: a 10 s and a 60 s video, each in a fresh child process.
-  const MemoryResult ten = measure_memory(self, scenario_path, 10.0, out_dir + "/ten.mp4");
-  const MemoryResult sixty = measure_memory(self, scenario_path, 60.0, out_dir + "/sixty.mp4");
-  auto show = [](const char* label, const MemoryResult& m) {
+  // 6. Peak memory: a 10 s and a 60 s video on `threads` render threads, each in a fresh child process.
+  const MemoryResult ten = measure_memory(self, scenario_path, 10.0, out_dir + "/ten.mp4", threads);
+  const MemoryResult sixty = measure_memory(self, scenario_path, 60.0, out_dir + "/sixty.mp4", threads);
+  auto show = [threads](const char* label, const MemoryResult& m) {
     // VmHWM after resetting it (clear_refs 5) just before the video; the child's ru_maxrss would
     // include the parent's RSS at spawn time, so it is not used.
-    std::printf("  peak RSS, %s  %ld frames: VmHWM %ld KiB from a floor of %ld KiB (+%ld KiB)\n", label, m.frames,
+    std::printf("  peak RSS, %s  %ld frames, %d render threads: VmHWM %ld KiB from a floor of %ld KiB (+%ld KiB)\n",
+                label, m.frames, threads,
                 m.hwm_after, m.hwm_before_video, m.hwm_after - m.hwm_before_video);
   };
   show("10 s video", ten);
@@ -235,15 +305,27 @@ int bench(const std::string& self, const std::string& scenario_path, bool render
 
 int main(int argc, char** argv) {
   try {
-    if (argc >= 5 && std::string(argv[1]) == "--memory-child") {
-      return cartpole::memory_child(argv[2], std::stod(argv[3]), argv[4]);
+    if (argc >= 6 && std::string(argv[1]) == "--memory-child") {
+      return cartpole::memory_child(argv[2], std::stod(argv[3]), argv[4], std::stoi(argv[5]));
     }
-    std::vector<std::string> args(argv + 1, argv + argc);
-    const bool quick = !args.empty() && args.front() == "--quick";  // in-process timings only
-    if (quick) args.erase(args.begin());
-    const std::string scenario = !args.empty() ? args.front() : std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml";
-    return cartpole::bench(std::filesystem::read_symlink("/proc/self/exe").string(), scenario, quick);
-  } catch (const cartpole::Error& e) {
+    bool quick = false;  // in-process timings only
+    int threads = cartpole::default_video_threads();
+    int repeat = 3;
+    std::string scenario = std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml";
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--quick") {
+        quick = true;
+      } else if ((a == "--threads" || a == "--repeat") && i + 1 < argc) {
+        const int value = std::stoi(argv[++i]);
+        if (value < 1 || value > cartpole::kMaxVideoThreads) throw cartpole::Error(a + ": expected 1-256, got " + argv[i]);
+        (a == "--threads" ? threads : repeat) = value;
+      } else {
+        scenario = a;
+      }
+    }
+    return cartpole::bench(std::filesystem::read_symlink("/proc/self/exe").string(), scenario, quick, threads, repeat);
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }

@@ -3,11 +3,24 @@
 #include <GL/osmesa.h>
 #include <GL/glext.h>
 
+#include <mutex>
 #include <string>
 
 #include "cartpole/core/error.h"
 
 namespace cartpole {
+namespace {
+
+// OSMesa sets up its one gallium screen (llvmpipe's rasterizer threads, its shader cache) when the
+// first context is created: contexts are created and destroyed one at a time, so threads starting
+// to render together never race on that set-up. Drawing with separate contexts is then
+// concurrent (tests/render/parallel_frames_test.cc checks the frames against one thread's).
+std::mutex& context_lifetime_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+}  // namespace
 
 OsmesaContext::OsmesaContext(int width, int height, int samples) : width_(width), height_(height) {
   if (width < 1 || height < 1) {
@@ -15,6 +28,7 @@ OsmesaContext::OsmesaContext(int width, int height, int samples) : width_(width)
                 std::to_string(height) + ")");
   }
   pixels_.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, 0);
+  const std::lock_guard<std::mutex> lock(context_lifetime_mutex());
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                             OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                             OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
@@ -31,6 +45,8 @@ OsmesaContext::OsmesaContext(int width, int height, int samples) : width_(width)
   }
   // The user buffer is bottom row first, the GL convention.
   OSMesaPixelStore(OSMESA_Y_UP, 1);
+  const GLubyte* renderer = glGetString(GL_RENDERER);
+  gl_renderer_ = renderer != nullptr ? reinterpret_cast<const char*>(renderer) : "unknown";
 
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -59,12 +75,16 @@ OsmesaContext::OsmesaContext(int width, int height, int samples) : width_(width)
 }
 
 OsmesaContext::~OsmesaContext() {
-  OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), pixels_.data(), GL_UNSIGNED_BYTE, width_,
-                    height_);
+  const std::lock_guard<std::mutex> lock(context_lifetime_mutex());
+  make_current();
   glDeleteRenderbuffers(1, &depth_buffer_);
   glDeleteRenderbuffers(1, &color_buffer_);
   glDeleteFramebuffers(1, &framebuffer_);
   OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
+
+void OsmesaContext::make_current() {
+  OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), pixels_.data(), GL_UNSIGNED_BYTE, width_, height_);
 }
 
 void OsmesaContext::begin_frame() {

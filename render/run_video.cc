@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 #include "cartpole/render/frame_sampler.h"
 #include "cartpole/render/png_sequence_writer.h"
@@ -12,6 +13,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
 #include "cartpole/core/text.h"
+#include "render/parallel_frames.h"
 
 namespace cartpole {
 
@@ -25,12 +27,21 @@ std::string default_video_path(const std::string& run_directory, const VideoSett
   return run_directory + (settings.format == "png" ? "/frames" : "/video.mp4");
 }
 
+int default_video_threads() {
+  const unsigned cores = std::thread::hardware_concurrency();  // 0 when unknown
+  return static_cast<int>(std::clamp(cores, 1u, static_cast<unsigned>(kMaxVideoThreads)));
+}
+
 VideoStatistics write_run_video(const ModelDescription& model, std::vector<DisturbanceDrawing> disturbances,
                                 const std::string& title, const Tape& tape, const VideoSettings& settings,
-                                const std::string& output_path, const std::atomic<bool>* interrupt) {
+                                const std::string& output_path, const std::atomic<bool>* interrupt, int threads) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   validate_video_settings(settings);
+  if (threads < 1 || threads > kMaxVideoThreads) {
+    throw Error(title + ": video render threads: expected 1-" + std::to_string(kMaxVideoThreads) + ", got " +
+                std::to_string(threads));
+  }
   if (tape.disturbance_columns.size() != disturbances.size()) {
     throw Error(title + ": the scenario lists " + std::to_string(disturbances.size()) +
                 " disturbances but the telemetry has " + std::to_string(tape.disturbance_columns.size()) +
@@ -60,25 +71,43 @@ VideoStatistics write_run_video(const ModelDescription& model, std::vector<Distu
     options.preset = settings.preset;
     sink = std::make_unique<VideoEncoder>(output_path, options);
   }
-  SceneRenderer renderer(model, std::move(disturbances), scales, settings, title, tape.true_state.front().x);
-
+  const double fixed_camera_x = tape.true_state.front().x;
+  auto interrupted_at = [&](long k) {
+    // The sink's destructor removes its temporary file: nothing is left at output_path.
+    return Interrupted(output_path + ": interrupted at frame " + std::to_string(k) + " of " +
+                       std::to_string(sampler.frame_count()) + ": the video was not written");
+  };
   VideoStatistics statistics;
-  std::chrono::duration<double> rendering{0.0};
-  for (long k = 0; k < sampler.frame_count(); ++k) {
-    if (interrupt != nullptr && interrupt->load(std::memory_order_relaxed)) {
-      // The sink's destructor removes its temporary file: nothing is left at output_path.
-      throw Interrupted(output_path + ": interrupted at frame " + std::to_string(k) + " of " +
-                        std::to_string(sampler.frame_count()) + ": the video was not written");
+  statistics.threads = static_cast<int>(std::min<long>(threads, sampler.frame_count()));
+  if (statistics.threads == 1) {
+    SceneRenderer renderer(model, std::move(disturbances), scales, settings, title, fixed_camera_x);
+    statistics.gl_renderer = renderer.gl_renderer();
+    std::chrono::duration<double> rendering{0.0};
+    for (long k = 0; k < sampler.frame_count(); ++k) {
+      if (interrupt != nullptr && interrupt->load(std::memory_order_relaxed)) throw interrupted_at(k);
+      const FrameState state = sampler.sample(k);
+      const auto before = Clock::now();
+      renderer.render(state);
+      rendering += Clock::now() - before;
+      sink->write_frame(renderer.rgba());
     }
-    const FrameState state = sampler.sample(k);
-    const auto before = Clock::now();
-    renderer.render(state);
-    rendering += Clock::now() - before;
-    sink->write_frame(renderer.rgba());
+    statistics.render_seconds = rendering.count();
+  } else {
+    // Each worker builds its own renderer (and OSMesa context) on its own thread.
+    const ParallelFrames::MakeRenderer make_renderer = [&] {
+      return std::make_unique<SceneRenderer>(model, disturbances, scales, settings, title, fixed_camera_x);
+    };
+    const size_t frame_bytes = static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height) * 4;
+    ParallelFrames frames(sampler, statistics.threads, frame_bytes, make_renderer);
+    for (long k = 0; k < sampler.frame_count(); ++k) {
+      if (interrupt != nullptr && interrupt->load(std::memory_order_relaxed)) throw interrupted_at(k);
+      sink->write_frame(frames.next_frame());
+    }
+    statistics.gl_renderer = frames.gl_renderer();
+    statistics.render_seconds = frames.render_seconds();
   }
   sink->finish();
   statistics.frames = sampler.frame_count();
-  statistics.render_seconds = rendering.count();
   statistics.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return statistics;
 }

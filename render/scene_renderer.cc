@@ -290,7 +290,8 @@ SceneRenderer::SceneRenderer(const ModelDescription& model, std::vector<Disturba
 }
 
 SceneRenderer::~SceneRenderer() {
-  // GL objects go before the context.
+  // GL objects go before the context, deleted in it (a later renderer's may be current here).
+  context_->make_current();
   label_font_.reset();
   hud_font_.reset();
   mesh_files_.clear();
@@ -306,6 +307,7 @@ SceneRenderer::~SceneRenderer() {
 }
 
 const std::uint8_t* SceneRenderer::rgba() const { return context_->rgba(); }
+const std::string& SceneRenderer::gl_renderer() const { return context_->gl_renderer(); }
 
 Eigen::Matrix4d SceneRenderer::view_projection(const FrameState& state) const {
   JointState camera_q;

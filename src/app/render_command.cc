@@ -6,6 +6,8 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
+#include "cartpole/core/video_settings.h"
+#include "cartpole/io/run_video_record.h"
 #include "cartpole/run/saved_run.h"
 #include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
@@ -18,6 +20,7 @@ struct RenderOptions {
   std::string run_directory;
   std::string out;
   RenderOverrides overrides;
+  int threads = 0;  // --threads; 0: the machine's cores
 };
 
 template <typename T>
@@ -29,7 +32,7 @@ void apply(const std::optional<T>& value, T& field) {
 
 #if CARTPOLE_WITH_RENDER
 RenderedRun render_saved_run(const std::string& run_directory, const std::string& out,
-                             const RenderOverrides& overrides) {
+                             const RenderOverrides& overrides, int threads) {
   require_directories("--package-path", overrides.package_paths);
   if (!out.empty()) {
     require_parent_directory("--out", out);
@@ -62,7 +65,13 @@ RenderedRun render_saved_run(const std::string& run_directory, const std::string
   RenderedRun rendered;
   rendered.path = out.empty() ? default_video_path(run_directory, settings) : out;
   rendered.statistics = write_run_video(saved.model, saved.disturbance_drawings, saved.scenario.name, saved.tape,
-                                        settings, rendered.path, &interruption_flag());
+                                        settings, rendered.path, &interruption_flag(),
+                                        threads > 0 ? threads : default_video_threads());
+  // The run directory's own video (the one its report page shows) is recorded in its run.json.
+  if (out.empty()) {
+    const VideoStatistics& s = rendered.statistics;
+    record_video_in_run_json(run_directory, {rendered.path, s.frames, s.threads, s.gl_renderer});
+  }
   return rendered;
 }
 #endif
@@ -86,11 +95,16 @@ void add_render_command(CLI::App& app) {
   render->add_option("--package-path", o.package_paths,
                      "Directory holding packages for package://NAME/... meshes, or a package root (repeatable)")
       ->check(non_empty_path());
+  render->add_option("--threads", options->threads,
+                     "Render threads, each with its own OSMesa context (default: the machine's cores)")
+      ->check(CLI::Range(1, kMaxVideoThreads));
   render->callback([options] {
 #if CARTPOLE_WITH_RENDER
-    const RenderedRun rendered = render_saved_run(options->run_directory, options->out, options->overrides);
+    const RenderedRun rendered =
+        render_saved_run(options->run_directory, options->out, options->overrides, options->threads);
     std::cout << "wrote " << rendered.path << " (" << rendered.statistics.frames << " frames in "
-              << rendered.statistics.total_seconds << " s)\n";
+              << rendered.statistics.total_seconds << " s, " << rendered.statistics.threads << " render threads, "
+              << rendered.statistics.gl_renderer << ")\n";
 #else
     throw Error(std::string("render: ") + kBuiltWithoutRender);
 #endif

@@ -35,8 +35,10 @@ struct RenderedRun {
   VideoStatistics statistics;
 };
 
-// The work of the command, callable in-process. `out` empty: RUN_DIR/video.mp4 (or RUN_DIR/frames).
-RenderedRun render_saved_run(const std::string& run_directory, const std::string& out, const RenderOverrides& overrides);
+// The work of the command, callable in-process. `out` empty: RUN_DIR/video.mp4 (or RUN_DIR/frames),
+// recorded in RUN_DIR/run.json. `threads` 0: the machine's cores.
+RenderedRun render_saved_run(const std::string& run_directory, const std::string& out, const RenderOverrides& overrides,
+                             int threads = 0);
 #endif
 
 // Without render/ (CARTPOLE_WITH_RENDER=OFF) the command takes the same arguments and exits 1.

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/video_settings.h"
 #include "cartpole/report/campaign_report.h"
 #include "cartpole/report/run_report.h"
 #include "src/app/argument_checks.h"
@@ -76,6 +77,9 @@ void add_report_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   campaign_report->add_flag("--no-video", *no_video, "Plots only for the worst runs, no videos");
+  campaign_report->add_option("--threads", options->video_threads,
+                              "Render threads per video, each with its own OSMesa context (default: the machine's cores)")
+      ->check(CLI::Range(1, kMaxVideoThreads));
   campaign_report->callback([options, directory, no_video] {
     options->video = !*no_video;
     print_campaign_outcome(write_campaign_report(*directory, *options));

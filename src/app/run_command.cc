@@ -16,7 +16,9 @@
 #include "cartpole/check/golden.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
+#include "cartpole/core/video_settings.h"
 #include "cartpole/io/directory_lock.h"
+#include "cartpole/io/run_video_record.h"
 #include "cartpole/run/scenario_run.h"
 #if CARTPOLE_WITH_PLOTS
 #include "cartpole/plot/run_plots.h"
@@ -40,6 +42,7 @@ struct RunOptions {
   bool plots = false;         // --plots: write DIR/plots/
   bool video = false;         // --video [PATH]: write the run's video (default DIR/video.mp4)
   std::string video_path;
+  int video_threads = 0;      // --threads: the video's render threads; 0: the machine's cores
 };
 
 void print_summary(const ScenarioRun& run, const std::string& out) {
@@ -175,8 +178,13 @@ void execute(const RunOptions& options) {
         options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
     const VideoStatistics stats =
         write_run_video(run.model, run.disturbance_drawings, run.scenario.name, run.result.tape,
-                        run.scenario.outputs.video, path, &interruption_flag());
-    if (!options.quiet) std::printf("video      %s (%ld frames in %.2f s)\n", path.c_str(), stats.frames, stats.total_seconds);
+                        run.scenario.outputs.video, path, &interruption_flag(),
+                        options.video_threads > 0 ? options.video_threads : default_video_threads());
+    record_video_in_run_json(options.out, {path, stats.frames, stats.threads, stats.gl_renderer});
+    if (!options.quiet) {
+      std::printf("video      %s (%ld frames in %.2f s, %d render threads, %s)\n", path.c_str(), stats.frames,
+                  stats.total_seconds, stats.threads, stats.gl_renderer.c_str());
+    }
   }
 #endif
   if (!options.update_golden.empty()) update_golden_from_run(options.out, options.update_golden);
@@ -211,6 +219,9 @@ void add_run_command(CLI::App& app) {
   CLI::Option* video = run->add_option("--video", options->video_path,
                                        "Also write the run's video (outputs.video settings) to PATH, "
                                        "default DIR/video.mp4")->expected(0, 1);
+  run->add_option("--threads", options->video_threads,
+                  "With --video: render threads, each with its own OSMesa context (default: the machine's cores)")
+      ->check(CLI::Range(1, kMaxVideoThreads));
   run->callback([options, video] {
     options->video = video->count() > 0;
     execute(*options);

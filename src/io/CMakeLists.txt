@@ -11,7 +11,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 cartpole_add_library(io
   SOURCES atomic_file.cc directory_lock.cc file_digest.cc json_file.cc model_conventions_json.cc run_model_files.cc
-          run_report.cc telemetry_csv.cc
+          run_report.cc run_video_record.cc telemetry_csv.cc
   PUBLIC cartpole::metrics cartpole::model nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto)
 target_include_directories(cartpole_io PRIVATE ${PROJECT_BINARY_DIR}/generated)

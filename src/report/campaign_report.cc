@@ -197,8 +197,10 @@ void write_worst_run_media(HtmlWriter& html, const WorstRun& worst, const std::s
         settings.height = options.video_height;
         settings.fps = options.video_fps;
         const std::string video = (fs::path(scratch.path()) / "video.mp4").string();
-        write_run_video(saved.model, saved.disturbance_drawings, saved.scenario.name + " run " + name, saved.tape,
-                        settings, video);
+        const VideoStatistics made =
+            write_run_video(saved.model, saved.disturbance_drawings, saved.scenario.name + " run " + name, saved.tape,
+                            settings, video, nullptr,
+                            options.video_threads > 0 ? options.video_threads : default_video_threads());
         std::string shown = video;
         if (fs::file_size(video) >= options.embed_video_limit) {
           const fs::path media = fs::path(page_directory) / "report_media";
@@ -207,6 +209,7 @@ void write_worst_run_media(HtmlWriter& html, const WorstRun& worst, const std::s
           fs::copy_file(video, shown, fs::copy_options::overwrite_existing);
         }
         write_video(html, shown, page_directory, options.embed_video_limit);
+        write_note(html, video_provenance_text(made.frames, made.threads, made.gl_renderer));
         ++outcome.videos;
       } catch (const Error& e) {
         write_note(html, std::string("No video: ") + e.what());

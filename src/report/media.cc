@@ -159,6 +159,11 @@ void write_json(HtmlWriter& html, const nlohmann::ordered_json& value) {
   }
 }
 
+std::string video_provenance_text(long frames, int threads, const std::string& gl_renderer) {
+  return std::to_string(frames) + " frames rendered on " + std::to_string(threads) +
+         (threads == 1 ? " thread" : " threads") + " by the GL renderer " + gl_renderer + ".";
+}
+
 void write_note(HtmlWriter& html, const std::string& text) { html.element("p", text, {{"class", "note"}}); }
 
 namespace {

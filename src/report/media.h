@@ -43,6 +43,9 @@ void write_plots(HtmlWriter& html, const std::vector<std::pair<std::string, std:
 void write_video(HtmlWriter& html, const std::string& video_path, const std::string& page_directory,
                  size_t embed_limit);
 
+// "N frames rendered on T threads by the GL renderer R.": which rasterizer drew a video.
+std::string video_provenance_text(long frames, int threads, const std::string& gl_renderer);
+
 // A JSON value as HTML: objects as two-column tables (nested), arrays of scalars inline, other
 // arrays as lists.
 void write_json(HtmlWriter& html, const nlohmann::ordered_json& value);

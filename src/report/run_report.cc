@@ -173,6 +173,18 @@ std::string run_report_html(const std::string& run_directory, const RunReportOpt
   html.element("h2", "Video");
   if (fs::is_regular_file(dir / "video.mp4")) {
     write_video(html, (dir / "video.mp4").string(), page_directory, options.embed_video_limit);
+    const nlohmann::ordered_json* video = run && run->contains("video") ? &(*run)["video"] : nullptr;
+    if (video != nullptr && video->is_object() && video->value("gl_renderer", nlohmann::ordered_json()).is_string() &&
+        video->value("frames", nlohmann::ordered_json()).is_number_integer() &&
+        video->value("render_threads", nlohmann::ordered_json()).is_number_integer()) {
+      const nlohmann::ordered_json file = video->value("file", nlohmann::ordered_json());
+      write_note(html, "run.json: " + (file.is_string() ? file.get<std::string>() : std::string("the video")) + ": " +
+                           video_provenance_text((*video)["frames"].get<long>(), (*video)["render_threads"].get<int>(),
+                                                 (*video)["gl_renderer"].get<std::string>()));
+    } else {
+      write_note(html, "run.json records no video (made before cartpole recorded one, or elsewhere): its GL "
+                       "renderer is not known.");
+    }
   } else {
     write_note(html, "No video.mp4 in this run directory: make one with `cartpole render RUN_DIR` (or `cartpole run "
                      "... --video`), then make this page again.");

@@ -24,6 +24,9 @@ struct VideoSettings {
   std::vector<std::string> package_paths;
 };
 
+// Render threads of one video (`--threads`), each with its own OSMesa context: 1 to this.
+constexpr int kMaxVideoThreads = 256;
+
 // What the renderer and the encoder can make: checked when a scenario is loaded (so that a run
 // directory's scenario.yaml is never one that `render` refuses) and again before rendering.
 struct VideoSettingsProblem {

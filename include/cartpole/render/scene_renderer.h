@@ -58,6 +58,8 @@ class SceneRenderer {
   // Renders into the frame buffer; rgba() is then valid (RGBA8, bottom row first).
   void render(const FrameState& state);
   const std::uint8_t* rgba() const;
+  // glGetString(GL_RENDERER) of its context (llvmpipe, softpipe or a GPU driver).
+  const std::string& gl_renderer() const;
   int width() const { return width_; }
   int height() const { return height_; }
 

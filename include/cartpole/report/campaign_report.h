@@ -22,6 +22,7 @@ struct CampaignReportOptions {
   bool video = true;      // render their videos (builds with render/ only)
   int video_width = 320, video_height = 240;
   double video_fps = 15.0;
+  int video_threads = 0;  // render threads per video; 0: the machine's cores
   int plot_width = 900, plot_height = 540;
   std::size_t embed_video_limit = 5u * 1024u * 1024u;  // bytes; a larger video goes to DIR/report_media/
 };
