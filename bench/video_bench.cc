@@ -223,8 +223,10 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
               1e3 * render.wall / n, 1e3 * render.cpu / n);
   std::printf("  encode only, in-process       %.0f fps   (%.2f ms/frame wall, %.2f ms CPU)\n", n / encode.wall,
               1e3 * encode.wall / n, 1e3 * encode.cpu / n);
-  std::printf("  end to end, in-process        %.2f s = %.0f fps   (1 render thread)\n", single.wall, n / single.wall);
-  std::printf("  end to end, %2d render threads %.2f s = %.0f fps\n", threads, parallel.wall, n / parallel.wall);
+  std::printf("  end to end, in-process        %.2f s = %.0f fps   (1 render thread; %.2f ms CPU/frame)\n", single.wall,
+              n / single.wall, 1e3 * single.cpu / n);
+  std::printf("  end to end, %2d render threads %.2f s = %.0f fps   (%.2f ms CPU/frame)\n", threads, parallel.wall,
+              n / parallel.wall, 1e3 * parallel.cpu / n);
   std::printf("  ratio %d threads / 1 thread    %.2fx end to end (target >= 1.6x)\n", threads, single.wall / parallel.wall);
   std::printf("  %d-core bound                  %.0f fps = %d / (t_render + t_encode), wall costs; %.0f%% of it reached "
               "(target >= 90%%)\n", cores, bound_wall, cores, 100.0 * (n / parallel.wall) / bound_wall);

@@ -67,6 +67,7 @@ void ParallelFrames::work(const MakeRenderer& make_renderer) {
         const std::lock_guard<std::mutex> lock(mutex_);
         slot_filled_[slot] = 1;
         render_seconds_ += rendering.count();
+        ++frames_rendered_;
       }
       frame_ready_.notify_all();
     }
@@ -100,6 +101,11 @@ const std::uint8_t* ParallelFrames::next_frame() {
 std::string ParallelFrames::gl_renderer() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return gl_renderer_;
+}
+
+long ParallelFrames::frames_rendered() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return frames_rendered_;
 }
 
 double ParallelFrames::render_seconds() const {

@@ -44,6 +44,8 @@ class ParallelFrames {
   std::string gl_renderer() const;
   // Wall time spent rendering, summed over the workers.
   double render_seconds() const;
+  // Frames rendered so far (handed out or waiting in the reorder buffer).
+  long frames_rendered() const;
 
  private:
   void work(const MakeRenderer& make_renderer);
@@ -65,6 +67,7 @@ class ParallelFrames {
   std::exception_ptr error_;
   std::string gl_renderer_;
   double render_seconds_ = 0.0;
+  long frames_rendered_ = 0;
   std::vector<std::thread> workers_;
 };
 

@@ -15,3 +15,7 @@ cartpole_add_test(NAME video_encoder_test SOURCES video_encoder_test.cc mp4_prob
   LIBS cartpole::render PkgConfig::LIBAV_PROBE LABELS render threads)
 cartpole_add_test(NAME run_video_test SOURCES run_video_test.cc mp4_probe.cc
   LIBS cartpole::render cartpole::model PkgConfig::LIBAV_PROBE LABELS render threads)
+# Tests the private parallel renderer (render/parallel_frames.h) directly: bit-identity with one
+# thread, error propagation, the bounded reorder buffer.
+cartpole_add_test(NAME parallel_frames_test SOURCES parallel_frames_test.cc
+  LIBS cartpole::render cartpole::model LABELS render threads)

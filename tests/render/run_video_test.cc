@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
 #include "cartpole/model/urdf_loader.h"
 #include "tests/render/mp4_probe.h"
 #include "tests/render/synthetic_tape.h"
@@ -114,6 +118,88 @@ TEST_F(RunVideoTest, TelemetryThatDoesNotMatchTheScenarioIsRefused) {
     return std::string();
   }();
   EXPECT_NE(message.find("lists 1 disturbances but the telemetry has 0"), std::string::npos) << message;
+}
+
+std::string file_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(RunVideoTest, SeveralRenderThreadsWriteTheFramesOneThreadWrites) {
+  // PNG frames: libpng is deterministic, so equal files are equal RGBA frames.
+  settings_.format = "png";
+  const Tape tape = testing::synthetic_tape(1.0, 1e-3, true);
+  const VideoStatistics one = write_run_video(model_, drawings_, "synthetic", tape, settings_, (dir_ / "one").string());
+  EXPECT_EQ(one.threads, 1);
+  const VideoStatistics three =
+      write_run_video(model_, drawings_, "synthetic", tape, settings_, (dir_ / "three").string(), nullptr, 3);
+  EXPECT_EQ(three.threads, 3);
+  EXPECT_EQ(three.frames, 20);
+  EXPECT_EQ(three.gl_renderer, one.gl_renderer);
+  EXPECT_FALSE(one.gl_renderer.empty());
+  for (long k = 0; k < 20; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06ld.png", k);
+    EXPECT_EQ(file_bytes(dir_ / "three" / name), file_bytes(dir_ / "one" / name)) << name;
+  }
+  // More threads than frames: as many as there are frames.
+  const VideoStatistics many =
+      write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(0.1, 1e-3, true), settings_,
+                      (dir_ / "many").string(), nullptr, 8);
+  EXPECT_EQ(many.frames, 2);
+  EXPECT_EQ(many.threads, 2);
+}
+
+TEST_F(RunVideoTest, AnMp4FromSeveralRenderThreadsHasEveryFrame) {
+  const fs::path path = dir_ / "threads.mp4";
+  write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(1.0, 1e-3, true), settings_, path.string(),
+                  nullptr, 2);
+  EXPECT_EQ(testing::probe_video(path.string()).decoded_frames, 20);
+}
+
+TEST_F(RunVideoTest, RenderThreadsOutOfRangeAreRefused) {
+  for (int threads : {0, -1, kMaxVideoThreads + 1}) {
+    try {
+      write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(0.2, 1e-3, true), settings_,
+                      (dir_ / "t.mp4").string(), nullptr, threads);
+      ADD_FAILURE() << threads << " threads accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), "synthetic: video render threads: expected 1-256, got " + std::to_string(threads));
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(RunVideoTest, AnInterruptedVideoOnSeveralThreadsLeavesNoFile) {
+  for (int threads : {1, 2}) {
+    std::atomic<bool> interrupt{true};
+    try {
+      write_run_video(model_, drawings_, "synthetic", testing::synthetic_tape(1.0, 1e-3, true), settings_,
+                      (dir_ / "v.mp4").string(), &interrupt, threads);
+      ADD_FAILURE() << "not interrupted";
+    } catch (const Interrupted& e) {
+      EXPECT_EQ(std::string(e.what()), (dir_ / "v.mp4").string() + ": interrupted at frame 0 of 20: the video was not written");
+    }
+    EXPECT_TRUE(fs::is_empty(dir_)) << threads << " threads";
+  }
+}
+
+TEST_F(RunVideoTest, AMeshThatCannotBeReadFailsTheSameOnSeveralThreads) {
+  // Its pole is a package:// mesh, and no package paths are given.
+  const ModelDescription with_mesh = load_model("tests/data/urdf/mesh_visuals.urdf");
+  std::string messages[2];
+  for (int threads : {1, 3}) {
+    try {
+      write_run_video(with_mesh, drawings_, "synthetic", testing::synthetic_tape(0.2, 1e-3, true), settings_,
+                      (dir_ / "m.mp4").string(), nullptr, threads);
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      messages[threads == 1 ? 0 : 1] = e.what();
+    }
+  }
+  EXPECT_NE(messages[0].find("mesh 'package://demo_description/meshes/pole.stl'"), std::string::npos) << messages[0];
+  EXPECT_EQ(messages[1], messages[0]);
+  EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 }  // namespace
