@@ -104,6 +104,11 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"run_check_empty", "run --check", "run " + kRun + " --out OUT --check ''", {"--check: expected a path, got an empty one"}},
       {"run_out_empty", "run --out", "run " + kRun + " --out ''", {"--out: expected a path, got an empty one"}},
       {"run_out_name_too_long", "run --out", "run " + kRun + " --out OUT" + std::string(300, 'x'), {"xxx: File name too long"}},
+      {"run_threads_zero", "run --threads", "run " + kRun + " --out OUT --video --threads 0",
+       {"--threads: Value 0 not in range 1 to 256"}},
+      {"run_threads_too_many", "run --threads", "run " + kRun + " --out OUT --video --threads 257",
+       {"--threads: Value 257 not in range 1 to 256"}},
+      {"run_threads_not_a_number", "run --threads", "run " + kRun + " --out OUT --video --threads all", {"--threads", "all"}},
       {"run_video_path_in_missing_directory", "run --video", "run " + kRun + " --out OUT --video no/such/dir/v.mp4",
        {"error: --video no/such/dir/v.mp4: no directory 'no/such/dir' to write it in"}},
       // check
@@ -176,6 +181,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"render_crf_out_of_range", "render --crf", "render GOOD --crf 99", {"video.crf"}},
       {"render_unknown_preset", "render --preset", "render GOOD --preset slowest",
        {"video.preset", "slowest"}},
+      {"render_threads_zero", "render --threads", "render GOOD --threads 0", {"--threads: Value 0 not in range 1 to 256"}},
+      {"render_threads_negative", "render --threads", "render GOOD --threads -2", {"--threads"}},
       {"render_package_path_missing", "render --package-path",
        "render GOOD --package-path no/such/dir", {"no/such/dir"}},
       // report
@@ -230,7 +237,9 @@ const std::vector<BadCommandLine>& bad_command_lines() {
        {"tests/data: no campaign database (campaign.sqlite) here"}},
       {"campaign_report_out_in_missing_directory", "campaign report --out", "campaign report tests/data --out no/such/r.html",
        {"tests/data: no campaign database"}},
-      {"campaign_report_worst_negative", "campaign report --worst", "campaign report tests/data --worst -1", {"--worst"}}};
+      {"campaign_report_worst_negative", "campaign report --worst", "campaign report tests/data --worst -1", {"--worst"}},
+      {"campaign_report_threads_zero", "campaign report --threads", "campaign report tests/data --threads 0",
+       {"--threads: Value 0 not in range 1 to 256"}}};
   return catalogue;
 }
 

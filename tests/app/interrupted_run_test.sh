@@ -56,13 +56,14 @@ interrupt_encoding() {
 }
 
 out=$work/video_run
-"$cartpole" run scenarios/paper_case2.yaml --out "$out" --video --quiet 2> "$work/err_video" &
+# Two render threads here (each with its own OSMesa context), one in the render below: both paths.
+"$cartpole" run scenarios/paper_case2.yaml --out "$out" --video --threads 2 --quiet 2> "$work/err_video" &
 interrupt_encoding TERM $! "$work/err_video" "while encoding"
 grep -q "interrupted (SIGTERM): $out/video.mp4: interrupted at frame" "$work/err_video" \
   || { cat "$work/err_video"; echo "FAIL: no interruption message"; exit 1; }
 grep -q '"status": "completed"' "$out/metrics.json" || { echo "FAIL: the run itself should have completed"; exit 1; }
 
-"$cartpole" render "$out" 2> "$work/err_render" > /dev/null &
+"$cartpole" render "$out" --threads 1 2> "$work/err_render" > /dev/null &
 interrupt_encoding INT $! "$work/err_render" "during render"
 
 # Two signals: the second one is not waited on.
