@@ -14,6 +14,7 @@ if(CARTPOLE_WITH_RENDER)
   add_executable(video_bench video_bench.cc)
   target_link_libraries(video_bench PRIVATE cartpole::render cartpole::run cartpole_warnings)
   target_compile_definitions(video_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(video_bench PRIVATE ${PROJECT_SOURCE_DIR})  # render/parallel_frames.h
 endif()
 
 # The closed loop (sensors + controller + disturbances + tape) against raw Bullet stepping, and the

@@ -27,6 +27,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +38,7 @@
 #include "cartpole/render/video_encoder.h"
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
+#include "render/parallel_frames.h"
 
 extern char** environ;
 
@@ -59,16 +61,23 @@ std::string load_average() {
   return one + " " + five + " " + fifteen;
 }
 
-// Wall and process CPU time of one measured piece of work.
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall and CPU time (the process's, and the calling thread's share) of one piece of work.
 struct Timing {
-  double wall = 0.0, cpu = 0.0;
+  double wall = 0.0, cpu = 0.0, caller_cpu = 0.0;
 };
 template <typename Work>
 Timing timed(Work&& work) {
   const auto wall = Clock::now();
   const double cpu = process_cpu_seconds();
+  const double caller = thread_cpu_seconds();
   work();
-  return {seconds_since(wall), process_cpu_seconds() - cpu};
+  return {seconds_since(wall), process_cpu_seconds() - cpu, thread_cpu_seconds() - caller};
 }
 Timing best_of(const std::vector<Timing>& runs) {
   return *std::min_element(runs.begin(), runs.end(), [](const Timing& a, const Timing& b) { return a.wall < b.wall; });
@@ -89,14 +98,15 @@ ScenarioRun run(const std::string& scenario_path, double duration) {
   return run_scenario(load_scenario(scenario_path, overrides));
 }
 
-SceneRenderer make_renderer(const ScenarioRun& r, const VideoSettings& settings) {
+std::unique_ptr<SceneRenderer> make_renderer(const ScenarioRun& r, const VideoSettings& settings) {
   OverlayScales scales;
   for (double f : r.result.tape.force_applied) scales.cart_force_reference = std::max(scales.cart_force_reference, std::abs(f));
   scales.disturbance_references.assign(r.disturbance_drawings.size(), 0.0);
   for (size_t row = 0; row < r.result.tape.rows(); ++row)
     for (size_t c = 0; c < r.disturbance_drawings.size(); ++c)
       scales.disturbance_references[c] = std::max(scales.disturbance_references[c], std::abs(r.result.tape.disturbance(row, c)));
-  return SceneRenderer(r.model, r.disturbance_drawings, scales, settings, r.scenario.name, r.result.tape.true_state.front().x);
+  return std::make_unique<SceneRenderer>(r.model, r.disturbance_drawings, scales, settings, r.scenario.name,
+                                         r.result.tape.true_state.front().x);
 }
 
 // Child mode: make a `duration` s video and print the VmHWM growth while doing it (KiB).
@@ -114,6 +124,59 @@ int memory_child(const std::string& scenario_path, double duration, const std::s
       write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out, nullptr, threads);
   std::printf("%ld %ld %ld %ld\n", stats.frames, before, reset, vm_hwm_kib());
   return 0;
+}
+
+// Child mode: one end-to-end video of the whole run on `threads` render threads; prints wall and
+// CPU seconds. In a child because llvmpipe reads LP_NUM_THREADS once, when OSMesa sets up its one
+// screen (shared by every context of the process: one pool of rasterizer threads).
+int end_to_end_child(const std::string& scenario_path, int threads, const std::string& out) {
+  ScenarioRun r = run(scenario_path, 0.0);
+  VideoSettings settings = r.scenario.outputs.video;
+  settings.format = "mp4";
+  settings.width = 640;
+  settings.height = 480;
+  settings.fps = 30.0;
+  settings.crf = 23;
+  settings.preset = "veryfast";
+  const Timing t = timed([&] {
+    write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out, nullptr, threads);
+  });
+  std::printf("%.6f %.6f\n", t.wall, t.cpu);
+  return 0;
+}
+
+// Runs `self` with `arguments` (and LP_NUM_THREADS=`lp`, unset when empty); returns what it printed.
+std::string run_child(const std::string& self, const std::vector<std::string>& arguments, const std::string& lp) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw Error("pipe failed");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  std::vector<char*> argv = {const_cast<char*>(self.c_str())};
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::vector<std::string> environment;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, "LP_NUM_THREADS=", 15) != 0) environment.emplace_back(*e);
+  }
+  if (!lp.empty()) environment.push_back("LP_NUM_THREADS=" + lp);
+  std::vector<char*> envp;
+  for (std::string& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), envp.data()) != 0) throw Error("spawn failed");
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  std::string output;
+  char buffer[256];
+  ssize_t got = 0;
+  while ((got = ::read(fds[0], buffer, sizeof buffer)) > 0) output.append(buffer, static_cast<size_t>(got));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("a child benchmark failed");
+  return output;
 }
 
 struct MemoryResult {
@@ -175,11 +238,11 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   // The first 60 frames, for the encode-only runs (and the ffmpeg pipe's).
   std::vector<std::vector<std::uint8_t>> clip;
   {
-    SceneRenderer renderer = make_renderer(r, settings);
+    const std::unique_ptr<SceneRenderer> renderer = make_renderer(r, settings);
     FrameSampler sampler(r.result.tape, settings.fps);
     for (long k = 0; k < std::min(60L, frames); ++k) {
-      renderer.render(sampler.sample(k));
-      clip.emplace_back(renderer.rgba(), renderer.rgba() + 640 * 480 * 4);
+      renderer->render(sampler.sample(k));
+      clip.emplace_back(renderer->rgba(), renderer->rgba() + 640 * 480 * 4);
     }
   }
   std::string gl_renderer;
@@ -191,14 +254,24 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
     });
   };
   // Interleaved repetitions, so that a burst of load from elsewhere hits every measure alike.
-  std::vector<Timing> render_runs, encode_runs, single_runs, parallel_runs;
+  std::vector<Timing> render_runs, parallel_render_runs, encode_runs, single_runs, parallel_runs;
   for (int rep = 0; rep < repeat; ++rep) {
     // 1. Render only, one thread, no encoder (the sampler's cost included, as in a video).
     {
-      SceneRenderer renderer = make_renderer(r, settings);
+      const std::unique_ptr<SceneRenderer> renderer = make_renderer(r, settings);
       FrameSampler sampler(r.result.tape, settings.fps);
       render_runs.push_back(timed([&] {
-        for (long k = 0; k < frames; ++k) renderer.render(sampler.sample(k));
+        for (long k = 0; k < frames; ++k) renderer->render(sampler.sample(k));
+      }));
+    }
+    // 1b. Render only on `threads` threads (each its own context), no encoder: how rendering scales.
+    {
+      FrameSampler sampler(r.result.tape, settings.fps);
+      parallel_render_runs.push_back(timed([&] {
+        ParallelFrames parallel_frames(sampler, threads, 640 * 480 * 4, [&] {
+          return make_renderer(r, settings);
+        });
+        for (long k = 0; k < frames; ++k) parallel_frames.next_frame();
       }));
     }
     // 2. Encode only, no renderer: as many frames, cycling through the clip.
@@ -214,13 +287,17 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   }
   const double n = static_cast<double>(frames);
   const Timing render = best_of(render_runs), encode = best_of(encode_runs);
+  const Timing parallel_render = best_of(parallel_render_runs);
   const Timing single = best_of(single_runs), parallel = best_of(parallel_runs);
   const double bound_wall = cores / ((render.wall + encode.wall) / n);
   const double bound_cpu = cores / ((render.cpu + encode.cpu) / n);
   std::printf("  GL renderer                   %s\n", gl_renderer.c_str());
   std::printf("  frames                        %ld (%.3f s of video), best of %d runs each\n", frames, n / 30.0, repeat);
-  std::printf("  render (OSMesa, 4x MSAA, HUD) %.0f fps   (%.2f ms/frame wall, %.2f ms CPU)\n", n / render.wall,
-              1e3 * render.wall / n, 1e3 * render.cpu / n);
+  std::printf("  render (OSMesa, 4x MSAA, HUD) %.0f fps   (%.2f ms/frame wall, %.2f ms CPU, of which %.2f ms on the "
+              "calling thread, the rest on llvmpipe's rasterizer threads)\n", n / render.wall,
+              1e3 * render.wall / n, 1e3 * render.cpu / n, 1e3 * render.caller_cpu / n);
+  std::printf("  render only, %2d threads       %.0f fps   (%.2f ms CPU/frame; %.2fx one thread's fps)\n", threads,
+              n / parallel_render.wall, 1e3 * parallel_render.cpu / n, render.wall / parallel_render.wall);
   std::printf("  encode only, in-process       %.0f fps   (%.2f ms/frame wall, %.2f ms CPU)\n", n / encode.wall,
               1e3 * encode.wall / n, 1e3 * encode.cpu / n);
   std::printf("  end to end, in-process        %.2f s = %.0f fps   (1 render thread; %.2f ms CPU/frame)\n", single.wall,
@@ -233,9 +310,37 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   std::printf("  %d-core bound, CPU costs       %.0f fps = %d / (CPU per frame rendering + encoding); %.0f%% of it\n",
               cores, bound_cpu, cores, 100.0 * (n / parallel.wall) / bound_cpu);
   std::printf("  load average after timings    %s\n", load_average().c_str());
+
   if (quick) {
     std::filesystem::remove_all(out_dir);
     return 0;
+  }
+
+  // LP_NUM_THREADS (llvmpipe's rasterizer threads, default the cores), end to end in child
+  // processes, the configurations interleaved so that they share the machine's load alike.
+  {
+    const std::vector<std::string> lp_values = {"", "0", "1"};  // unset: the cores
+    const std::vector<int> thread_counts = {1, threads};
+    std::vector<std::vector<double>> best(lp_values.size(), std::vector<double>(thread_counts.size(), 1e30));
+    for (int rep = 0; rep < repeat; ++rep) {
+      for (size_t i = 0; i < lp_values.size(); ++i) {
+        for (size_t j = 0; j < thread_counts.size(); ++j) {
+          const std::string printed = run_child(
+              self, {"--end-to-end-child", scenario_path, std::to_string(thread_counts[j]), out_dir + "/lp.mp4"},
+              lp_values[i]);
+          best[i][j] = std::min(best[i][j], std::stod(printed));
+        }
+      }
+    }
+    std::printf("  end to end by LP_NUM_THREADS (child processes, best of %d):\n", repeat);
+    for (size_t i = 0; i < lp_values.size(); ++i) {
+      std::printf("    LP_NUM_THREADS=%-8s", lp_values[i].empty() ? "unset" : lp_values[i].c_str());
+      for (size_t j = 0; j < thread_counts.size(); ++j) {
+        std::printf("  %d render thread%s %4.0f fps", thread_counts[j], thread_counts[j] == 1 ? ": " : "s:", n / best[i][j]);
+      }
+      std::printf("  (%.2fx today's: unset, 1 thread)\n", best[0][0] / best[i].back());
+    }
+    std::printf("  load average after LP runs    %s\n", load_average().c_str());
   }
 
   const std::string ffmpeg = "ffmpeg -y -loglevel error -f rawvideo -pixel_format rgb24 -video_size 640x480 "
@@ -256,12 +361,12 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   // 5. The ffmpeg-CLI pipe, end to end: the same frames, read back as RGB24, piped raw.
   const auto t_pipe = Clock::now();
   {
-    SceneRenderer renderer = make_renderer(r, settings);
+    const std::unique_ptr<SceneRenderer> renderer = make_renderer(r, settings);
     FrameSampler sampler(r.result.tape, settings.fps);
     FILE* pipe = open_pipe("pipe.mp4");
     for (long k = 0; k < sampler.frame_count(); ++k) {
-      renderer.render(sampler.sample(k));
-      to_rgb24(renderer.rgba());
+      renderer->render(sampler.sample(k));
+      to_rgb24(renderer->rgba());
       write_rgb(pipe);
     }
     if (::pclose(pipe) != 0) throw Error("ffmpeg failed");
@@ -307,6 +412,9 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
 
 int main(int argc, char** argv) {
   try {
+    if (argc >= 5 && std::string(argv[1]) == "--end-to-end-child") {
+      return cartpole::end_to_end_child(argv[2], std::stoi(argv[3]), argv[4]);
+    }
     if (argc >= 6 && std::string(argv[1]) == "--memory-child") {
       return cartpole::memory_child(argv[2], std::stod(argv[3]), argv[4], std::stoi(argv[5]));
     }
