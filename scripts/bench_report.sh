@@ -205,6 +205,25 @@ else:
         entry["value"] = None
         lines.append("| %s | not measured (no video benchmark output) |" % entry["title"])
     report["ratios"]["video_vs_ffmpeg_pipe"] = entry
+# The video on several render threads (video_bench's own lines, same run).
+video_text = open(os.path.join(raw, "video_bench.txt")).read() if os.path.exists(os.path.join(raw, "video_bench.txt")) else ""
+threads_match = re.search(r"ratio (\d+) threads / 1 thread\s+([0-9.]+)x", video_text)
+bound_match = re.search(r"(\d+)-core bound\s+([0-9.]+) fps = .*?; ([0-9.]+)% of it reached", video_text)
+load_match = re.search(r"load average before\s+([0-9.]+)", video_text)
+for key, title, match, group, fmt, meaning in [
+        ("video_threads_vs_one", "video end to end, N render threads / 1", threads_match, 2, "%.2fx",
+         "target >= 1.6x at 640x480, 4x MSAA, HUD, x264 veryfast"),
+        ("video_share_of_core_bound", "video end to end, share of cores / (t_render + t_encode)", bound_match, 3,
+         "%.0f %%", "target >= 90 %")]:
+    entry = {"title": title, "value": float(match.group(group)) if match else None}
+    report["ratios"][key] = entry
+    if match:
+        met = entry["value"] >= (1.6 if key == "video_threads_vs_one" else 90.0)
+        lines.append("| %s | %s — %s: %s (video_bench; load average %s at its start) |" %
+                     (title, fmt % entry["value"], meaning, "met" if met else "NOT met",
+                      load_match.group(1) if load_match else "?"))
+    else:
+        lines.append("| %s | not measured (no video_bench output) |" % title)
 # bench/campaign_bench is a plain program too: its campaign ratios, read from its printed lines.
 campaign_text = open(os.path.join(raw, "campaign_bench.txt")).read() if os.path.exists(os.path.join(raw, "campaign_bench.txt")) else ""
 def campaign_ratio(key, title, pattern, section, fmt, meaning):

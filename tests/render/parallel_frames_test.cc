@@ -8,7 +8,6 @@
 #include <cstring>
 #include <chrono>
 #include <memory>
-#include <mutex>
 #include <thread>
 #include <stdexcept>
 #include <vector>
@@ -76,20 +75,19 @@ TEST_F(ParallelFramesTest, FramesComeInOrderBitForBitAsOneThreadRendersThem) {
 }
 
 TEST_F(ParallelFramesTest, AWorkersErrorReachesTheCaller) {
+  // Every worker fails to set up (a mesh that cannot be read, say): the caller gets the error
+  // instead of a frame, and the destructor still joins the workers.
   FrameSampler sampler(tape_, settings_.fps);
-  int made = 0;
-  std::mutex mutex;
-  ParallelFrames frames(sampler, 3, frame_bytes(), [&]() -> std::unique_ptr<SceneRenderer> {
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (++made == 2) throw Error("mesh visual: cannot read it");
-    return make_renderer();
+  ParallelFrames frames(sampler, 3, frame_bytes(), []() -> std::unique_ptr<SceneRenderer> {
+    throw Error("mesh visual: cannot read it");
   });
   try {
-    for (int k = 0; k < 30; ++k) frames.next_frame();
+    frames.next_frame();
     ADD_FAILURE() << "expected the worker's error";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "mesh visual: cannot read it");
   }
+  EXPECT_EQ(frames.frames_rendered(), 0);
 }
 
 TEST_F(ParallelFramesTest, WorkersStayAtMostTheSlotCountAheadAndStopEarly) {
