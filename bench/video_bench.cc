@@ -305,10 +305,14 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   std::printf("  end to end, %2d render threads %.2f s = %.0f fps   (%.2f ms CPU/frame)\n", threads, parallel.wall,
               n / parallel.wall, 1e3 * parallel.cpu / n);
   std::printf("  ratio %d threads / 1 thread    %.2fx end to end (target >= 1.6x)\n", threads, single.wall / parallel.wall);
-  std::printf("  %d-core bound                  %.0f fps = %d / (t_render + t_encode), wall costs; %.0f%% of it reached "
-              "(target >= 90%%)\n", cores, bound_wall, cores, 100.0 * (n / parallel.wall) / bound_wall);
-  std::printf("  %d-core bound, CPU costs       %.0f fps = %d / (CPU per frame rendering + encoding); %.0f%% of it\n",
-              cores, bound_cpu, cores, 100.0 * (n / parallel.wall) / bound_cpu);
+  // The bound: total CPU per frame is t_render + t_encode (CPU time: llvmpipe rasterizes and x264
+  // encodes on several threads each, so a stage's wall time is not its CPU cost).
+  std::printf("  cores used by each stage alone render %.2f, encode %.2f (CPU time / wall time)\n", render.cpu / render.wall,
+              encode.cpu / encode.wall);
+  std::printf("  %d-core bound                  %.0f fps = %d / (t_render + t_encode), CPU costs; %.0f%% of it reached "
+              "(target >= 90%%); at most %.2fx today's 1-thread fps\n", cores, bound_cpu, cores,
+              100.0 * (n / parallel.wall) / bound_cpu, bound_cpu / (n / single.wall));
+  std::printf("  (from wall costs, as if each stage ran on one core: %.0f fps)\n", bound_wall);
   std::printf("  load average after timings    %s\n", load_average().c_str());
 
   if (quick) {

@@ -213,7 +213,7 @@ load_match = re.search(r"load average before\s+([0-9.]+)", video_text)
 for key, title, match, group, fmt, meaning in [
         ("video_threads_vs_one", "video end to end, N render threads / 1", threads_match, 2, "%.2fx",
          "target >= 1.6x at 640x480, 4x MSAA, HUD, x264 veryfast"),
-        ("video_share_of_core_bound", "video end to end, share of cores / (t_render + t_encode)", bound_match, 3,
+        ("video_share_of_core_bound", "video end to end, share of cores / (t_render + t_encode), CPU costs", bound_match, 3,
          "%.0f %%", "target >= 90 %")]:
     entry = {"title": title, "value": float(match.group(group)) if match else None}
     report["ratios"][key] = entry
