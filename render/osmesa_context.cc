@@ -14,7 +14,8 @@ namespace {
 // OSMesa sets up its one gallium screen (llvmpipe's rasterizer threads, its shader cache) when the
 // first context is created: contexts are created and destroyed one at a time, so threads starting
 // to render together never race on that set-up. Drawing with separate contexts is then
-// concurrent (tests/render/parallel_frames_test.cc checks the frames against one thread's).
+// concurrent on their threads, rasterization going to the screen's one pool (engine-notes.md,
+// OSMesa); tests/render/parallel_frames_test.cc checks the frames against one thread's.
 std::mutex& context_lifetime_mutex() {
   static std::mutex mutex;
   return mutex;

@@ -10,10 +10,12 @@ namespace cartpole {
 
 ParallelFrames::ParallelFrames(FrameSampler& sampler, int threads, std::size_t frame_bytes,
                                const MakeRenderer& make_renderer)
-    : sampler_(sampler), frame_count_(sampler.frame_count()), slot_count_(2L * std::max(1, threads)) {
+    : sampler_(sampler),
+      frame_count_(sampler.frame_count()),
+      slot_count_(2L * std::max(1, threads)),
+      frame_bytes_(frame_bytes) {
   slots_.assign(static_cast<size_t>(slot_count_), std::vector<std::uint8_t>(frame_bytes));
   slot_filled_.assign(static_cast<size_t>(slot_count_), 0);
-  frame_bytes_ = frame_bytes;
   try {
     for (int i = 0; i < std::max(1, threads); ++i) {
       workers_.emplace_back([this, make_renderer] { work(make_renderer); });

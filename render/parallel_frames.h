@@ -54,7 +54,7 @@ class ParallelFrames {
   FrameSampler& sampler_;
   const long frame_count_;
   const long slot_count_;
-  std::size_t frame_bytes_ = 0;
+  const std::size_t frame_bytes_;
   mutable std::mutex mutex_;
   std::condition_variable frame_ready_;  // a slot was filled, or a worker failed
   std::condition_variable slot_freed_;   // the caller took a frame, or stopping
