@@ -277,9 +277,9 @@ TEST(CampaignDatabaseChecks, VariedValueThatIsNotThePlans) {
 
 TEST(CampaignDatabaseChecks, NumberStoredAsText) {
   const fs::path dir = filled_database("checks_number_as_text", grid_and_draws());
-  tamper(dir, "UPDATE runs SET \"vary.controller.q_theta\" = CAST(\"vary.controller.q_theta\" AS TEXT) "
+  tamper(dir, "UPDATE runs SET \"vary.initial_state.x\" = CAST(\"vary.initial_state.x\" AS TEXT) "
               "WHERE run_index = 2 AND configuration = 'compare'");
-  EXPECT_THAT(reading_error(dir), HasSubstr("run 2 (compare): vary.controller.q_theta is '"));
+  EXPECT_THAT(reading_error(dir), HasSubstr("run 2 (compare): vary.initial_state.x is '"));
   EXPECT_THAT(reading_error(dir), HasSubstr("(TEXT), but the plan gives "));
 }
 
@@ -287,7 +287,7 @@ TEST(CampaignDatabaseChecks, CampaignTextThatDoesNotMatchItsDigest) {
   const fs::path dir = filled_database("checks_digest", grid_and_draws());
   tamper(dir, "UPDATE campaign SET value = replace(value, 'seed: 11', 'seed: 12') WHERE key = 'resolved'");
   EXPECT_EQ(reading_error(dir), (dir / "campaign.sqlite").string() +
-                                    ": campaign table: the digest does not match the campaign text and base digest it "
+                                    ": campaign table: the digest does not match the campaign text and input files' digest it "
                                     "keeps (a damaged or foreign campaign database)");
 }
 
@@ -321,12 +321,12 @@ TEST(CampaignDatabaseChecks, VariedNumbersSortAsNumbersInSql) {
   ASSERT_EQ(sqlite3_open((dir / "campaign.sqlite").string().c_str(), &db), SQLITE_OK);
   sqlite3_stmt* s = nullptr;
   ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT typeof(\"vary.sensors.theta.noise_std\"), \"vary.sensors.theta.noise_std\", "
-                                   "typeof(\"vary.controller.q_theta\") FROM runs WHERE configuration = 'base' "
+                                   "typeof(\"vary.initial_state.x\") FROM runs WHERE configuration = 'base' "
                                    "ORDER BY \"vary.sensors.theta.noise_std\"", -1, &s, nullptr), SQLITE_OK);
   std::vector<double> sorted;
   while (sqlite3_step(s) == SQLITE_ROW) {
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(sqlite3_column_text(s, 0))), "real");
-    EXPECT_EQ(std::string(reinterpret_cast<const char*>(sqlite3_column_text(s, 2))), "integer");
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(sqlite3_column_text(s, 2))), "real");
     sorted.push_back(sqlite3_column_double(s, 1));
   }
   sqlite3_finalize(s);
