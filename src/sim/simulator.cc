@@ -77,7 +77,8 @@ RunResult Simulator::run_from(const RunState& state, const std::atomic<bool>* in
   const long long total_steps = std::llround(config_.duration / dt);
   auto refuse = [](const std::string& what) { throw RunStateMismatch("cannot continue from this state: " + what); };
   if (state.dt != dt) {
-    refuse("it was taken at a physics step of " + format_double(state.dt) + " s, this run steps " + format_double(dt) + " s");
+    refuse("it was taken at a physics step of " + format_double(state.dt) + " s, this run steps " +
+           format_double(dt) + " s");
   }
   if (state.step < 0 || state.step > total_steps) {
     refuse("it is at t = " + format_double(state.time()) + " s (step " + std::to_string(state.step) +

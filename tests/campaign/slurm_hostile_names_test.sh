@@ -17,6 +17,11 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 hostile() { echo "\$(touch $work/PWNED_$1) \`touch $work/PWNED_$1b\`; touch $work/PWNED_$1c 'q' \"d\" 100% %j %a #x"; }
 no_pwned() { if compgen -G "$work/PWNED*" > /dev/null; then ls "$work"/PWNED* >&2; fail "$1: a hostile name was executed"; fi; }
 
+# In a sanitizer build, a copy of cartpole at a hostile path cannot be symbolized: llvm-symbolizer
+# reads "module offset" lines, which a path with quotes and spaces breaks, and the process then
+# waits on it for good. A sanitizer report still fails the test, unsymbolized.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}symbolize=0"
+
 # The campaign file, in a hostile directory, with a hostile name; the executable, copied into one.
 campaign_dir="$work/campaign $(hostile 1)"
 bin_dir="$work/bin $(hostile 2)"

@@ -71,8 +71,8 @@ class Simulator {
                      const std::function<void(double)>& progress = {},
                      const std::function<void(const Tape&)>& on_rows = {});
 
-  // Captures states in the next run or run_from. Throws cartpole::Error now if the plant or the
-  // controller cannot snapshot.
+  // Captures states in every later run and run_from. Throws cartpole::Error now if the plant or
+  // the controller cannot snapshot.
   void capture_states(StateCapture capture);
 
  private:
