@@ -215,10 +215,7 @@ void add_campaign_command(CLI::App& app) {
       throw Error(*show_dir + ": " + (changed.empty() ? "a file the runs read changed" : changed) +
                   " since the campaign ran; its runs cannot be reproduced from it");
     }
-    if (*show_compare && !ran.has_compare()) {
-      throw Error("--compare: campaign '" + ran.name + "' (" + file + ") has no compare configuration; leave "
-                  "--compare out for its base runs");
-    }
+    // resolved_scenario_of_run refuses --compare for a campaign without compare.
     std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare);
   });
 

@@ -25,7 +25,7 @@ foreach(script campaign_commands read_only_campaign)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(campaign.${script} PROPERTIES LABELS "integration;threads" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
-# Hostile campaign names and paths through --slurm with a fake sbatch and a stub cartpole (issue 23).
+# Hostile campaign names and paths through --slurm with a recording sbatch and a recording stand-in for cartpole (issue 23).
 add_test(NAME campaign.slurm_hostile_names
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_hostile_names_test.sh $<TARGET_FILE:cartpole>
     ${CMAKE_CURRENT_BINARY_DIR}/slurm_hostile_names

@@ -46,7 +46,7 @@ echo "ok: report, show, merge and resume refuse a damaged row, naming it"
 # show --compare of a campaign without compare: refused, not the base labelled as compare.
 sed -e "s|^base: .*|base: $PWD/tests/data/campaigns/short_lqr_scenario.yaml|" -e '/^compare:/,$d' "$campaign" > "$work/no_compare.yaml"
 "$cartpole" campaign "$work/no_compare.yaml" --out "$work/n" --workers 2 --keep-telemetry none --quiet --no-report
-expect_error 1 "--compare: campaign 'grid_and_draws' ($work/no_compare.yaml) has no compare configuration" \
+expect_error 1 "$work/no_compare.yaml: campaign 'grid_and_draws' has no compare configuration, so run 0 has no compare run to show" \
   "$cartpole" campaign show "$work/n" --run 0 --compare
 echo "ok: show --compare without compare is refused"
 

@@ -2,7 +2,7 @@
 # `cartpole campaign --slurm` for a campaign whose name, campaign file, output directory and even
 # cartpole executable hold what a shell or sbatch would read as code or patterns: spaces, %, $(...),
 # backticks, ;, quotes, #. A fake sbatch on PATH records its argument vector; the generated
-# scripts run with a stub cartpole that records its own, then with the real one. Nothing the user
+# scripts run with a stand-in cartpole that records its own, then with the real one. Nothing the user
 # did not ask for is executed (no PWNED file appears), every argument arrives intact, and what
 # cannot be carried (a newline, a backslash in the log path, a job id that is not one) is refused.
 # Usage: slurm_hostile_names_test.sh CARTPOLE_BINARY WORK_DIR
@@ -94,14 +94,14 @@ grep -qxF "#SBATCH --output=\"$escaped/slurm/shard_%a.log\"" "$out/slurm/shards.
 grep -qxF "#SBATCH --job-name=cartpole-campaign" "$out/slurm/shards.sbatch" || fail "a hostile name became a job name"
 echo "ok: the #SBATCH lines carry the directory escaped, and no hostile job name"
 
-# The scripts, run as Slurm would, with a stub executable that records its argv.
+# The scripts, run as Slurm would, with a stand-in executable that records its argv.
 mv "$hostile_cartpole" "$hostile_cartpole.real"
-printf '#!/usr/bin/env bash\nprintf "%%s\\0" "$@" > "$STUB_ARGV"\n' > "$hostile_cartpole"
+printf '#!/usr/bin/env bash\nprintf "%%s\\0" "$@" > "$ARGV_RECORD"\n' > "$hostile_cartpole"
 chmod +x "$hostile_cartpole"
-STUB_ARGV="$work/shard_argv" SLURM_ARRAY_TASK_ID=2 bash "$out/slurm/shards.sbatch"
+ARGV_RECORD="$work/shard_argv" SLURM_ARRAY_TASK_ID=2 bash "$out/slurm/shards.sbatch"
 expect_argv "$work/shard_argv" campaign "$campaign" --out "$out/shards/2" --shard 2/3 --workers 1 \
   --keep-telemetry none --quiet
-STUB_ARGV="$work/merge_argv" bash "$out/slurm/merge.sbatch"
+ARGV_RECORD="$work/merge_argv" bash "$out/slurm/merge.sbatch"
 expect_argv "$work/merge_argv" campaign merge --out "$out" --shard-list "$out/slurm/shards.txt"
 [ "$(cat "$out/slurm/shards.txt")" == "$(printf '%s\n' "$out/shards/1" "$out/shards/2" "$out/shards/3")" ] ||
   fail "shards.txt does not list the three shard directories"
