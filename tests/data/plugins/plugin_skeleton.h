@@ -9,6 +9,17 @@
 
 #include <stdlib.h>
 
+/* What a fixture adds to a correct entry point without replacing it (e.g. printing). */
+#ifndef SKELETON_ON_CREATE
+#define SKELETON_ON_CREATE(control_period) ((void)(control_period))
+#endif
+#ifndef SKELETON_ON_UPDATE
+#define SKELETON_ON_UPDATE(sensed) ((void)(sensed))
+#endif
+#ifndef SKELETON_ON_DESTROY
+#define SKELETON_ON_DESTROY() ((void)0)
+#endif
+
 struct cartpole_plugin_instance {
   cartpole_plugin_logger logger;
   void* host_context;
@@ -26,7 +37,7 @@ CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_create(
     size_t* rejected_parameter) {
   (void)keys;
   (void)values;
-  (void)control_period;
+  SKELETON_ON_CREATE(control_period);
   if (parameter_count > 0) {
     logger(host_context, "unknown parameter: this plugin takes none");
     *rejected_parameter = 0;
@@ -51,7 +62,7 @@ CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_reset(cartpole_plu
 CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_update(cartpole_plugin_instance* instance,
                                                                      const cartpole_plugin_sensed_state* sensed,
                                                                      double* force) {
-  (void)sensed;
+  SKELETON_ON_UPDATE(sensed);
   instance->force = 0.0;
   *force = instance->force;
   return CARTPOLE_PLUGIN_OK;
@@ -82,7 +93,10 @@ CARTPOLE_PLUGIN_EXPORT cartpole_plugin_status cartpole_plugin_channel_values(con
 }
 
 #ifndef SKELETON_OWN_DESTROY
-CARTPOLE_PLUGIN_EXPORT void cartpole_plugin_destroy(cartpole_plugin_instance* instance) { free(instance); }
+CARTPOLE_PLUGIN_EXPORT void cartpole_plugin_destroy(cartpole_plugin_instance* instance) {
+  SKELETON_ON_DESTROY();
+  free(instance);
+}
 #endif
 
 #endif /* CARTPOLE_TEST_PLUGIN_SKELETON_H */
