@@ -26,6 +26,7 @@ namespace {
 struct CampaignOptions {
   std::string file;
   std::string out;
+  std::vector<std::string> overrides;  // --set, of the base scenario
   int workers = 0;
   std::string shard = "1/1";
   std::string keep = "failures";
@@ -84,7 +85,7 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
 }
 
 void execute_campaign(const CampaignOptions& o) {
-  const Campaign campaign = load_campaign(o.file);
+  const Campaign campaign = load_campaign(o.file, o.overrides);
   require_not_a_run_directory("--out", o.out);  // also for --slurm, whose scripts go into DIR/slurm
   if (o.slurm) {
     submit_campaign(campaign, o);
@@ -136,6 +137,9 @@ void add_campaign_command(CLI::App& app) {
   campaign->add_option("--out,-o", options->out, "Output directory (created if missing; rerun to resume)")
       ->check(non_empty_path())
       ->check(one_line_path());
+  campaign->add_option("--set", options->overrides,
+                       "Override a key of the base scenario for every run, key.path=value (repeatable; part of the "
+                       "campaign's identity: a resume takes the same --set)");
   campaign->add_option("--workers,-j", options->workers, "Worker threads (default: the machine's cores)")
       ->check(whole_number_in(1, 4096));
   CLI::Option* shard = campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
@@ -206,7 +210,9 @@ void add_campaign_command(CLI::App& app) {
   show->callback([show_dir, show_run, show_compare] {
     const CampaignDatabase database = CampaignDatabase::open_existing(*show_dir);
     const std::string file = database.meta("file");
-    const Campaign ran = load_campaign(file);
+    // The --set the campaign ran with, from its recorded text (verified by the digest below).
+    const Campaign as_recorded = read_resolved_campaign(database.meta("resolved"), *show_dir + "/campaign.sqlite");
+    const Campaign ran = load_campaign(file, as_recorded.base_overrides);
     if (ran.digest != database.meta("digest")) {
       const std::string recorded = database.meta("input_files");  // none from an earlier cartpole
       const std::string changed = ran.resolved_text != database.meta("resolved") ? "the campaign file " + file + " changed"

@@ -83,11 +83,12 @@ std::string format_gib(double bytes) {
 
 // telemetry.csv's size is known before the run: refuse one the file system cannot hold, rather
 // than failing hours into a long run (each number takes at most 24 characters and a separator).
-void check_room_for_telemetry(const Scenario& scenario, const std::string& out) {
+void check_room_for_telemetry(const CompiledScenario& compiled, const std::string& out) {
+  const Scenario& scenario = compiled.scenario();
   const double steps = std::round(scenario.duration / scenario.dt);
   const double rows = std::floor(steps / scenario.outputs.telemetry_decimation) + 2.0;
-  const double columns = 18.0 + static_cast<double>(scenario.disturbances.size()) +
-                         static_cast<double>(scenario.controller->make()->channel_names().size());
+  const double columns = 18.0 + static_cast<double>(compiled.layout().disturbance_columns.size()) +
+                         static_cast<double>(compiled.layout().controller_channels.size());
   const double bytes = rows * columns * 25.0;
   std::filesystem::path existing = std::filesystem::absolute(out);
   while (!existing.empty() && !std::filesystem::exists(existing)) existing = existing.parent_path();
@@ -115,9 +116,12 @@ void execute(const RunOptions& options) {
     require_parent_directory("--video", options.video_path);
     require_not_a_run_file("--video", options.video_path, options.out);
   }
-  Scenario scenario = load_scenario(options.scenario, options.overrides);
-  std::vector<std::string>& package_paths = scenario.outputs.video.package_paths;
-  package_paths.insert(package_paths.end(), options.package_paths.begin(), options.package_paths.end());
+  const CompiledScenario compiled = compile_scenario(options.scenario, options.overrides);
+  const Scenario& scenario = compiled.scenario();
+  // The video's settings: the scenario's, with the command line's package paths after its own.
+  VideoSettings video_settings = scenario.outputs.video;
+  video_settings.package_paths.insert(video_settings.package_paths.end(), options.package_paths.begin(),
+                                      options.package_paths.end());
   const bool video = options.video || scenario.outputs.video.enabled;
   if (options.video_threads > 0 && !video) {
     throw Error("--threads " + std::to_string(options.video_threads) +
@@ -130,8 +134,8 @@ void execute(const RunOptions& options) {
   // Fail before simulating.
 #if CARTPOLE_WITH_RENDER
   if (video) {
-    validate_video_settings(scenario.outputs.video);
-    check_mesh_visuals(scenario.model, scenario.outputs.video.package_paths);
+    validate_video_settings(video_settings);
+    check_mesh_visuals(scenario.model, video_settings.package_paths);
   }
 #else
   if (video) {
@@ -152,7 +156,7 @@ void execute(const RunOptions& options) {
     if (video) throw Error((options.video ? std::string("--video") : scenario.file + ": outputs.video.enabled") + ": " + why);
   }
   const RunStatePlan states(options.states, scenario, options.out);
-  check_room_for_telemetry(scenario, options.out);
+  check_room_for_telemetry(compiled, options.out);
   if (interrupted()) throw Interrupted(options.scenario + ": before the run started: nothing was written");
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
   std::function<void(double)> progress;
@@ -164,10 +168,10 @@ void execute(const RunOptions& options) {
   // are then written in full, and plots and video are skipped (exit 3). During the video it
   // stops at the next frame and leaves no video file.
   std::optional<StreamedTelemetry> telemetry;
-  if (scenario.stream_tape) telemetry.emplace(scenario, options.out);
+  if (scenario.stream_tape) telemetry.emplace(compiled, options.out);
   ScenarioRun run;
   try {
-    run = run_scenario(std::move(scenario), nullptr, states.options(), &interruption_flag(), progress,
+    run = run_scenario(compiled, nullptr, states.options(), &interruption_flag(), progress,
                        telemetry ? telemetry->rows() : RowSink{});
   } catch (const RunStateMismatch& mismatch) {
     states.refuse(mismatch.what());
@@ -207,7 +211,7 @@ void execute(const RunOptions& options) {
         options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
     const VideoStatistics stats =
         write_run_video(run.model, run.disturbance_drawings, run.scenario.name, run.result.tape,
-                        run.scenario.outputs.video, path, &interruption_flag(),
+                        video_settings, path, &interruption_flag(),
                         options.video_threads > 0 ? options.video_threads : default_video_threads());
     record_video_in_run_json(options.out, {path, stats.frames, stats.threads, stats.gl_renderer});
     if (!options.quiet) {

@@ -299,13 +299,18 @@ namespace {
 // `against_base`: also check the base scenario (it exists, takes every varied key) and digest it;
 // without, only the campaign's own text is read (a results database's copy of it: the plan and
 // the criteria need nothing else).
-Campaign read_campaign(const YAML::Node& root, const std::string& path, bool against_base) {
+Campaign read_campaign(const YAML::Node& root, const std::string& path, bool against_base,
+                       const std::vector<std::string>& base_overrides) {
   refuse_nulls(root, path, "", 1);
   auto source = std::make_shared<YamlSource>();
   source->file = path;
   YAML::Node resolved(YAML::NodeType::Map);
   YamlReader r(root, "", source, resolved);
-  r.require_known_keys({"name", "description", "base", "seed", "vary", "samples", "pass", "compare"});
+  // `set` is how the resolved text records the command line's --set; a campaign file states its
+  // overrides as the base scenario's own fields, or on the command line.
+  std::vector<std::string> known = {"name", "description", "base", "seed", "vary", "samples", "pass", "compare"};
+  if (!against_base) known.push_back("set");
+  r.require_known_keys(known);
 
   Campaign c;
   c.file = path;
@@ -322,6 +327,22 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
   }
   c.base = fs::absolute(base_path).lexically_normal().string();
   resolved["base"] = c.base;
+  c.base_overrides = base_overrides;
+  if (!against_base && r.has("set")) {
+    const YAML::Node set = r.raw("set");
+    if (!set.IsSequence()) r.fail("set", "expected a list of key.path=value overrides, got " + describe_yaml(set));
+    for (const YAML::Node& entry : set) {
+      if (!entry.IsScalar()) r.fail("set", "expected key.path=value text, got " + describe_yaml(entry));
+      c.base_overrides.push_back(entry.Scalar());
+    }
+  }
+  if (!c.base_overrides.empty()) {
+    // Only when given, so that the resolved text (and digest) of a campaign without --set stays
+    // what it was before the option existed.
+    YAML::Node set(YAML::NodeType::Sequence);
+    for (const std::string& assignment : c.base_overrides) set.push_back(assignment);
+    resolved["set"] = set;
+  }
   c.seed = static_cast<std::uint64_t>(r.integer("seed", std::nullopt, 0));
   long long grid = 1;
   std::vector<YamlReader> specs = r.sequence_of_mappings("vary");
@@ -380,12 +401,19 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
 
 }  // namespace
 
-Campaign load_campaign(const std::string& path) {
+Campaign load_campaign(const std::string& path, const std::vector<std::string>& base_overrides) {
   // The path and the name reach batch scripts, a printed scenario's comment and messages: one line.
   if (const std::string problem = control_character_problem(path); !problem.empty()) {
     throw Error("the campaign file's path " + problem + ": rename the file");
   }
-  return read_campaign(load_yaml_mapping_file(path, "campaign"), path, true);
+  return read_campaign(load_yaml_mapping_file(path, "campaign"), path, true, base_overrides);
+}
+
+CompiledScenario Campaign::compile_run(const std::vector<std::string>& run_overrides) const {
+  if (base_scenario != nullptr) return base_scenario->with_overrides(run_overrides);
+  std::vector<std::string> all = base_overrides;
+  all.insert(all.end(), run_overrides.begin(), run_overrides.end());
+  return compile_scenario(base, all);
 }
 
 std::string campaign_digest(const std::string& resolved_text, const std::string& inputs_digest) {
@@ -400,7 +428,7 @@ Campaign read_resolved_campaign(const std::string& resolved_text, const std::str
     throw Error(where + ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw Error(where + ": expected a mapping, got " + describe_yaml(root));
-  return read_campaign(root, where, false);
+  return read_campaign(root, where, false, {});
 }
 
 }  // namespace cartpole

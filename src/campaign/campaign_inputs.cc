@@ -60,7 +60,7 @@ bool keys_overlap(const std::string& a, const std::string& b) {
   return longer.size() == shorter.size() || longer[shorter.size()] == '.' || longer[shorter.size()] == '[';
 }
 
-std::vector<InputFile> check_against_base(const Campaign& c, const std::string& base_where,
+std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_where,
                                           const std::string& compare_where) {
   std::vector<std::string> compare_overrides;
   for (const auto& [key, value] : c.compare) compare_overrides.push_back(key + "=" + value);
@@ -75,21 +75,35 @@ std::vector<InputFile> check_against_base(const Campaign& c, const std::string& 
       }
     }
   }
+  // A --set key that an axis varies would be replaced by the axis value in every run: refused, so
+  // that the command line never states a value no run has.
+  for (const std::string& assignment : c.base_overrides) {
+    const std::string key = assignment.substr(0, assignment.find('='));
+    for (const CampaignAxis& axis : c.axes) {
+      if (keys_overlap(key, axis.key)) {
+        throw Error("--set " + assignment + ": the key " + overlap_kind(key, axis.key) + " axis '" + axis.key +
+                    "' (" + axis.where + "), whose values would replace it in every run; set a key the axes do "
+                    "not vary");
+      }
+    }
+  }
   std::set<std::string> files;
   int values_loaded = 0;
   const auto add_files = [&](const Scenario& scenario) {
     for (const std::string& file : scenario_input_files(scenario)) files.insert(file);
   };
   try {
-    add_files(load_scenario(c.base));
+    c.base_scenario = std::make_shared<const CompiledScenario>(compile_scenario(c.base, c.base_overrides));
+    add_files(c.base_scenario->scenario());
   } catch (const Error& e) {
-    throw Error(base_where + ": the base scenario alone: " + e.what());
+    throw Error(base_where + (c.base_overrides.empty() ? ": the base scenario alone: " : ": the base scenario with --set: ") +
+                e.what());
   }
   for (const CampaignAxis& axis : c.axes) {
     const std::string value = sample_value(axis);
     const std::string override = axis.key + "=" + value;
     try {
-      add_files(load_scenario(c.base, {override}));
+      add_files(c.compile_run({override}).scenario());
     } catch (const Error& e) {
       throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " on the base scenario: " + e.what());
     }
@@ -97,7 +111,7 @@ std::vector<InputFile> check_against_base(const Campaign& c, const std::string& 
       std::vector<std::string> overrides{override};
       overrides.insert(overrides.end(), compare_overrides.begin(), compare_overrides.end());
       try {
-        load_scenario(c.base, overrides);
+        c.compile_run(overrides);
       } catch (const Error& e) {
         throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " with the compare configuration (" +
                     compare_where + "): " + e.what());
@@ -114,7 +128,7 @@ std::vector<InputFile> check_against_base(const Campaign& c, const std::string& 
                     "runs read)");
       }
       try {
-        add_files(load_scenario(c.base, {axis.key + "=" + other}));
+        add_files(c.compile_run({axis.key + "=" + other}).scenario());
       } catch (const Error& e) {
         throw Error(axis.where + ": vary '" + axis.key + "' = " + other + " on the base scenario: " + e.what());
       }
@@ -122,7 +136,7 @@ std::vector<InputFile> check_against_base(const Campaign& c, const std::string& 
   }
   if (c.has_compare()) {
     try {
-      add_files(load_scenario(c.base, compare_overrides));
+      add_files(c.compile_run(compare_overrides).scenario());
     } catch (const Error& e) {
       throw Error(compare_where + ": compare on the base scenario: " + e.what());
     }

@@ -18,7 +18,7 @@ bool keys_overlap(const std::string& a, const std::string& b);
 // compare that no varied value loads with, or a file that does not load fails here, at its line,
 // not in run 4711. Returns every file those scenarios read, sorted by path, with its SHA-256.
 // `base_where` and `compare_where`: "file:line: key" of the campaign's base and compare keys.
-std::vector<InputFile> check_against_base(const Campaign& campaign, const std::string& base_where,
+std::vector<InputFile> check_against_base(Campaign& campaign, const std::string& base_where,
                                           const std::string& compare_where);
 
 }  // namespace cartpole

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -22,12 +23,6 @@ namespace {
 
 constexpr const char* kBase = "base";
 constexpr const char* kCompare = "compare";
-
-Scenario scenario_of_run(const Campaign& campaign, const PlannedRun& plan, bool compare) {
-  Scenario scenario = load_scenario(campaign.base, plan.overrides(campaign, compare));
-  scenario.outputs.video.enabled = false;  // a campaign renders nothing; `campaign show` + `run --video` does
-  return scenario;
-}
 
 }  // namespace
 
@@ -46,17 +41,19 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
   record.seed = plan.seed;
   record.values = plan.values;
   const auto start = std::chrono::steady_clock::now();
-  Scenario scenario;
+  std::optional<CompiledScenario> scenario;
   try {
-    scenario = scenario_of_run(campaign, plan, compare);
+    // Derived from the base compiled once: no file is read again. (A campaign renders nothing;
+    // `campaign show` + `run --video` does.)
+    scenario = campaign.compile_run(plan.overrides(campaign, compare));
   } catch (const Error& e) {
     record.status = kInvalidRunStatus;
     record.message = e.what();
     return record;
   }
   // The seed the run uses, which a seed axis or the compare configuration may have set.
-  record.seed = scenario.seed;
-  const ScenarioRun run = run_scenario(std::move(scenario), interrupt);
+  record.seed = (*scenario)->seed;
+  const ScenarioRun run = run_scenario(*scenario, nullptr, RunStateOptions{}, interrupt);
   record.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   record.status = to_string(run.result.status);
   record.message = run.result.message;
@@ -74,12 +71,10 @@ std::string resolved_scenario_of_run(const Campaign& campaign, long long index, 
     throw Error(campaign.file + ": campaign '" + campaign.name + "' has no compare configuration, so run " +
                 std::to_string(index) + " has no compare run to show (leave out --compare for its base run)");
   }
-  const Scenario scenario = load_scenario(campaign.base, plan_run(campaign, index).overrides(campaign, compare));
-  YAML::Emitter out;
-  out << scenario.resolved;
+  const CompiledScenario scenario = campaign.compile_run(plan_run(campaign, index).overrides(campaign, compare));
   return "# Run " + std::to_string(index) + (compare ? " (compare)" : "") + " of campaign '" + campaign.name +
          "' (" + campaign.file + "), fully resolved.\n# Reproduce it with: cartpole run THIS_FILE --out DIR\n" +
-         out.c_str() + "\n";
+         scenario.resolved_yaml() + "\n";
 }
 
 CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOptions& options) {

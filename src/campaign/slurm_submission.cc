@@ -142,6 +142,13 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
   scripts.shard_script = (slurm / "shards.sbatch").string();
   scripts.merge_script = (slurm / "merge.sbatch").string();
   scripts.shard_list = (slurm / "shards.txt").string();
+  // The shard's command up to its directory; the base overrides are the user's text: quoted.
+  std::vector<std::string> shard_command = {o.cartpole_binary, "campaign", campaign_file};
+  for (const std::string& assignment : campaign.base_overrides) {
+    shard_command.push_back("--set");
+    shard_command.push_back(assignment);
+  }
+  shard_command.push_back("--out");
   // The array task's shard directory: the quoted prefix, then the task id bash expands.
   const std::string shard_out = shell_quoted((dir / "shards").string() + "/") + "\"$SLURM_ARRAY_TASK_ID\"";
   write_file_atomically(
@@ -151,7 +158,7 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
           "\n# One shard of the campaign " + shell_quoted(campaign.name) +
           " per array task, each in its own database.\n"
           "set -euo pipefail\n"
-          "exec " + shell_command({o.cartpole_binary, "campaign", campaign_file, "--out"}) + " " + shard_out +
+          "exec " + shell_command(shard_command) + " " + shard_out +
           " --shard \"$SLURM_ARRAY_TASK_ID\"/" + n + " " +
           shell_command({"--workers", std::to_string(o.cpus_per_task), "--keep-telemetry", o.keep_telemetry, "--quiet"}) +
           "\n");

@@ -458,7 +458,10 @@ constexpr int kMaxEmptyDocuments = 1000;
 }  // namespace
 
 YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& what) {
-  const std::string contents = read_input_file(path, what + " file");
+  return parse_yaml_mapping(read_input_file(path, what + " file"), path, what);
+}
+
+YAML::Node parse_yaml_mapping(const std::string& contents, const std::string& path, const std::string& what) {
   YAML::Node root;
   try {
     root = YAML::Load(contents);

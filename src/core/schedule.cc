@@ -1,5 +1,10 @@
 #include "cartpole/core/schedule.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "cartpole/core/number_format.h"
+
 namespace cartpole {
 
 bool Schedule::active(double t) const {
@@ -18,6 +23,16 @@ Schedule Schedule::pulse_train(double start, double period, double width, int co
     s.windows.push_back({t0, t0 + width});
   }
   return s;
+}
+
+bool whole_steps(double value, double dt) {
+  const double steps = value / dt;
+  return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
+}
+
+std::string nearest_whole_steps(double value, double dt) {
+  const double steps = value / dt;
+  return format_double(std::floor(steps) * dt) + " or " + format_double(std::ceil(steps) * dt);
 }
 
 }  // namespace cartpole

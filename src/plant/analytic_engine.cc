@@ -32,6 +32,7 @@ class AnalyticRecipe final : public PlantRecipe {
 PlantEngine analytic_engine() {
   PlantEngine engine;
   engine.name = "analytic";
+  engine.enforces_joint_limits = false;
   engine.description = "closed-form Lagrange equations of the same model, RK4: the reference plant";
   engine.fields = {{"integrator", "", "rk4", "rk4 (the only one: the closed form always integrates with RK4)"}};
   engine.configure = [](const std::vector<Parameter>& parameters) -> std::shared_ptr<const PlantRecipe> {

@@ -29,14 +29,19 @@ ScenarioRun run_scenario(Scenario scenario, Controller& controller, const std::a
 ScenarioRun run_scenario(Scenario scenario, Controller* caller_controller, const RunStateOptions& states,
                          const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
                          const RowSink& on_rows) {
+  return run_scenario(compile_scenario(std::move(scenario)), caller_controller, states, interrupt, progress, on_rows);
+}
+
+ScenarioRun run_scenario(const CompiledScenario& compiled, Controller* caller_controller, const RunStateOptions& states,
+                         const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
+                         const RowSink& on_rows) {
+  const Scenario& scenario = compiled.scenario();
   std::unique_ptr<Controller> own_controller;
   if (caller_controller == nullptr) own_controller = scenario.controller->make();
   Controller& controller = caller_controller != nullptr ? *caller_controller : *own_controller;
   ScenarioRun run;
   run.controller_from_scenario = caller_controller == nullptr;
-  // The scenario's model (model_overrides applied); a hand-built Scenario may leave it empty.
-  run.model = scenario.model.links.empty() ? load_model(scenario.model_path, {scenario.cart_joint, scenario.pole_joint})
-                                           : scenario.model;
+  run.model = scenario.model;  // model_overrides applied
   const Eigen::Vector3d gravity_W(0.0, 0.0, -scenario.gravity);
 
   PlantSettings plant_settings;
@@ -70,10 +75,8 @@ ScenarioRun run_scenario(Scenario scenario, Controller* caller_controller, const
   const auto start = std::chrono::steady_clock::now();
   if (run.streamed) {
     // The metrics see each chunk as it leaves the tape: constant memory for any duration.
-    Tape layout;
-    layout.disturbance_columns = disturbances.column_names();
-    layout.disturbance_schedules = disturbances.schedules();
-    layout.controller_channels = controller.channel_names();
+    Tape layout = compiled.layout().empty_tape();
+    if (caller_controller != nullptr) layout.controller_channels = controller.channel_names();
     BalanceMetricsAccumulator metrics(layout, scenario.metrics.settling_band, run.disturbance_labels);
     run.result = simulate([&](const Tape& chunk) {
       metrics.add_rows(chunk);
@@ -87,7 +90,7 @@ ScenarioRun run_scenario(Scenario scenario, Controller* caller_controller, const
   if (run.result.status != RunStatus::completed) run.metrics.forget_settling_of_an_early_end();
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.controller_type = controller.type();
-  run.scenario = std::move(scenario);
+  run.scenario = scenario;
   return run;
 }
 
@@ -177,13 +180,10 @@ struct StreamedTelemetry::State {
       : file(path), writer(layout, scenario.outputs.telemetry_decimation, [this](const std::string& piece) { file.write(piece); }) {}
 };
 
-StreamedTelemetry::StreamedTelemetry(const Scenario& scenario, const std::string& directory) {
+StreamedTelemetry::StreamedTelemetry(const CompiledScenario& scenario, const std::string& directory) {
   // The columns, as the run will have them (the simulator's order: disturbances, controller).
-  Tape layout;
-  const Disturbances disturbances(scenario.disturbances, scenario.model, Eigen::Vector3d(0.0, 0.0, -scenario.gravity));
-  layout.disturbance_columns = disturbances.column_names();
-  layout.controller_channels = scenario.controller->make()->channel_names();
-  state_ = std::make_shared<State>(scenario, (std::filesystem::path(directory) / "telemetry.csv").string(), layout);
+  state_ = std::make_shared<State>(scenario.scenario(), (std::filesystem::path(directory) / "telemetry.csv").string(),
+                                   scenario.layout().empty_tape());
 }
 
 RowSink StreamedTelemetry::rows() {

@@ -95,7 +95,7 @@ NominalReport resolve_controller_nominal(const ModelDescription& model, double g
     }
     ModelDescription other;
     try {
-      other = load_model(*request.urdf);
+      other = request.load_urdf ? request.load_urdf(*request.urdf) : load_model(*request.urdf);
     } catch (const Error& e) {
       throw Error(request.urdf_where + ": the nominal URDF: " + e.what());
     }

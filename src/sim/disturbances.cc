@@ -124,8 +124,12 @@ void Disturbances::apply(double t, double dt, PlantInput& input, std::vector<dou
 
 std::vector<std::string> Disturbances::column_names() const {
   std::vector<std::string> names;
-  for (size_t i = 0; i < labels_.size(); ++i) names.push_back("dist_" + labels_[i] + " [" + units_[i] + "]");
+  for (size_t i = 0; i < labels_.size(); ++i) names.push_back(disturbance_column_name(labels_[i], units_[i]));
   return names;
+}
+
+std::string disturbance_column_name(const std::string& label, const std::string& unit) {
+  return "dist_" + label + " [" + unit + "]";
 }
 
 std::vector<DisturbanceDrawing> Disturbances::drawings() const {

@@ -246,6 +246,15 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"campaign_out_with_a_backslash_for_slurm", "campaign --out",
        "campaign " + kCampaign + " --out 'OUT\\x' --slurm --dry-run",
        {"a backslash cannot be written in sbatch's --output (it turns off the %a that names each shard's log)"}},
+      {"campaign_set_without_equals", "campaign --set", "campaign " + kCampaign + " --out OUT --set duration",
+       {"error: campaigns/mismatch_pole.yaml:7: base: the base scenario with --set: ",
+        "paper_case2.yaml: --set duration: expected key.path=value, got no '='"}},
+      {"campaign_set_unknown_key", "campaign --set", "campaign " + kCampaign + " --out OUT --set controller.rate_hzz=5",
+       {"the base scenario with --set: ", "--set controller.rate_hzz: unknown parameter of controller type 'pct_rbfn' "
+        "(did you mean 'rate_hz'?)"}},
+      {"campaign_set_a_varied_key", "campaign --set", "campaign " + kCampaign + " --out OUT --set model_overrides.links.pole.mass=0.3",
+       {"error: --set model_overrides.links.pole.mass=0.3: the key is axis 'model_overrides.links.pole.mass' "
+        "(campaigns/mismatch_pole.yaml:10: vary[0].key), whose values would replace it in every run"}},
       {"campaign_workers_negative", "campaign --workers", "campaign " + kCampaign + " --out OUT --workers -2", {"--workers"}},
       {"campaign_workers_zero", "campaign --workers", "campaign " + kCampaign + " --out OUT --workers 0",
        {"error: --workers: expected a whole number from 1 to 4096, got '0'"}},

@@ -77,3 +77,38 @@ expect_error 1 "--out $work/run: holds the outputs of a cartpole run (run.json)"
   "$cartpole" campaign "$campaign" --out "$work/run" --slurm --dry-run
 [ ! -e "$work/run/campaign.sqlite" ] && [ ! -e "$work/run/slurm" ] || { echo "FAIL: a campaign wrote into a run directory" >&2; exit 1; }
 echo "ok: a run and a campaign never share a directory"
+
+# --set overrides the base for every run, is part of the campaign's identity (a resume needs the
+# same --set; show prints the runs with it) and reaches the Slurm scripts quoted.
+"$cartpole" campaign "$campaign" --out "$work/set" --set duration=0.5 --set "sensors.x.noise_std=1e-4" \
+  --workers 2 --keep-telemetry none --quiet --no-report
+"$cartpole" campaign show "$work/set" --run 3 > "$work/set_run3.yaml"
+grep -qx "duration: 0.5" "$work/set_run3.yaml" || { echo "FAIL: campaign show lost --set duration" >&2; exit 1; }
+grep -q "noise_std: 1e-04" "$work/set_run3.yaml" || { echo "FAIL: campaign show lost --set sensors.x.noise_std" >&2; exit 1; }
+# The shown run reproduces its row: same metrics as the database records.
+"$cartpole" run "$work/set_run3.yaml" --out "$work/set_run3" --quiet || true
+python3 - "$work/set/campaign.sqlite" "$work/set_run3/metrics.json" <<'PY'
+import json, sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+cursor = db.execute("SELECT * FROM runs WHERE run_index = 3 AND configuration = 'base'")
+row = dict(zip([d[0] for d in cursor.description], cursor.fetchone()))
+rerun = json.load(open(sys.argv[2]))["metrics"]
+compared = 0
+for column, value in row.items():
+    if column.startswith("metric.") and value is not None:
+        compared += 1
+        if rerun[column[len("metric."):]] != value:
+            sys.exit(f"FAIL: run 3 {column}: {value} in the database, {rerun[column[7:]]} rerun from campaign show")
+if compared < 5:
+    sys.exit(f"FAIL: only {compared} metrics compared")
+PY
+"$cartpole" campaign "$campaign" --out "$work/set" --set duration=0.5 --set "sensors.x.noise_std=1e-4" --no-report \
+  > "$work/resume.txt"
+grep -q "0 runs now, 48 already done" "$work/resume.txt" || { echo "FAIL: the same --set did not resume" >&2; cat "$work/resume.txt" >&2; exit 1; }
+expect_error 1 "holds another campaign ('grid_and_draws', from $PWD/$campaign with --set duration=0.5 --set sensors.x.noise_std=1e-4 (now --set duration=0.6))" \
+  "$cartpole" campaign "$campaign" --out "$work/set" --set duration=0.6 --quiet
+expect_error 1 "(now no --set)" "$cartpole" campaign "$campaign" --out "$work/set" --quiet
+"$cartpole" campaign "$campaign" --out "$work/set_slurm" --set "name=it's mine" --slurm --dry-run > /dev/null
+grep -qF -- "--set 'name=it'\''s mine' --out" "$work/set_slurm/slurm/shards.sbatch" ||
+  { echo "FAIL: the shard script does not carry --set quoted" >&2; cat "$work/set_slurm/slurm/shards.sbatch" >&2; exit 1; }
+echo "ok: campaign --set is applied to every run, identifies the campaign and reaches Slurm quoted"

@@ -39,12 +39,13 @@ TEST(StreamedRun, WritesTheSameBytesAsARunHeldInMemory) {
   write_run_outputs(whole, held.string());
 
   const std::filesystem::path streamed_dir = fresh_directory("streamed_run_streamed");
-  Scenario scenario = load_scenario("scenarios/lab.yaml", long_lab("always"));
-  ASSERT_TRUE(scenario.stream_tape);
+  const CompiledScenario scenario = compile_scenario("scenarios/lab.yaml", long_lab("always"));
+  ASSERT_TRUE(scenario->stream_tape);
+  ASSERT_TRUE(scenario.layout().stream_tape);
   StreamedTelemetry telemetry(scenario, streamed_dir.string());
   size_t chunks = 0, rows = 0;
   const RowSink sink = telemetry.rows();
-  const ScenarioRun streamed = run_scenario(std::move(scenario), nullptr, {}, [&](const Tape& chunk) {
+  const ScenarioRun streamed = run_scenario(scenario, nullptr, {}, nullptr, {}, [&](const Tape& chunk) {
     ++chunks;
     rows += chunk.rows();
     sink(chunk);
@@ -64,8 +65,7 @@ TEST(StreamedRun, WritesTheSameBytesAsARunHeldInMemory) {
 TEST(StreamedRun, AnUncommittedStreamLeavesNoFile) {
   const std::filesystem::path dir = fresh_directory("streamed_run_abandoned");
   {
-    const Scenario scenario = load_scenario("scenarios/lab.yaml", long_lab("always"));
-    StreamedTelemetry telemetry(scenario, dir.string());
+    StreamedTelemetry telemetry(compile_scenario("scenarios/lab.yaml", long_lab("always")), dir.string());
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }

@@ -9,3 +9,5 @@ cartpole_add_test(NAME model_nominal_scenario_test SOURCES model_nominal_scenari
   LIBS cartpole::scenario LABELS unit)
 cartpole_add_test(NAME scenario_input_files_test SOURCES scenario_input_files_test.cc
   LIBS cartpole::scenario LABELS unit)
+cartpole_add_test(NAME compiled_scenario_test SOURCES compiled_scenario_test.cc
+  LIBS cartpole::run LABELS unit threads)

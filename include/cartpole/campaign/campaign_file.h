@@ -5,9 +5,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "cartpole/scenario/compiled_scenario.h"
 
 namespace cartpole {
 
@@ -42,6 +45,12 @@ struct Campaign {
   std::string name;
   std::string description;
   std::string base;    // the base scenario, absolute path
+  // `cartpole campaign --set`: overrides of the base before every run's own, in order. Part of the
+  // campaign's identity (the resolved text lists them as `set`).
+  std::vector<std::string> base_overrides;
+  // The base compiled once with base_overrides (null in a campaign read back from a database):
+  // every run's scenario is derived from it (compile_run), so no run re-reads a file.
+  std::shared_ptr<const CompiledScenario> base_scenario;
   std::uint64_t seed = 0;
   std::vector<CampaignAxis> axes;  // in file order
   long long samples = 0;           // random draws per grid point; 0: one run per grid point
@@ -62,6 +71,9 @@ struct Campaign {
   bool has_compare() const { return !compare.empty(); }
   // input_files as JSON ([[sha256, path], ...]): what a results database records of them.
   std::string input_files_json() const;
+  // A run's scenario: the base with base_overrides, then `run_overrides`. Equal to compiling the
+  // base file afresh with both; from base_scenario when there is one.
+  CompiledScenario compile_run(const std::vector<std::string>& run_overrides) const;
 };
 
 // What changed between the input files a campaign database recorded (input_files_json() of the
@@ -70,7 +82,8 @@ struct Campaign {
 std::string changed_input_file(const Campaign& campaign, const std::string& recorded_json);
 
 // Throws cartpole::Error "file:line: key: what was expected, what was found" for every mistake.
-Campaign load_campaign(const std::string& path);
+// `base_overrides`: the command line's --set for the base scenario (Campaign::base_overrides).
+Campaign load_campaign(const std::string& path, const std::vector<std::string>& base_overrides = {});
 
 // A campaign's identity: SHA-256 of its resolved text and of its input files' digest (what a
 // results database keeps and checks on open).

@@ -110,6 +110,8 @@ void require_unique_keys(const YAML::Node& node, const std::string& file);
 // "PATH: cannot open <what> file ...", "PATH:LINE:COLUMN: malformed YAML: ...", "PATH: expected a
 // mapping of <what> keys at the top, got ...", or the first duplicate key (require_unique_keys).
 YAML::Node load_yaml_mapping_file(const std::string& path, const std::string& what);
+// The same for a file's `contents` already read (`path` names it in messages).
+YAML::Node parse_yaml_mapping(const std::string& contents, const std::string& path, const std::string& what);
 
 // Describes a YAML scalar for messages: "'abc'", "a mapping", "a sequence", "nothing".
 std::string describe_yaml(const YAML::Node& node);

@@ -2,6 +2,7 @@
 // renderer (it lives in core so that none of them needs the plant to read it).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace cartpole {
@@ -19,5 +20,12 @@ struct Schedule {
   bool active(double t) const;
   static Schedule pulse_train(double start, double period, double width, int count, double horizon);
 };
+
+// The time grid of a run: a scenario's durations, delays and window edges are whole physics steps
+// of plant.dt, since the loop counts steps rather than accumulating time.
+// Whether `value` is a whole number of steps of `dt`, to within rounding of the decimal input.
+bool whole_steps(double value, double dt);
+// The two whole-step values either side of `value`, for a message: "0.03 or 0.031".
+std::string nearest_whole_steps(double value, double dt);
 
 }  // namespace cartpole

@@ -51,6 +51,9 @@ struct PlantEngine {
   std::string name;
   std::string description;
   std::vector<FieldInfo> fields;
+  // The engine stops a revolute pole at its joint limits (Bullet's joint limit constraint); one
+  // that does not (the closed form) refuses a run whose pole can reach them.
+  bool enforces_joint_limits = true;
   // Each parameter's `where` is "file:line: plant.<key>" (or "--set plant.<key>"); errors name it.
   // Keys outside `fields` never reach configure: the scenario reader refuses them first.
   std::function<std::shared_ptr<const PlantRecipe>(const std::vector<Parameter>&)> configure;

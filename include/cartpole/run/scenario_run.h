@@ -12,6 +12,7 @@
 
 #include "cartpole/metrics/balance_metrics.h"
 #include "cartpole/model/model_description.h"
+#include "cartpole/scenario/compiled_scenario.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/simulator.h"
 
@@ -55,8 +56,18 @@ struct RunStateOptions {
 using RowSink = std::function<void(const Tape&)>;
 inline constexpr size_t kStreamChunkRows = size_t{1} << 16;
 
-// Runs the scenario with the controller it names (built fresh from scenario.controller). A
-// scenario with stream_tape hands its rows to `on_rows` as it runs (telemetry written as it goes).
+// Runs a compiled scenario: with the controller it names (built fresh from its recipe) when
+// `controller` is null, else with the caller's (reset before the run; the scenario's controller
+// section still sets the control rate), from its initial state or a RunState (`states`). A
+// scenario with stream_tape hands its rows to `on_rows` as it runs (telemetry written as it
+// goes). Throws cartpole::Error when a state cannot be captured or continued from (naming why).
+// Safe to call from several threads on one compiled scenario.
+ScenarioRun run_scenario(const CompiledScenario& scenario, Controller* controller = nullptr,
+                         const RunStateOptions& states = {}, const std::atomic<bool>* interrupt = nullptr,
+                         const std::function<void(double)>& progress = {}, const RowSink& on_rows = {});
+
+// The overloads below take a Scenario built or edited in code (compile_scenario(Scenario)).
+// Runs the scenario with the controller it names.
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt = nullptr,
                          const std::function<void(double)>& progress = {}, const RowSink& on_rows = {});
 
@@ -85,7 +96,7 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory);
 // commit() (an error), no file is left. The directory must exist.
 class StreamedTelemetry {
  public:
-  StreamedTelemetry(const Scenario& scenario, const std::string& directory);
+  StreamedTelemetry(const CompiledScenario& scenario, const std::string& directory);
   RowSink rows();
   void commit();
 

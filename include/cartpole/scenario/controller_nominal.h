@@ -6,6 +6,7 @@
 // came from and how it differs from the plant; it is Scenario::nominal.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,6 +70,8 @@ struct NominalRequest {
   std::string where;                 // of the section, for errors about the nominal as a whole
   std::optional<std::string> urdf;   // absolute path of a nominal URDF
   std::string urdf_where;
+  // Loads the nominal URDF (a compiled scenario reads each file once); empty: load_model().
+  std::function<ModelDescription(const std::string& path)> load_urdf;
   // `source` as a run's resolved scenario.yaml records it (with all five values): kept as the
   // report's source; "model" also requires the values to equal the model's.
   std::optional<std::string> recorded_source;

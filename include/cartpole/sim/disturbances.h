@@ -36,6 +36,9 @@ DisturbanceSpec read_disturbance(YamlReader entry, size_t index, double duration
 DisturbanceSpec parse_disturbance(const std::string& yaml, const std::string& origin, double duration);
 
 // The disturbances of a run, bound to the model.
+// The telemetry column of a disturbance: "dist_<label> [<unit>]".
+std::string disturbance_column_name(const std::string& label, const std::string& unit);
+
 class Disturbances {
  public:
   // Throws cartpole::Error naming the scenario key of an entry that cannot bind (unknown link).
