@@ -4,10 +4,12 @@
 //   1. Per-run overhead of run_campaign() (1 worker, keep-telemetry none, into a temp directory)
 //      over the simulator's own cost of the same runs. "The simulator's own cost" of run i is
 //      run_scenario(scenario_i) — plant and controller construction, the 20 s simulation and the
-//      metrics — with scenario_i (load_scenario(base, plan_run(i).overrides())) resolved before the
-//      timing. The campaign does everything else on top: plan_run, load_scenario (YAML + URDF +
-//      overrides + validation), the pass verdict and the SQLite commit of the row. Both sides run
-//      the same N runs, alternated, repeated; medians of wall and CPU time. Target <= 5 %.
+//      metrics — with scenario_i (campaign.compile_run(plan_run(i).overrides())) compiled before
+//      the timing. The campaign does everything else on top: plan_run, deriving the run's compiled
+//      scenario from the base compiled once (overrides on the file's text, validation; no file is
+//      read again), the pass verdict and the SQLite commit of the row. Both sides run the same N
+//      runs, alternated, repeated; medians of wall and CPU time. Target <= 2 %. For comparison it
+//      also times compiling each run from the files afresh (compile_scenario(base, overrides)).
 //   2. 2 workers vs 1 worker on the same campaign (speedup, target >= 1.85x on 2 cores), and the
 //      peak RSS (VmHWM, in a fresh child process) of 50 runs vs 200 runs: flat in the number of
 //      runs, since nothing accumulates per run.
@@ -81,9 +83,23 @@ long vm_hwm_kib() {
 std::string source(const std::string& relative) { return std::string(CARTPOLE_SOURCE_DIR) + "/" + relative; }
 
 // A campaign of the first `runs` runs of `file` (samples = runs: the file has random axes only).
+// Written as a file of its own (base made absolute), so that its database records what it runs:
+// a database whose run count disagrees with its campaign text is refused as damaged.
 Campaign campaign_of(const std::string& file, long long runs) {
-  Campaign campaign = load_campaign(file);
-  if (runs > 0) campaign.samples = runs;
+  if (runs <= 0) return load_campaign(file);
+  std::ifstream in(file);
+  std::string text, line;
+  const std::string directory = fs::path(file).parent_path().string();
+  while (std::getline(in, line)) {
+    if (line.rfind("samples:", 0) == 0) line = "samples: " + std::to_string(runs);
+    if (line.rfind("base: ", 0) == 0) line = "base: " + (fs::path(directory) / line.substr(6)).lexically_normal().string();
+    text += line + "\n";
+  }
+  const fs::path copy = fs::temp_directory_path() / ("campaign_bench_" + std::to_string(::getpid()) + "_" +
+                                                     std::to_string(runs) + "_" + fs::path(file).filename().string());
+  std::ofstream(copy) << text;
+  Campaign campaign = load_campaign(copy.string());
+  fs::remove(copy);
   return campaign;
 }
 
@@ -118,12 +134,8 @@ Timing run_campaign_timed(const Campaign& campaign, int workers, const std::stri
 // 1. Campaign (1 worker) vs the simulator's own cost of the same runs.
 void overhead(const Campaign& campaign, int reps) {
   const long long n = campaign.runs();
-  std::vector<Scenario> scenarios;
-  for (long long i = 0; i < n; ++i) {
-    Scenario s = load_scenario(campaign.base, plan_run(campaign, i).overrides(campaign, false));
-    s.outputs.video.enabled = false;
-    scenarios.push_back(std::move(s));
-  }
+  std::vector<CompiledScenario> scenarios;
+  for (long long i = 0; i < n; ++i) scenarios.push_back(campaign.compile_run(plan_run(campaign, i).overrides(campaign, false)));
   // Sanity: the campaign's rows are the direct runs' metrics, bit for bit.
   {
     TempDir out("check");
@@ -140,17 +152,26 @@ void overhead(const Campaign& campaign, int reps) {
       }
     }
   }
-  std::vector<double> direct_wall, direct_cpu, campaign_wall, campaign_cpu, ratio_wall, ratio_cpu, load_cpu;
+  std::vector<double> direct_wall, direct_cpu, campaign_wall, campaign_cpu, ratio_wall, ratio_cpu, load_cpu, fresh_cpu;
   for (int r = 0; r < reps; ++r) {
-    // What the campaign adds first: resolving each run's scenario (plan_run + load_scenario).
+    // What the campaign adds first: each run's scenario (plan_run + compile_run from the base).
     load_cpu.push_back(timed([&] {
                          for (long long i = 0; i < n; ++i) {
-                           const Scenario s = load_scenario(campaign.base, plan_run(campaign, i).overrides(campaign, false));
-                           if (s.duration <= 0) throw Error("bad scenario");
+                           const CompiledScenario s = campaign.compile_run(plan_run(campaign, i).overrides(campaign, false));
+                           if (s->duration <= 0) throw Error("bad scenario");
                          }
                        }).cpu);
+    // The same from the files afresh (what a campaign did before it compiled its base once).
+    fresh_cpu.push_back(timed([&] {
+                          for (long long i = 0; i < n; ++i) {
+                            std::vector<std::string> all = campaign.base_overrides;
+                            for (const std::string& o : plan_run(campaign, i).overrides(campaign, false)) all.push_back(o);
+                            const CompiledScenario s = compile_scenario(campaign.base, all);
+                            if (s->duration <= 0) throw Error("bad scenario");
+                          }
+                        }).cpu);
     const Timing d = timed([&] {
-      for (const Scenario& s : scenarios) {
+      for (const CompiledScenario& s : scenarios) {
         const ScenarioRun run = run_scenario(s);
         if (run.result.tape.rows() == 0) throw Error("empty run");
       }
@@ -170,10 +191,13 @@ void overhead(const Campaign& campaign, int reps) {
   const double per_run_campaign = median(campaign_wall) / static_cast<double>(n);
   std::printf("  %lld runs x %d reps: simulator's own cost %.1f ms/run, campaign %.1f ms/run (median wall)\n", n, reps,
               1e3 * per_run_direct, 1e3 * per_run_campaign);
-  std::printf("  campaign overhead per run: %+.2f %% wall, %+.2f %% cpu (median of per-rep ratios; target <= 5 %%)\n",
+  std::printf("  campaign overhead per run: %+.2f %% wall, %+.2f %% cpu (median of per-rep ratios; target <= 2 %%)\n",
               100.0 * (median(ratio_wall) - 1.0), 100.0 * (median(ratio_cpu) - 1.0));
-  std::printf("  of which plan_run + load_scenario: %.2f ms cpu/run = %.2f %% of the simulator's own cpu cost\n",
+  std::printf("  of which plan_run + compile_run (from the base compiled once): %.3f ms cpu/run = %.2f %% of the "
+              "simulator's own cpu cost\n",
               1e3 * median(load_cpu) / static_cast<double>(n), 100.0 * median(load_cpu) / median(direct_cpu));
+  std::printf("  (compiling each run from the files afresh instead: %.3f ms cpu/run = %.2f %%)\n",
+              1e3 * median(fresh_cpu) / static_cast<double>(n), 100.0 * median(fresh_cpu) / median(direct_cpu));
 }
 
 // 2a. 2 workers vs 1 worker.

@@ -73,14 +73,14 @@ void BM_RawBulletSemiImplicit(benchmark::State& state) { raw_stepping(state, Bul
 void BM_ClosedLoopBulletSemiImplicit(benchmark::State& state) { closed_loop(state, BulletIntegrator::semi_implicit); }
 
 void BM_PaperCase2EndToEnd(benchmark::State& state) {
-  const Scenario scenario = load_scenario(std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml");
+  const CompiledScenario scenario = compile_scenario(std::string(CARTPOLE_SOURCE_DIR) + "/scenarios/paper_case2.yaml");
   for (auto _ : state) {
     const ScenarioRun run = run_scenario(scenario);
     benchmark::DoNotOptimize(run.metrics.value("theta_rms"));
   }
   // Simulated seconds per wall-clock second.
   state.counters["real_time_factor"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * scenario.duration, benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(state.iterations()) * scenario->duration, benchmark::Counter::kIsRate);
 }
 
 BENCHMARK(BM_RawBulletRk4)->Unit(benchmark::kMillisecond);
