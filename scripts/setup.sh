@@ -10,6 +10,8 @@ packages=(
   # physics and models
   libbullet-dev liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev libtinyxml2-dev
   libeigen3-dev
+  # cartpole identify: the nonlinear least-squares fit (src/identify/)
+  libceres-dev
   # configuration, CLI, output formats
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev
   # SHA-256 of the model files a run directory carries (OpenSSL's libcrypto)

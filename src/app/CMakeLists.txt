@@ -5,6 +5,7 @@ add_library(cartpole_commands
   check_command.cc
   check_model_command.cc
   commands.cc
+  identify_command.cc
   interruption.cc
   list_command.cc
   plot_command.cc
@@ -17,7 +18,7 @@ add_library(cartpole_commands
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands
-  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check cartpole::report CLI11::CLI11
+  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check cartpole::report cartpole::identify CLI11::CLI11
   PRIVATE cartpole_warnings)
 # Built without render/ or src/plot/, the commands that need them stop with a message
 # (src/app/optional_modules.h); the definitions are 1 or 0.

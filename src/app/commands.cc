@@ -3,6 +3,7 @@
 #include "src/app/campaign_command.h"
 #include "src/app/check_command.h"
 #include "src/app/check_model_command.h"
+#include "src/app/identify_command.h"
 #include "src/app/list_command.h"
 #include "src/app/plot_command.h"
 #include "src/app/render_command.h"
@@ -16,6 +17,7 @@ void add_all_commands(CLI::App& app) {
   add_campaign_command(app);
   add_check_command(app);
   add_check_model_command(app);
+  add_identify_command(app);
   add_list_command(app);
   add_plot_command(app);
   add_render_command(app);

@@ -1,0 +1,284 @@
+#include "src/identify/identification.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
+#include "cartpole/model/urdf_loader.h"
+#include "src/identify/shooting_problem.h"
+
+namespace cartpole::identify {
+namespace {
+
+constexpr int kMaxIterations = 100;
+
+struct Choice {
+  std::vector<ParameterKey> free;
+  ParameterValues start{};
+  std::vector<bool> fixed = std::vector<bool>(kParameterCount, false);
+  bool search_delay = false;
+  std::optional<int> fixed_delay;
+};
+
+double parse_number(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(where + ": expected a finite number, got '" + text + "'");
+  return v;
+}
+
+Choice choose(const IdentifyOptions& options, const ParameterValues& model_values) {
+  Choice c;
+  c.start = model_values;
+  std::set<std::string> fixed_names;
+  for (const std::string& entry : options.fix) {
+    const size_t eq = entry.find('=');
+    const std::string where = "--fix " + entry;
+    if (eq == std::string::npos) throw Error(where + ": expected KEY=VALUE, e.g. pole.mass=0.118");
+    const std::string name = entry.substr(0, eq), text = entry.substr(eq + 1);
+    if (!fixed_names.insert(name).second) throw Error(where + ": " + name + " is fixed twice");
+    if (name == kDelayKey) {
+      const double steps = parse_number(text, where);
+      if (steps < 0 || steps != std::floor(steps) || steps > 1e6) {
+        throw Error(where + ": expected a whole number of physics steps >= 0, got '" + text + "'");
+      }
+      c.fixed_delay = static_cast<int>(steps);
+      continue;
+    }
+    const ParameterKey key = parameter_key(name, where);
+    const double value = parse_number(text, where);
+    const ParameterInfo& pi = info(key);
+    const bool positive = is_mass_property(key) || key == ParameterKey::actuator_gain;
+    if (positive ? !(value > 0.0) : value < pi.lower_bound) {
+      throw Error(where + ": " + pi.name + " must be " + (positive ? "> 0" : ">= " + format_double(pi.lower_bound)) + " [" +
+                  pi.unit + "], got " + text);
+    }
+    at(c.start, key) = value;
+    c.fixed[static_cast<size_t>(key)] = true;
+  }
+  const std::vector<std::string> names = options.fit.empty() ? default_fit_keys() : options.fit;
+  std::set<std::string> seen;
+  for (const std::string& name : names) {
+    const std::string where = "--fit " + name;
+    if (!seen.insert(name).second) throw Error(where + ": given twice");
+    if (fixed_names.count(name)) throw Error(where + ": also fixed with --fix " + name + "=...: fit it or fix it");
+    if (name == kDelayKey) {
+      c.search_delay = true;
+      continue;
+    }
+    const ParameterKey key = parameter_key(name, where);
+    c.free.push_back(key);
+  }
+  if (c.free.empty()) throw Error("--fit: nothing to fit (every parameter given is fixed or the delay)");
+  std::sort(c.free.begin(), c.free.end());
+  return c;
+}
+
+double scale_of(ParameterKey key, double value) { return std::abs(value) > 0.0 ? std::abs(value) : info(key).typical_scale; }
+
+double rms(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double e : v) sum += e * e;
+  return v.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(v.size()));
+}
+
+// One fit at a fixed delay: a first pass weighted by a guess of the noise, a second by the
+// residuals' own RMS per channel (so that x and θ count by how well they are measured).
+struct DelayFit {
+  std::vector<Segment> segments;
+  std::vector<double> variables;
+  ShootingSetup setup;
+  ceres::Solver::Summary summary;
+  DelayTrial trial;
+};
+
+void fit_at_delay(DelayFit& f, int delay, bool reweight) {
+  f.setup.delay_steps = delay;
+  for (int pass = 0; pass < (reweight ? 2 : 1); ++pass) {
+    ShootingProblem problem(f.setup, f.segments, f.variables);
+    f.summary = problem.solve(kMaxIterations);
+    const SegmentResiduals r = raw_residuals(f.setup, f.segments, values_of(f.setup, f.variables), FrictionModel::smoothed);
+    f.trial.steps = delay;
+    f.trial.sigma_x = std::max(rms(r.x), 1e-12);
+    f.trial.sigma_theta = std::max(rms(r.theta), 1e-12);
+    f.trial.log_likelihood = -0.5 * static_cast<double>(r.x.size()) *
+                             (std::log(f.trial.sigma_x * f.trial.sigma_x) + std::log(f.trial.sigma_theta * f.trial.sigma_theta));
+    f.setup.sigma_x = f.trial.sigma_x;
+    f.setup.sigma_theta = f.trial.sigma_theta;
+  }
+}
+
+// d/d(value) of M + m, m·l and J + m·l² for the fitted keys.
+void add_combinations(IdentificationResult& result, const FitStatistics& st, const std::vector<double>& scale) {
+  const auto v = [&](ParameterKey k) { return result.parameter(k).value; };
+  const double M = v(ParameterKey::cart_mass), m = v(ParameterKey::pole_mass), l = v(ParameterKey::pole_com),
+               J = v(ParameterKey::pole_inertia);
+  struct Def {
+    const char* name;
+    const char* unit;
+    double value;
+    std::array<double, 4> gradient;  // by M, m, l, J
+  };
+  const Def defs[] = {{"M + m", "kg", M + m, {1.0, 1.0, 0.0, 0.0}},
+                      {"m·l", "kg·m", m * l, {0.0, l, m, 0.0}},
+                      {"J + m·l²", "kg·m²", J + m * l * l, {0.0, l * l, 2.0 * m * l, 1.0}}};
+  const ParameterKey mass_keys[4] = {ParameterKey::cart_mass, ParameterKey::pole_mass, ParameterKey::pole_com, ParameterKey::pole_inertia};
+  for (const Def& d : defs) {
+    CombinationResult c{d.name, d.unit, d.value, 0.0, false, false};
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(result.fitted.size()));
+    for (size_t i = 0; i < result.fitted.size(); ++i) {
+      for (int j = 0; j < 4; ++j) {
+        if (result.fitted[i] == mass_keys[j] && d.gradient[static_cast<size_t>(j)] != 0.0) {
+          g[static_cast<Eigen::Index>(i)] = d.gradient[static_cast<size_t>(j)] * scale[i];  // per fit variable
+          c.involves_fitted = true;
+        }
+      }
+    }
+    if (c.involves_fitted) {
+      const CombinationStatistics cs = combination_statistics(st, g);
+      c.determined = cs.determined;
+      c.standard_error = std::sqrt(std::max(cs.variance, 0.0));
+    }
+    result.combinations.push_back(c);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> default_fit_keys() {
+  return {"cart.mass", "pole.com", "pole.inertia", "cart.damping", "pole.damping", "cart.friction", "pole.friction"};
+}
+
+IdentificationResult identify(const IdentifyOptions& options) {
+  if (options.logs.empty()) throw Error("--log: required, not given");
+  if (!(options.segment_seconds > 0.0)) throw Error("--segment: expected a duration > 0 s");
+  IdentificationResult result;
+  result.model_path = options.model_path;
+  result.model = load_model(options.model_path);
+  const ParameterValues model_values = model_parameter_values(result.model);
+  const Choice choice = choose(options, model_values);
+  std::vector<ExperimentLog> logs;
+  for (const std::string& path : options.logs) logs.push_back(read_experiment_log(path));
+  result.physics_step = logs.front().physics_step();
+  for (const ExperimentLog& log : logs) {
+    if (std::abs(log.physics_step() - result.physics_step) > 1e-9 * result.physics_step) {
+      throw Error(log.source + ": physics step " + format_double(log.physics_step()) + " s differs from " + logs.front().source +
+                  "'s " + format_double(result.physics_step) + " s (the delay is counted in physics steps)");
+    }
+  }
+
+  DelayFit base;
+  base.setup.base = &result.model;
+  base.setup.logs = &logs;
+  for (const ExperimentLog& log : logs) base.setup.gravity.push_back(log.gravity.value_or(options.gravity));
+  base.setup.free = choice.free;
+  base.setup.start = choice.start;
+  for (ParameterKey key : choice.free) {
+    base.setup.scale.push_back(scale_of(key, at(choice.start, key)));
+    base.variables.push_back(at(choice.start, key) / base.setup.scale.back());
+  }
+  const int max_delay = choice.search_delay ? options.max_delay_steps : choice.fixed_delay.value_or(0);
+  base.segments = make_segments(logs, options.segment_seconds, max_delay);
+  if (base.segments.empty()) throw Error(logs.front().source + ": too short for one segment after the delay's " + std::to_string(max_delay) + " steps");
+
+  const auto started = std::chrono::steady_clock::now();
+  DelayFit best = base;
+  if (choice.search_delay) {
+    // Whole steps, each fitted from the best fit so far (neighbouring delays fit alike).
+    bool first = true;
+    for (int d = 0; d <= options.max_delay_steps; ++d) {
+      DelayFit trial = first ? base : best;
+      trial.segments = first ? base.segments : best.segments;
+      fit_at_delay(trial, d, false);
+      result.delay_trials.push_back(trial.trial);
+      result.iterations += static_cast<int>(trial.summary.iterations.size());
+      if (first || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
+      first = false;
+    }
+  }
+  fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, true);
+  result.iterations += static_cast<int>(best.summary.iterations.size());
+  result.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.termination = ceres::TerminationTypeToString(best.summary.termination_type);
+  result.delay_steps = best.setup.delay_steps;
+  result.delay_searched = choice.search_delay;
+  result.delay_fixed = choice.fixed_delay.has_value();
+  result.sigma_x = best.setup.sigma_x;
+  result.sigma_theta = best.setup.sigma_theta;
+  result.segments = best.segments.size();
+
+  // Statistics from the Jacobian at the optimum, weighted by the final noise levels.
+  ShootingProblem problem(best.setup, best.segments, best.variables);
+  std::vector<double> residuals;
+  ceres::CRSMatrix jacobian;
+  problem.evaluate(residuals, &jacobian);
+  std::vector<std::pair<size_t, size_t>> rows;
+  size_t row = 0;
+  for (const Segment& s : best.segments) {
+    rows.emplace_back(row, 2 * s.count);
+    row += 2 * s.count;
+  }
+  result.residuals = residuals.size();
+  const FitStatistics st = fit_statistics(reduced_information(jacobian, residuals, choice.free.size(), rows));
+  result.residual_variance = st.residual_variance;
+  result.singular_values = st.singular_values;
+  result.fitted = choice.free;
+  const size_t p = choice.free.size();
+  Eigen::VectorXd scale(static_cast<Eigen::Index>(p));
+  for (size_t i = 0; i < p; ++i) scale[static_cast<Eigen::Index>(i)] = best.setup.scale[i];
+  result.covariance = scale.asDiagonal() * st.covariance * scale.asDiagonal();
+
+  const ParameterValues fitted_values = values_of(best.setup, best.variables);
+  for (const ParameterInfo& pi : parameter_table()) {
+    ParameterResult r{pi.key, at(model_values, pi.key), at(fitted_values, pi.key), ParameterResult::Role::model, true, 0.0, 0.0};
+    if (choice.fixed[static_cast<size_t>(pi.key)]) r.role = ParameterResult::Role::fixed;
+    for (size_t i = 0; i < p; ++i) {
+      if (choice.free[i] != pi.key) continue;
+      r.role = ParameterResult::Role::fitted;
+      r.identifiable = st.identifiable[i];
+      r.unresolved_share = st.unresolved_share[i];
+      r.standard_error = std::sqrt(std::max(result.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)), 0.0));
+    }
+    result.parameters.push_back(r);
+  }
+  add_combinations(result, st, best.setup.scale);
+  for (const ParameterResult& r : result.parameters) {
+    if (r.role != ParameterResult::Role::fitted || r.identifiable) continue;
+    std::string determined;
+    for (const CombinationResult& c : result.combinations) {
+      if (c.determined && c.involves_fitted) determined += (determined.empty() ? "" : ", ") + c.name;
+    }
+    result.notes.push_back(std::string(info(r.key).name) + " is NOT identifiable from these logs: the rigid-body equations depend on "
+                           "the masses only through M + m, m·l and J + m·l²" +
+                           (determined.empty() ? std::string() : " (the data determine " + determined + ")") +
+                           "; fix one with --fix " + info(r.key).name + "=VALUE (e.g. a scale reading)");
+  }
+
+  // Coulomb friction as the plants run it, no smoothing: the fit's values must explain the logs
+  // as well with it.
+  const SegmentResiduals exact = raw_residuals(best.setup, best.segments, fitted_values, FrictionModel::exact);
+  result.exact_sigma_x = rms(exact.x);
+  result.exact_sigma_theta = rms(exact.theta);
+  if (result.exact_sigma_theta > 1.5 * result.sigma_theta || result.exact_sigma_x > 1.5 * result.sigma_x) {
+    result.notes.push_back("with exact (unsmoothed) Coulomb friction the residuals grow from " + format_audit_number(result.sigma_theta) +
+                           " to " + format_audit_number(result.exact_sigma_theta) +
+                           " rad RMS: the smoothing matters for these logs (slow motion near zero velocity)");
+  }
+
+  const ModelDescription fitted_model = model_with(result.model, fitted_values);
+  for (size_t l = 0; l < logs.size(); ++l) {
+    const ExperimentLog& log = logs[l];
+    ExperimentResult e{log.source, log.samples(), log.sample_interval, log.substeps, best.setup.gravity[l], {}, {}};
+    const double gain = at(fitted_values, ParameterKey::actuator_gain), offset = at(fitted_values, ParameterKey::sensor_theta_offset);
+    e.replay_fitted = replay_on_bullet(fitted_model, log, l, best.segments, e.gravity, gain, offset, result.delay_steps, options.replay_horizon);
+    e.replay_given = replay_on_bullet(result.model, log, l, best.segments, e.gravity, 1.0, 0.0, 0, options.replay_horizon);
+    result.experiments.push_back(e);
+  }
+  return result;
+}
+
+}  // namespace cartpole::identify

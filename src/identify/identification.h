@@ -1,0 +1,100 @@
+// `cartpole identify` without the command line: reads the model and the logs, chooses what is
+// fitted and what is fixed, runs the multiple-shooting fit (with the input delay searched over
+// whole physics steps), the statistics, the unsmoothed-friction check and the Bullet replay.
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cartpole/model/model_description.h"
+#include "src/identify/experiment_log.h"
+#include "src/identify/fit_statistics.h"
+#include "src/identify/identification_parameters.h"
+#include "src/identify/bullet_replay.h"
+
+namespace cartpole::identify {
+
+struct IdentifyOptions {
+  std::string model_path;
+  std::vector<std::string> logs;
+  std::vector<std::string> fit;  // keys; empty: the defaults (default_fit_keys())
+  std::vector<std::string> fix;  // "KEY=VALUE"
+  double segment_seconds = 0.25;
+  int max_delay_steps = 10;      // the delay search's range, when input.delay is fitted
+  double gravity = 9.8;          // m/s², for CSV logs (a run directory has its own)
+  double replay_horizon = 1.0;   // s
+};
+
+// cart.mass, pole.com, pole.inertia (pole.mass held: the data determine M + m, m·l and J + m·l²,
+// one combination fewer than the four mass properties), both dampings and both frictions.
+std::vector<std::string> default_fit_keys();
+
+struct ParameterResult {
+  ParameterKey key;
+  double model_value = 0.0;  // the URDF's
+  double value = 0.0;        // fitted, fixed or the model's
+  enum class Role { fitted, fixed, model } role = Role::model;
+  bool identifiable = true;     // fitted only
+  double standard_error = 0.0;  // fitted and identifiable only
+  double unresolved_share = 0.0;
+};
+
+struct CombinationResult {
+  std::string name;  // "M + m"
+  std::string unit;
+  double value = 0.0;
+  double standard_error = 0.0;
+  bool determined = false;
+  bool involves_fitted = false;
+};
+
+struct DelayTrial {
+  int steps = 0;
+  double sigma_x = 0.0, sigma_theta = 0.0;  // the residuals' RMS at this delay
+  double log_likelihood = 0.0;              // Gaussian, per-channel variances at their ML value
+};
+
+struct ExperimentResult {
+  std::string source;
+  size_t samples = 0;
+  double sample_interval = 0.0;
+  int substeps = 1;
+  double gravity = 0.0;
+  ReplayError replay_fitted;  // Bullet, identified model
+  ReplayError replay_given;   // Bullet, the --model as given
+};
+
+struct IdentificationResult {
+  std::string model_path;
+  ModelDescription model;  // as loaded
+  std::vector<ParameterResult> parameters;  // every key, table order
+  std::vector<ParameterKey> fitted;         // the free ones, in the covariance's order
+  Eigen::MatrixXd covariance;               // of the fitted values (identifiable ones meaningful)
+  Eigen::VectorXd singular_values;          // of the scaled reduced Jacobian, largest first
+  double residual_variance = 0.0;           // of the weighted residuals
+  std::vector<CombinationResult> combinations;
+  int delay_steps = 0;
+  bool delay_searched = false;
+  bool delay_fixed = false;
+  double physics_step = 0.0;                // s, of the first log (the delay's unit)
+  std::vector<DelayTrial> delay_trials;
+  double sigma_x = 0.0, sigma_theta = 0.0;  // RMS residuals, smoothed friction (the fit)
+  double exact_sigma_x = 0.0, exact_sigma_theta = 0.0;  // the same with exact Coulomb friction
+  size_t segments = 0;
+  size_t residuals = 0;
+  int iterations = 0;
+  double solver_seconds = 0.0;
+  std::string termination;
+  std::vector<ExperimentResult> experiments;
+  std::vector<std::string> notes;  // identifiability, friction check
+
+  const ParameterResult& parameter(ParameterKey key) const { return parameters[static_cast<size_t>(key)]; }
+};
+
+// Throws cartpole::Error for a bad model, log or option (naming it).
+IdentificationResult identify(const IdentifyOptions& options);
+
+}  // namespace cartpole::identify

@@ -1,0 +1,53 @@
+// The fit's model of one experiment: the project's closed-form plant (AnalyticPlant's mass matrix
+// and generalized forces) stepped by the project's RK4 + joint-dynamics stepper
+// (FrictionalStepper), for a set of parameter values. Coulomb friction is either exact (the
+// stepper's stick-slip events, as the analytic engine runs it) or smoothed, −f·tanh(q̇/v), which
+// the fit needs: the exact force jumps with the sign of the velocity, and a least-squares solver
+// needs a cost that is differentiable in the parameters.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "cartpole/core/signals.h"
+#include "cartpole/plant/analytic_plant.h"
+#include "cartpole/plant/joint_dynamics.h"
+#include "src/identify/experiment_log.h"
+#include "src/identify/identification_parameters.h"
+
+namespace cartpole::identify {
+
+// The velocities at which the smoothed friction reaches tanh(1) = 76 % of its full value.
+inline constexpr double kCartFrictionSmoothing = 0.01;  // m/s
+inline constexpr double kPoleFrictionSmoothing = 0.01;  // rad/s
+
+enum class FrictionModel { smoothed, exact };
+
+class PlantPrediction {
+ public:
+  // Throws cartpole::Error when the values are not a valid cart-pole (model_with()).
+  PlantPrediction(const ModelDescription& base, const ParameterValues& values, double physics_step, double gravity,
+                  FrictionModel friction);
+
+  // The predicted (x, θ) at samples first .. first+count-1 of `log`, starting from `state` at
+  // sample `first`, the commanded force delayed by `delay_steps` physics steps and scaled by the
+  // actuator gain. Needs first·substeps >= delay_steps.
+  void predict(const ExperimentLog& log, size_t first, size_t count, JointState state, int delay_steps,
+               std::vector<double>& x, std::vector<double>& theta);
+
+  // The force the plant gets over physics step `step` (counted from the log's first sample).
+  double applied_force(const ExperimentLog& log, long long step, int delay_steps) const;
+
+  double gain() const { return gain_; }
+
+ private:
+  Eigen::Vector2d accelerations(const JointState& q, double cart_force, const Eigen::Vector2d& extra);
+
+  AnalyticPlant plant_;
+  FrictionalStepper stepper_;
+  Eigen::Vector2d smoothed_friction_ = Eigen::Vector2d::Zero();  // N, N·m (smoothed model only)
+  double physics_step_;
+  double gain_;
+};
+
+}  // namespace cartpole::identify
