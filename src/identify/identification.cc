@@ -99,8 +99,12 @@ struct DelayFit {
 void fit_at_delay(DelayFit& f, int delay, bool reweight) {
   f.setup.delay_steps = delay;
   for (int pass = 0; pass < (reweight ? 2 : 1); ++pass) {
-    ShootingProblem problem(f.setup, f.segments, f.variables);
+    ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
     f.summary = problem.solve(kMaxIterations);
+    if (f.summary.termination_type == ceres::FAILURE || !f.summary.IsSolutionUsable()) {
+      throw Error("the fit failed at delay " + std::to_string(delay) + " steps: " + f.summary.message +
+                  " (is --model the rig's URDF, and do the logs' units match their headers?)");
+    }
     const SegmentResiduals r = raw_residuals(f.setup, f.segments, values_of(f.setup, f.variables), FrictionModel::smoothed);
     f.trial.steps = delay;
     f.trial.sigma_x = std::max(rms(r.x), 1e-12);
@@ -212,7 +216,7 @@ IdentificationResult identify(const IdentifyOptions& options) {
   result.segments = best.segments.size();
 
   // Statistics from the Jacobian at the optimum, weighted by the final noise levels.
-  ShootingProblem problem(best.setup, best.segments, best.variables);
+  ShootingProblem problem(best.setup, best.segments, best.variables, Differences::central);
   std::vector<double> residuals;
   ceres::CRSMatrix jacobian;
   problem.evaluate(residuals, &jacobian);

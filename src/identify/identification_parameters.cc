@@ -141,4 +141,12 @@ ModelDescription model_with(const ModelDescription& base, const ParameterValues&
   return model;
 }
 
+ModelDescription model_with_mass_properties(const ModelDescription& base, const ParameterValues& values) {
+  static const std::vector<ParameterKey> mass_keys = {ParameterKey::cart_mass, ParameterKey::pole_mass, ParameterKey::pole_com,
+                                                      ParameterKey::pole_inertia};
+  ModelDescription model = base;
+  apply_model_overrides(model, overrides_for(base, values, mass_keys));
+  return model;
+}
+
 }  // namespace cartpole::identify

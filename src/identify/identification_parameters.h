@@ -62,6 +62,9 @@ ModelOverrides overrides_for(const ModelDescription& base, const ParameterValues
 // apply_model_overrides, so the fit and identified.yaml describe the same model). Throws
 // cartpole::Error when the values are not a valid cart-pole.
 ModelDescription model_with(const ModelDescription& base, const ParameterValues& values);
+// The same with the mass properties only (the fit's plant takes damping and friction itself, and
+// numeric differentiation may probe them a hair below 0).
+ModelDescription model_with_mass_properties(const ModelDescription& base, const ParameterValues& values);
 
 // The joint dynamics keys only, for the fit's own stepper.
 bool is_mass_property(ParameterKey key);

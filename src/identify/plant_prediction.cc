@@ -25,7 +25,7 @@ AnalyticPlantConfig plant_config(double physics_step, double gravity) {
 
 PlantPrediction::PlantPrediction(const ModelDescription& base, const ParameterValues& values, double physics_step,
                                  double gravity, FrictionModel friction)
-    : plant_(model_with(base, values), plant_config(physics_step, gravity)),
+    : plant_(model_with_mass_properties(base, values), plant_config(physics_step, gravity)),
       stepper_(stepper_dynamics(values, friction)),
       physics_step_(physics_step),
       gain_(at(values, ParameterKey::actuator_gain)) {

@@ -25,7 +25,8 @@ enum class FrictionModel { smoothed, exact };
 
 class PlantPrediction {
  public:
-  // Throws cartpole::Error when the values are not a valid cart-pole (model_with()).
+  // Throws cartpole::Error when the mass properties are not a valid cart-pole
+  // (model_with_mass_properties()); damping and friction go to the stepper as they are.
   PlantPrediction(const ModelDescription& base, const ParameterValues& values, double physics_step, double gravity,
                   FrictionModel friction);
 

@@ -100,14 +100,21 @@ ParameterValues values_of(const ShootingSetup& setup, const std::vector<double>&
   return v;
 }
 
-ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables)
+ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables,
+                                 Differences differences)
     : setup_(setup), segments_(segments), variables_(variables) {
   const int p = static_cast<int>(setup.free.size());
   auto cache = std::make_shared<PredictionCache>(setup);
   // The offset, when free, starts from the mean angle's own error: nothing to guess.
   for (Segment& segment : segments_) {
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::CENTRAL>(
-        new SegmentCost{&setup_, &segment, cache}, ceres::TAKE_OWNERSHIP);
+    ceres::DynamicCostFunction* cost = nullptr;
+    if (differences == Differences::central) {
+      cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::CENTRAL>(new SegmentCost{&setup_, &segment, cache},
+                                                                                  ceres::TAKE_OWNERSHIP);
+    } else {
+      cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::FORWARD>(new SegmentCost{&setup_, &segment, cache},
+                                                                                  ceres::TAKE_OWNERSHIP);
+    }
     cost->AddParameterBlock(p);
     cost->AddParameterBlock(4);
     cost->SetNumResiduals(static_cast<int>(2 * segment.count));
@@ -127,9 +134,10 @@ ceres::Solver::Summary ShootingProblem::solve(int max_iterations) {
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_SCHUR;  // eliminates the segment states
   options.max_num_iterations = max_iterations;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
-  options.gradient_tolerance = 1e-14;
+  // Relative changes far below the statistical error (which is ~1e-3 of a value and more).
+  options.function_tolerance = 1e-9;
+  options.parameter_tolerance = 1e-9;
+  options.gradient_tolerance = 1e-12;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;

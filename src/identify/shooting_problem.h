@@ -45,11 +45,17 @@ std::vector<Segment> make_segments(const std::vector<ExperimentLog>& logs, doubl
 ParameterValues values_of(const ShootingSetup& setup, const std::vector<double>& variables);
 
 // One Ceres problem over the segments (whose states it updates) and `variables` (the scaled free
-// parameters, updated). Residual blocks are NumericDiffCostFunction (central differences) around
+// parameters, updated). Residual blocks are DynamicNumericDiffCostFunction around
 // PlantPrediction with smoothed friction; physical parameters are bounded below.
+// Forward differences (one evaluation per variable) are enough to find the optimum; the
+// statistics take central ones (error O(h²): the scaled Jacobian's small singular values must be
+// the data's, not the differencing's).
+enum class Differences { forward, central };
+
 class ShootingProblem {
  public:
-  ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables);
+  ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables,
+                  Differences differences);
   ceres::Solver::Summary solve(int max_iterations);
   // The weighted residuals and their Jacobian (columns: variables, then each segment's state) at
   // the current values.
