@@ -36,8 +36,8 @@ void validate_log(ExperimentLog& log) {
   require_finite(log, log.theta_dot, "theta_dot");
   for (size_t k = 1; k < log.samples(); ++k) {
     if (!(log.t[k] > log.t[k - 1])) {
-      throw Error(at_line(log, k) + "time " + format_double(log.t[k]) + " s does not increase (the sample before is at " +
-                  format_double(log.t[k - 1]) + " s)");
+      throw Error(at_line(log, k) + "time " + format_audit_number(log.t[k]) + " s does not increase (the sample before is at " +
+                  format_audit_number(log.t[k - 1]) + " s)");
     }
   }
   if (log.samples() < kMinimumSamples) {
@@ -48,16 +48,16 @@ void validate_log(ExperimentLog& log) {
   for (size_t k = 1; k < log.samples(); ++k) {
     const double interval = log.t[k] - log.t[k - 1];
     if (std::abs(interval - h) > kIntervalTolerance * h) {
-      throw Error(at_line(log, k) + (interval > h ? "a gap" : "an uneven interval") + ": " + format_double(interval) +
-                  " s after the sample before, the log's interval is " + format_double(h) +
+      throw Error(at_line(log, k) + (interval > h ? "a gap" : "an uneven interval") + ": " + format_audit_number(interval) +
+                  " s after the sample before, the log's interval is " + format_audit_number(h) +
                   " s (the fit needs uniform samples)");
     }
   }
   log.sample_interval = h;
   const auto [lowest, highest] = std::minmax_element(log.theta.begin(), log.theta.end());
   if (*highest - *lowest < kMinimumThetaRange) {
-    throw Error(log.file + ": the pole never leaves theta = " + format_double(*lowest) + " rad (range " +
-                format_double(*highest - *lowest) + " rad, less than " + format_double(kMinimumThetaRange) +
+    throw Error(log.file + ": the pole never leaves theta = " + format_audit_number(*lowest) + " rad (range " +
+                format_audit_number(*highest - *lowest) + " rad, less than " + format_audit_number(kMinimumThetaRange) +
                 "): the log shows nothing of the pole's dynamics");
   }
 }

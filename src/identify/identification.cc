@@ -15,6 +15,8 @@ namespace cartpole::identify {
 namespace {
 
 constexpr int kMaxIterations = 100;
+// A delay trial starts from the best fit so far, which is close: it needs few iterations to rank.
+constexpr int kMaxTrialIterations = 15;
 
 struct Choice {
   std::vector<ParameterKey> free;
@@ -86,8 +88,8 @@ double rms(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(v.size()));
 }
 
-// One fit at a fixed delay: a first pass weighted by a guess of the noise, a second by the
-// residuals' own RMS per channel (so that x and θ count by how well they are measured).
+// One fit at a fixed delay, in passes: each weighted by the residuals' RMS per channel of the pass
+// before (a guess of 1e-3 at first), so that x and θ count by how well they are measured.
 struct DelayFit {
   std::vector<Segment> segments;
   std::vector<double> variables;
@@ -96,11 +98,11 @@ struct DelayFit {
   DelayTrial trial;
 };
 
-void fit_at_delay(DelayFit& f, int delay, bool reweight) {
+void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations) {
   f.setup.delay_steps = delay;
-  for (int pass = 0; pass < (reweight ? 2 : 1); ++pass) {
+  for (int pass = 0; pass < passes; ++pass) {
     ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
-    f.summary = problem.solve(kMaxIterations);
+    f.summary = problem.solve(max_iterations);
     if (f.summary.termination_type == ceres::FAILURE || !f.summary.IsSolutionUsable()) {
       throw Error("the fit failed at delay " + std::to_string(delay) + " steps: " + f.summary.message +
                   " (is --model the rig's URDF, and do the logs' units match their headers?)");
@@ -196,15 +198,15 @@ IdentificationResult identify(const IdentifyOptions& options) {
     bool first = true;
     for (int d = 0; d <= options.max_delay_steps; ++d) {
       DelayFit trial = first ? base : best;
-      trial.segments = first ? base.segments : best.segments;
-      fit_at_delay(trial, d, false);
+      fit_at_delay(trial, d, 1, first ? kMaxIterations : kMaxTrialIterations);
       result.delay_trials.push_back(trial.trial);
       result.iterations += static_cast<int>(trial.summary.iterations.size());
       if (first || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
       first = false;
     }
   }
-  fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, true);
+  // A searched delay's best trial already has the weights of its own residuals: one pass more.
+  fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, choice.search_delay ? 1 : 2, kMaxIterations);
   result.iterations += static_cast<int>(best.summary.iterations.size());
   result.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.termination = ceres::TerminationTypeToString(best.summary.termination_type);

@@ -18,8 +18,8 @@
 namespace cartpole::identify {
 
 // The velocities at which the smoothed friction reaches tanh(1) = 76 % of its full value.
-inline constexpr double kCartFrictionSmoothing = 0.01;  // m/s
-inline constexpr double kPoleFrictionSmoothing = 0.01;  // rad/s
+inline constexpr double kCartFrictionSmoothing = 0.002;  // m/s
+inline constexpr double kPoleFrictionSmoothing = 0.002;  // rad/s
 
 enum class FrictionModel { smoothed, exact };
 

@@ -1,0 +1,137 @@
+// End to end: a simulated rig recorded with cartpole itself (tests/data/identify/simulated_rig.yaml:
+// known model_overrides, encoder quantization, noise, a 2 ms sensor delay) is identified from its
+// run directory, or from the same signals as a CSV log, starting from models/cartpole.urdf.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <nlohmann/json.hpp>
+
+#include "cartpole/io/telemetry_csv.h"
+#include "tests/support/cartpole_command.h"
+#include "tests/support/temp_files.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The rig's truth (simulated_rig.yaml); pole.mass is the URDF's 0.2 kg.
+const std::map<std::string, double> kTruth = {{"cart.mass", 0.7},    {"pole.com", 0.45},     {"pole.inertia", 0.012},
+                                              {"cart.damping", 0.4}, {"pole.damping", 0.003}, {"cart.friction", 0.1}};
+
+class IdentifyAcceptance : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = testing::fresh_directory("identify_acceptance_" + std::to_string(::getpid()));
+    rig_ = (scratch_ / "rig").string();
+    const testing::CommandResult r = testing::run_cartpole("run tests/data/identify/simulated_rig.yaml --quiet --out " + rig_);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  void TearDown() override { fs::remove_all(scratch_); }
+
+  nlohmann::json identify(const std::string& logs, const std::string& options, std::string* output = nullptr) {
+    const std::string out = (scratch_ / "fit").string();
+    fs::remove_all(out);
+    const testing::CommandResult r =
+        testing::run_cartpole("identify --model models/cartpole.urdf --log " + logs + " " + options + " --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    if (output) *output = r.output;
+    std::ifstream in(fs::path(out) / "fit.json");
+    return nlohmann::json::parse(in);
+  }
+
+  static const nlohmann::json& parameter(const nlohmann::json& fit, const std::string& key) {
+    for (const nlohmann::json& p : fit["parameters"]) {
+      if (p["key"] == key) return p;
+    }
+    throw std::runtime_error("no parameter " + key);
+  }
+
+  fs::path scratch_;
+  std::string rig_;
+};
+
+TEST_F(IdentifyAcceptance, RecoversTheRigWithinItsIntervalsAndPredictsItOnBullet) {
+  std::string output;
+  const nlohmann::json fit = identify(rig_,
+                                      "--fit cart.mass --fit pole.com --fit pole.inertia --fit cart.damping --fit pole.damping "
+                                      "--fit cart.friction --fix pole.mass=0.2 --fix input.delay=2",
+                                      &output);
+  for (const auto& [key, truth] : kTruth) {
+    const nlohmann::json& p = parameter(fit, key);
+    ASSERT_TRUE(p["identifiable"].get<bool>()) << key;
+    const double lo = p["interval_95"][0], hi = p["interval_95"][1];
+    EXPECT_LE(lo, truth) << key << " = " << p["value"] << " ± " << p["standard_error"];
+    EXPECT_GE(hi, truth) << key << " = " << p["value"] << " ± " << p["standard_error"];
+  }
+  // The well-determined ones are also close in absolute terms (the intervals are not vacuous).
+  EXPECT_NEAR(parameter(fit, "cart.mass")["value"].get<double>(), 0.7, 0.01);
+  EXPECT_NEAR(parameter(fit, "cart.friction")["value"].get<double>(), 0.1, 0.01);
+  EXPECT_EQ(parameter(fit, "pole.mass")["role"], "fixed");
+  // The identified model predicts the rig open-loop on Bullet far better than the URDF as given.
+  const nlohmann::json& replay = fit["experiments"][0];
+  EXPECT_LT(replay["bullet_replay_fitted"]["rms_theta"].get<double>(), 0.1 * replay["bullet_replay_given_model"]["rms_theta"].get<double>());
+  EXPECT_LT(replay["bullet_replay_fitted"]["rms_theta"].get<double>(), 0.01);
+  EXPECT_NE(output.find("Bullet replay of"), std::string::npos) << output;
+  // identified.yaml is a model_overrides block of the model's own names.
+  const std::string yaml = testing::read_file(scratch_ / "fit" / "identified.yaml");
+  EXPECT_NE(yaml.find("model_overrides:\n  links:\n    cart:\n      mass: 0.7"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("  joints:\n    cart_slide:\n      damping: "), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("      mass: 0.2\n"), std::string::npos) << "the fixed pole mass the fit assumed: " << yaml;
+}
+
+TEST_F(IdentifyAcceptance, SearchesTheDelayToTheExactStep) {
+  const nlohmann::json fit = identify(rig_, "--fit cart.mass --fit pole.com --fit pole.inertia --fit cart.damping --fit cart.friction "
+                                            "--fit input.delay --max-delay-steps 3");
+  EXPECT_EQ(fit["delay"]["steps"], 2);
+  EXPECT_TRUE(fit["delay"]["searched"].get<bool>());
+  EXPECT_EQ(fit["delay"]["trials"].size(), 4u);
+}
+
+// The same signals as a rig would log them (its own column names, mm and degrees), with every mass
+// property fitted: the masses cannot be separated, the combinations can.
+TEST_F(IdentifyAcceptance, InseparableMassesAreReportedNotIdentifiableWithTheCombinationsTheDataDetermine) {
+  const Tape tape = read_telemetry_csv(rig_ + "/telemetry.csv");
+  const fs::path csv = scratch_ / "rig.csv";
+  {
+    std::ofstream out(csv);
+    out << "# map: t=time, force=u, x=cart, theta=angle\ntime [ms],u [N],cart [mm],angle [deg]\n";
+    out.precision(17);
+    for (size_t k = 0; k + 1 < tape.rows(); ++k) {
+      out << tape.t[k] * 1000.0 << "," << tape.force_command[k] << "," << tape.sensed[k].x * 1000.0 << ","
+          << tape.sensed[k].theta * 180.0 / std::numbers::pi << "\n";
+    }
+  }
+  std::string output;
+  const nlohmann::json fit = identify(csv.string(),
+                                      "--fit cart.mass --fit pole.mass --fit pole.com --fit pole.inertia --fit cart.damping "
+                                      "--fit cart.friction --fix input.delay=2",
+                                      &output);
+  for (const char* key : {"cart.mass", "pole.mass", "pole.com", "pole.inertia"}) {
+    const nlohmann::json& p = parameter(fit, key);
+    EXPECT_FALSE(p["identifiable"].get<bool>()) << key;
+    EXPECT_TRUE(p["value"].is_null()) << key << ": never reported as measured";
+  }
+  EXPECT_TRUE(parameter(fit, "cart.damping")["identifiable"].get<bool>());
+  EXPECT_NE(output.find("pole.mass: NOT identifiable"), std::string::npos) << output;
+  EXPECT_NE(output.find("fix one with --fix"), std::string::npos) << output;
+  const std::map<std::string, double> combination_truth = {{"M + m", 0.9}, {"m·l", 0.09}, {"J + m·l²", 0.012 + 0.2 * 0.45 * 0.45}};
+  ASSERT_EQ(fit["combinations"].size(), 3u);
+  for (const nlohmann::json& c : fit["combinations"]) {
+    ASSERT_TRUE(c["determined"].get<bool>()) << c.dump();
+    const double truth = combination_truth.at(c["name"].get<std::string>());
+    EXPECT_LE(c["interval_95"][0].get<double>(), truth) << c.dump();
+    EXPECT_GE(c["interval_95"][1].get<double>(), truth) << c.dump();
+  }
+  const std::string yaml = testing::read_file(scratch_ / "fit" / "identified.yaml");
+  EXPECT_EQ(yaml.find("links:"), std::string::npos) << "no unidentifiable value may be written: " << yaml;
+  EXPECT_NE(yaml.find("pole.mass: NOT identifiable"), std::string::npos) << yaml;
+}
+
+}  // namespace
+}  // namespace cartpole
