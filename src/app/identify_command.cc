@@ -1,6 +1,7 @@
 #include "src/app/identify_command.h"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -42,6 +43,9 @@ void add_identify_command(CLI::App& app) {
     }
     if (!(std::isfinite(options.replay_horizon) && options.replay_horizon > 0.0)) {
       throw Error("--horizon: expected a duration > 0 s, got " + std::to_string(options.replay_horizon));
+    }
+    if (std::filesystem::exists(arguments->out) && !std::filesystem::is_directory(arguments->out)) {
+      throw Error(arguments->out + ": cannot create the output directory: it is a file");
     }
     const identify::IdentificationResult result = identify::identify(options);
     // Written only after the fit: bad input leaves no directory behind.

@@ -23,7 +23,7 @@ const std::string kDir = "tests/data/identify/bad_logs/";
 const std::vector<BadLog>& bad_logs() {
   static const std::vector<BadLog> catalogue = {
       {"non_monotonic_time.csv", ":24: time 0.2 s does not increase (the sample before is at 0.21 s)"},
-      {"gap.csv", ":32: a gap: 0.04 s after the sample before, the log's interval is 0.01 s (the fit needs uniform samples)"},
+      {"gap.csv", ":33: a gap: 0.04 s after the sample before, the log's interval is 0.01 s (the fit needs uniform samples)"},
       {"nan_theta.csv", ":43: theta: expected a finite number, got nan"},
       {"too_short.csv", ": too short: 20 samples, the fit needs at least 50"},
       {"unknown_column.csv", ":2: column 5: unknown column 'temperature'; the columns are t, force, x, theta, x_dot, theta_dot"},
