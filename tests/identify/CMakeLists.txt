@@ -4,8 +4,10 @@ foreach(name csv_log_test experiment_log_test identification_parameters_test pla
     shooting_problem_test)
   cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify LABELS unit)
 endforeach()
-# Records a simulated rig with the cartpole binary, then identifies it (a few seconds each).
-cartpole_add_test(NAME identify_acceptance_test SOURCES identify_acceptance_test.cc LIBS cartpole::identify nlohmann_json::nlohmann_json
-  LABELS integration)
-target_compile_definitions(identify_acceptance_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
-add_dependencies(identify_acceptance_test cartpole)
+# Record a simulated rig with the cartpole binary; the acceptance test then identifies it (a few
+# seconds each).
+foreach(name run_directory_log_test identify_acceptance_test)
+  cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify nlohmann_json::nlohmann_json LABELS integration)
+  target_compile_definitions(${name} PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+  add_dependencies(${name} cartpole)
+endforeach()
