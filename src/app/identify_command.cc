@@ -1,5 +1,6 @@
 #include "src/app/identify_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -29,12 +30,16 @@ void add_identify_command(CLI::App& app) {
   command->add_option("--fix", o.fix, "KEY=VALUE: hold a parameter at a known value (repeatable), e.g. pole.mass=0.118");
   command->add_option("--out", arguments->out, "Output directory (identified.yaml, fit.json)")->required()->check(non_empty_path());
   command->add_option("--segment", o.segment_seconds, "Multiple-shooting segment length [s] (default 0.25)");
-  command->add_option("--max-delay-steps", o.max_delay_steps, "Largest input delay searched, physics steps (default 10)")
-      ->check(whole_number_in(0, 1000));
+  CLI::Option* max_delay =
+      command->add_option("--max-delay-steps", o.max_delay_steps, "Largest input delay searched, physics steps (default 10)")
+          ->check(whole_number_in(0, 1000));
   command->add_option("--gravity", o.gravity, "Gravity [m/s²] for CSV logs (default 9.8; a run directory has its own)");
   command->add_option("--horizon", o.replay_horizon, "Bullet replay horizon [s] (default 1)");
-  command->callback([arguments] {
+  command->callback([arguments, max_delay] {
     const identify::IdentifyOptions& options = arguments->options;
+    if (max_delay->count() > 0 && std::find(options.fit.begin(), options.fit.end(), identify::kDelayKey) == options.fit.end()) {
+      throw Error("--max-delay-steps: only with --fit input.delay (the range of the delay search)");
+    }
     if (!(std::isfinite(options.segment_seconds) && options.segment_seconds > 0.0)) {
       throw Error("--segment: expected a duration > 0 s, got " + std::to_string(options.segment_seconds));
     }

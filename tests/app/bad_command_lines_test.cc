@@ -216,6 +216,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
        {"error: --segment: expected a duration > 0 s"}},
       {"identify_max_delay_negative", "identify --max-delay-steps", "identify --model models/cartpole.urdf --log GOOD --out OUT --max-delay-steps -1",
        {"error: --max-delay-steps: expected a whole number from 0 to 1000, got '-1'"}},
+      {"identify_max_delay_without_delay_fit", "identify --max-delay-steps", "identify --model models/cartpole.urdf --log GOOD --out OUT --max-delay-steps 3",
+       {"error: --max-delay-steps: only with --fit input.delay (the range of the delay search)"}},
       {"identify_gravity_zero", "identify --gravity", "identify --model models/cartpole.urdf --log GOOD --out OUT --gravity 0",
        {"error: --gravity: expected a number > 0"}},
       {"identify_horizon_negative", "identify --horizon", "identify --model models/cartpole.urdf --log GOOD --out OUT --horizon -1",
