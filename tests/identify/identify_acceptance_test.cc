@@ -83,6 +83,15 @@ TEST_F(IdentifyAcceptance, RecoversTheRigWithinItsIntervalsAndPredictsItOnBullet
   EXPECT_NE(yaml.find("model_overrides:\n  links:\n    cart:\n      mass: 0.6"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("  joints:\n    cart_slide:\n      damping: "), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("      mass: 0.2\n"), std::string::npos) << "the fixed pole mass the fit assumed: " << yaml;
+  // Pasted into the rig's scenario in place of its true overrides, it runs.
+  std::string scenario = testing::read_file("tests/data/identify/simulated_rig.yaml");
+  scenario.erase(scenario.find("model_overrides:"), scenario.find("controller:") - scenario.find("model_overrides:"));
+  scenario.replace(scenario.find("../../../models/"), 16, fs::absolute("models/").string());
+  testing::write_file(scratch_ / "pasted.yaml", scenario + yaml);
+  const testing::CommandResult pasted =
+      testing::run_cartpole("run " + (scratch_ / "pasted.yaml").string() + " --quiet --out " + (scratch_ / "pasted").string());
+  EXPECT_EQ(pasted.exit_code, 0) << pasted.output;
+  EXPECT_NE(testing::read_file(scratch_ / "pasted" / "scenario.yaml").find("cart_slide:"), std::string::npos);
 }
 
 TEST_F(IdentifyAcceptance, SearchesTheDelayToTheExactStep) {
