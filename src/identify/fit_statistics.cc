@@ -41,6 +41,26 @@ InformationMatrix reduced_information(const ceres::CRSMatrix& jacobian, const st
   return info;
 }
 
+namespace {
+
+// The unseen and seen parts of the variance of a combination with gradient g_w in the scaled
+// variables, as a ratio (infinite when nothing of it is seen).
+double unseen_ratio(const FitStatistics& st, const Eigen::VectorXd& g_scaled) {
+  const double threshold = kNullSpaceRatio * kNullSpaceRatio * st.eigenvalues.maxCoeff();
+  double seen = 0.0, unseen = 0.0;
+  for (Eigen::Index i = 0; i < st.eigenvalues.size(); ++i) {
+    const double projection = st.eigenvectors.col(i).dot(g_scaled);
+    if (st.unseen[static_cast<size_t>(i)]) {
+      unseen += projection * projection / threshold;
+    } else {
+      seen += projection * projection / st.eigenvalues[i];
+    }
+  }
+  return seen > 0.0 ? unseen / seen : (unseen > 0.0 ? INFINITY : 0.0);
+}
+
+}  // namespace
+
 FitStatistics fit_statistics(const InformationMatrix& information) {
   FitStatistics st;
   const Eigen::MatrixXd& H = information.H;
@@ -52,28 +72,29 @@ FitStatistics fit_statistics(const InformationMatrix& information) {
   for (Eigen::Index i = 0; i < p; ++i) inverse_scale[i] = st.column_scale[i] > 0.0 ? 1.0 / st.column_scale[i] : 0.0;
   const Eigen::MatrixXd scaled = inverse_scale.asDiagonal() * H * inverse_scale.asDiagonal();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (scaled + scaled.transpose()));
-  // Ascending eigenvalues; singular values largest first.
-  const Eigen::VectorXd lambda = eigen.eigenvalues().cwiseMax(0.0);
-  st.singular_values = lambda.reverse().cwiseSqrt();
+  st.eigenvalues = eigen.eigenvalues().cwiseMax(0.0);  // ascending
+  st.eigenvectors = eigen.eigenvectors();
+  st.singular_values = st.eigenvalues.reverse().cwiseSqrt();
   const double largest = p > 0 ? st.singular_values[0] : 0.0;
   Eigen::MatrixXd pseudo_inverse = Eigen::MatrixXd::Zero(p, p);
   std::vector<Eigen::Index> null;
   for (Eigen::Index i = 0; i < p; ++i) {
-    const double sigma = std::sqrt(lambda[i]);
-    const Eigen::VectorXd v = eigen.eigenvectors().col(i);
-    if (sigma <= kNullSpaceRatio * largest || sigma == 0.0) {
+    const double sigma = std::sqrt(st.eigenvalues[i]);
+    const bool unseen = sigma <= kNullSpaceRatio * largest || sigma == 0.0;
+    st.unseen.push_back(unseen);
+    if (unseen) {
       null.push_back(i);
     } else {
-      pseudo_inverse += v * v.transpose() / lambda[i];
+      pseudo_inverse += st.eigenvectors.col(i) * st.eigenvectors.col(i).transpose() / st.eigenvalues[i];
     }
   }
   st.null_directions.resize(p, static_cast<Eigen::Index>(null.size()));
-  for (size_t k = 0; k < null.size(); ++k) st.null_directions.col(static_cast<Eigen::Index>(k)) = eigen.eigenvectors().col(null[k]);
+  for (size_t k = 0; k < null.size(); ++k) st.null_directions.col(static_cast<Eigen::Index>(k)) = st.eigenvectors.col(null[k]);
   st.covariance = st.residual_variance * inverse_scale.asDiagonal() * pseudo_inverse * inverse_scale.asDiagonal();
   for (Eigen::Index i = 0; i < p; ++i) {
-    const double share = null.empty() ? 0.0 : st.null_directions.row(i).squaredNorm();
-    st.unresolved_share.push_back(share);
-    st.identifiable.push_back(share <= kNotIdentifiableShare && st.column_scale[i] > 0.0);
+    const double ratio = st.column_scale[i] > 0.0 ? unseen_ratio(st, Eigen::VectorXd::Unit(p, i)) : INFINITY;
+    st.unseen_variance_ratio.push_back(ratio);
+    st.identifiable.push_back(ratio <= 1.0);
   }
   return st;
 }
@@ -83,12 +104,11 @@ CombinationStatistics combination_statistics(const FitStatistics& st, const Eige
   // In the scaled variables w = D·u the gradient is D⁻¹·g.
   Eigen::VectorXd g_scaled(gradient.size());
   for (Eigen::Index i = 0; i < gradient.size(); ++i) {
-    g_scaled[i] = st.column_scale[i] > 0.0 ? gradient[i] / st.column_scale[i] : (gradient[i] != 0.0 ? INFINITY : 0.0);
+    if (st.column_scale[i] == 0.0 && gradient[i] != 0.0) return c;  // a variable the data do not touch
+    g_scaled[i] = st.column_scale[i] > 0.0 ? gradient[i] / st.column_scale[i] : 0.0;
   }
-  if (!g_scaled.allFinite()) return c;
-  const double norm = g_scaled.norm();
-  const double unresolved = st.null_directions.cols() == 0 ? 0.0 : (st.null_directions.transpose() * g_scaled).norm();
-  c.determined = norm > 0.0 && unresolved <= std::sqrt(kNotIdentifiableShare) * norm;
+  c.unseen_variance_ratio = unseen_ratio(st, g_scaled);
+  c.determined = g_scaled.norm() > 0.0 && c.unseen_variance_ratio <= 1.0;
   c.variance = gradient.dot(st.covariance * gradient);
   return c;
 }

@@ -4,10 +4,12 @@
 // parameters; with the residual variance s² = rᵀr / (n − unknowns), the covariance is s²·H⁻¹.
 // H's columns are scaled to unit diagonal first; its eigenvalues are the squared singular values
 // of the scaled Jacobian (reduced). A direction whose singular value is below kNullSpaceRatio of
-// the largest is one the data cannot see: the covariance is the pseudo-inverse on the rest, and a
-// parameter with a share of such a direction above kNotIdentifiableShare is NOT identifiable
-// (never reported as measured). A combination of parameters is determined when its gradient is
-// orthogonal to those directions (e.g. M + m when M and m are not).
+// the largest is one the data cannot see: the covariance is the pseudo-inverse on the rest.
+// Whether a parameter (or a combination, e.g. M + m) is determined: its variance is computed twice,
+// once over the seen directions and once over the unseen ones as if they were seen just at the
+// threshold; it is NOT determined when the unseen part would exceed the seen one. Rounding in
+// the Jacobian leaves a determined combination a component of ~1e-6 along an unseen direction,
+// which this ignores; a real one is orders of magnitude above.
 #pragma once
 
 #include <ceres/crs_matrix.h>
@@ -19,7 +21,6 @@
 namespace cartpole::identify {
 
 inline constexpr double kNullSpaceRatio = 1e-5;
-inline constexpr double kNotIdentifiableShare = 0.01;
 
 struct InformationMatrix {
   Eigen::MatrixXd H;      // p×p, reduced, in the fit's variables
@@ -39,9 +40,12 @@ struct FitStatistics {
   Eigen::VectorXd singular_values;       // of the scaled reduced Jacobian, largest first
   Eigen::MatrixXd null_directions;       // columns, in the scaled variables
   std::vector<bool> identifiable;        // per variable
-  std::vector<double> unresolved_share;  // per variable: its squared share of the null directions
-  // The variables' scaling D (H's diagonal, square-rooted): null directions are in D·u.
+  std::vector<double> unseen_variance_ratio;  // per variable: unseen / seen part of its variance
+  // The variables' scaling D (H's diagonal, square-rooted): the eigenvectors are in D·u.
   Eigen::VectorXd column_scale;
+  Eigen::VectorXd eigenvalues;   // of the scaled H, ascending
+  Eigen::MatrixXd eigenvectors;  // columns
+  std::vector<bool> unseen;      // per eigenvalue
 };
 
 FitStatistics fit_statistics(const InformationMatrix& information);
@@ -51,6 +55,7 @@ FitStatistics fit_statistics(const InformationMatrix& information);
 struct CombinationStatistics {
   bool determined = false;
   double variance = 0.0;
+  double unseen_variance_ratio = 0.0;
 };
 CombinationStatistics combination_statistics(const FitStatistics& statistics, const Eigen::VectorXd& gradient);
 

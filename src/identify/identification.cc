@@ -246,7 +246,7 @@ IdentificationResult identify(const IdentifyOptions& options) {
       if (choice.free[i] != pi.key) continue;
       r.role = ParameterResult::Role::fitted;
       r.identifiable = st.identifiable[i];
-      r.unresolved_share = st.unresolved_share[i];
+      r.unseen_variance_ratio = st.unseen_variance_ratio[i];
       r.standard_error = std::sqrt(std::max(result.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)), 0.0));
     }
     result.parameters.push_back(r);
@@ -258,10 +258,12 @@ IdentificationResult identify(const IdentifyOptions& options) {
     for (const CombinationResult& c : result.combinations) {
       if (c.determined && c.involves_fitted) determined += (determined.empty() ? "" : ", ") + c.name;
     }
-    result.notes.push_back(std::string(info(r.key).name) + " is NOT identifiable from these logs: the rigid-body equations depend on "
-                           "the masses only through M + m, m·l and J + m·l²" +
-                           (determined.empty() ? std::string() : " (the data determine " + determined + ")") +
-                           "; fix one with --fix " + info(r.key).name + "=VALUE (e.g. a scale reading)");
+    result.notes.push_back(std::string(info(r.key).name) +
+                           " is NOT identifiable from these logs: they determine only a combination of it with other fitted "
+                           "parameters (the rigid-body equations depend on the masses only through M + m, m·l and J + m·l², "
+                           "and a force gain scales all three)" +
+                           (determined.empty() ? std::string() : "; the data determine " + determined) + "; fix one with --fix " +
+                           info(r.key).name + "=VALUE (e.g. a scale reading)");
   }
 
   // Coulomb friction as the plants run it, no smoothing: the fit's values must explain the logs

@@ -39,7 +39,7 @@ struct ParameterResult {
   enum class Role { fitted, fixed, model } role = Role::model;
   bool identifiable = true;     // fitted only
   double standard_error = 0.0;  // fitted and identifiable only
-  double unresolved_share = 0.0;
+  double unseen_variance_ratio = 0.0;
 };
 
 struct CombinationResult {

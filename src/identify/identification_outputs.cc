@@ -118,7 +118,7 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
       } else {
         e["value"] = nullptr;  // not measured: the optimizer's point on a line the data cannot see
         e["optimizer_value"] = p.value;
-        e["unresolved_share"] = p.unresolved_share;
+        e["unseen_variance_ratio"] = p.unseen_variance_ratio;
       }
     } else {
       e["value"] = p.value;

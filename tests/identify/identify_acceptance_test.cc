@@ -142,5 +142,28 @@ TEST_F(IdentifyAcceptance, InseparableMassesAreReportedNotIdentifiableWithTheCom
   EXPECT_NE(yaml.find("pole.mass: NOT identifiable"), std::string::npos) << yaml;
 }
 
+// A sensor angle bias is measured; a force gain fitted with the mass properties and damping scales
+// them all alike and is flagged with them (only the offset is left determined). The rig has no
+// Coulomb friction here: balancing a biased angle, its cart creeps, and the smoothed friction's
+// error near zero velocity then biases the offset by ~5 % (docs/identification.md, "Limits").
+TEST_F(IdentifyAcceptance, MeasuresAnAngleOffsetAndFlagsAGainThatScalesEverything) {
+  const std::string biased = (scratch_ / "biased").string();
+  const testing::CommandResult r =
+      testing::run_cartpole("run tests/data/identify/simulated_rig.yaml --quiet --set sensors.theta.bias=0.01 "
+                            "--set model_overrides.joints.cart_slide.friction=0 --out " + biased);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json fit = identify(biased,
+                                      "--fit cart.mass --fit pole.com --fit pole.inertia --fit cart.damping --fit pole.damping "
+                                      "--fit sensor.theta_offset --fit actuator.gain --fix input.delay=2");
+  const nlohmann::json& offset = parameter(fit, "sensor.theta_offset");
+  ASSERT_TRUE(offset["identifiable"].get<bool>());
+  EXPECT_LE(offset["interval_95"][0].get<double>(), 0.01);
+  EXPECT_GE(offset["interval_95"][1].get<double>(), 0.01);
+  for (const char* key : {"actuator.gain", "cart.mass", "cart.damping", "pole.damping"}) {
+    EXPECT_FALSE(parameter(fit, key)["identifiable"].get<bool>()) << key;
+  }
+  for (const nlohmann::json& c : fit["combinations"]) EXPECT_FALSE(c["determined"].get<bool>()) << c.dump();
+}
+
 }  // namespace
 }  // namespace cartpole
