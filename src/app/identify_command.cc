@@ -8,6 +8,7 @@
 
 #include "cartpole/core/error.h"
 #include "src/app/argument_checks.h"
+#include "src/app/interruption.h"
 #include "src/identify/identification.h"
 #include "src/identify/identification_outputs.h"
 
@@ -36,7 +37,8 @@ void add_identify_command(CLI::App& app) {
   command->add_option("--gravity", o.gravity, "Gravity [m/s²] for CSV logs (default 9.8; a run directory has its own)");
   command->add_option("--horizon", o.replay_horizon, "Bullet replay horizon [s] (default 1)");
   command->callback([arguments, max_delay] {
-    const identify::IdentifyOptions& options = arguments->options;
+    identify::IdentifyOptions& options = arguments->options;
+    options.should_stop = [] { return interrupted(); };
     if (max_delay->count() > 0 && std::find(options.fit.begin(), options.fit.end(), identify::kDelayKey) == options.fit.end()) {
       throw Error("--max-delay-steps: only with --fit input.delay (the range of the delay search)");
     }

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/model/urdf_loader.h"
 #include "src/identify/shooting_problem.h"
@@ -98,11 +99,12 @@ struct DelayFit {
   DelayTrial trial;
 };
 
-void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations) {
+void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations, const std::function<bool()>& should_stop) {
   f.setup.delay_steps = delay;
   for (int pass = 0; pass < passes; ++pass) {
     ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
-    f.summary = problem.solve(max_iterations);
+    f.summary = problem.solve(max_iterations, should_stop);
+    if (should_stop && should_stop()) throw Interrupted("identify: stopped during the fit: nothing was written");
     if (f.summary.termination_type == ceres::FAILURE || !f.summary.IsSolutionUsable()) {
       throw Error("the fit failed at delay " + std::to_string(delay) + " steps: " + f.summary.message +
                   " (is --model the rig's URDF, and do the logs' units match their headers?)");
@@ -198,7 +200,7 @@ IdentificationResult identify(const IdentifyOptions& options) {
     bool first = true;
     for (int d = 0; d <= options.max_delay_steps; ++d) {
       DelayFit trial = first ? base : best;
-      fit_at_delay(trial, d, 1, first ? kMaxIterations : kMaxTrialIterations);
+      fit_at_delay(trial, d, 1, first ? kMaxIterations : kMaxTrialIterations, options.should_stop);
       result.delay_trials.push_back(trial.trial);
       result.iterations += static_cast<int>(trial.summary.iterations.size());
       if (first || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
@@ -206,7 +208,8 @@ IdentificationResult identify(const IdentifyOptions& options) {
     }
   }
   // A searched delay's best trial already has the weights of its own residuals: one pass more.
-  fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, choice.search_delay ? 1 : 2, kMaxIterations);
+  fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, choice.search_delay ? 1 : 2, kMaxIterations,
+               options.should_stop);
   result.iterations += static_cast<int>(best.summary.iterations.size());
   result.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.termination = ceres::TerminationTypeToString(best.summary.termination_type);

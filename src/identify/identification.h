@@ -5,6 +5,7 @@
 
 #include <ceres/ceres.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ struct IdentifyOptions {
   int max_delay_steps = 10;      // the delay search's range, when input.delay is fitted
   double gravity = 9.8;          // m/s², for CSV logs (a run directory has its own)
   double replay_horizon = 1.0;   // s
+  // Asked after every solver iteration; true stops the fit with cartpole::Interrupted (SIGINT).
+  std::function<bool()> should_stop;
 };
 
 // cart.mass, pole.com, pole.inertia (pole.mass held: the data determine M + m, m·l and J + m·l²,
@@ -94,7 +97,8 @@ struct IdentificationResult {
   const ParameterResult& parameter(ParameterKey key) const { return parameters[static_cast<size_t>(key)]; }
 };
 
-// Throws cartpole::Error for a bad model, log or option (naming it).
+// Throws cartpole::Error for a bad model, log or option (naming it), cartpole::Interrupted when
+// should_stop says so.
 IdentificationResult identify(const IdentifyOptions& options);
 
 }  // namespace cartpole::identify

@@ -130,8 +130,25 @@ ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment
   }
 }
 
-ceres::Solver::Summary ShootingProblem::solve(int max_iterations) {
+namespace {
+
+class StopWhenAsked final : public ceres::IterationCallback {
+ public:
+  explicit StopWhenAsked(const std::function<bool()>& should_stop) : should_stop_(should_stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return should_stop_() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::function<bool()>& should_stop_;
+};
+
+}  // namespace
+
+ceres::Solver::Summary ShootingProblem::solve(int max_iterations, const std::function<bool()>& should_stop) {
   ceres::Solver::Options options;
+  StopWhenAsked stop(should_stop);
+  if (should_stop) options.callbacks.push_back(&stop);
   options.linear_solver_type = ceres::DENSE_SCHUR;  // eliminates the segment states
   options.max_num_iterations = max_iterations;
   // Relative changes far below the statistical error (which is ~1e-3 of a value and more).

@@ -8,6 +8,7 @@
 
 #include <ceres/ceres.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -56,7 +57,8 @@ class ShootingProblem {
  public:
   ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables,
                   Differences differences);
-  ceres::Solver::Summary solve(int max_iterations);
+  // `should_stop` (may be empty) is asked after every iteration; true ends the solve early.
+  ceres::Solver::Summary solve(int max_iterations, const std::function<bool()>& should_stop = {});
   // The weighted residuals and their Jacobian (columns: variables, then each segment's state) at
   // the current values.
   void evaluate(std::vector<double>& residuals, ceres::CRSMatrix* jacobian);
