@@ -1,5 +1,7 @@
 #include "src/identify/shooting_problem.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -146,6 +148,9 @@ class StopWhenAsked final : public ceres::IterationCallback {
 }  // namespace
 
 ceres::Solver::Summary ShootingProblem::solve(int max_iterations, const std::function<bool()>& should_stop) {
+  // Ceres reports through glog on stderr ("Terminating: ..."); a failed solve is our own error
+  // message instead (identification.cc), so glog keeps quiet below FATAL.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   ceres::Solver::Options options;
   StopWhenAsked stop(should_stop);
   if (should_stop) options.callbacks.push_back(&stop);
