@@ -12,6 +12,8 @@ ReplayError replay_on_bullet(const ModelDescription& model, const ExperimentLog&
   BulletPlantConfig config;
   config.dt = log.physics_step();
   config.gravity_W = Eigen::Vector3d(0.0, 0.0, -gravity);
+  // The integrator of the shipped scenarios; the semi-implicit one is first order.
+  config.integrator = BulletIntegrator::rk4;
   BulletPlant plant(model, config);
   const size_t horizon_samples = static_cast<size_t>(std::llround(horizon / log.sample_interval)) + 1;
   ReplayError error;

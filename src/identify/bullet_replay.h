@@ -1,5 +1,5 @@
 // The check of a fitted model on the engine plant: each experiment's recorded force replayed
-// open-loop on Bullet (the model with the identified model_overrides applied), from the fitted
+// open-loop on Bullet (integrator rk4; the model with the identified model_overrides applied), from the fitted
 // initial state of every segment over a horizon, against the measurements. It tests what the
 // closed-form fit cannot: that the identified.yaml overrides, given to the engine every scenario
 // runs on, predict the rig.
