@@ -11,3 +11,7 @@ foreach(name run_directory_log_test identify_acceptance_test)
   target_compile_definitions(${name} PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
   add_dependencies(${name} cartpole)
 endforeach()
+add_test(NAME identify.interrupted
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_identify_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/interrupted_identify
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(identify.interrupted PROPERTIES LABELS integration TIMEOUT 120)
