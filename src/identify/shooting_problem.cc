@@ -107,7 +107,6 @@ ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment
     : setup_(setup), segments_(segments), variables_(variables) {
   const int p = static_cast<int>(setup.free.size());
   auto cache = std::make_shared<PredictionCache>(setup);
-  // The offset, when free, starts from the mean angle's own error: nothing to guess.
   for (Segment& segment : segments_) {
     ceres::DynamicCostFunction* cost = nullptr;
     if (differences == Differences::central) {
@@ -172,7 +171,9 @@ void ShootingProblem::evaluate(std::vector<double>& residuals, ceres::CRSMatrix*
   options.parameter_blocks.push_back(variables_.data());
   for (Segment& s : segments_) options.parameter_blocks.push_back(s.state.data());
   double cost = 0.0;
-  problem_.Evaluate(options, &cost, &residuals, nullptr, jacobian);
+  if (!problem_.Evaluate(options, &cost, &residuals, nullptr, jacobian)) {
+    throw Error("the fit's Jacobian could not be evaluated at the optimum (a value there makes no cart-pole)");
+  }
 }
 
 SegmentResiduals raw_residuals(const ShootingSetup& setup, const std::vector<Segment>& segments, const ParameterValues& values,

@@ -37,8 +37,8 @@ struct ShootingSetup {
   double sigma_theta = 1e-3;           // rad
 };
 
-// Segments of about `segment_seconds` covering every log from sample `first_sample`
-// (late enough for the longest delay searched), with initial states from the measurements
+// Segments of about `segment_seconds` covering every log from the first sample the longest delay
+// searched leaves a known force for, with initial states from the measurements
 // (measured velocities when logged, central differences otherwise).
 std::vector<Segment> make_segments(const std::vector<ExperimentLog>& logs, double segment_seconds, int max_delay_steps);
 
@@ -60,7 +60,7 @@ class ShootingProblem {
   // `should_stop` (may be empty) is asked after every iteration; true ends the solve early.
   ceres::Solver::Summary solve(int max_iterations, const std::function<bool()>& should_stop = {});
   // The weighted residuals and their Jacobian (columns: variables, then each segment's state) at
-  // the current values.
+  // the current values. Throws cartpole::Error if the cost cannot be evaluated there.
   void evaluate(std::vector<double>& residuals, ceres::CRSMatrix* jacobian);
   ceres::Problem& problem() { return problem_; }
 
