@@ -1,0 +1,17 @@
+# cartpole identify: the log readers and their bad-log catalogue (tests/data/identify/bad_logs/),
+# the parameters, the fit's plant, the statistics, and end-to-end fits of simulated rigs.
+foreach(name csv_log_test experiment_log_test identification_parameters_test plant_prediction_test fit_statistics_test
+    shooting_problem_test identification_outputs_test bullet_replay_test)
+  cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify LABELS unit)
+endforeach()
+# Record a simulated rig with the cartpole binary; the acceptance test then identifies it (a few
+# seconds each).
+foreach(name run_directory_log_test identify_acceptance_test)
+  cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify nlohmann_json::nlohmann_json LABELS integration)
+  target_compile_definitions(${name} PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+  add_dependencies(${name} cartpole)
+endforeach()
+add_test(NAME identify.interrupted
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_identify_test.sh $<TARGET_FILE:cartpole> ${CMAKE_CURRENT_BINARY_DIR}/interrupted_identify
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(identify.interrupted PROPERTIES LABELS integration TIMEOUT 120)
