@@ -10,7 +10,7 @@ find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
 
 cartpole_add_library(render
-  SOURCES osmesa_context.cc gl_program.cc primitive_meshes.cc mesh_loader.cc hud_text.cc scene_renderer.cc
+  SOURCES osmesa_context.cc gl_program.cc primitive_meshes.cc mesh_loader.cc hud_text.cc scene_drawing.cc scene_renderer.cc
           frame_sampler.cc parallel_frames.cc video_encoder.cc png_sequence_writer.cc run_video.cc
   PUBLIC cartpole::model cartpole::core Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Freetype::Freetype PNG::PNG Threads::Threads assimp::assimp)

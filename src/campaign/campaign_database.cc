@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/shell_words.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/text.h"
 #include "cartpole/io/file_digest.h"
@@ -204,21 +203,9 @@ CampaignDatabase CampaignDatabase::open_for(const Campaign& campaign, const std:
                   " since the database was made, so its rows were made with what is no longer there; use a new "
                   "--out directory (or restore the file to resume)");
     }
-    // The same file with other --set overrides of the base is another campaign too: say which.
-    std::string other_set;
-    if (existing.meta("file") == fs::absolute(campaign.file).lexically_normal().string()) {
-      const Campaign recorded = read_resolved_campaign(existing.meta("resolved"), path);
-      if (recorded.base_overrides != campaign.base_overrides) {
-        const auto listed = [](const std::vector<std::string>& set) {
-          std::string text;
-          for (const std::string& assignment : set) text += (text.empty() ? "--set " : " --set ") + shell_quoted(assignment);
-          return text.empty() ? std::string("no --set") : text;
-        };
-        other_set = " with " + listed(recorded.base_overrides) + " (now " + listed(campaign.base_overrides) + ")";
-      }
-    }
     throw Error(path + ": holds another campaign ('" + existing.meta("name") + "', from " + existing.meta("file") +
-                other_set + "); use a new --out directory, or the same campaign file and --set to resume");
+                base_overrides_difference(existing.meta("file"), existing.meta("resolved"), campaign, path) +
+                "); use a new --out directory, or the same campaign file and --set to resume");
   }
   try {
     db.create_tables(campaign);

@@ -409,6 +409,19 @@ Campaign load_campaign(const std::string& path, const std::vector<std::string>& 
   return read_campaign(load_yaml_mapping_file(path, "campaign"), path, true, base_overrides);
 }
 
+std::string base_overrides_difference(const std::string& recorded_file, const std::string& recorded_text,
+                                      const Campaign& campaign, const std::string& where) {
+  if (recorded_file != fs::absolute(campaign.file).lexically_normal().string()) return "";
+  const Campaign recorded = read_resolved_campaign(recorded_text, where);
+  if (recorded.base_overrides == campaign.base_overrides) return "";
+  const auto listed = [](const std::vector<std::string>& set) {
+    std::string text;
+    for (const std::string& assignment : set) text += (text.empty() ? "--set " : " --set ") + shell_quoted(assignment);
+    return text.empty() ? std::string("no --set") : text;
+  };
+  return " with " + listed(recorded.base_overrides) + " (now " + listed(campaign.base_overrides) + ")";
+}
+
 CompiledScenario Campaign::compile_run(const std::vector<std::string>& run_overrides) const {
   if (base_scenario != nullptr) return base_scenario->with_overrides(run_overrides);
   std::vector<std::string> all = base_overrides;

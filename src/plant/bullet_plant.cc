@@ -1,5 +1,6 @@
 #include "cartpole/plant/bullet_plant.h"
 #include "cartpole/plant/engine_registry.h"
+#include "src/plant/bullet_plant_impl.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -27,78 +28,7 @@ namespace cartpole {
 
 using bullet::to_bullet;
 using bullet::to_eigen;
-
-namespace {
-
-constexpr int kCartLink = 0;  // multibody link indices
-constexpr int kPoleLink = 1;
-constexpr int kNumLinks = 2;
-
-// Every engine value that changes the physics, in one place. engine_rows() below lists each with
-// Bullet's default, the value used, how it reads back from the live objects, and why.
-namespace setting {
-constexpr double kLinearDamping = 0.0;             // Bullet: 0.04
-constexpr double kAngularDamping = 0.0;            // Bullet: 0.04
-constexpr double kMaxCoordinateVelocity = 1e4;     // m/s or rad/s; Bullet: 100
-constexpr bool kCanSleep = false;
-constexpr bool kHasSelfCollision = false;          // Bullet: true
-constexpr bool kUseGyroTerm = true;                // Bullet: true (kept; it is rigid-body physics)
-constexpr int kColliderActivationState = DISABLE_DEACTIVATION;  // Bullet: ACTIVE_TAG
-constexpr int kColliderFilterGroup = btBroadphaseProxy::DefaultFilter;
-constexpr int kColliderFilterMask = 0;             // Bullet: AllFilter; 0 = never paired, no contacts
-constexpr int kMaxSubSteps = 0;                    // stepSimulation(dt, 0): exactly one step of dt
-constexpr double kLimitMaxImpulse = 1e6;           // N·s or N·m·s per step; Bullet: 100
-}  // namespace setting
-
-std::string format(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-std::string format(bool value) { return value ? "true" : "false"; }
-std::string format(const btVector3& v) {
-  return format(v.x()) + " " + format(v.y()) + " " + format(v.z());
-}
-std::string format_activation_state(int state) {
-  switch (state) {
-    case ACTIVE_TAG: return "ACTIVE_TAG";
-    case ISLAND_SLEEPING: return "ISLAND_SLEEPING";
-    case WANTS_DEACTIVATION: return "WANTS_DEACTIVATION";
-    case DISABLE_DEACTIVATION: return "DISABLE_DEACTIVATION";
-    case DISABLE_SIMULATION: return "DISABLE_SIMULATION";
-    default: return std::to_string(state);
-  }
-}
-
-// Bullet's world, with one addition: after its own RK4 pass over the applied forces (which holds
-// them over the step), the plant may replace the step's velocity and position increments with
-// those of FrictionalStepper, which evaluates joint damping at every stage and handles stick-slip.
-// The rest of Bullet's pipeline (the constraint solver for joint limits, the position update,
-// the caches) runs unchanged on the result.
-class JointDynamicsWorld final : public btMultiBodyDynamicsWorld {
- public:
-  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
-
-  btMultiBody* replaced_body = nullptr;
-  std::optional<bullet::StepReplacement> replacement;
-
-  void solveExternalForces(btContactSolverInfo& solver_info) override {
-    btMultiBodyDynamicsWorld::solveExternalForces(solver_info);
-    if (!replacement) return;
-    btMultiBody& body = *replaced_body;
-    // Where btMultiBodyDynamicsWorld's RK4 leaves its position increments (base dofs first).
-    btScalar* position_change = const_cast<btScalar*>(body.getVelocityVector()) + 6 +
-                                body.getNumDofs() + body.getNumDofs() * body.getNumDofs();
-    for (int link = 0; link < kNumLinks; ++link) {
-      body.setJointVel(link, replacement->velocity[static_cast<size_t>(link)]);
-      position_change[6 + link] = replacement->position_change[static_cast<size_t>(link)];
-    }
-    replacement.reset();
-  }
-};
-
-}  // namespace
+using namespace bullet_plant_detail;
 
 void validate(const BulletPlantConfig& config) {
   if (!std::isfinite(config.dt) || config.dt < kMinPhysicsStep || config.dt > kMaxPhysicsStep) {
@@ -119,83 +49,6 @@ std::string to_string(BulletIntegrator integrator) {
   return integrator == BulletIntegrator::rk4 ? "rk4" : "semi_implicit";
 }
 
-struct BulletPlant::Impl {
-  Impl(const ModelDescription& model_description, const BulletPlantConfig& plant_config);
-  ~Impl();
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
-
-  void build_multibody();
-  void apply_engine_settings();
-  struct SettingRow {
-    EngineSetting setting;
-    std::string in_effect;  // read back from the Bullet objects
-  };
-  std::vector<SettingRow> engine_rows() const;
-
-  void write_state(const JointState& q);
-  JointState read_state() const;
-  // -1 for links of the fixed base, throws for an index that is not a link of the model.
-  int multibody_link(int model_link, const char* what) const;
-  Eigen::Isometry3d X_W_link(int multibody_link) const;  // URDF link frame in world
-  // Any model link riding on that multibody link (itself or a link welded to it), in world.
-  Eigen::Isometry3d X_W_model_link(int model_link, int multibody_link) const;
-  void apply_input(const PlantInput& input);
-  void apply_gravity();  // as btMultiBodyDynamicsWorld does inside stepSimulation
-  Eigen::Vector2d articulated_body_accelerations();
-  // Accelerations (ẍ, θ̈) at a state under an input plus generalized forces `extra` on (x, θ);
-  // the multibody's own state is restored.
-  Eigen::Vector2d accelerations(const JointState& state, const PlantInput& input, const Eigen::Vector2d& extra);
-  // The same without the restore: the multibody is left at `state` with the forces applied (the
-  // caller writes its state back once, after all its evaluations).
-  Eigen::Vector2d accelerations_at(const JointState& state, const PlantInput& input, const Eigen::Vector2d& extra);
-  void step_with_joint_dynamics(const PlantInput& input);
-  void update_collider_transforms();
-  // One step of dt, either through the world (stepSimulation) or, when nothing but the multibody's
-  // own integration can happen in it, directly (src/plant/bullet_direct_step.h). `replacement`:
-  // see JointDynamicsWorld.
-  void world_step(const std::optional<bullet::StepReplacement>& replacement);
-
-  const ModelDescription model;
-  BulletPlantConfig config;
-  FeatherstoneLayout layout;
-  std::array<Eigen::Isometry3d, kNumLinks> X_LB;  // Bullet body frame in the URDF link frame
-  std::array<Eigen::Vector3d, kNumLinks> com0_W;  // link COMs at x = theta = 0 (potential zero)
-
-  // Declaration order = reverse destruction order: the world goes before what it points to.
-  std::unique_ptr<btDefaultCollisionConfiguration> collision_configuration;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
-  std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btEmptyShape> collider_shape;
-  std::unique_ptr<btMultiBody> multibody;
-  std::array<std::unique_ptr<btMultiBodyLinkCollider>, kNumLinks> colliders;
-  std::unique_ptr<btMultiBodyJointLimitConstraint> track_limit;  // null for an unbounded rail
-  std::unique_ptr<btMultiBodyJointLimitConstraint> pole_limit;   // null for a continuous joint
-  // Semi-implicit Euler: Coulomb friction as Bullet's velocity motor (target 0, impulse bounded by
-  // friction·dt), solved with the limits; null for a joint without friction.
-  std::array<std::unique_ptr<btMultiBodyJointMotor>, kNumLinks> friction_motors;
-  std::unique_ptr<JointDynamicsWorld> world;
-
-  JointDynamics dynamics;
-  FrictionalStepper stepper{JointDynamics{}};
-  JointDynamicsForces joint_forces;
-
-  btAlignedObjectArray<btScalar> scratch_r;
-  btAlignedObjectArray<btVector3> scratch_v;
-  btAlignedObjectArray<btMatrix3x3> scratch_m;
-  btAlignedObjectArray<btQuaternion> scratch_world_to_local;
-  btAlignedObjectArray<btVector3> scratch_local_origin;
-  bullet::DirectStepScratch direct_scratch;
-
-  // No multibody constraint (no joint limit, no friction motor), no typed constraint and no joint
-  // feedback: the world's pipeline has nothing to do but the multibody's integration, which
-  // world_step() then performs itself (bullet_direct_step.h), for either integrator.
-  bool direct = false;
-
-  double time = 0.0;
-  int last_substeps = -1;  // what the last stepSimulation call returned; -1 before the first
-};
 
 BulletPlant::Impl::Impl(const ModelDescription& model_description, const BulletPlantConfig& plant_config)
     : model(model_description),
@@ -291,98 +144,6 @@ void BulletPlant::Impl::build_multibody() {
   }
 }
 
-void BulletPlant::Impl::apply_engine_settings() {
-  multibody->setLinearDamping(setting::kLinearDamping);
-  multibody->setAngularDamping(setting::kAngularDamping);
-  multibody->setMaxCoordinateVelocity(setting::kMaxCoordinateVelocity);
-  multibody->setCanSleep(setting::kCanSleep);
-  multibody->setHasSelfCollision(setting::kHasSelfCollision);
-  multibody->setUseGyroTerm(setting::kUseGyroTerm);
-  multibody->useRK4Integration(config.integrator == BulletIntegrator::rk4);
-  for (auto& collider : colliders) collider->forceActivationState(setting::kColliderActivationState);
-  if (track_limit) track_limit->setMaxAppliedImpulse(setting::kLimitMaxImpulse);
-  if (pole_limit) pole_limit->setMaxAppliedImpulse(setting::kLimitMaxImpulse);
-  world->setGravity(to_bullet(config.gravity_W));
-  // stepSimulation(dt, 0) sets this every step; set it now too, so it reads back before a step.
-  world->getSolverInfo().m_timeStep = config.dt;
-}
-
-std::vector<BulletPlant::Impl::SettingRow> BulletPlant::Impl::engine_rows() const {
-  std::string activation, filter_mask;
-  for (const auto& collider : colliders) {
-    const std::string state = format_activation_state(collider->getActivationState());
-    const std::string mask = std::to_string(collider->getBroadphaseHandle()->m_collisionFilterMask);
-    if (activation.empty() || activation == state) activation = state; else activation += " " + state;
-    if (filter_mask.empty() || filter_mask == mask) filter_mask = mask; else filter_mask += " " + mask;
-  }
-  const std::string no_limit = "none (unbounded)";
-  auto bounds = [&](const std::optional<JointRange>& range) {
-    return range ? format(range->lower) + " " + format(range->upper) : no_limit;
-  };
-  auto bounds_in_effect = [&](const std::unique_ptr<btMultiBodyJointLimitConstraint>& limit) {
-    return limit ? format(limit->getLowerBound()) + " " + format(limit->getUpperBound()) : no_limit;
-  };
-  auto impulse = [&](const std::optional<JointRange>& range) {
-    return range ? format(setting::kLimitMaxImpulse) : no_limit;
-  };
-  auto impulse_in_effect = [&](const std::unique_ptr<btMultiBodyJointLimitConstraint>& limit) {
-    return limit ? format(limit->getMaxAppliedImpulse()) : no_limit;
-  };
-  const btMultiBody& mb = *multibody;
-  return {
-      {{"multibody.linear_damping", "0.04", format(setting::kLinearDamping),
-        "Bullet adds -m*k*(1+|v|)*v to every link (91 % of a 5 s free swing's energy); the model has none"},
-       format(mb.getLinearDamping())},
-      {{"multibody.angular_damping", "0.04", format(setting::kAngularDamping),
-        "the same damping on angular velocity"},
-       format(mb.getAngularDamping())},
-      {{"multibody.max_coordinate_velocity", "100", format(setting::kMaxCoordinateVelocity),
-        "every joint velocity is clamped to it (m/s, rad/s); the scenarios reach 52 m/s"},
-       format(mb.getMaxCoordinateVelocity())},
-      {{"multibody.can_sleep", "constructor argument (Bullet's examples pass true)",
-        format(setting::kCanSleep), "a resting pole must not freeze while a force may still act"},
-       format(mb.getCanSleep())},
-      {{"multibody.has_self_collision", "true", format(setting::kHasSelfCollision),
-        "rail, cart and pole overlap by design and must never collide"},
-       format(mb.hasSelfCollision())},
-      {{"multibody.use_gyro_term", "true", format(setting::kUseGyroTerm),
-        "omega x I omega is part of the rigid-body equations: kept, stated explicitly"},
-       format(mb.getUseGyroTerm())},
-      {{"multibody.use_rk4_integration", "false", format(config.integrator == BulletIntegrator::rk4),
-        "BulletPlantConfig.integrator = " + to_string(config.integrator)},
-       format(mb.isUsingRK4Integration())},
-      {{"collider.activation_state", "ACTIVE_TAG (deactivates after 2 s at rest)",
-        format_activation_state(setting::kColliderActivationState),
-        "a sleeping collider makes Bullet skip the whole multibody"},
-       activation},
-      {{"collider.collision_filter_mask", "-1 (AllFilter)", std::to_string(setting::kColliderFilterMask),
-        "colliders exist only so the track-limit constraint is solved; mask 0: no contacts ever"},
-       filter_mask},
-      {{"world.contact_manifolds", "one per overlapping collider pair",
-        "0", "the filter mask and has_self_collision = false leave no pair to collide"},
-       std::to_string(dispatcher->getNumManifolds())},
-      {{"world.gravity", "0 -10 0", format(to_bullet(config.gravity_W)), "BulletPlantConfig.gravity_W"},
-       format(world->getGravity())},
-      {{"world.step_size", "1/60 s (stepSimulation(dt) steps in fixed 1/60 s substeps)", format(config.dt),
-        "BulletPlantConfig.dt, via stepSimulation(dt, 0)"},
-       format(world->getSolverInfo().m_timeStep)},
-      {{"world.substeps_per_step", "0 or more (a call doing 0 substeps drops the applied forces)",
-        std::to_string(1), "stepSimulation(dt, 0) integrates exactly one step of dt per call"},
-       last_substeps < 0 ? "not stepped yet" : std::to_string(last_substeps)},
-      {{"track_limit.bounds", "none", bounds(layout.track_limits),
-        "the cart joint's URDF limits when inside +-1e5 m (btMultiBodyJointLimitConstraint)"},
-       bounds_in_effect(track_limit)},
-      {{"track_limit.max_applied_impulse", "100", impulse(layout.track_limits),
-        "the end stop must hold the cart whatever its speed (N*s per step)"},
-       impulse_in_effect(track_limit)},
-      {{"pole_limit.bounds", "none", bounds(layout.pole_limits),
-        "a revolute pole joint's URDF limits (continuous: none)"},
-       bounds_in_effect(pole_limit)},
-      {{"pole_limit.max_applied_impulse", "100", impulse(layout.pole_limits),
-        "the stop must hold the pole whatever its speed (N*m*s per step)"},
-       impulse_in_effect(pole_limit)},
-  };
-}
 
 // Bullet stores the URDF joint angle q; the plant's state is θ from upright (the model's
 // PoleAngleConvention: q = upright + sign·θ, exact for the paper's model where it is q = θ).
@@ -672,20 +433,6 @@ double BulletPlant::total_energy() const {
   return energy;
 }
 
-std::vector<EngineSetting> BulletPlant::engine_settings() const {
-  std::vector<EngineSetting> settings;
-  for (const auto& row : impl_->engine_rows()) settings.push_back(row.setting);
-  return settings;
-}
-
-std::vector<EngineSetting> BulletPlant::engine_settings_in_effect() const {
-  std::vector<EngineSetting> settings;
-  for (const auto& row : impl_->engine_rows()) {
-    settings.push_back(row.setting);
-    settings.back().value_used = row.in_effect;
-  }
-  return settings;
-}
 
 bool BulletPlant::has_track_limits() const { return impl_->track_limit != nullptr; }
 bool BulletPlant::has_pole_limits() const { return impl_->pole_limit != nullptr; }

@@ -85,6 +85,11 @@ std::string changed_input_file(const Campaign& campaign, const std::string& reco
 // `base_overrides`: the command line's --set for the base scenario (Campaign::base_overrides).
 Campaign load_campaign(const std::string& path, const std::vector<std::string>& base_overrides = {});
 
+// How a database's campaign (its file and resolved text) differs from `campaign` in --set alone:
+// " with --set A (now --set B)", or "" when the files differ or the overrides are the same.
+std::string base_overrides_difference(const std::string& recorded_file, const std::string& recorded_text,
+                                      const Campaign& campaign, const std::string& where);
+
 // A campaign's identity: SHA-256 of its resolved text and of its input files' digest (what a
 // results database keeps and checks on open).
 std::string campaign_digest(const std::string& resolved_text, const std::string& inputs_digest);
