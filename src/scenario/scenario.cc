@@ -811,6 +811,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     }
     s.actuator.force_limit = a.number("force_limit", s.actuator.force_limit, Domain::positive, "N");
     s.actuator.rate_limit = a.number("rate_limit", s.actuator.rate_limit, Domain::positive, "N/s");
+    s.actuator.gain = a.number("gain", s.actuator.gain, Domain::non_negative, "1");
     a.finish();
   }
   {

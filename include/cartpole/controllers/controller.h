@@ -4,6 +4,7 @@
 // exposed as named channels for telemetry.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,11 @@ class Controller {
   // restore() throws cartpole::Error for a snapshot of another type or of the wrong size.
   virtual std::optional<ControllerSnapshot> snapshot() const { return std::nullopt; }
   virtual void restore(const ControllerSnapshot& snapshot);
+
+  // A controller whose law is F = -K s on the sensed s = [x, x_dot, theta, theta_dot] (static,
+  // linear state feedback) gives K; the others nullopt. The predicted margins of
+  // `cartpole margins` (cartpole/margins/loop_margins.h) exist only for such a law.
+  virtual std::optional<std::array<double, 4>> linear_state_feedback() const { return std::nullopt; }
 };
 
 // For restore(): throws cartpole::Error unless the snapshot is of `type` with `size` values.

@@ -1,5 +1,6 @@
 // The actuator between the controller's command and the cart: F_applied follows the commanded
-// force, optionally rate-limited (|dF/dt| <= rate_limit) and saturated (|F| <= force_limit). The
+// force times `gain` (1: exact; a gain error, e.g. for the gain margins of `cartpole margins`),
+// optionally rate-limited (|dF/dt| <= rate_limit) and saturated (|F| <= force_limit). The
 // applied force is what the plant gets and what the tape records.
 #pragma once
 
@@ -10,6 +11,7 @@ namespace cartpole {
 struct ActuatorConfig {
   double force_limit = std::numeric_limits<double>::infinity();  // N; inf = none
   double rate_limit = std::numeric_limits<double>::infinity();   // N/s; inf = none
+  double gain = 1.0;  // applied = gain × commanded before the limits (at 1 the command unchanged)
 };
 
 // The actuator's state between two steps (part of a RunState).
@@ -29,7 +31,7 @@ class Actuator {
     applied_ = 0.0;
     limiting_ = false;
   }
-  // True when the last apply() changed the command (saturation or rate limit acted).
+  // True when the last apply() changed gain × command (saturation or rate limit acted).
   bool limiting() const { return limiting_; }
 
   ActuatorSnapshot snapshot() const { return ActuatorSnapshot{applied_, limiting_}; }

@@ -48,6 +48,9 @@ class LqrController final : public Controller {
   // Stateless but for the last update's channel values, which are the snapshot.
   std::optional<ControllerSnapshot> snapshot() const override;
   void restore(const ControllerSnapshot& snapshot) override;
+  std::optional<std::array<double, 4>> linear_state_feedback() const override {
+    return std::array<double, 4>{gain_[0], gain_[1], gain_[2], gain_[3]};
+  }
 
   const LqrConfig& config() const { return config_; }
   const LinearCartPole& linear_model() const { return linear_; }

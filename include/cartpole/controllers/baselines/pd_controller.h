@@ -37,6 +37,10 @@ class PdController final : public Controller {
   // Stateless but for the last update's channel values, which are the snapshot.
   std::optional<ControllerSnapshot> snapshot() const override;
   void restore(const ControllerSnapshot& snapshot) override;
+  // F = kp_x x + kd_x x_dot + kp_theta theta + kd_theta theta_dot is -K s with K = -[kp_x, kd_x, kp_theta, kd_theta].
+  std::optional<std::array<double, 4>> linear_state_feedback() const override {
+    return std::array<double, 4>{-config_.kp_x, -config_.kd_x, -config_.kp_theta, -config_.kd_theta};
+  }
 
   const PdConfig& config() const { return config_; }
 

@@ -1,0 +1,63 @@
+// The runs of `cartpole margins`: the scenario file with the command's base --set overrides and
+// each run's own, loaded and run in one place (load(), run()), with what the comparison with the
+// linear analysis needs from each run's tape kept as RunFacts (the tape itself is dropped).
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "cartpole/core/run_result.h"
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole {
+
+// status: the run passes when it completes (the scenario's own fall angle and track decide).
+// decaying: it also must be dying out: the largest |θ| over its second half below that over its
+// first half (a slowly growing oscillation that has not fallen yet fails: the small-amplitude,
+// linear notion of stability).
+enum class PassCriterion { status, decaying };
+std::string to_string(PassCriterion criterion);
+PassCriterion pass_criterion_from_string(const std::string& text, const std::string& where);
+
+struct RunFacts {
+  std::vector<std::string> overrides;  // the run's own, after the base ones
+  RunStatus status = RunStatus::completed;
+  double t_end = 0.0;
+  bool passed = false;
+  std::string result;  // "completed", "fell at 2.3 s", "completed, not decaying (|θ| 0.1 then 0.12 rad)"
+  double max_abs_theta = 0.0;       // rad
+  double max_abs_force = 0.0;       // N applied
+  double limiting_fraction = 0.0;   // of the steps the actuator limited the force
+  double friction_fraction = 0.0;   // of the steps a joint's Coulomb friction acted (force != 0)
+  double oscillation_hz = 0.0;      // from the sign changes of θ over the run
+};
+
+class MarginRuns {
+ public:
+  MarginRuns(std::string scenario_file, std::vector<std::string> base_overrides, PassCriterion criterion,
+             const std::atomic<bool>* interrupt = nullptr);
+
+  // The scenario with the base overrides and `overrides` (throws cartpole::Error as load_scenario).
+  Scenario load(const std::vector<std::string>& overrides = {}) const;
+  // One run. Throws cartpole::Interrupted when the run was interrupted.
+  RunFacts run(const std::vector<std::string>& overrides) const;
+  // Independent runs on up to `threads` threads, results in the order given; the first error of
+  // any run is rethrown after the others stopped.
+  std::vector<RunFacts> run_all(const std::vector<std::vector<std::string>>& batch, int threads) const;
+  long long runs_done() const { return runs_done_->load(); }
+
+  // `cartpole run FILE --out OUT --set ...` (base overrides, then the run's), shell-quoted.
+  std::string reproduce_command(const std::vector<std::string>& overrides, const std::string& out) const;
+  const std::string& scenario_file() const { return scenario_file_; }
+  PassCriterion criterion() const { return criterion_; }
+
+ private:
+  std::string scenario_file_;
+  std::vector<std::string> base_overrides_;
+  PassCriterion criterion_;
+  const std::atomic<bool>* interrupt_;
+  std::shared_ptr<std::atomic<long long>> runs_done_ = std::make_shared<std::atomic<long long>>(0);
+};
+
+}  // namespace cartpole

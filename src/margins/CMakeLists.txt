@@ -1,0 +1,8 @@
+# Robustness margins (include/cartpole/margins/): the linear loop's predicted margins, the
+# boundary searches on the engine, the region of attraction, and their summary and report page.
+find_package(Threads REQUIRED)
+cartpole_add_library(margins
+  SOURCES loop_margins.cc predicted_margins.cc boundary_search.cc margin_runs.cc standard_margins.cc
+          margin_study.cc
+  PUBLIC cartpole::run cartpole::controllers
+  PRIVATE Threads::Threads)

@@ -1,0 +1,136 @@
+#include "cartpole/margins/margin_runs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
+#include "cartpole/core/number_format.h"
+#include "cartpole/core/shell_words.h"
+#include "cartpole/run/scenario_run.h"
+
+namespace cartpole {
+namespace {
+
+std::string seconds(double t) { return format_audit_number(t) + " s"; }
+
+}  // namespace
+
+std::string to_string(PassCriterion criterion) {
+  return criterion == PassCriterion::status ? "status" : "decaying";
+}
+
+PassCriterion pass_criterion_from_string(const std::string& text, const std::string& where) {
+  if (text == "status") return PassCriterion::status;
+  if (text == "decaying") return PassCriterion::decaying;
+  throw Error(where + ": expected status or decaying, got '" + text + "'");
+}
+
+MarginRuns::MarginRuns(std::string scenario_file, std::vector<std::string> base_overrides, PassCriterion criterion,
+                       const std::atomic<bool>* interrupt)
+    : scenario_file_(std::move(scenario_file)),
+      base_overrides_(std::move(base_overrides)),
+      criterion_(criterion),
+      interrupt_(interrupt) {}
+
+Scenario MarginRuns::load(const std::vector<std::string>& overrides) const {
+  std::vector<std::string> all = base_overrides_;
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return load_scenario(scenario_file_, all);
+}
+
+RunFacts MarginRuns::run(const std::vector<std::string>& overrides) const {
+  const ScenarioRun run = run_scenario(load(overrides), interrupt_);
+  runs_done_->fetch_add(1);
+  if (run.result.status == RunStatus::interrupted) {
+    throw Interrupted("margins: interrupted during a run; summary.json and the report were not written");
+  }
+  RunFacts f;
+  f.overrides = overrides;
+  f.status = run.result.status;
+  f.t_end = run.result.t_end;
+  const Tape& tape = run.result.tape;
+  const size_t rows = tape.rows();
+  double first_half = 0.0, second_half = 0.0;
+  size_t limiting = 0, friction = 0, sign_changes = 0;
+  double last_sign = 0.0;
+  for (size_t i = 0; i < rows; ++i) {
+    const double theta = tape.true_state[i].theta;
+    f.max_abs_theta = std::max(f.max_abs_theta, std::abs(theta));
+    double& half = tape.t[i] < 0.5 * f.t_end ? first_half : second_half;
+    half = std::max(half, std::abs(theta));
+    f.max_abs_force = std::max(f.max_abs_force, std::abs(tape.force_applied[i]));
+    if (tape.actuator_limiting[i] != 0) ++limiting;
+    const JointLoads& loads = tape.joint_loads[i];
+    if (loads.cart_friction != 0.0 || loads.pole_friction != 0.0 || loads.cart_stuck || loads.pole_stuck) ++friction;
+    const double sign = theta > 0.0 ? 1.0 : theta < 0.0 ? -1.0 : 0.0;
+    if (sign != 0.0) {
+      if (last_sign != 0.0 && sign != last_sign) ++sign_changes;
+      last_sign = sign;
+    }
+  }
+  if (rows > 0) {
+    f.limiting_fraction = static_cast<double>(limiting) / static_cast<double>(rows);
+    f.friction_fraction = static_cast<double>(friction) / static_cast<double>(rows);
+  }
+  if (f.t_end > 0.0) f.oscillation_hz = static_cast<double>(sign_changes) / (2.0 * f.t_end);
+  if (f.status != RunStatus::completed) {
+    f.passed = false;
+    f.result = to_string(f.status) + " at " + seconds(f.t_end);
+  } else if (criterion_ == PassCriterion::decaying && !(second_half < first_half)) {
+    f.passed = false;
+    f.result = "completed, not decaying (max |theta| " + format_audit_number(first_half) + " then " +
+               format_audit_number(second_half) + " rad)";
+  } else {
+    f.passed = true;
+    f.result = "completed";
+  }
+  return f;
+}
+
+std::vector<RunFacts> MarginRuns::run_all(const std::vector<std::vector<std::string>>& batch, int threads) const {
+  std::vector<RunFacts> results(batch.size());
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (;;) {
+      if (stop.load()) return;
+      const size_t i = next.fetch_add(1);
+      if (i >= batch.size()) return;
+      try {
+        results[i] = run(batch[i]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        stop.store(true);
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const size_t count = std::min(batch.size(), static_cast<size_t>(std::max(1, threads)));
+  for (size_t w = 1; w < count; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+std::string MarginRuns::reproduce_command(const std::vector<std::string>& overrides, const std::string& out) const {
+  std::vector<std::string> words = {"cartpole", "run", scenario_file_, "--out", out};
+  for (const std::vector<std::string>* list : {&base_overrides_, &overrides}) {
+    for (const std::string& o : *list) {
+      words.push_back("--set");
+      words.push_back(o);
+    }
+  }
+  return shell_command(words);
+}
+
+}  // namespace cartpole
