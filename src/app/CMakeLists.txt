@@ -7,6 +7,7 @@ add_library(cartpole_commands
   commands.cc
   interruption.cc
   list_command.cc
+  margins_command.cc
   plot_command.cc
   render_command.cc
   report_command.cc
@@ -17,7 +18,7 @@ add_library(cartpole_commands
 )
 add_library(cartpole::commands ALIAS cartpole_commands)
 target_link_libraries(cartpole_commands
-  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check cartpole::report CLI11::CLI11
+  PUBLIC cartpole::model cartpole::run cartpole::campaign cartpole::check cartpole::report cartpole::margins CLI11::CLI11
   PRIVATE cartpole_warnings)
 # Built without render/ or src/plot/, the commands that need them stop with a message
 # (src/app/optional_modules.h); the definitions are 1 or 0.

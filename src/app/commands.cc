@@ -4,6 +4,7 @@
 #include "src/app/check_command.h"
 #include "src/app/check_model_command.h"
 #include "src/app/list_command.h"
+#include "src/app/margins_command.h"
 #include "src/app/plot_command.h"
 #include "src/app/render_command.h"
 #include "src/app/report_command.h"
@@ -17,6 +18,7 @@ void add_all_commands(CLI::App& app) {
   add_check_command(app);
   add_check_model_command(app);
   add_list_command(app);
+  add_margins_command(app);
   add_plot_command(app);
   add_render_command(app);
   add_report_command(app);  // after campaign: adds `campaign report` and --no-report

@@ -3,6 +3,6 @@
 find_package(Threads REQUIRED)
 cartpole_add_library(margins
   SOURCES loop_margins.cc predicted_margins.cc boundary_search.cc margin_runs.cc standard_margins.cc
-          margin_study.cc
-  PUBLIC cartpole::run cartpole::controllers
-  PRIVATE Threads::Threads)
+          margin_study.cc lyapunov_region.cc region_of_attraction.cc margins_summary.cc margins_report.cc
+  PUBLIC cartpole::run cartpole::controllers nlohmann_json::nlohmann_json
+  PRIVATE cartpole::report Threads::Threads)
