@@ -126,7 +126,7 @@ MarginStudy run_margin_study(const MarginRuns& runs, const MarginStudySettings& 
   study.tolerance_fraction = settings.tolerance;
   study.workers = settings.workers;
   study.predicted = predict_margins(scenario);
-  const std::vector<MarginKnob> knobs = standard_margins(scenario);
+  const std::vector<MarginKnob> knobs = standard_margins(scenario, &study.predicted);
   const std::vector<std::string> names = margin_names(knobs);
   auto check_name = [&](const std::string& name, const std::string& option) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {

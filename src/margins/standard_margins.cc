@@ -38,14 +38,16 @@ std::string magnitude_field(const DisturbanceKind& kind) {
 
 }  // namespace
 
-std::vector<MarginKnob> standard_margins(const Scenario& scenario) {
+std::vector<MarginKnob> standard_margins(const Scenario& scenario, const PredictedMargins* predicted) {
+  const LoopMargins* linear = predicted != nullptr && !predicted->unavailable ? &predicted->margins : nullptr;
   std::vector<MarginKnob> knobs;
   const double dt = scenario.dt;
   const double longest_delay = 0.5 * scenario.duration;
   {
     const SensorsConfig base = scenario.sensors;
-    MarginKnob k{"delay", "s", "loop delay added to every sensor channel", 0.0, std::min(0.2, longest_delay), dt, 0.0,
-                 true, nullptr};
+    const double upper = linear && linear->delay_margin ? 3.0 * *linear->delay_margin : 0.2;
+    MarginKnob k{"delay", "s", "loop delay added to every sensor channel", 0.0, std::min(upper, longest_delay), dt,
+                 0.0, true, nullptr};
     k.upper = std::floor(k.upper / dt) * dt;
     k.overrides = [base, dt](double v) {
       const std::pair<const char*, double> channels[4] = {
@@ -63,10 +65,11 @@ std::vector<MarginKnob> standard_margins(const Scenario& scenario) {
   const double gain = scenario.actuator.gain;
   auto gain_lines = [gain](double v) { return std::vector<std::string>{"actuator.gain=" + number(gain * v)}; };
   knobs.push_back({"gain_down", "1", "actuator gain factor below 1", 0.0, 1.0, 0.0, 1.0, true, gain_lines});
-  knobs.push_back({"gain_up", "1", "actuator gain factor above 1", 1.0, 20.0, 0.0, 1.0, true, gain_lines});
+  const double gain_upper = linear && linear->gain_up ? std::min(1e4, 2.0 * *linear->gain_up) : 20.0;
+  knobs.push_back({"gain_up", "1", "actuator gain factor above 1", 1.0, gain_upper, 0.0, 1.0, true, gain_lines});
   {
     const double noise = scenario.sensors.theta.noise_std;
-    knobs.push_back({"theta_noise", "rad", "noise std added to the theta sensor", 0.0, 0.2, 0.0, 0.0, false,
+    knobs.push_back({"theta_noise", "rad", "noise std added to the theta sensor", 0.0, 1.0, 0.0, 0.0, false,
                      [noise](double v) { return std::vector<std::string>{"sensors.theta.noise_std=" + number(noise + v)}; }});
   }
   const std::vector<std::string> pinned = pinned_nominal(scenario);
@@ -91,12 +94,8 @@ std::vector<MarginKnob> standard_margins(const Scenario& scenario) {
   {
     const Joint& cart = scenario.model.cart_joint_description();
     const std::string key = "model_overrides.joints." + cart.name + ".friction=";
-    // Twice the system's weight: a cart that cannot move at all under the largest useful force.
-    const double weight = scenario.nominal.used ? (scenario.nominal.plant.cart_mass + scenario.nominal.plant.pole_mass) *
-                                                      scenario.gravity
-                                                : 10.0;
     knobs.push_back({"cart_friction", "N", "Coulomb friction of the cart joint '" + cart.name + "'", cart.friction,
-                     std::max(cart.friction + 1.0, 2.0 * weight), 0.0, cart.friction, false, [pinned, key](double v) {
+                     std::max(cart.friction + 1.0, 100.0), 0.0, cart.friction, false, [pinned, key](double v) {
                        std::vector<std::string> lines = pinned;
                        lines.push_back(key + number(v));
                        return lines;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/margins/predicted_margins.h"
 #include "cartpole/scenario/scenario.h"
 
 namespace cartpole {
@@ -33,8 +34,12 @@ struct MarginKnob {
   std::function<std::vector<std::string>(double)> overrides;  // the --set lines for a value
 };
 
-// Every standard margin of `scenario` (loaded with the base overrides) in the order above.
-std::vector<MarginKnob> standard_margins(const Scenario& scenario);
+// Every standard margin of `scenario` (loaded with the base overrides) in the order above. The
+// default brackets: delay 0 to 0.2 s (or 3 × the predicted delay margin), gain_down 0 to 1,
+// gain_up 1 to 20 (or 2 × the predicted upper gain margin, at most 1e4), theta_noise 0 to 1 rad,
+// pole_mass 1 to 10, pole_com 0.1 to 1, cart_friction the model's to 100 N, disturbances 0 to 10;
+// a delay is shorter than half the run.
+std::vector<MarginKnob> standard_margins(const Scenario& scenario, const PredictedMargins* predicted = nullptr);
 
 // The names standard_margins() gives, for --only's message.
 std::vector<std::string> margin_names(const std::vector<MarginKnob>& knobs);
