@@ -129,24 +129,26 @@ void run_margins(const MarginsOptions& o) {
   if (!o.region.empty()) region = find_region_of_attraction(runs, region_settings);
   const MarginStudy* s = study ? &*study : nullptr;
   const RegionOfAttraction* r = region ? &*region : nullptr;
+  // Nothing found at all is a refusal, and nothing is written; a search that found no boundary
+  // beside others that did is a result (its row says which end gave what).
+  if (s != nullptr && r == nullptr) {
+    std::vector<std::string> refused;
+    for (const MarginRow& row : s->rows) {
+      if (row.search.outcome != BoundaryOutcome::found) refused.push_back(row.knob.name + ": " + row.search.message);
+    }
+    if (refused.size() == s->rows.size()) {
+      std::string text = std::to_string(refused.size()) + " of " + std::to_string(s->rows.size()) +
+                         " margin searches found no boundary, so nothing was written (--bracket NAME=LOWER:UPPER sets "
+                         "another bracket):";
+      for (const std::string& line : refused) text += "\n  " + line;
+      throw Error(text);
+    }
+  }
   const std::string command = command_line(o);
   fs::create_directories(o.out);
   write_file_atomically((fs::path(o.out) / "summary.json").string(), margins_summary_json(s, r, o.scenario, command).dump(2) + "\n");
   write_file_atomically((fs::path(o.out) / "report.html").string(), margins_report_html(s, r, o.scenario, command));
   std::cout << margins_table(s, r) << "outputs: " << o.out << "/{summary.json, report.html}\n";
-  if (s != nullptr) {
-    std::vector<std::string> refused;
-    for (const MarginRow& row : s->rows) {
-      if (row.search.outcome != BoundaryOutcome::found) refused.push_back(row.knob.name + ": " + row.search.message);
-    }
-    if (!refused.empty()) {
-      std::string text = std::to_string(refused.size()) + " of " + std::to_string(s->rows.size()) +
-                         " margin searches found no boundary (the outputs hold the others; --bracket NAME=LOWER:UPPER "
-                         "sets another bracket):";
-      for (const std::string& line : refused) text += "\n  " + line;
-      throw Error(text);
-    }
-  }
 }
 
 }  // namespace

@@ -50,10 +50,13 @@ std::vector<MarginKnob> standard_margins(const Scenario& scenario, const Predict
                  0.0, true, nullptr};
     k.upper = std::floor(k.upper / dt) * dt;
     k.overrides = [base, dt](double v) {
-      const std::pair<const char*, double> channels[4] = {
-          {"x", base.x.delay}, {"x_dot", base.x_dot.delay}, {"theta", base.theta.delay}, {"theta_dot", base.theta_dot.delay}};
+      const std::pair<const char*, const SensorChannelConfig*> channels[4] = {
+          {"x", &base.x}, {"x_dot", &base.x_dot}, {"theta", &base.theta}, {"theta_dot", &base.theta_dot}};
       std::vector<std::string> lines;
-      for (const auto& [name, delay] : channels) {
+      for (const auto& [name, channel] : channels) {
+        // A velocity by finite differences inherits its position channel's delay.
+        if (channel->source == VelocitySource::finite_difference) continue;
+        const double delay = channel->delay;
         // Whole physics steps, as the scenario requires of a delay.
         const double steps = std::round((delay + v) / dt);
         lines.push_back(std::string("sensors.") + name + ".delay=" + number(steps * dt));

@@ -8,3 +8,4 @@ cartpole_add_test(NAME lyapunov_region_test SOURCES lyapunov_region_test.cc LIBS
 cartpole_add_test(NAME margin_study_test SOURCES margin_study_test.cc LIBS cartpole::margins LABELS unit threads)
 cartpole_add_test(NAME region_of_attraction_test SOURCES region_of_attraction_test.cc LIBS cartpole::margins
   LABELS unit threads)
+cartpole_add_test(NAME standard_margins_test SOURCES standard_margins_test.cc LIBS cartpole::margins LABELS unit)

@@ -31,7 +31,19 @@ TEST(Scenario, PaperCase2ResolvesEveryField) {
   EXPECT_EQ(s.resolved["sensors"]["theta"]["noise_std"].as<double>(), 0.0);
   // The model's cart <limit effort> is the default force limit.
   EXPECT_EQ(s.resolved["actuator"]["force_limit"].as<double>(), 1e6);
+  EXPECT_EQ(s.resolved["actuator"]["gain"].as<double>(), 1.0);
+  EXPECT_EQ(s.actuator.gain, 1.0);
   EXPECT_EQ(s.resolved["gravity"].Scalar(), "9.8");
+}
+
+TEST(Scenario, ActuatorGainIsANumberOfAtLeastZero) {
+  EXPECT_EQ(load_scenario("scenarios/lqr_balance.yaml", {"actuator.gain=0.5"}).actuator.gain, 0.5);
+  try {
+    load_scenario("scenarios/lqr_balance.yaml", {"actuator.gain=-1"});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("actuator.gain"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Scenario, CommandLineOverridesReplaceValues) {

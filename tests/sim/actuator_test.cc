@@ -33,5 +33,19 @@ TEST(Actuator, RateLimits) {
   EXPECT_FALSE(a.limiting());
 }
 
+TEST(Actuator, ScalesTheCommandByItsGainBeforeTheLimits) {
+  ActuatorConfig config;
+  config.gain = 0.5;
+  config.force_limit = 10.0;
+  Actuator a(config);
+  EXPECT_EQ(a.apply(8.0, 1e-3), 4.0);
+  EXPECT_FALSE(a.limiting());  // gain x command passed unchanged: no limit acted
+  EXPECT_EQ(a.apply(30.0, 1e-3), 10.0);
+  EXPECT_TRUE(a.limiting());
+  // At the default gain 1 the command passes to the bit.
+  Actuator exact(ActuatorConfig{});
+  EXPECT_EQ(exact.apply(0.1 + 0.2, 1e-3), 0.1 + 0.2);
+}
+
 }  // namespace
 }  // namespace cartpole
