@@ -55,14 +55,14 @@ RunFacts MarginRuns::run(const std::vector<std::string>& overrides) const {
   f.t_end = run.result.t_end;
   const Tape& tape = run.result.tape;
   const size_t rows = tape.rows();
-  double first_half = 0.0, second_half = 0.0;
+  double first_quarter = 0.0, last_quarter = 0.0;
   size_t limiting = 0, friction = 0, sign_changes = 0;
   double last_sign = 0.0;
   for (size_t i = 0; i < rows; ++i) {
     const double theta = tape.true_state[i].theta;
     f.max_abs_theta = std::max(f.max_abs_theta, std::abs(theta));
-    double& half = tape.t[i] < 0.5 * f.t_end ? first_half : second_half;
-    half = std::max(half, std::abs(theta));
+    if (tape.t[i] <= 0.25 * f.t_end) first_quarter = std::max(first_quarter, std::abs(theta));
+    if (tape.t[i] >= 0.75 * f.t_end) last_quarter = std::max(last_quarter, std::abs(theta));
     f.max_abs_force = std::max(f.max_abs_force, std::abs(tape.force_applied[i]));
     if (tape.actuator_limiting[i] != 0) ++limiting;
     const JointLoads& loads = tape.joint_loads[i];
@@ -81,10 +81,10 @@ RunFacts MarginRuns::run(const std::vector<std::string>& overrides) const {
   if (f.status != RunStatus::completed) {
     f.passed = false;
     f.result = to_string(f.status) + " at " + seconds(f.t_end);
-  } else if (criterion_ == PassCriterion::decaying && !(second_half < first_half)) {
+  } else if (criterion_ == PassCriterion::decaying && !(last_quarter < 0.5 * first_quarter)) {
     f.passed = false;
-    f.result = "completed, not decaying (max |theta| " + format_audit_number(first_half) + " then " +
-               format_audit_number(second_half) + " rad)";
+    f.result = "completed, not decaying (max |theta| " + format_audit_number(first_quarter) + " in the first quarter, " +
+               format_audit_number(last_quarter) + " rad in the last)";
   } else {
     f.passed = true;
     f.result = "completed";

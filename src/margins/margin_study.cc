@@ -98,6 +98,17 @@ const RunFacts* MarginRow::facts_of(double value) const {
   return nullptr;
 }
 
+std::optional<double> phase_margin_from_measured_delay(const MarginStudy& study) {
+  const PredictedMargins& p = study.predicted;
+  if (p.unavailable || !p.margins.delay_crossover) return std::nullopt;
+  for (const MarginRow& row : study.rows) {
+    if (row.knob.name == "delay" && row.search.outcome == BoundaryOutcome::found) {
+      return *p.margins.delay_crossover * row.search.boundary() * 180.0 / 3.14159265358979323846;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<double> linear_stability_boundary(const MarginRuns& runs, const MarginKnob& knob, double lower,
                                                 double upper) {
   BoundarySearchSettings s;

@@ -145,6 +145,11 @@ void write_study(HtmlWriter& html, const MarginStudy& study) {
     html.element("td", std::to_string(r.runs.size()), {{"class", "num"}}).close();
   }
   html.close().close();
+  if (const auto phase = phase_margin_from_measured_delay(study)) {
+    html.element("p", "Phase margin implied by the measured delay margin at the predicted crossover (" +
+                          n(*study.predicted.margins.delay_crossover) + " rad/s): " + n(*phase) + " deg (predicted " +
+                          n(*study.predicted.margins.phase_margin_deg) + " deg).");
+  }
   html.open("div", {{"class", "charts"}}).raw(bars_svg(study)).close();
   for (const MarginRow& r : study.rows) {
     if (r.violations.empty()) continue;

@@ -78,6 +78,10 @@ std::string margins_table(const MarginStudy* study, const RegionOfAttraction* re
       if (!found) out << "    " << row.search.message << "\n";
       for (const std::string& v : row.violations) out << "    " << v << "\n";
     }
+    if (const auto phase = phase_margin_from_measured_delay(*study)) {
+      out << "phase margin from the measured delay at the predicted crossover: " << g(*phase) << " deg (predicted "
+          << g(*study->predicted.margins.phase_margin_deg) << " deg)\n";
+    }
     out << "runs: " << study->runs << " (pass criterion: " << to_string(study->criterion) << ")\n";
   }
   if (region != nullptr) {
@@ -130,6 +134,7 @@ Json margins_summary_json(const MarginStudy* study, const RegionOfAttraction* re
       rows.push_back(r);
     }
     j["margins"] = rows;
+    j["phase_margin_from_measured_delay_deg"] = optional_number(phase_margin_from_measured_delay(*study));
   }
   if (region != nullptr) {
     Json r;

@@ -1,7 +1,8 @@
 // The acceptance case of issue 22: on the closed-form plant with LQR, no saturation and a small
 // initial angle, the measured delay margin and lower gain margin agree with the linear
-// prediction within the search tolerance. The scenario's 10 s: the lower gain margin is a slow real
-// mode crossing z = 1, which a shorter run cannot tell from decaying.
+// prediction within the search tolerance, and so does the upper one. 30 s runs (cheap on the
+// closed-form plant): the lower gain margin is a slow real mode crossing z = 1, which a shorter run
+// cannot tell from decaying.
 #include "cartpole/margins/margin_study.h"
 
 #include <gtest/gtest.h>
@@ -14,17 +15,17 @@ namespace cartpole {
 namespace {
 
 const std::vector<std::string> kSmallAngleAnalytic = {"plant.engine=analytic", "initial_state.theta=0.01",
-                                                      "actuator.force_limit=1e9"};
+                                                      "duration=30", "actuator.force_limit=1e9"};
 
-TEST(MarginStudy, MeasuredDelayAndLowerGainMarginsAgreeWithTheLinearPrediction) {
+TEST(MarginStudy, MeasuredDelayAndGainMarginsAgreeWithTheLinearPrediction) {
   const MarginRuns runs("scenarios/lqr_balance.yaml", kSmallAngleAnalytic, PassCriterion::decaying);
   MarginStudySettings settings;
-  settings.only = {"delay", "gain_down"};
+  settings.only = {"delay", "gain_down", "gain_up"};
   settings.tolerance = 0.02;
   settings.workers = 2;
   settings.out = "margins_out";
   const MarginStudy study = run_margin_study(runs, settings);
-  ASSERT_EQ(study.rows.size(), 2u);
+  ASSERT_EQ(study.rows.size(), 3u);
   for (const MarginRow& row : study.rows) {
     SCOPED_TRACE(row.knob.name);
     ASSERT_EQ(row.search.outcome, BoundaryOutcome::found) << row.search.message;
@@ -43,7 +44,12 @@ TEST(MarginStudy, MeasuredDelayAndLowerGainMarginsAgreeWithTheLinearPrediction) 
   EXPECT_EQ(study.rows[0].knob.name, "delay");
   EXPECT_NEAR(study.rows[0].search.boundary(), 0.0864, 0.006);
   EXPECT_NEAR(study.rows[1].search.boundary(), 0.378, 0.02);
-  EXPECT_EQ(study.runs, static_cast<long long>(study.rows[0].runs.size() + study.rows[1].runs.size()));
+  EXPECT_NEAR(study.rows[2].search.boundary(), 151.4, 7.0);
+  EXPECT_EQ(study.runs,
+            static_cast<long long>(study.rows[0].runs.size() + study.rows[1].runs.size() + study.rows[2].runs.size()));
+  // The phase margin the measured delay implies, beside the predicted one.
+  ASSERT_TRUE(phase_margin_from_measured_delay(study).has_value());
+  EXPECT_NEAR(*phase_margin_from_measured_delay(study), *study.predicted.margins.phase_margin_deg, 4.0);
 }
 
 TEST(MarginStudy, SaysWhichAssumptionTheEngineViolatesWhenTheyDisagree) {

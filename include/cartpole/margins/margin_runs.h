@@ -13,9 +13,9 @@
 namespace cartpole {
 
 // status: the run passes when it completes (the scenario's own fall angle and track decide).
-// decaying: it also must be dying out: the largest |θ| over its second half below that over its
-// first half (a slowly growing oscillation that has not fallen yet fails: the small-amplitude,
-// linear notion of stability).
+// decaying: it also must be dying out: the largest |θ| over its last quarter below half that over
+// its first quarter (a slowly growing oscillation that has not fallen yet fails, and so does a
+// limit cycle the plant's nonlinearity holds: the small-amplitude, linear notion of stability).
 enum class PassCriterion { status, decaying };
 std::string to_string(PassCriterion criterion);
 PassCriterion pass_criterion_from_string(const std::string& text, const std::string& where);
@@ -25,7 +25,7 @@ struct RunFacts {
   RunStatus status = RunStatus::completed;
   double t_end = 0.0;
   bool passed = false;
-  std::string result;  // "completed", "fell at 2.3 s", "completed, not decaying (|θ| 0.1 then 0.12 rad)"
+  std::string result;  // "completed", "fell at 2.3 s", "completed, not decaying (...)"
   double max_abs_theta = 0.0;       // rad
   double max_abs_force = 0.0;       // N applied
   double limiting_fraction = 0.0;   // of the steps the actuator limited the force

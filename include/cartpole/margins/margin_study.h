@@ -54,6 +54,10 @@ struct MarginStudy {
   long long runs = 0;
 };
 
+// The phase margin the measured delay margin implies: the lag ω τ it adds at the gain crossover
+// that sets the predicted delay margin (degrees). nullopt without both.
+std::optional<double> phase_margin_from_measured_delay(const MarginStudy& study);
+
 // Throws cartpole::Error for an --only or --bracket name the scenario has no margin of (naming the
 // ones it has), or a bracket with lower >= upper.
 MarginStudy run_margin_study(const MarginRuns& runs, const MarginStudySettings& settings);
