@@ -87,6 +87,12 @@ set_tests_properties(app.run_state_round_trip PROPERTIES LABELS integration TIME
 
 # The catalogues of bad command lines and damaged run directories (tests/data/run_directories/),
 # each with its completeness test.
+# `cartpole margins` end to end (runs on two threads).
+cartpole_add_test(NAME margins_command_test SOURCES margins_command_test.cc LIBS nlohmann_json::nlohmann_json
+  LABELS integration threads)
+target_compile_definitions(margins_command_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+add_dependencies(margins_command_test cartpole)
+
 foreach(catalogue bad_command_lines_test bad_run_directories_test)
   cartpole_add_test(NAME ${catalogue} SOURCES ${catalogue}.cc LIBS cartpole::commands LABELS integration)
   target_compile_definitions(${catalogue} PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")

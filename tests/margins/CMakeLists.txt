@@ -9,3 +9,7 @@ cartpole_add_test(NAME margin_study_test SOURCES margin_study_test.cc LIBS cartp
 cartpole_add_test(NAME region_of_attraction_test SOURCES region_of_attraction_test.cc LIBS cartpole::margins
   LABELS unit threads)
 cartpole_add_test(NAME standard_margins_test SOURCES standard_margins_test.cc LIBS cartpole::margins LABELS unit)
+cartpole_add_test(NAME margin_runs_test SOURCES margin_runs_test.cc LIBS cartpole::margins LABELS unit threads)
+cartpole_add_test(NAME margins_summary_test SOURCES margins_summary_test.cc LIBS cartpole::margins LABELS unit)
+cartpole_add_test(NAME margins_report_test SOURCES margins_report_test.cc LIBS cartpole::margins cartpole::report
+  LABELS unit)
