@@ -10,6 +10,7 @@
 
 #include "cartpole/core/did_you_mean.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/interrupted.h"
 #include "cartpole/core/number_format.h"
 #include "cartpole/core/text.h"
 
@@ -210,6 +211,17 @@ MarginStudy run_margin_study(const MarginRuns& runs, const MarginStudySettings& 
             if (!*row.agrees) row.violations = violations_of(row, scenario);
           }
         }
+      } catch (const Interrupted&) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        stop.store(true);
+        return;
+      } catch (const Error& e) {
+        // Say which search it was (a run's scenario error names the --set line itself).
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::make_exception_ptr(Error("margin '" + row.knob.name + "': " + e.what()));
+        stop.store(true);
+        return;
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();

@@ -48,7 +48,7 @@ std::vector<MarginKnob> standard_margins(const Scenario& scenario, const Predict
     const double upper = linear && linear->delay_margin ? 3.0 * *linear->delay_margin : 0.2;
     MarginKnob k{"delay", "s", "loop delay added to every sensor channel", 0.0, std::min(upper, longest_delay), dt,
                  0.0, true, nullptr};
-    k.upper = std::floor(k.upper / dt) * dt;
+    k.upper = std::max(std::floor(k.upper / dt) * dt, dt);  // whole steps, at least one
     k.overrides = [base, dt](double v) {
       const std::pair<const char*, const SensorChannelConfig*> channels[4] = {
           {"x", &base.x}, {"x_dot", &base.x_dot}, {"theta", &base.theta}, {"theta_dot", &base.theta_dot}};

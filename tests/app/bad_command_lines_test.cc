@@ -199,6 +199,10 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"margins_bracket_both_ends_pass", "margins --bracket",
        "margins " + kRun + " --out OUT --set duration=0.5 --only theta_noise --bracket theta_noise=0:0.001",
        {"error: 1 of 1 margin searches found no boundary, so nothing was written", "theta_noise: both ends pass (0: completed; 0.001: completed)"}},
+      // A bracket whose runs the scenario refuses: the margin, then the scenario's own message.
+      {"margins_bracket_beyond_the_run", "margins --bracket", "margins " + kRun + " --out OUT --only delay --bracket delay=0:100",
+       {"error: margin 'delay': scenarios/lqr_balance.yaml: --set sensors.x.delay: a delay of 25 s is not shorter than the "
+        "run (duration = 10 s)"}},
       {"margins_unknown_pass", "margins --pass", "margins " + kRun + " --out OUT --pass sometimes",
        {"error: --pass: expected one of status, decaying, got 'sometimes'"}},
       {"margins_prescan_one", "margins --prescan", "margins " + kRun + " --out OUT --prescan 1",
