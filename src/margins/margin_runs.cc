@@ -18,6 +18,10 @@ namespace {
 
 std::string seconds(double t) { return format_audit_number(t) + " s"; }
 
+// rad: a pole this still over the last quarter is at rest, whatever the first quarter did (a run
+// that starts upright and is never disturbed).
+constexpr double kAtRest = 1e-9;
+
 }  // namespace
 
 std::string to_string(PassCriterion criterion) {
@@ -81,7 +85,8 @@ RunFacts MarginRuns::run(const std::vector<std::string>& overrides) const {
   if (f.status != RunStatus::completed) {
     f.passed = false;
     f.result = to_string(f.status) + " at " + seconds(f.t_end);
-  } else if (criterion_ == PassCriterion::decaying && !(last_quarter < 0.5 * first_quarter)) {
+  } else if (criterion_ == PassCriterion::decaying && !(last_quarter < 0.5 * first_quarter) &&
+             !(last_quarter <= kAtRest)) {
     f.passed = false;
     f.result = "completed, not decaying (max |theta| " + format_audit_number(first_quarter) + " in the first quarter, " +
                format_audit_number(last_quarter) + " rad in the last)";

@@ -43,6 +43,10 @@ TEST(MarginRuns, DecayingFailsALimitCycleThatStatusPasses) {
   const RunFacts calm = MarginRuns("scenarios/lqr_balance.yaml", kAnalytic, PassCriterion::decaying)
                             .run({"initial_state.theta=0.01", "duration=4"});
   EXPECT_TRUE(calm.passed) << calm.result;
+  // A start at the upright with nothing to disturb it stays there: at rest, it passes.
+  const RunFacts upright = MarginRuns("scenarios/lqr_balance.yaml", kAnalytic, PassCriterion::decaying)
+                               .run({"initial_state.theta=0", "duration=1"});
+  EXPECT_TRUE(upright.passed) << upright.result;
 }
 
 TEST(MarginRuns, RunsABatchOnThreadsInTheOrderGiven) {

@@ -15,7 +15,8 @@ namespace cartpole {
 // status: the run passes when it completes (the scenario's own fall angle and track decide).
 // decaying: it also must be dying out: the largest |θ| over its last quarter below half that over
 // its first quarter (a slowly growing oscillation that has not fallen yet fails, and so does a
-// limit cycle the plant's nonlinearity holds: the small-amplitude, linear notion of stability).
+// limit cycle the plant's nonlinearity holds: the small-amplitude, linear notion of stability),
+// unless |θ| stays within 1e-9 rad over the last quarter (at rest: a start at the upright).
 enum class PassCriterion { status, decaying };
 std::string to_string(PassCriterion criterion);
 PassCriterion pass_criterion_from_string(const std::string& text, const std::string& where);
