@@ -38,17 +38,16 @@ MarginRuns::MarginRuns(std::string scenario_file, std::vector<std::string> base_
                        const std::atomic<bool>* interrupt)
     : scenario_file_(std::move(scenario_file)),
       base_overrides_(std::move(base_overrides)),
+      base_(compile_scenario(scenario_file_, base_overrides_)),
       criterion_(criterion),
       interrupt_(interrupt) {}
 
-Scenario MarginRuns::load(const std::vector<std::string>& overrides) const {
-  std::vector<std::string> all = base_overrides_;
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  return load_scenario(scenario_file_, all);
+CompiledScenario MarginRuns::compile(const std::vector<std::string>& overrides) const {
+  return overrides.empty() ? base_ : base_.with_overrides(overrides);
 }
 
 RunFacts MarginRuns::run(const std::vector<std::string>& overrides) const {
-  const ScenarioRun run = run_scenario(load(overrides), interrupt_);
+  const ScenarioRun run = run_scenario(compile(overrides), nullptr, {}, interrupt_);
   runs_done_->fetch_add(1);
   if (run.result.status == RunStatus::interrupted) {
     throw Interrupted("margins: interrupted during a run; summary.json and the report were not written");

@@ -1,6 +1,7 @@
-// The runs of `cartpole margins`: the scenario file with the command's base --set overrides and
-// each run's own, loaded and run in one place (load(), run()), with what the comparison with the
-// linear analysis needs from each run's tape kept as RunFacts (the tape itself is dropped).
+// The runs of `cartpole margins`: the scenario file compiled once with the command's base --set
+// overrides (compile_scenario), each run derived from it with its own (with_overrides: no file is
+// read again) and run in one place (load(), run()), with what the comparison with the linear
+// analysis needs from each run's tape kept as RunFacts (the tape itself is dropped).
 #pragma once
 
 #include <atomic>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "cartpole/core/run_result.h"
+#include "cartpole/scenario/compiled_scenario.h"
 #include "cartpole/scenario/scenario.h"
 
 namespace cartpole {
@@ -36,11 +38,14 @@ struct RunFacts {
 
 class MarginRuns {
  public:
+  // Compiles the base: throws cartpole::Error for a bad scenario or base override.
   MarginRuns(std::string scenario_file, std::vector<std::string> base_overrides, PassCriterion criterion,
              const std::atomic<bool>* interrupt = nullptr);
 
-  // The scenario with the base overrides and `overrides` (throws cartpole::Error as load_scenario).
-  Scenario load(const std::vector<std::string>& overrides = {}) const;
+  // The scenario with the base overrides and `overrides` (throws cartpole::Error as
+  // compile_scenario does, naming the --set line).
+  CompiledScenario compile(const std::vector<std::string>& overrides) const;
+  Scenario load(const std::vector<std::string>& overrides = {}) const { return compile(overrides).scenario(); }
   // One run. Throws cartpole::Interrupted when the run was interrupted.
   RunFacts run(const std::vector<std::string>& overrides) const;
   // Independent runs on up to `threads` threads, results in the order given; the first error of
@@ -56,6 +61,7 @@ class MarginRuns {
  private:
   std::string scenario_file_;
   std::vector<std::string> base_overrides_;
+  CompiledScenario base_;
   PassCriterion criterion_;
   const std::atomic<bool>* interrupt_;
   std::shared_ptr<std::atomic<long long>> runs_done_ = std::make_shared<std::atomic<long long>>(0);
