@@ -93,7 +93,7 @@ void run_margins(const MarginsOptions& o) {
   }
   require_not_a_run_directory("--out", o.out);
   const MarginRuns runs(o.scenario, o.overrides, pass_criterion_from_string(o.pass, "--pass"), &interruption_flag());
-  runs.load();  // a bad scenario or --set fails here, before any directory is made
+  // A bad scenario or --set has failed in MarginRuns (it compiles the base), before any directory is made.
   const bool margins_wanted = o.region.empty() || !o.only.empty();
   RegionSettings region_settings;
   if (!o.region.empty()) {

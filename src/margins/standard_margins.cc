@@ -59,7 +59,7 @@ std::vector<MarginKnob> standard_margins(const Scenario& scenario, const Predict
         const double delay = channel->delay;
         // Whole physics steps, as the scenario requires of a delay.
         const double steps = std::round((delay + v) / dt);
-        lines.push_back(std::string("sensors.") + name + ".delay=" + number(steps * dt));
+        lines.push_back(std::string("sensors.") + name + ".delay=" + format_audit_number(steps * dt));  // as a user types it
       }
       return lines;
     };
