@@ -148,6 +148,7 @@ Scenario read_scenario(const ScenarioSource& source, const std::vector<std::stri
     }
     s.actuator.force_limit = a.number("force_limit", s.actuator.force_limit, Domain::positive, "N");
     s.actuator.rate_limit = a.number("rate_limit", s.actuator.rate_limit, Domain::positive, "N/s");
+    s.actuator.gain = a.number("gain", s.actuator.gain, Domain::non_negative, "1");
     a.finish();
   }
   s.disturbances = read_disturbances_section(r, static_cast<const YAML::Node&>(root)["disturbances"],
