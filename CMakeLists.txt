@@ -58,6 +58,12 @@ add_subdirectory(src)
 if(CARTPOLE_WITH_RENDER)
   add_subdirectory(render)
 endif()
+# The Python module `cartpole` (python/, docs/python.md), when Python 3 and pybind11 are found.
+option(CARTPOLE_WITH_PYTHON "Build the Python module (python/) when python3-dev and pybind11-dev are found" ON)
+set(CARTPOLE_PYTHON_BUILT OFF)
+if(CARTPOLE_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/CartpoleInstall.cmake)
 
 if(CARTPOLE_BUILD_TESTS)

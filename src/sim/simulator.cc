@@ -251,6 +251,9 @@ RunResult Simulator::loop(RunState s, const std::atomic<bool>* interrupt, const 
       } catch (const ControllerFault& fault) {
         record(t, state, actuator_.applied());
         return end(RunStatus::diverged, t, fault.what());
+      } catch (const ControllerError& failure) {
+        record(t, state, actuator_.applied());
+        return end(RunStatus::error, t, failure.what());
       }
       channels = controller_.channel_values();
     }

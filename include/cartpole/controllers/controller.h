@@ -21,6 +21,15 @@ class ControllerFault : public Error {
   using Error::Error;
 };
 
+// Thrown by Controller::update when the controller's own code failed rather than its arithmetic:
+// a Python controller that raised an exception or returned something other than a number. The
+// run ends with status `error`; the message names the controller, the time and (Python) the
+// traceback.
+class ControllerError : public Error {
+ public:
+  using Error::Error;
+};
+
 // A controller's internal state as numbers (part of a RunState); their meaning is the
 // controller's own.
 struct ControllerSnapshot {

@@ -8,7 +8,9 @@
 
 namespace cartpole {
 
-enum class RunStatus { completed, fell, diverged, track_limit, interrupted };
+// error: the controller's own code failed (a Python controller raised an exception); the message
+// names the controller, the time and the traceback.
+enum class RunStatus { completed, fell, diverged, track_limit, interrupted, error };
 std::string to_string(RunStatus status);
 // Every status's name, in the enum's order: what metrics.json, goldens and campaigns may name.
 const std::vector<std::string>& run_status_names();

@@ -1,0 +1,76 @@
+# The Python module `cartpole` (docs/python.md): a package directory holding the pybind11
+# extension _cartpole (python/src/), the pure-Python parts (python/cartpole/) and the type stubs.
+# Built when Python 3 (python3-dev) and pybind11 (pybind11-dev) are found; otherwise skipped with a
+# message, and the rest of cartpole builds as before.
+
+# Debian's interpreter unless told otherwise: its dist-packages hold python3-numpy and
+# python3-pytest, which an interpreter earlier on PATH (a pyenv shim, a virtualenv) may lack.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module Development.Embed)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "cartpole: the Python module is not built (it needs python3-dev and pybind11-dev)")
+  set(CARTPOLE_PYTHON_BUILT OFF PARENT_SCOPE)
+  return()
+endif()
+set(CARTPOLE_PYTHON_BUILT ON PARENT_SCOPE)
+
+# The package as Python imports it, in the build tree (tests put this directory on PYTHONPATH).
+set(CARTPOLE_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cartpole)
+set(CARTPOLE_PYTHON_PACKAGE_DIR ${CARTPOLE_PYTHON_PACKAGE_DIR} PARENT_SCOPE)
+set(CARTPOLE_PYTHON_PATH ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
+
+# A Controller holding a Python object: shared by the extension and by the embedded interpreter of
+# the `cartpole` command (controller type python).
+add_library(cartpole_python_controller STATIC src/python_controller.cc)
+target_link_libraries(cartpole_python_controller PUBLIC cartpole::controllers pybind11::pybind11 PRIVATE cartpole_warnings)
+target_include_directories(cartpole_python_controller PUBLIC ${PROJECT_SOURCE_DIR})
+set_target_properties(cartpole_python_controller PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+
+pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
+  src/module.cc
+  src/compiled_scenario.cc
+  src/scenario_binding.cc
+  src/run_binding.cc
+  src/tape_arrays.cc
+  src/stepwise_simulation.cc
+  src/simulation_binding.cc)
+if(CARTPOLE_WITH_RENDER)
+  target_link_libraries(cartpole_python_module PRIVATE cartpole::render)
+endif()
+target_compile_definitions(cartpole_python_module PRIVATE CARTPOLE_WITH_RENDER=$<BOOL:${CARTPOLE_WITH_RENDER}>)
+target_link_libraries(cartpole_python_module PRIVATE cartpole_python_controller cartpole::run cartpole_warnings)
+set_target_properties(cartpole_python_module PROPERTIES OUTPUT_NAME _cartpole
+  LIBRARY_OUTPUT_DIRECTORY ${CARTPOLE_PYTHON_PACKAGE_DIR} CXX_VISIBILITY_PRESET hidden)
+
+# The pure-Python parts and the stubs, beside the extension (configure_file re-copies on change).
+set(cartpole_python_files __init__.py gym.py spaces.py _cartpole.pyi py.typed)
+foreach(file IN LISTS cartpole_python_files)
+  configure_file(cartpole/${file} ${CARTPOLE_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
+
+# Installed into the interpreter's own site directory under the prefix (Debian's python3 with
+# prefix /usr/local: lib/python3.X/dist-packages, on its default sys.path), as a path relative to
+# the prefix so that `cmake --install --prefix` moves it too. CARTPOLE_PYTHON_INSTALL_DIR overrides.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c [=[
+import os, sys, sysconfig
+prefix = os.path.abspath(sys.argv[1])
+own = sysconfig.get_path("platlib")
+if os.path.commonpath([own, prefix]) != prefix:
+    own = sysconfig.get_path("platlib", "posix_prefix", vars={"base": prefix, "platbase": prefix})
+print(os.path.relpath(own, prefix), end="")
+]=] ${CMAKE_INSTALL_PREFIX}
+  OUTPUT_VARIABLE cartpole_python_site RESULT_VARIABLE cartpole_python_site_result)
+if(NOT cartpole_python_site_result EQUAL 0)
+  message(FATAL_ERROR "cartpole: ${Python3_EXECUTABLE} could not name its site directory under ${CMAKE_INSTALL_PREFIX}")
+endif()
+set(CARTPOLE_PYTHON_INSTALL_DIR ${cartpole_python_site} CACHE STRING
+  "Where the Python package cartpole is installed, relative to the prefix")
+install(TARGETS cartpole_python_module LIBRARY DESTINATION ${CARTPOLE_PYTHON_INSTALL_DIR}/cartpole)
+foreach(file IN LISTS cartpole_python_files)
+  install(FILES cartpole/${file} DESTINATION ${CARTPOLE_PYTHON_INSTALL_DIR}/cartpole)
+endforeach()

@@ -1,0 +1,26 @@
+// The pieces of the extension module _cartpole, one per concept; module.cc calls each once.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole {
+
+// cartpole.Scenario: an immutable compiled scenario (the object compile() returns).
+struct CompiledScenario {
+  std::shared_ptr<const Scenario> scenario;
+  std::vector<std::string> overrides;  // as given to compile(), "key=value"
+};
+
+void bind_scenario(pybind11::module_& module);    // Scenario, compile()
+void bind_run(pybind11::module_& module);         // RunResult, run()
+void bind_simulation(pybind11::module_& module);  // Simulation, SimulationSnapshot
+
+// A Python value as the YAML text of a --set value (str, bool, int, float, list/tuple, dict).
+// Throws pybind11::type_error naming `key` for anything else.
+std::string yaml_text_of(const pybind11::handle& value, const std::string& key);
+
+}  // namespace cartpole

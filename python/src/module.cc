@@ -1,0 +1,19 @@
+// The extension module cartpole._cartpole; python/cartpole/__init__.py re-exports it as `cartpole`.
+#include <pybind11/pybind11.h>
+
+#include "cartpole/core/error.h"
+#include "python/src/bindings.h"
+#include "python/src/python_controller.h"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_cartpole, m) {
+  m.doc() = "cartpole's engine, sensors, controllers and metrics from Python (docs/python.md)";
+  // Bad input (a scenario field, a run directory): the message names the file, the field, what was
+  // expected and what was found.
+  py::register_exception<cartpole::Error>(m, "Error", PyExc_ValueError);
+  cartpole::bind_sensed_state(m);
+  cartpole::bind_scenario(m);
+  cartpole::bind_run(m);
+  cartpole::bind_simulation(m);
+}

@@ -1,0 +1,79 @@
+// cartpole.Simulation: a scenario stepped from Python, one control period per step(force).
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "python/src/bindings.h"
+#include "python/src/stepwise_simulation.h"
+
+namespace py = pybind11;
+
+namespace cartpole {
+namespace {
+
+py::dict joint_state_dict(const JointState& s) {
+  py::dict d;
+  d["x"] = s.x;
+  d["x_dot"] = s.x_dot;
+  d["theta"] = s.theta;
+  d["theta_dot"] = s.theta_dot;
+  return d;
+}
+
+py::array_t<double> sensed_array(const SensedState& s) {
+  py::array_t<double> a(4);
+  double* p = a.mutable_data();
+  p[0] = s.x;
+  p[1] = s.x_dot;
+  p[2] = s.theta;
+  p[3] = s.theta_dot;
+  return a;
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  py::class_<StepwiseSimulation::Snapshot>(m, "SimulationSnapshot",
+                                           "Everything that changes during a run, at one control instant "
+                                           "(Simulation.snapshot()); Simulation.restore() continues from it exactly.")
+      .def_property_readonly("time", [](const StepwiseSimulation::Snapshot& s) { return s.time; }, "s")
+      .def_property_readonly("status", [](const StepwiseSimulation::Snapshot& s) { return s.status; });
+
+  py::class_<StepwiseSimulation>(m, "Simulation",
+                                 R"(Simulation(scenario, seed=None)
+
+A compiled scenario stepped from Python: step(force) holds the force for one control period
+(the scenario's controller.rate_hz) and stops at the next control instant, where `sensed` is
+what a controller would be given. The run is the simulator's own (the same plant, sensors,
+actuator, disturbances and end conditions as cartpole.run), continued from one run state to the
+next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default: the scenario's).)")
+      .def(py::init([](const CompiledScenario& compiled, std::optional<std::uint64_t> seed) {
+             return std::make_unique<StepwiseSimulation>(compiled.scenario, seed.value_or(compiled.scenario->seed));
+           }),
+           py::arg("scenario"), py::arg("seed") = py::none())
+      .def("reset", &StepwiseSimulation::reset, py::arg("seed") = py::none(),
+           "Back to the scenario's initial state at t = 0, the sensors re-seeded (with `seed` when given).")
+      .def("step", &StepwiseSimulation::step, py::arg("force"),
+           "Holds `force` [N] (the actuator then limits it) for one control period. Raises cartpole.Error for a "
+           "non-finite force or after the run ended (status != 'running').")
+      .def_property_readonly("sensed", &StepwiseSimulation::sensed,
+                             "cartpole.Sensed at `time`: the sensors' output (noise, delay, quantization), all a "
+                             "controller may see. After the run ended, the last reading.")
+      .def_property_readonly("observation", [](const StepwiseSimulation& s) { return sensed_array(s.sensed()); },
+                             "`sensed` as a float64 array [x, x_dot, theta, theta_dot]")
+      .def_property_readonly("true_state", [](const StepwiseSimulation& s) { return joint_state_dict(s.true_state()); },
+                             "the plant's state at `time` (x, x_dot, theta, theta_dot): for analysis, not for control")
+      .def_property_readonly("time", &StepwiseSimulation::time, "s")
+      .def_property_readonly("status", &StepwiseSimulation::status,
+                             "'running', or how the run ended: 'completed' (the scenario's duration), 'fell', "
+                             "'track_limit', 'diverged'")
+      .def_property_readonly("message", &StepwiseSimulation::message, "why the run ended ('' while running)")
+      .def_property_readonly("applied_force", &StepwiseSimulation::applied_force,
+                             "N: what the actuator applied over the last physics step (after its limits)")
+      .def_property_readonly("seed", &StepwiseSimulation::seed)
+      .def("snapshot", &StepwiseSimulation::snapshot, "The whole state now, for restore().")
+      .def("restore", &StepwiseSimulation::restore, py::arg("snapshot"),
+           "Continues from a snapshot of this scenario's simulation: every later step is bit-identical to the "
+           "steps that followed snapshot().");
+}
+
+}  // namespace cartpole

@@ -1,0 +1,90 @@
+// A scenario stepped from outside, one control period per step(force): what cartpole.Simulation
+// and the Gymnasium-style environment drive. There is no second simulation loop: each step
+// continues the run from the RunState the last one ended at (Simulator::run_from), with a
+// controller that returns the caller's force, and stops at the next control instant once the
+// sensors have been read there. So a stepped run is the simulator's own run, bit for bit, and a
+// snapshot is that RunState (exact by the run-state guarantee).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cartpole/plant/plant.h"
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/run_state.h"
+#include "cartpole/sim/simulator.h"
+
+namespace cartpole {
+
+class ExternalForceController;
+
+class StepwiseSimulation {
+ public:
+  // Everything the scenario names, with the sensors' noise seeded by `seed`; then reset().
+  StepwiseSimulation(std::shared_ptr<const Scenario> scenario, std::uint64_t seed);
+  ~StepwiseSimulation();
+  StepwiseSimulation(const StepwiseSimulation&) = delete;
+  StepwiseSimulation& operator=(const StepwiseSimulation&) = delete;
+
+  // Back to the scenario's initial state at t = 0 (sensors re-seeded, with `seed` when given).
+  void reset(std::optional<std::uint64_t> seed = std::nullopt);
+  // Holds `force` [N] (before the actuator's limits) for one control period. Throws
+  // cartpole::Error for a non-finite force or when the run has ended (status() != "running").
+  void step(double force);
+
+  // What a controller is given at time(): the sensors' reading there. After the run ended at a
+  // fall, a track limit or the scenario's end, where the simulator reads no sensors, the last one.
+  const SensedState& sensed() const { return sensed_; }
+  const JointState& true_state() const { return true_state_; }
+  double time() const { return time_; }
+  // "running", or the run's end: "completed" (the scenario's duration), "fell", "track_limit",
+  // "diverged"; message() says why.
+  const std::string& status() const { return status_; }
+  const std::string& message() const { return message_; }
+  bool running() const { return status_ == "running"; }
+  // N: what the actuator applied over the last physics step (after saturation and rate limit).
+  double applied_force() const { return applied_force_; }
+  std::uint64_t seed() const { return seed_; }
+  const Scenario& scenario() const { return *scenario_; }
+
+  struct Snapshot {
+    RunState state;
+    SensedState sensed;
+    JointState true_state;
+    double time = 0.0;
+    double applied_force = 0.0;
+    std::string status;
+    std::string message;
+    std::shared_ptr<const Scenario> scenario;  // restore() checks it is the simulation's
+  };
+  Snapshot snapshot() const;
+  // Exact: every later step is bit-identical to the steps after snapshot(). Throws cartpole::Error
+  // for a snapshot of a simulation of another scenario.
+  void restore(const Snapshot& snapshot);
+
+ private:
+  void build_simulator();
+  // Continues from state_ until the controller's next update; `apply` first returns `force`.
+  void advance(std::optional<double> force);
+
+  std::shared_ptr<const Scenario> scenario_;
+  std::uint64_t seed_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Sensors> sensors_;
+  std::unique_ptr<Actuator> actuator_;
+  std::unique_ptr<Disturbances> disturbances_;
+  std::unique_ptr<ExternalForceController> controller_;
+  std::unique_ptr<Simulator> simulator_;
+
+  RunState state_;  // at time_, before the sensors observe there
+  SensedState sensed_;
+  JointState true_state_;
+  double time_ = 0.0;
+  double applied_force_ = 0.0;
+  std::string status_ = "running";
+  std::string message_;
+};
+
+}  // namespace cartpole
