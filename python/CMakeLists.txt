@@ -1,26 +1,11 @@
 # The Python module `cartpole` (docs/python.md): a package directory holding the pybind11
 # extension _cartpole (python/src/), the pure-Python parts (python/cartpole/) and the type stubs.
-# Built when Python 3 (python3-dev) and pybind11 (pybind11-dev) are found; otherwise skipped with a
-# message, and the rest of cartpole builds as before.
+# The top CMakeLists.txt adds this directory when cmake/CartpolePython.cmake found Python 3 and
+# pybind11.
 
-# Debian's interpreter unless told otherwise: its dist-packages hold python3-numpy and
-# python3-pytest, which an interpreter earlier on PATH (a pyenv shim, a virtualenv) may lack.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
-find_package(Python3 3.9 COMPONENTS Interpreter Development.Module Development.Embed)
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.10 CONFIG QUIET)
-if(NOT Python3_FOUND OR NOT pybind11_FOUND)
-  message(STATUS "cartpole: the Python module is not built (it needs python3-dev and pybind11-dev)")
-  set(CARTPOLE_PYTHON_BUILT OFF PARENT_SCOPE)
-  return()
-endif()
-set(CARTPOLE_PYTHON_BUILT ON PARENT_SCOPE)
 
 # The package as Python imports it, in the build tree (tests put this directory on PYTHONPATH).
 set(CARTPOLE_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cartpole)
-set(CARTPOLE_PYTHON_PACKAGE_DIR ${CARTPOLE_PYTHON_PACKAGE_DIR} PARENT_SCOPE)
 set(CARTPOLE_PYTHON_PATH ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 
 # A Controller holding a Python object: shared by the extension and by the embedded interpreter of

@@ -34,6 +34,9 @@ packages=(
   clang libclang-rt-14-dev
   # scripts/bench_report.sh composes its report with the standard library's json
   python3-minimal
+  # the Python module cartpole (python/, docs/python.md): pybind11 and the interpreter's headers
+  # to build it, numpy for its tape arrays, pytest for tests/python/
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # the one-node Slurm cluster of tests/slurm (scripts/slurm_test_cluster.sh): slurm-wlm brings
   # slurmctld, slurmd and the client tools (sbatch, squeue, scontrol, sinfo, scancel), munge the
   # munged/mungekey/munge/unmunge that its auth/munge plugin talks to. The harness runs its own
