@@ -14,3 +14,5 @@ and `controller: {type: python, ...}` in a scenario file for the `cartpole` comm
 from ._cartpole import Error, RunResult, Scenario, Sensed, Simulation, SimulationSnapshot, compile, run
 
 __all__ = ["Error", "RunResult", "Scenario", "Sensed", "Simulation", "SimulationSnapshot", "compile", "run"]
+
+from . import gym, spaces  # noqa: E402  (after the extension: they use it)

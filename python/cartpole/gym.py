@@ -1,0 +1,142 @@
+"""A Gymnasium-style environment on cartpole's engine (docs/python.md, "Environment").
+
+    env = cartpole.gym.CartPoleEnv("scenarios/paper_case2.yaml")
+    obs, info = env.reset(seed=1)
+    obs, reward, terminated, truncated, info = env.step(np.array([2.0]))
+
+It follows Gymnasium's documented Env API (reset/step/close, observation_space, action_space,
+metadata, np_random) and subclasses gymnasium.Env when gymnasium is importable; it does not need it.
+
+- One step is one control period of the scenario (controller.rate_hz); the scenario's own
+  controller is not used.
+- Action: the cart force in N, shape (1,), float64, clipped to the actuator's force limit (the
+  action space's bounds; infinite without a limit); info["force_clipped"] says when it was.
+  The actuator's rate limit still applies after that (info["force_applied"]).
+- Observation: the sensed signals [x, x_dot, theta, theta_dot] (noise, delay, quantization as
+  the scenario's sensors say), float64, never the true state (info["true_state"] has it).
+- terminated: the pole fell (|theta| > termination.fall_angle), the cart reached its track's end,
+  or the state diverged. truncated: the scenario's duration was reached.
+- Reward: by default +1.0 for every step taken, the termination step included (Gymnasium's
+  CartPole rule); reward=callable(observation, force, terminated, info) -> float replaces it.
+- Seeding: reset(seed=s) seeds the sensors' noise with s (and np_random), so two resets with the
+  same seed give identical episodes; reset() without a seed uses the scenario's seed the first
+  time and a seed drawn from np_random after that (each episode's own noise).
+"""
+
+import numpy as np
+
+from . import _cartpole
+from .spaces import make_box
+
+try:  # pragma: no cover - depends on the machine
+    import gymnasium as _gymnasium
+
+    _EnvBase = _gymnasium.Env
+except ImportError:
+    _EnvBase = object
+
+_TERMINAL = ("fell", "track_limit", "diverged")
+
+
+def _default_reward(observation, force, terminated, info):
+    return 1.0
+
+
+class CartPoleEnv(_EnvBase):
+    """CartPoleEnv(scenario, render_mode=None, reward=None): a scenario (a cartpole.Scenario or a
+    scenario file's path) as a Gymnasium-style environment. render_mode: None only (frames from
+    Python are not available yet; write a video with cartpole.run(..., video=True))."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario, render_mode=None, reward=None):
+        if isinstance(scenario, str):
+            scenario = _cartpole.compile(scenario)
+        if not isinstance(scenario, _cartpole.Scenario):
+            raise TypeError(f"CartPoleEnv: scenario must be a cartpole.Scenario or a path, got {type(scenario).__name__}")
+        if render_mode is not None:
+            raise ValueError(f"CartPoleEnv: render_mode {render_mode!r} is not available; the render modes are "
+                             f"{self.metadata['render_modes']} (None: no rendering)")
+        if reward is not None and not callable(reward):
+            raise TypeError("CartPoleEnv: reward must be callable(observation, force, terminated, info) -> float")
+        self.scenario = scenario
+        self.render_mode = render_mode
+        self.reward_function = reward if reward is not None else _default_reward
+        limit = scenario.force_limit
+        self.action_space = make_box(-limit, limit, (1,), np.float64)
+        self.observation_space = make_box(-np.inf, np.inf, (4,), np.float64)
+        self._np_random = np.random.default_rng(scenario.seed)
+        self._simulation = None
+        self._episode_ended = True
+
+    @property
+    def np_random(self):
+        """The environment's numpy Generator (seeded by reset(seed=...))."""
+        return self._np_random
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def reset(self, *, seed=None, options=None):
+        """Starts an episode: returns (observation, info)."""
+        if options:
+            raise ValueError(f"CartPoleEnv.reset: no options are supported, got {sorted(options)}; the scenario "
+                             "(cartpole.compile overrides) sets the initial state")
+        if seed is not None:
+            self._np_random = np.random.default_rng(seed)
+            sensor_seed = int(seed)
+        elif self._simulation is None:
+            sensor_seed = self.scenario.seed
+        else:
+            sensor_seed = int(self._np_random.integers(0, 2**63 - 1))
+        if self._simulation is None:
+            self._simulation = _cartpole.Simulation(self.scenario, seed=sensor_seed)
+        else:
+            self._simulation.reset(seed=sensor_seed)
+        self._episode_ended = False
+        return self._simulation.observation, self._info(force_requested=0.0, force=0.0)
+
+    def step(self, action):
+        """One control period with the cart force `action` [N]: returns
+        (observation, reward, terminated, truncated, info)."""
+        if self._simulation is None or self._episode_ended:
+            raise RuntimeError("CartPoleEnv.step: call reset() first" if self._simulation is None else
+                               "CartPoleEnv.step: the episode ended (terminated or truncated); call reset()")
+        requested = np.asarray(action, dtype=np.float64).reshape(-1)
+        if requested.shape != (1,):
+            raise ValueError(f"CartPoleEnv.step: the action is the cart force, shape (1,), got shape {np.shape(action)}")
+        requested = float(requested[0])
+        if not np.isfinite(requested):
+            raise ValueError(f"CartPoleEnv.step: the force must be finite, got {requested}")
+        force = float(np.clip(requested, self.action_space.low[0], self.action_space.high[0]))
+        self._simulation.step(force)
+        status = self._simulation.status
+        terminated = status in _TERMINAL
+        truncated = status == "completed"
+        self._episode_ended = terminated or truncated
+        observation = self._simulation.observation
+        info = self._info(force_requested=requested, force=force)
+        reward = float(self.reward_function(observation, force, terminated, info))
+        return observation, reward, terminated, truncated, info
+
+    def render(self):
+        """Nothing to render: render_mode is None."""
+        return None
+
+    def close(self):
+        """Releases the simulation."""
+        self._simulation = None
+        self._episode_ended = True
+
+    def _info(self, force_requested, force):
+        sim = self._simulation
+        return {
+            "time": sim.time,
+            "status": sim.status,
+            "message": sim.message,
+            "true_state": sim.true_state,
+            "force_requested": force_requested,
+            "force_clipped": force != force_requested,
+            "force_applied": sim.applied_force,
+        }
