@@ -12,6 +12,8 @@ PYBIND11_MODULE(_cartpole, m) {
   // Bad input (a scenario field, a run directory): the message names the file, the field, what was
   // expected and what was found.
   py::register_exception<cartpole::Error>(m, "Error", PyExc_ValueError);
+  m.attr("Error").attr("__doc__") =
+      "Bad input: the message names the file, the field, what was expected and what was found.";
   cartpole::bind_sensed_state(m);
   cartpole::bind_scenario(m);
   cartpole::bind_run(m);

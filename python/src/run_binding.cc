@@ -114,7 +114,8 @@ void bind_run(py::module_& m) {
       .def_property_readonly("video", [](const PythonRunResult& r) { return r.video; },
                              "the video's path when run(video=True) wrote one, else None")
       .def_property_readonly("plant", [](const PythonRunResult& r) { return r.run->plant_label; }, "'bullet (rk4)', ...")
-      .def_property_readonly("controller_type", [](const PythonRunResult& r) { return r.run->controller_type; })
+      .def_property_readonly("controller_type", [](const PythonRunResult& r) { return r.run->controller_type; },
+                             "the controller that ran: the scenario's type ('pd', ...) or 'python'")
       .def_property_readonly("wall_time", [](const PythonRunResult& r) { return r.run->wall_time; }, "s spent simulating")
       .def("__repr__", [](const PythonRunResult& r) {
         return "<cartpole.RunResult " + to_string(r.run->result.status) + " at t = " + std::to_string(r.run->result.t_end) +

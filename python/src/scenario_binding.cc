@@ -83,7 +83,8 @@ void bind_scenario(py::module_& m) {
                                "resolved (defaults included). Made by cartpole.compile(); run by cartpole.run(), stepped by "
                                "cartpole.Simulation, wrapped by cartpole.gym.CartPoleEnv.")
       .def_property_readonly("name", [](const CompiledScenario& c) { return of(c).name; }, "the scenario's name")
-      .def_property_readonly("description", [](const CompiledScenario& c) { return of(c).description; })
+      .def_property_readonly("description", [](const CompiledScenario& c) { return of(c).description; },
+                             "the scenario's description")
       .def_property_readonly("file", [](const CompiledScenario& c) { return of(c).file; }, "the scenario file as given")
       .def_property_readonly("overrides", [](const CompiledScenario& c) { return c.overrides; },
                              "the overrides applied, as 'dotted.key=value' strings (the CLI's --set)")
@@ -92,14 +93,18 @@ void bind_scenario(py::module_& m) {
             out << of(c).resolved;
             return std::string(out.c_str()) + "\n";
           }, "every field, defaults included, as YAML: what a run directory's scenario.yaml holds")
-      .def_property_readonly("seed", [](const CompiledScenario& c) { return of(c).seed; })
+      .def_property_readonly("seed", [](const CompiledScenario& c) { return of(c).seed; },
+                             "the seed of the sensors' noise (and of every random draw of the run)")
       .def_property_readonly("duration", [](const CompiledScenario& c) { return of(c).duration; }, "s")
       .def_property_readonly("dt", [](const CompiledScenario& c) { return of(c).dt; }, "physics step [s]")
-      .def_property_readonly("control_rate_hz", [](const CompiledScenario& c) { return of(c).control_rate_hz; })
+      .def_property_readonly("control_rate_hz", [](const CompiledScenario& c) { return of(c).control_rate_hz; },
+                             "Hz: how often the controller is updated (controller.rate_hz)")
       .def_property_readonly("control_period", [](const CompiledScenario& c) { return of(c).dt * of(c).control_steps; },
                              "s: control_steps physics steps")
-      .def_property_readonly("controller_type", [](const CompiledScenario& c) { return of(c).controller_type; })
-      .def_property_readonly("engine", [](const CompiledScenario& c) { return of(c).engine; })
+      .def_property_readonly("controller_type", [](const CompiledScenario& c) { return of(c).controller_type; },
+                             "the scenario's own controller (controller.type)")
+      .def_property_readonly("engine", [](const CompiledScenario& c) { return of(c).engine; },
+                             "the physics engine (plant.engine): 'bullet' or 'analytic'")
       .def_property_readonly("fall_angle", [](const CompiledScenario& c) { return of(c).fall_angle; },
                              "rad: |theta| beyond it ends a run as 'fell'")
       .def_property_readonly("track_margin", [](const CompiledScenario& c) { return of(c).track_margin; }, "m")

@@ -36,7 +36,8 @@ void bind_simulation(py::module_& m) {
                                            "Everything that changes during a run, at one control instant "
                                            "(Simulation.snapshot()); Simulation.restore() continues from it exactly.")
       .def_property_readonly("time", [](const StepwiseSimulation::Snapshot& s) { return s.time; }, "s")
-      .def_property_readonly("status", [](const StepwiseSimulation::Snapshot& s) { return s.status; });
+      .def_property_readonly("status", [](const StepwiseSimulation::Snapshot& s) { return s.status; },
+                             "'running' or how the run had ended");
 
   py::class_<StepwiseSimulation>(m, "Simulation",
                                  R"(Simulation(scenario, seed=None)
@@ -69,7 +70,7 @@ next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default:
       .def_property_readonly("message", &StepwiseSimulation::message, "why the run ended ('' while running)")
       .def_property_readonly("applied_force", &StepwiseSimulation::applied_force,
                              "N: what the actuator applied over the last physics step (after its limits)")
-      .def_property_readonly("seed", &StepwiseSimulation::seed)
+      .def_property_readonly("seed", &StepwiseSimulation::seed, "the sensors' noise seed of this episode")
       .def("snapshot", &StepwiseSimulation::snapshot, "The whole state now, for restore().")
       .def("restore", &StepwiseSimulation::restore, py::arg("snapshot"),
            "Continues from a snapshot of this scenario's simulation: every later step is bit-identical to the "
