@@ -1,6 +1,6 @@
-# cmake -DSTEP=install|custom_controller|installed_cli -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# cmake -DSTEP=install|custom_controller|installed_cli|installed_python -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
 #       -DBINDIR=... -DLIBDIR=... -DINCLUDEDIR=... -DDATADIR=... -DGENERATOR=... -DCXX_COMPILER=...
-#       [-DCXX_COMPILER_LAUNCHER=...] [-DBUILD_TYPE=...] -P install_and_consume.cmake
+#       [-DCXX_COMPILER_LAUNCHER=...] [-DBUILD_TYPE=...] [-DPYTHON=... -DPYTHON_SITE=...] -P install_and_consume.cmake
 # One step of the package test (tests/package/CMakeLists.txt); every step works in WORK_DIR, with the
 # installed tree in WORK_DIR/prefix.
 set(prefix ${WORK_DIR}/prefix)
@@ -132,6 +132,20 @@ elseif(STEP STREQUAL "installed_cli")
   # The same numbers as the build tree's binary: the regression golden of this scenario.
   run_command(check 0 ${prefix}/${BINDIR}/cartpole check ${out} --golden ${SOURCE_DIR}/tests/golden/lqr_balance.json)
 
+elseif(STEP STREQUAL "installed_python")
+  # `import cartpole` from outside the trees, through the prefix's site directory only (a prefix
+  # of /usr/local puts it on python3's default path; this temporary one needs PYTHONPATH).
+  require_file(${prefix}/${PYTHON_SITE}/cartpole/_cartpole.pyi)
+  set(script "import cartpole, cartpole.gym, sys
+assert cartpole.__file__.startswith(sys.argv[1]), cartpole.__file__
+s = cartpole.compile(sys.argv[2], overrides={'duration': 0.5})
+r = cartpole.run(s, out='installed_python_run')
+print(r.status, len(r.tape['t']))")
+  run_command(python 0 ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_SITE} PYTHONDONTWRITEBYTECODE=1
+    ${PYTHON} -c "${script}" ${prefix}/${PYTHON_SITE} ${prefix}/${DATADIR}/cartpole/scenarios/lqr_balance.yaml)
+  require_match(python "^completed 501" "${python_output}")
+  require_file(${WORK_DIR}/installed_python_run/telemetry.csv)
+
 else()
-  fail("unknown STEP '${STEP}' (expected install, custom_controller or installed_cli)")
+  fail("unknown STEP '${STEP}' (expected install, custom_controller, installed_cli or installed_python)")
 endif()
