@@ -53,16 +53,18 @@ if(CARTPOLE_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_subdirectory(controllers)
-add_subdirectory(src)
-if(CARTPOLE_WITH_RENDER)
-  add_subdirectory(render)
-endif()
-# The Python module `cartpole` (python/, docs/python.md), when Python 3 and pybind11 are found.
+# The Python module `cartpole` and controller type python (python/, docs/python.md), when Python 3
+# and pybind11 are found; src/app links the embedded interpreter then.
 option(CARTPOLE_WITH_PYTHON "Build the Python module (python/) when python3-dev and pybind11-dev are found" ON)
 set(CARTPOLE_PYTHON_BUILT OFF)
 if(CARTPOLE_WITH_PYTHON)
   include(cmake/CartpolePython.cmake)
+endif()
+
+add_subdirectory(controllers)
+add_subdirectory(src)
+if(CARTPOLE_WITH_RENDER)
+  add_subdirectory(render)
 endif()
 if(CARTPOLE_PYTHON_BUILT)
   add_subdirectory(python)

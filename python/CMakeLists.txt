@@ -10,10 +10,16 @@ set(CARTPOLE_PYTHON_PATH ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 
 # A Controller holding a Python object: shared by the extension and by the embedded interpreter of
 # the `cartpole` command (controller type python).
-add_library(cartpole_python_controller STATIC src/python_controller.cc)
+add_library(cartpole_python_controller STATIC src/python_controller.cc src/python_controller_type.cc)
 target_link_libraries(cartpole_python_controller PUBLIC cartpole::controllers pybind11::pybind11 PRIVATE cartpole_warnings)
 target_include_directories(cartpole_python_controller PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(cartpole_python_controller PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+
+# The interpreter the `cartpole` command embeds for controller type python, started on first use.
+add_library(cartpole_python_embed STATIC src/embedded_interpreter.cc)
+target_link_libraries(cartpole_python_embed PUBLIC cartpole_python_controller pybind11::embed PRIVATE cartpole_warnings)
+# Hidden, as pybind11 makes its own types (objects held in members must not be more visible).
+set_target_properties(cartpole_python_embed PROPERTIES CXX_VISIBILITY_PRESET hidden)
 
 pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
   src/module.cc

@@ -4,6 +4,7 @@
 #include "cartpole/core/error.h"
 #include "python/src/bindings.h"
 #include "python/src/python_controller.h"
+#include "python/src/python_controller_type.h"
 
 namespace py = pybind11;
 
@@ -18,4 +19,8 @@ PYBIND11_MODULE(_cartpole, m) {
   cartpole::bind_scenario(m);
   cartpole::bind_run(m);
   cartpole::bind_simulation(m);
+  // Scenarios compiled from Python may name a Python controller class too (no interpreter to start).
+  if (cartpole::controller_registry().find("python") == nullptr) {
+    cartpole::controller_registry().add(cartpole::python_controller_type({}));
+  }
 }

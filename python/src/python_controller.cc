@@ -28,7 +28,11 @@ std::string python_traceback(const py::error_already_set& error) {
   try {
     const py::object format = py::module_::import("traceback").attr("format_exception");
     std::string text;
-    for (const py::handle line : format(error.type(), error.value(), error.trace())) text += py::str(line);
+    // An exception raised by a call from C++ may have no traceback (or type) object: None then.
+    auto or_none = [](const py::object& o) { return o ? o : py::none(); };
+    for (const py::handle line : format(or_none(error.type()), or_none(error.value()), or_none(error.trace()))) {
+      text += py::str(line);
+    }
     while (!text.empty() && text.back() == '\n') text.pop_back();
     return text;
   } catch (const py::error_already_set&) {
@@ -36,7 +40,21 @@ std::string python_traceback(const py::error_already_set& error) {
   }
 }
 
-PythonController::PythonController(py::object object, const std::string& where) : object_(std::move(object)) {
+PythonController::PythonController(py::object object, const std::string& where) {
+  const py::gil_scoped_acquire gil;
+  object_ = std::move(object);
+  try {
+    inspect(where);
+  } catch (...) {
+    // The references go while the GIL is held (members are destroyed after it is released).
+    object_ = py::object();
+    update_ = py::object();
+    channels_ = py::object();
+    throw;
+  }
+}
+
+void PythonController::inspect(const std::string& where) {
   label_ = "python controller '" + type_name(object_) + "'";
   for (const char* method : {"reset", "update"}) {
     if (!py::hasattr(object_, method) || !PyCallable_Check(object_.attr(method).ptr())) {
@@ -76,7 +94,15 @@ ControllerError PythonController::failure(double t, const std::string& what) con
   return ControllerError(label_ + " at t = " + format_real(t) + " s: " + what);
 }
 
+PythonController::~PythonController() {
+  const py::gil_scoped_acquire gil;
+  object_ = py::object();
+  update_ = py::object();
+  channels_ = py::object();
+}
+
 void PythonController::reset() {
+  const py::gil_scoped_acquire gil;
   reset_failure_.clear();
   try {
     object_.attr("reset")();
@@ -88,6 +114,7 @@ void PythonController::reset() {
 
 double PythonController::update(const SensedState& sensed) {
   if (!reset_failure_.empty()) throw failure(sensed.t, reset_failure_);
+  const py::gil_scoped_acquire gil;
   py::object result;
   try {
     result = update_(sensed);
@@ -138,6 +165,12 @@ void PythonController::read_channels(double t) {
 namespace cartpole {
 
 void bind_sensed_state(py::module_& module) {
+  // Registered already (the command's embedded interpreter, then `import cartpole` in a controller's
+  // module): the same type under this module's name too.
+  if (py::detail::get_type_info(typeid(SensedState)) != nullptr) {
+    module.attr("Sensed") = py::type::of<SensedState>();
+    return;
+  }
   py::class_<SensedState>(module, "Sensed",
                           "What the sensors report at time t, and all a controller sees (noise, delay and quantization "
                           "as the scenario's sensors say). Read-only; SI units and radians.")

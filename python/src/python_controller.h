@@ -5,8 +5,8 @@
 // controller's name, the time, the traceback); a non-finite force is a ControllerFault, the same
 // `diverged` as for a C++ controller.
 //
-// The caller holds the GIL for the object's whole life (the extension's run() and the embedded
-// interpreter of the `cartpole` command both do: a run is one thread).
+// Every method takes the GIL (cheap when the calling thread holds it already, as the extension's
+// run() does), so the command's campaign workers, which are threads, take turns in Python.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -23,6 +23,9 @@ class PythonController final : public Controller {
   // Throws cartpole::Error (prefixed by `where`, e.g. "scenario.yaml: controller.class") when the
   // object lacks a callable reset or update, or channels() does not name snake_case channels.
   PythonController(pybind11::object object, const std::string& where);
+  ~PythonController() override;
+  PythonController(const PythonController&) = delete;
+  PythonController& operator=(const PythonController&) = delete;
 
   std::string type() const override { return "python"; }
   void reset() override;
@@ -34,6 +37,8 @@ class PythonController final : public Controller {
   const std::string& label() const { return label_; }
 
  private:
+  // Finds reset/update/channels and the channel names (the constructor, with the GIL).
+  void inspect(const std::string& where);
   // The channels' values from channels(), checked against the names it gave first.
   void read_channels(double t);
   ControllerError failure(double t, const std::string& what) const;

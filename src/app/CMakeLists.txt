@@ -33,3 +33,8 @@ target_include_directories(cartpole_commands PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_executable(cartpole main.cc)
 target_link_libraries(cartpole PRIVATE cartpole::commands cartpole::plant cartpole_warnings)
+# Controller type python (python/src/embedded_interpreter.h): scenarios naming a Python class.
+target_compile_definitions(cartpole PRIVATE CARTPOLE_WITH_PYTHON=$<BOOL:${CARTPOLE_PYTHON_BUILT}>)
+if(CARTPOLE_PYTHON_BUILT)
+  target_link_libraries(cartpole PRIVATE cartpole_python_embed)
+endif()

@@ -17,9 +17,15 @@
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
 #include "cartpole/core/text.h"
+#if CARTPOLE_WITH_PYTHON
+#include "python/src/embedded_interpreter.h"
+#endif
 
 int main(int argc, char** argv) {
   const cartpole::InterruptionGuard interruption;
+#if CARTPOLE_WITH_PYTHON
+  cartpole::register_embedded_python_controllers();
+#endif
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
   cartpole::add_all_commands(app);
   try {

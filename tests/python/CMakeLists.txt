@@ -12,6 +12,11 @@ foreach(test_file IN LISTS python_test_files)
   add_test(NAME python.${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.${name} PROPERTIES LABELS "python;python_module" TIMEOUT 300
+  # test_embedded_*: the `cartpole` command's own interpreter only (no extension loaded).
+  set(labels python python_module)
+  if(name MATCHES "^test_embedded_")
+    set(labels python)
+  endif()
+  set_tests_properties(python.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CARTPOLE_PYTHON_PATH};CARTPOLE_EXE=$<TARGET_FILE:cartpole>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()

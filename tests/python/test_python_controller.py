@@ -8,7 +8,7 @@ import pytest
 
 import cartpole
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent / "controllers"))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent / "data"))
 import pd_in_python  # noqa: E402
 
 

@@ -53,6 +53,9 @@ class ReturnsText:
 
 
 class NoUpdate:
+    def __init__(self, **gains):
+        pass
+
     def reset(self):
         pass
 
