@@ -118,7 +118,9 @@ double PythonController::update(const SensedState& sensed) {
   py::object result;
   try {
     result = update_(sensed);
-  } catch (const py::error_already_set& error) {
+  } catch (py::error_already_set& error) {
+    // Ctrl-C in the Python process stops the whole run (cartpole.run raises it), not this controller.
+    if (error.matches(PyExc_KeyboardInterrupt)) throw;
     throw failure(sensed.t, "update() raised an exception:\n" + python_traceback(error));
   }
   double force = 0.0;

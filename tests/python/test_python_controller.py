@@ -110,3 +110,17 @@ def test_sensed_is_read_only_and_has_only_the_sensed_signals(pd_scenario_path):
     assert not hasattr(first, "true_state") and not hasattr(first, "force")
     with pytest.raises(AttributeError):
         first.theta = 0.0
+
+
+def test_ctrl_c_in_a_python_controller_stops_the_run_with_keyboard_interrupt(pd_scenario_path):
+    import os
+    import signal
+
+    class PressesCtrlC(pd_in_python.PdInPython):
+        def update(self, sensed):
+            if sensed.t == 0.01:
+                os.kill(os.getpid(), signal.SIGINT)
+            return super().update(sensed)
+
+    with pytest.raises(KeyboardInterrupt):
+        cartpole.run(cartpole.compile(pd_scenario_path), controller=PressesCtrlC())

@@ -1,5 +1,6 @@
 cartpole_add_test(NAME scenario_run_test SOURCES scenario_run_test.cc LIBS cartpole::run LABELS integration)
 cartpole_add_test(NAME run_directory_test SOURCES run_directory_test.cc LIBS cartpole::run LABELS unit)
+cartpole_add_test(NAME saved_run_test SOURCES saved_run_test.cc LIBS cartpole::run LABELS unit)
 
 # End to end with the binary: a run directory moved and copied, its model deleted, is still
 # rendered, plotted, checked and re-run; a changed model copy is refused.
