@@ -28,7 +28,8 @@ pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
   src/run_binding.cc
   src/tape_arrays.cc
   src/stepwise_simulation.cc
-  src/simulation_binding.cc)
+  src/simulation_binding.cc
+  src/frame_binding.cc)
 if(CARTPOLE_WITH_RENDER)
   target_link_libraries(cartpole_python_module PRIVATE cartpole::render)
 endif()

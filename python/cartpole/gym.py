@@ -18,6 +18,9 @@ metadata, np_random) and subclasses gymnasium.Env when gymnasium is importable; 
   or the state diverged. truncated: the scenario's duration was reached.
 - Reward: by default +1.0 for every step taken, the termination step included (Gymnasium's
   CartPole rule); reward=callable(observation, force, terminated, info) -> float replaces it.
+- render_mode="rgb_array": render() returns the current state as an H x W x 3 uint8 RGB array
+  drawn by the videos' OSMesa renderer at the scenario's outputs.video settings (width, height,
+  camera); metadata["render_fps"] is the control rate (one frame per step).
 - Seeding: reset(seed=s) seeds the sensors' noise with s (and np_random), so two resets with the
   same seed give identical episodes; reset() without a seed uses the scenario's seed the first
   time and a seed drawn from np_random after that (each episode's own noise).
@@ -44,23 +47,25 @@ def _default_reward(observation, force, terminated, info):
 
 class CartPoleEnv(_EnvBase):
     """CartPoleEnv(scenario, render_mode=None, reward=None): a scenario (a cartpole.Scenario or a
-    scenario file's path) as a Gymnasium-style environment. render_mode: None only (frames from
-    Python are not available yet; write a video with cartpole.run(..., video=True))."""
+    scenario file's path) as a Gymnasium-style environment. render_mode: None or "rgb_array"
+    (when this cartpole was built with render/: cartpole._cartpole.has_rendering)."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"] if _cartpole.has_rendering else []}
 
     def __init__(self, scenario, render_mode=None, reward=None):
         if isinstance(scenario, str):
             scenario = _cartpole.compile(scenario)
         if not isinstance(scenario, _cartpole.Scenario):
             raise TypeError(f"CartPoleEnv: scenario must be a cartpole.Scenario or a path, got {type(scenario).__name__}")
-        if render_mode is not None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"CartPoleEnv: render_mode {render_mode!r} is not available; the render modes are "
                              f"{self.metadata['render_modes']} (None: no rendering)")
         if reward is not None and not callable(reward):
             raise TypeError("CartPoleEnv: reward must be callable(observation, force, terminated, info) -> float")
         self.scenario = scenario
         self.render_mode = render_mode
+        self.metadata = dict(self.metadata, render_fps=scenario.control_rate_hz)
+        self._renderer = _cartpole.FrameRenderer(scenario) if render_mode == "rgb_array" else None
         self.reward_function = reward if reward is not None else _default_reward
         limit = scenario.force_limit
         self.action_space = make_box(-limit, limit, (1,), np.float64)
@@ -121,12 +126,17 @@ class CartPoleEnv(_EnvBase):
         return observation, reward, terminated, truncated, info
 
     def render(self):
-        """Nothing to render: render_mode is None."""
-        return None
+        """With render_mode "rgb_array": the current state as an H x W x 3 uint8 array; else None."""
+        if self._renderer is None:
+            return None
+        if self._simulation is None:
+            raise RuntimeError("CartPoleEnv.render: call reset() first")
+        return self._renderer.render(self._simulation)
 
     def close(self):
-        """Releases the simulation."""
+        """Releases the simulation and the renderer."""
         self._simulation = None
+        self._renderer = None
         self._episode_ended = True
 
     def _info(self, force_requested, force):

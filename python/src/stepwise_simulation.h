@@ -46,6 +46,8 @@ class StepwiseSimulation {
   bool running() const { return status_ == "running"; }
   // N: what the actuator applied over the last physics step (after saturation and rate limit).
   double applied_force() const { return applied_force_; }
+  // Each disturbance's magnitude over the last physics step, in its telemetry unit (0 = off).
+  const std::vector<double>& disturbance_values() const { return state_.disturbance_values; }
   std::uint64_t seed() const { return seed_; }
   const Scenario& scenario() const { return *scenario_; }
 

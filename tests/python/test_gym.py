@@ -92,8 +92,26 @@ def test_bad_actions_and_options_are_refused(env):
         env.step(np.array([np.nan]))
     with pytest.raises(ValueError, match="no options are supported"):
         env.reset(options={"initial_state": 0.1})
-    with pytest.raises(ValueError, match="render_mode 'human' is not available"):
+    with pytest.raises(ValueError, match=r"render_mode 'human' is not available; the render modes are \['rgb_array'\]"):
         cartpole.gym.CartPoleEnv(env.scenario, render_mode="human")
+
+
+def test_rgb_array_frames(pd_scenario_path):
+    env = cartpole.gym.CartPoleEnv(cartpole.compile(pd_scenario_path, overrides={"outputs.video.width": 160,
+                                                                                 "outputs.video.height": 120}),
+                                   render_mode="rgb_array")
+    assert env.metadata["render_fps"] == 500.0
+    env.reset(seed=1)
+    first = env.render()
+    assert first.shape == (120, 160, 3) and first.dtype == np.uint8
+    for _ in range(100):
+        env.step(np.array([8.0]))
+    second = env.render()
+    assert second.shape == first.shape and not np.array_equal(first, second)  # the cart moved
+    # The background colour at the top left corner.
+    assert np.all(np.abs(first[0, 0].astype(int) - np.array([0.83, 0.89, 0.95]) * 255) <= 2)
+    assert cartpole.gym.CartPoleEnv(env.scenario).render() is None
+    env.close()
 
 
 def test_the_stand_in_box(monkeypatch):
