@@ -95,3 +95,22 @@ def test_an_exception_during_the_run_ends_it_as_error(cartpole_exe, tmp_path):
     assert "ZeroDivisionError: float division by zero" in result.stderr
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["status"] == "error" and "Traceback (most recent call last):" in metrics["message"]
+
+
+def test_a_campaign_of_a_python_controller_on_three_threads_equals_one(cartpole_exe, tmp_path):
+    import sqlite3
+
+    def runs(workers):
+        out = tmp_path / f"workers_{workers}"
+        result = cartpole(cartpole_exe, "campaign", str(DATA / "python_pd_campaign.yaml"), "--out", str(out),
+                          "--workers", str(workers), "--quiet", "--no-report")
+        assert result.returncode == 0, result.stderr
+        with sqlite3.connect(out / "campaign.sqlite") as db:
+            columns = [row[1] for row in db.execute("pragma table_info(runs)")]
+            rows = db.execute("select * from runs order by run_index").fetchall()
+        # Everything but the wall time, which is the machine's.
+        return [tuple(v for c, v in zip(columns, row) if c != "wall_time_s") for row in rows]
+
+    one = runs(1)
+    assert len(one) == 6 and all("completed" in row for row in one)
+    assert runs(3) == one

@@ -47,6 +47,22 @@ class NonFinite final : public Controller {
   std::vector<std::string> names_;
 };
 
+// Its own code fails (as a Python controller's exception is reported): ControllerError.
+class FailsItself final : public Controller {
+ public:
+  std::string type() const override { return "fails_itself"; }
+  void reset() override {}
+  double update(const SensedState& s) override {
+    if (s.t >= 0.02) throw ControllerError("fails_itself at t = 0.02 s: update() raised an exception");
+    return 0.0;
+  }
+  const std::vector<std::string>& channel_names() const override { return names_; }
+  std::vector<double> channel_values() const override { return {}; }
+
+ private:
+  std::vector<std::string> names_;
+};
+
 struct Rig {
   ModelDescription model = load_model("models/cartpole.urdf");
   AnalyticPlant plant{model, AnalyticPlantConfig{}};
@@ -96,6 +112,20 @@ TEST(Simulator, ControllerFaultEndsAsDiverged) {
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("not finite"), std::string::npos);
   EXPECT_NEAR(r.t_end, 0.051, 1e-9);
+}
+
+TEST(Simulator, ControllerErrorEndsAsErrorWithItsMessage) {
+  Rig rig;
+  FailsItself controller;
+  SimulationConfig config;
+  config.duration = 1.0;
+  Simulator sim(rig.plant, rig.sensors, controller, rig.actuator, rig.disturbances, config);
+  const RunResult r = sim.run({0, 0, 0.01, 0});
+  EXPECT_EQ(r.status, RunStatus::error);
+  EXPECT_EQ(to_string(r.status), "error");
+  EXPECT_EQ(r.message, "fails_itself at t = 0.02 s: update() raised an exception");
+  EXPECT_NEAR(r.t_end, 0.02, 1e-12);
+  EXPECT_EQ(r.tape.rows(), 21u);  // every step up to the failing update, which is recorded
 }
 
 // A sensed value that is not finite (a hand-built sensor beyond the ranges a scenario allows) ends
