@@ -29,17 +29,18 @@ pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
   src/tape_arrays.cc
   src/stepwise_simulation.cc
   src/simulation_binding.cc
-  src/frame_binding.cc)
+  src/frame_binding.cc
+  src/campaign_binding.cc)
 if(CARTPOLE_WITH_RENDER)
   target_link_libraries(cartpole_python_module PRIVATE cartpole::render)
 endif()
 target_compile_definitions(cartpole_python_module PRIVATE CARTPOLE_WITH_RENDER=$<BOOL:${CARTPOLE_WITH_RENDER}>)
-target_link_libraries(cartpole_python_module PRIVATE cartpole_python_controller cartpole::run cartpole_warnings)
+target_link_libraries(cartpole_python_module PRIVATE cartpole_python_controller cartpole::run cartpole::campaign cartpole_warnings)
 set_target_properties(cartpole_python_module PROPERTIES OUTPUT_NAME _cartpole
   LIBRARY_OUTPUT_DIRECTORY ${CARTPOLE_PYTHON_PACKAGE_DIR} CXX_VISIBILITY_PRESET hidden)
 
 # The pure-Python parts and the stubs, beside the extension (configure_file re-copies on change).
-set(cartpole_python_files __init__.py gym.py spaces.py _cartpole.pyi py.typed)
+set(cartpole_python_files __init__.py campaign.py gym.py spaces.py _cartpole.pyi py.typed)
 foreach(file IN LISTS cartpole_python_files)
   configure_file(cartpole/${file} ${CARTPOLE_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

@@ -19,6 +19,7 @@ void bind_scenario(pybind11::module_& module);    // Scenario, compile()
 void bind_run(pybind11::module_& module);         // RunResult, run()
 void bind_simulation(pybind11::module_& module);  // Simulation, SimulationSnapshot
 void bind_frames(pybind11::module_& module);      // FrameRenderer (with render/), has_rendering
+void bind_campaign(pybind11::module_& module);    // the core of cartpole.campaign
 
 // A Python value as the YAML text of a --set value (str, bool, int, float, list/tuple, dict).
 // Throws pybind11::type_error naming `key` for anything else.

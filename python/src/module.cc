@@ -20,6 +20,7 @@ PYBIND11_MODULE(_cartpole, m) {
   cartpole::bind_run(m);
   cartpole::bind_simulation(m);
   cartpole::bind_frames(m);
+  cartpole::bind_campaign(m);
   // Scenarios compiled from Python may name a Python controller class too (no interpreter to start).
   if (cartpole::controller_registry().find("python") == nullptr) {
     cartpole::controller_registry().add(cartpole::python_controller_type({}));

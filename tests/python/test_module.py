@@ -4,6 +4,7 @@ import ast
 import pathlib
 
 import cartpole
+import cartpole.campaign
 import cartpole.gym
 import cartpole.spaces
 
@@ -24,7 +25,10 @@ def test_every_public_name_has_a_docstring():
                     continue
                 if not (getattr(attribute, "__doc__", None) or "").strip():
                     undocumented.append(f"{name}.{member}")
-    for cls in (cartpole.gym.CartPoleEnv, cartpole.spaces.Box):
+    for function in (cartpole.campaign.run, cartpole.campaign.load, cartpole.spaces.make_box):
+        if not (function.__doc__ or "").strip():
+            undocumented.append(function.__qualname__)
+    for cls in (cartpole.gym.CartPoleEnv, cartpole.spaces.Box, cartpole.campaign.Campaign):
         for member, attribute in vars(cls).items():
             if not member.startswith("_") and callable(attribute) and not (attribute.__doc__ or "").strip():
                 undocumented.append(f"{cls.__name__}.{member}")
