@@ -124,3 +124,14 @@ def test_ctrl_c_in_a_python_controller_stops_the_run_with_keyboard_interrupt(pd_
 
     with pytest.raises(KeyboardInterrupt):
         cartpole.run(cartpole.compile(pd_scenario_path), controller=PressesCtrlC())
+
+
+def test_a_scenario_naming_a_python_class_compiles_and_runs_from_python(pd_scenario_path):
+    named = cartpole.compile(str(pathlib.Path(pd_scenario_path).with_name("pd_in_python.yaml")))
+    assert named.controller_type == "python"
+    assert "class: PdInPython" in named.resolved_yaml
+    python = cartpole.run(named)
+    built_in = cartpole.run(cartpole.compile(pd_scenario_path))
+    assert python.controller_type == "python"
+    for name in built_in.tape:
+        assert np.array_equal(built_in.tape[name], python.tape[name]), name
