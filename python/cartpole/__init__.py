@@ -15,4 +15,4 @@ from ._cartpole import Error, RunResult, Scenario, Sensed, Simulation, Simulatio
 
 __all__ = ["Error", "RunResult", "Scenario", "Sensed", "Simulation", "SimulationSnapshot", "compile", "run"]
 
-from . import campaign, gym, spaces  # noqa: E402  (after the extension: they use it)
+from . import campaign, gym, spaces  # noqa: E402,F401  (after the extension: they use it)

@@ -12,6 +12,10 @@ namespace cartpole {
 // The folder of RUN_DIR the model is copied into.
 inline constexpr const char* kRunModelFolder = "model";
 
+// How scenario.yaml's header says that the caller's controller object ran, not the scenario's
+// (write_run_outputs writes it, load_saved_run looks for it).
+inline constexpr const char* kObjectControllerNote = "# The controller was an object of type '";
+
 // Copies model.source_path to RUN_DIR/model/<its file name>, and every mesh file a visual names by
 // a relative path to the same place relative to that copy (RUN_DIR/model/meshes/x.stl for
 // "meshes/x.stl"), so the copied URDF, unchanged, finds them. Meshes named by a URI (package://,

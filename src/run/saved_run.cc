@@ -1,35 +1,31 @@
 #include "cartpole/run/saved_run.h"
 
 #include <filesystem>
+#include <fstream>
 
-#include "cartpole/controllers/controller_registry.h"
 #include "cartpole/core/error.h"
 #include "cartpole/io/run_model_files.h"
 #include "cartpole/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
 #include "cartpole/sim/disturbances.h"
+#include "src/run/run_directory.h"
 
 namespace cartpole {
 namespace {
 
 // The tape is read back, never re-simulated, so the controller need not be one this process can
-// build: a run of a caller's controller object (run_scenario(scenario, controller); a Python
-// object given to cartpole.run) records only its type and rate, which may name no registered type
-// (or type python without the module and class that would make one). Such a scenario is loaded
-// with the zero-force controller in its place.
+// build. A run of a caller's controller object (run_scenario(scenario, controller); a Python object
+// given to cartpole.run) records only its type and rate, which may name no registered type (or
+// type python without the module and class that would make one); write_run_outputs marks such a
+// scenario.yaml in its header comment, and it is loaded with the zero-force controller in its
+// place. The header is searched as text: nothing of the file is parsed before load_scenario.
 std::vector<std::string> controller_stand_in(const std::filesystem::path& scenario_file) {
-  YAML::Node controller;
-  try {
-    controller = YAML::LoadFile(scenario_file.string())["controller"];
-  } catch (const YAML::Exception&) {
-    return {};  // load_scenario says what is wrong with the file
-  }
-  if (!controller.IsMap() || !controller["type"] || !controller["type"].IsScalar()) return {};
-  const std::string type = controller["type"].Scalar();
-  const bool built_elsewhere = controller.size() == 2 && controller["rate_hz"] &&
-                               (controller_registry().find(type) == nullptr || type == "python");
-  if (!built_elsewhere) return {};
-  return {"controller.type=none"};
+  std::ifstream in(scenario_file, std::ios::binary);
+  std::string header(512, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  header.resize(static_cast<size_t>(in.gcount()));
+  const bool object_controller = header.find(std::string("\n") + kObjectControllerNote) != std::string::npos;
+  return object_controller ? std::vector<std::string>{"controller.type=none"} : std::vector<std::string>{};
 }
 
 }  // namespace

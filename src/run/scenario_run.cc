@@ -110,7 +110,7 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
     controller["type"] = run.controller_type;
     controller["rate_hz"] = run.scenario.resolved["controller"]["rate_hz"];
     resolved_in_directory["controller"] = controller;
-    controller_note = "# The controller was an object of type '" + run.controller_type +
+    controller_note = kObjectControllerNote + run.controller_type +
                       "' provided by the calling program; its configuration is not recorded here.\n";
   }
   YAML::Emitter resolved;

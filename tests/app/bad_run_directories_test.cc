@@ -86,7 +86,7 @@ const std::vector<DamagedRunDirectory>& damaged_run_directories() {
       {"metrics_not_an_object", "report", {"metrics.json: expected a JSON object (the metrics of a run), got array"}},
       {"metrics_without_status", "check", {"metrics.json: no \"status\" (every run's metrics.json has one"}},
       {"metrics_unknown_status", "check",
-       {"metrics.json: status: expected one of completed, fell, diverged, track_limit, interrupted, got \"done\""}},
+       {"metrics.json: status: expected one of completed, fell, diverged, track_limit, interrupted, error, got \"done\""}},
       {"metrics_value_not_a_number", "check", {"metrics.json: metrics.theta_peak_abs: expected a number or null, got \"big\""}},
       {"metrics_nested_too_deep", "check", {"metrics_nested_too_deep/metrics.json: nested more than 64 levels deep"}},
       {"metrics_nested_too_deep", "report", {"metrics_nested_too_deep/metrics.json: nested more than 64 levels deep"}},

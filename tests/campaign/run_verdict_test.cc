@@ -8,7 +8,7 @@ namespace {
 
 TEST(RunVerdict, RecordedStatusesAreTheCoresButInterruptedAndInvalid) {
   EXPECT_EQ(recorded_run_statuses(),
-            (std::vector<std::string>{"completed", "fell", "diverged", "track_limit", kInvalidRunStatus}));
+            (std::vector<std::string>{"completed", "fell", "diverged", "track_limit", "error", kInvalidRunStatus}));
 }
 
 TEST(RunVerdict, StatusAndEveryBoundMustHold) {

@@ -6,7 +6,6 @@ import json
 import pathlib
 import subprocess
 
-import pytest
 
 DATA = pathlib.Path(__file__).resolve().parent / "data"
 SCENARIO = str(DATA / "pd_in_python.yaml")

@@ -1,7 +1,6 @@
 """cartpole.run() and cartpole.RunResult (python/src/run_binding.cc, tape_arrays.cc)."""
 
 import json
-import pathlib
 import subprocess
 
 import numpy as np
