@@ -35,8 +35,9 @@ packages=(
   # scripts/bench_report.sh composes its report with the standard library's json
   python3-minimal
   # the Python module cartpole (python/, docs/python.md): pybind11 and the interpreter's headers
-  # to build it, numpy for its tape arrays, pytest for tests/python/
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  # to build it, numpy for its tape arrays, pytest for tests/python/, scipy for the LQR example
+  # examples/python/lqr_with_scipy.py (which tests/python/test_examples.py runs)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
   # the one-node Slurm cluster of tests/slurm (scripts/slurm_test_cluster.sh): slurm-wlm brings
   # slurmctld, slurmd and the client tools (sbatch, squeue, scontrol, sinfo, scancel), munge the
   # munged/mungekey/munge/unmunge that its auth/munge plugin talks to. The harness runs its own

@@ -69,6 +69,29 @@ py::dict model_summary(const ModelDescription& model) {
 
 const Scenario& of(const CompiledScenario& compiled) { return *compiled.scenario; }
 
+// A resolved YAML section as Python values: mappings as dicts, sequences as lists, scalars as
+// int or float where they are numbers, else str.
+py::object python_of(const YAML::Node& node) {
+  if (node.IsMap()) {
+    py::dict out;
+    for (const auto& entry : node) out[py::str(entry.first.Scalar())] = python_of(entry.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    py::list out;
+    for (const auto& item : node) out.append(python_of(item));
+    return out;
+  }
+  const std::string& text = node.Scalar();
+  for (const auto& parse : {"int", "float"}) {
+    try {
+      return py::module_::import("builtins").attr(parse)(text);
+    } catch (const py::error_already_set&) {
+    }
+  }
+  return py::str(text);
+}
+
 }  // namespace
 
 std::string yaml_text_of(const py::handle& value, const std::string& key) {
@@ -103,6 +126,10 @@ void bind_scenario(py::module_& m) {
                              "s: control_steps physics steps")
       .def_property_readonly("controller_type", [](const CompiledScenario& c) { return of(c).controller_type; },
                              "the scenario's own controller (controller.type)")
+      .def_property_readonly("gravity", [](const CompiledScenario& c) { return of(c).gravity; }, "m/s^2, along -z")
+      .def_property_readonly("controller", [](const CompiledScenario& c) { return python_of(of(c).resolved["controller"]); },
+                             "the resolved controller section (every registered field of its type, defaults included; "
+                             "a model-based one's nominal) as a dict")
       .def_property_readonly("engine", [](const CompiledScenario& c) { return of(c).engine; },
                              "the physics engine (plant.engine): 'bullet' or 'analytic'")
       .def_property_readonly("fall_angle", [](const CompiledScenario& c) { return of(c).fall_angle; },

@@ -59,3 +59,11 @@ def test_list_and_string_overrides_reach_the_scenario(pd_scenario_path):
     scenario = cartpole.compile(pd_scenario_path, overrides={"disturbances[0].windows": [[0.1, 0.2]], "name": "renamed"})
     assert scenario.name == "renamed"
     assert "[0.1, 0.2]" in scenario.resolved_yaml or "- 0.1" in scenario.resolved_yaml
+
+
+def test_the_resolved_controller_section_and_gravity():
+    scenario = cartpole.compile("scenarios/lqr_balance.yaml")
+    assert scenario.gravity == 9.8
+    controller = scenario.controller
+    assert controller["type"] == "lqr" and controller["rate_hz"] == 1000 and controller["q_theta"] == 100
+    assert controller["nominal"]["source"] == "model" and controller["nominal"]["pole_com_distance"] == 0.5

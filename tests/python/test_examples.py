@@ -18,3 +18,12 @@ def test_balance_with_python_pd(tmp_path, cartpole_exe):
     assert header.endswith("ctrl_theta_term,ctrl_theta_dot_term,ctrl_x_term,ctrl_x_dot_term")
     plot = subprocess.run([cartpole_exe, "plot", str(out)], capture_output=True, text=True)
     assert plot.returncode == 0, plot.stderr
+
+
+def test_lqr_with_scipy_matches_the_built_in_gains():
+    result = subprocess.run([sys.executable, str(ROOT / "examples" / "python" / "lqr_with_scipy.py"),
+                             str(ROOT / "scenarios" / "lqr_balance.yaml")], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+    difference = float(result.stdout.split("largest relative difference ")[1].split()[0])
+    assert difference <= 1e-9
+    assert "Python LQR: completed at t = 2.0 s" in result.stdout
