@@ -64,10 +64,13 @@ StepwiseSimulation::StepwiseSimulation(std::shared_ptr<const Scenario> scenario,
 
 StepwiseSimulation::~StepwiseSimulation() = default;
 
-void StepwiseSimulation::build_simulator() {
+void StepwiseSimulation::build_simulator(long long end_step) {
   const Scenario& s = *scenario_;
   SimulationConfig config;
-  config.duration = s.duration;
+  // The run's own end, or just past the next control instant: the loop reserves its tape up to the
+  // end, and a step needs a few rows, not the rest of the run's.
+  const long long last = std::llround(s.duration / s.dt);
+  config.duration = end_step < last ? static_cast<double>(end_step) * s.dt : s.duration;
   config.control_steps = s.control_steps;
   config.fall_angle = s.fall_angle;
   config.track_margin = s.track_margin;
@@ -79,7 +82,7 @@ void StepwiseSimulation::build_simulator() {
 void StepwiseSimulation::reset(std::optional<std::uint64_t> seed) {
   if (seed) seed_ = *seed;
   sensors_ = std::make_unique<Sensors>(scenario_->sensors, scenario_->dt, seed_);
-  build_simulator();
+  build_simulator(1);
   status_ = "running";
   message_.clear();
   // The run from the initial state up to its first update, which reads the sensors at t = 0.
@@ -112,6 +115,7 @@ void StepwiseSimulation::step(double force) {
 
 void StepwiseSimulation::advance(std::optional<double> force) {
   const long long next_step = state_.step + scenario_->control_steps;
+  build_simulator(next_step + 1);
   std::optional<RunState> next;
   simulator_->capture_states({{next_step}, [&](const RunState& s) { next = s; }});
   controller_->prepare(force);

@@ -67,7 +67,8 @@ class StepwiseSimulation {
   void restore(const Snapshot& snapshot);
 
  private:
-  void build_simulator();
+  // A simulator of the parts that ends at `end_step` (or the scenario's end, if sooner).
+  void build_simulator(long long end_step);
   // Continues from state_ until the controller's next update; `apply` first returns `force`.
   void advance(std::optional<double> force);
 
