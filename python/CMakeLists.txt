@@ -23,7 +23,7 @@ set_target_properties(cartpole_python_embed PROPERTIES CXX_VISIBILITY_PRESET hid
 
 pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
   src/module.cc
-  src/compiled_scenario.cc
+  src/scenario_core.cc
   src/scenario_binding.cc
   src/run_binding.cc
   src/tape_arrays.cc

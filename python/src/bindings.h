@@ -5,17 +5,11 @@
 
 #include <memory>
 
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/scenario/compiled_scenario.h"
 
 namespace cartpole {
 
-// cartpole.Scenario: an immutable compiled scenario (the object compile() returns).
-struct CompiledScenario {
-  std::shared_ptr<const Scenario> scenario;
-  std::vector<std::string> overrides;  // as given to compile(), "key=value"
-};
-
-void bind_scenario(pybind11::module_& module);    // Scenario, compile()
+void bind_scenario(pybind11::module_& module);    // Scenario (a CompiledScenario), compile()
 void bind_run(pybind11::module_& module);         // RunResult, run()
 void bind_simulation(pybind11::module_& module);  // Simulation, SimulationSnapshot
 void bind_frames(pybind11::module_& module);      // FrameRenderer (with render/), has_rendering

@@ -45,8 +45,8 @@ OverlayScales overlay_scales(const Scenario& scenario, const Disturbances& distu
 
 class FrameRenderer {
  public:
-  explicit FrameRenderer(const CompiledScenario& compiled) : scenario_(compiled.scenario) {
-    const Scenario& s = *scenario_;
+  explicit FrameRenderer(const CompiledScenario& compiled) : scenario_(compiled) {
+    const Scenario& s = scenario_.scenario();
     validate_video_settings(s.outputs.video);
     const Disturbances disturbances(s.disturbances, s.model, Eigen::Vector3d(0.0, 0.0, -s.gravity));
     renderer_ = std::make_unique<SceneRenderer>(s.model, disturbances.drawings(), overlay_scales(s, disturbances),
@@ -78,7 +78,7 @@ class FrameRenderer {
   }
 
  private:
-  std::shared_ptr<const Scenario> scenario_;
+  CompiledScenario scenario_;
   std::unique_ptr<SceneRenderer> renderer_;
 };
 

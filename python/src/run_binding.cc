@@ -11,7 +11,7 @@
 #include "cartpole/io/run_report.h"
 #include "cartpole/io/run_video_record.h"
 #include "python/src/bindings.h"
-#include "python/src/compiled_scenario.h"
+#include "python/src/scenario_core.h"
 #include "python/src/python_controller.h"
 #include "python/src/tape_arrays.h"
 #if CARTPOLE_WITH_RENDER
@@ -47,7 +47,7 @@ struct SignalWatch {
 
 PythonRunResult run(const CompiledScenario& compiled, const py::object& controller, const std::optional<std::string>& out,
                     bool video) {
-  const Scenario& scenario = *compiled.scenario;
+  const Scenario& scenario = compiled.scenario();
   if (video && !out) throw Error("run(video=True): a video needs out= (the run directory it is written to)");
 #if !CARTPOLE_WITH_RENDER
   if (video) throw Error("run(video=True): this cartpole was built without render/ (CARTPOLE_WITH_RENDER=OFF)");
@@ -66,10 +66,10 @@ PythonRunResult run(const CompiledScenario& compiled, const py::object& controll
   auto result = std::make_shared<ScenarioRun>();
   if (wrapped) {
     // The controller's methods run on this thread: the GIL stays held.
-    *result = run_compiled_scenario(scenario, wrapped.get(), &signals.stop, signals.progress());
+    *result = run_compiled_scenario(compiled, wrapped.get(), &signals.stop, signals.progress());
   } else {
     const py::gil_scoped_release released;
-    *result = run_compiled_scenario(scenario, nullptr, &signals.stop, signals.progress());
+    *result = run_compiled_scenario(compiled, nullptr, &signals.stop, signals.progress());
   }
   if (signals.raised) throw py::error_already_set();
   PythonRunResult python;

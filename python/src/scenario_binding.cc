@@ -8,7 +8,7 @@
 #include "cartpole/io/model_conventions_json.h"
 #include "cartpole/io/run_report.h"
 #include "python/src/bindings.h"
-#include "python/src/compiled_scenario.h"
+#include "python/src/scenario_core.h"
 
 namespace py = pybind11;
 
@@ -67,7 +67,7 @@ py::dict model_summary(const ModelDescription& model) {
   return summary;
 }
 
-const Scenario& of(const CompiledScenario& compiled) { return *compiled.scenario; }
+const Scenario& of(const CompiledScenario& compiled) { return compiled.scenario(); }
 
 // A resolved YAML section as Python values: mappings as dicts, sequences as lists, scalars as
 // int or float where they are numbers, else str.
@@ -109,13 +109,9 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("description", [](const CompiledScenario& c) { return of(c).description; },
                              "the scenario's description")
       .def_property_readonly("file", [](const CompiledScenario& c) { return of(c).file; }, "the scenario file as given")
-      .def_property_readonly("overrides", [](const CompiledScenario& c) { return c.overrides; },
+      .def_property_readonly("overrides", [](const CompiledScenario& c) { return c.overrides(); },
                              "the overrides applied, as 'dotted.key=value' strings (the CLI's --set)")
-      .def_property_readonly("resolved_yaml", [](const CompiledScenario& c) {
-            YAML::Emitter out;
-            out << of(c).resolved;
-            return std::string(out.c_str()) + "\n";
-          }, "every field, defaults included, as YAML: what a run directory's scenario.yaml holds")
+      .def_property_readonly("resolved_yaml", [](const CompiledScenario& c) { return c.resolved_yaml(); }, "every field, defaults included, as YAML: what a run directory's scenario.yaml holds")
       .def_property_readonly("seed", [](const CompiledScenario& c) { return of(c).seed; },
                              "the seed of the sensors' noise (and of every random draw of the run)")
       .def_property_readonly("duration", [](const CompiledScenario& c) { return of(c).duration; }, "s")
@@ -151,14 +147,15 @@ void bind_scenario(py::module_& m) {
 
   m.def("compile",
         [](const std::string& path, const py::dict& overrides) {
-          CompiledScenario compiled;
+          std::vector<std::string> texts;
           for (const auto& [key, value] : overrides) {
-            if (!py::isinstance<py::str>(key)) throw py::type_error("overrides: keys are dotted field names (str), got " + std::string(py::repr(key)));
+            if (!py::isinstance<py::str>(key)) {
+              throw py::type_error("overrides: keys are dotted field names (str), got " + std::string(py::repr(key)));
+            }
             const std::string name = key.cast<std::string>();
-            compiled.overrides.push_back(name + "=" + yaml_text_of(value, name));
+            texts.push_back(name + "=" + yaml_text_of(value, name));
           }
-          compiled.scenario = compile_scenario_file(path, compiled.overrides);
-          return compiled;
+          return compile_scenario_file(path, texts);
         },
         py::arg("path"), py::arg("overrides") = py::dict(),
         R"(compile(path, overrides={}) -> Scenario

@@ -48,7 +48,7 @@ what a controller would be given. The run is the simulator's own (the same plant
 actuator, disturbances and end conditions as cartpole.run), continued from one run state to the
 next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default: the scenario's).)")
       .def(py::init([](const CompiledScenario& compiled, std::optional<std::uint64_t> seed) {
-             return std::make_unique<StepwiseSimulation>(compiled.scenario, seed.value_or(compiled.scenario->seed));
+             return std::make_unique<StepwiseSimulation>(compiled, seed.value_or(compiled->seed));
            }),
            py::arg("scenario"), py::arg("seed") = py::none())
       .def("reset", &StepwiseSimulation::reset, py::arg("seed") = py::none(),

@@ -49,9 +49,9 @@ class ExternalForceController final : public Controller {
   std::vector<std::string> no_channels_;
 };
 
-StepwiseSimulation::StepwiseSimulation(std::shared_ptr<const Scenario> scenario, std::uint64_t seed)
+StepwiseSimulation::StepwiseSimulation(CompiledScenario scenario, std::uint64_t seed)
     : scenario_(std::move(scenario)), seed_(seed) {
-  const Scenario& s = *scenario_;
+  const Scenario& s = scenario_.scenario();
   PlantSettings settings;
   settings.dt = s.dt;
   settings.gravity_W = Eigen::Vector3d(0.0, 0.0, -s.gravity);
@@ -65,7 +65,7 @@ StepwiseSimulation::StepwiseSimulation(std::shared_ptr<const Scenario> scenario,
 StepwiseSimulation::~StepwiseSimulation() = default;
 
 void StepwiseSimulation::build_simulator(long long end_step) {
-  const Scenario& s = *scenario_;
+  const Scenario& s = scenario_.scenario();
   SimulationConfig config;
   // The run's own end, or just past the next control instant: the loop reserves its tape up to the
   // end, and a step needs a few rows, not the rest of the run's.
@@ -81,7 +81,7 @@ void StepwiseSimulation::build_simulator(long long end_step) {
 
 void StepwiseSimulation::reset(std::optional<std::uint64_t> seed) {
   if (seed) seed_ = *seed;
-  sensors_ = std::make_unique<Sensors>(scenario_->sensors, scenario_->dt, seed_);
+  sensors_ = std::make_unique<Sensors>(scenario_.scenario().sensors, scenario_.scenario().dt, seed_);
   build_simulator(1);
   status_ = "running";
   message_.clear();
@@ -89,8 +89,8 @@ void StepwiseSimulation::reset(std::optional<std::uint64_t> seed) {
   std::optional<RunState> start;
   simulator_->capture_states({{0}, [&](const RunState& s) { start = s; }});
   controller_->prepare(std::nullopt);
-  const RunResult result = simulator_->run(scenario_->initial_state);
-  if (!start) throw Error(scenario_->file + ": the run ended before its first step: " + result.message);
+  const RunResult result = simulator_->run(scenario_.scenario().initial_state);
+  if (!start) throw Error(scenario_.scenario().file + ": the run ended before its first step: " + result.message);
   state_ = *start;
   time_ = 0.0;
   true_state_ = result.tape.true_state.back();
@@ -114,7 +114,7 @@ void StepwiseSimulation::step(double force) {
 }
 
 void StepwiseSimulation::advance(std::optional<double> force) {
-  const long long next_step = state_.step + scenario_->control_steps;
+  const long long next_step = state_.step + scenario_.scenario().control_steps;
   build_simulator(next_step + 1);
   std::optional<RunState> next;
   simulator_->capture_states({{next_step}, [&](const RunState& s) { next = s; }});
@@ -135,11 +135,11 @@ void StepwiseSimulation::advance(std::optional<double> force) {
 }
 
 StepwiseSimulation::Snapshot StepwiseSimulation::snapshot() const {
-  return Snapshot{state_, sensed_, true_state_, time_, applied_force_, status_, message_, scenario_};
+  return Snapshot{state_, sensed_, true_state_, time_, applied_force_, status_, message_, &scenario_.scenario(), scenario_};
 }
 
 void StepwiseSimulation::restore(const Snapshot& snapshot) {
-  if (snapshot.scenario != scenario_) {
+  if (snapshot.scenario != &scenario_.scenario()) {
     throw Error("restore(): the snapshot is of a simulation of another scenario ('" + (snapshot.scenario ? snapshot.scenario->name : std::string()) + "'" +
                 "); a snapshot restores into a Simulation of the same compiled scenario");
   }

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "cartpole/plant/plant.h"
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/scenario/compiled_scenario.h"
 #include "cartpole/sim/run_state.h"
 #include "cartpole/sim/simulator.h"
 
@@ -23,7 +23,7 @@ class ExternalForceController;
 class StepwiseSimulation {
  public:
   // Everything the scenario names, with the sensors' noise seeded by `seed`; then reset().
-  StepwiseSimulation(std::shared_ptr<const Scenario> scenario, std::uint64_t seed);
+  StepwiseSimulation(CompiledScenario scenario, std::uint64_t seed);
   ~StepwiseSimulation();
   StepwiseSimulation(const StepwiseSimulation&) = delete;
   StepwiseSimulation& operator=(const StepwiseSimulation&) = delete;
@@ -49,7 +49,7 @@ class StepwiseSimulation {
   // Each disturbance's magnitude over the last physics step, in its telemetry unit (0 = off).
   const std::vector<double>& disturbance_values() const { return state_.disturbance_values; }
   std::uint64_t seed() const { return seed_; }
-  const Scenario& scenario() const { return *scenario_; }
+  const Scenario& scenario() const { return scenario_.scenario(); }
 
   struct Snapshot {
     RunState state;
@@ -59,7 +59,8 @@ class StepwiseSimulation {
     double applied_force = 0.0;
     std::string status;
     std::string message;
-    std::shared_ptr<const Scenario> scenario;  // restore() checks it is the simulation's
+    const Scenario* scenario = nullptr;  // restore() checks it is the simulation's (shared by copies)
+    std::optional<CompiledScenario> compiled;  // keeps it alive
   };
   Snapshot snapshot() const;
   // Exact: every later step is bit-identical to the steps after snapshot(). Throws cartpole::Error
@@ -72,7 +73,7 @@ class StepwiseSimulation {
   // Continues from state_ until the controller's next update; `apply` first returns `force`.
   void advance(std::optional<double> force);
 
-  std::shared_ptr<const Scenario> scenario_;
+  CompiledScenario scenario_;
   std::uint64_t seed_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Sensors> sensors_;
