@@ -54,6 +54,10 @@ PythonRunResult run(const CompiledScenario& compiled, const py::object& controll
 #else
   if (video) validate_video_settings(scenario.outputs.video);
 #endif
+  if (video && scenario.stream_tape) {
+    throw Error("run(video=True): the run streams its tape to disk (outputs.streaming: " + scenario.outputs.streaming +
+                "), and a video is made from the whole tape: film a shorter run");
+  }
   if (out && std::filesystem::exists(std::filesystem::path(*out) / "campaign.sqlite")) {
     throw Error("run(out=" + *out + "): holds a cartpole campaign (campaign.sqlite); a run's files would mix with it: "
                 "use another directory");
@@ -63,15 +67,20 @@ PythonRunResult run(const CompiledScenario& compiled, const py::object& controll
   std::unique_ptr<PythonController> wrapped;
   if (!controller.is_none()) wrapped = std::make_unique<PythonController>(controller, "run(controller=...)");
   SignalWatch signals;
+  // A streamed run's telemetry.csv is written as it goes (its tape keeps the last chunk only).
+  std::optional<StreamedTelemetry> telemetry;
+  if (out && scenario.stream_tape) telemetry.emplace(compiled, *out);
+  const RowSink rows = telemetry ? telemetry->rows() : RowSink{};
   auto result = std::make_shared<ScenarioRun>();
   if (wrapped) {
     // The controller's methods run on this thread: the GIL stays held.
-    *result = run_compiled_scenario(compiled, wrapped.get(), &signals.stop, signals.progress());
+    *result = run_compiled_scenario(compiled, wrapped.get(), &signals.stop, signals.progress(), rows);
   } else {
     const py::gil_scoped_release released;
-    *result = run_compiled_scenario(compiled, nullptr, &signals.stop, signals.progress());
+    *result = run_compiled_scenario(compiled, nullptr, &signals.stop, signals.progress(), rows);
   }
   if (signals.raised) throw py::error_already_set();
+  if (telemetry) telemetry->commit();
   PythonRunResult python;
   if (out) {
     write_run_outputs(*result, *out);
@@ -113,6 +122,9 @@ void bind_run(py::module_& m) {
                              "the run directory (absolute) when run(out=...) wrote one, else None")
       .def_property_readonly("video", [](const PythonRunResult& r) { return r.video; },
                              "the video's path when run(video=True) wrote one, else None")
+      .def_property_readonly("streamed", [](const PythonRunResult& r) { return r.run->streamed; },
+                             "True when the run streamed its tape (outputs.streaming): `tape` then holds the last "
+                             "chunk of rows only; the metrics are of the whole run, and run(out=...) wrote every row")
       .def_property_readonly("plant", [](const PythonRunResult& r) { return r.run->plant_label; }, "'bullet (rk4)', ...")
       .def_property_readonly("controller_type", [](const PythonRunResult& r) { return r.run->controller_type; },
                              "the controller that ran: the scenario's type ('pd', ...) or 'python'")

@@ -7,8 +7,9 @@ CompiledScenario compile_scenario_file(const std::string& path, const std::vecto
 }
 
 ScenarioRun run_compiled_scenario(const CompiledScenario& scenario, Controller* controller,
-                                  const std::atomic<bool>* interrupt, const std::function<void(double)>& progress) {
-  return run_scenario(scenario, controller, RunStateOptions{}, interrupt, progress);
+                                  const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
+                                  const RowSink& on_rows) {
+  return run_scenario(scenario, controller, RunStateOptions{}, interrupt, progress, on_rows);
 }
 
 }  // namespace cartpole

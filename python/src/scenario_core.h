@@ -18,8 +18,9 @@ namespace cartpole {
 CompiledScenario compile_scenario_file(const std::string& path, const std::vector<std::string>& overrides);
 
 // One run of `scenario`: with its own controller when `controller` is null. `interrupt` is polled
-// each step, `progress` called about every 1 % of the run.
+// each step, `progress` called about every 1 % of the run; a streamed run's rows go to `on_rows`.
 ScenarioRun run_compiled_scenario(const CompiledScenario& scenario, Controller* controller,
-                                  const std::atomic<bool>* interrupt, const std::function<void(double)>& progress);
+                                  const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
+                                  const RowSink& on_rows);
 
 }  // namespace cartpole

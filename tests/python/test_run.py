@@ -67,3 +67,15 @@ def test_out_over_a_campaign_directory_is_refused(pd_scenario_path, tmp_path):
 def test_a_video_needs_out(pd_scenario_path):
     with pytest.raises(cartpole.Error, match=r"run\(video=True\): a video needs out="):
         cartpole.run(cartpole.compile(pd_scenario_path), video=True)
+
+
+def test_a_streamed_run_writes_every_row_and_says_its_tape_is_the_last_chunk(pd_scenario_path, tmp_path):
+    scenario = cartpole.compile(pd_scenario_path, overrides={"outputs.streaming": "always", "duration": 70.0})
+    result = cartpole.run(scenario, out=str(tmp_path / "streamed"))
+    assert result.streamed
+    rows = (tmp_path / "streamed" / "telemetry.csv").read_text().count("\n") - 1
+    assert rows == 70001 and len(result.tape["t"]) < rows
+    assert result.metrics["t_end"] == 70.0
+    with pytest.raises(cartpole.Error, match=r"run\(video=True\): the run streams its tape"):
+        cartpole.run(scenario, out=str(tmp_path / "video"), video=True)
+    assert not cartpole.run(cartpole.compile(pd_scenario_path)).streamed
