@@ -1,14 +1,34 @@
 #include "cartpole/run/saved_run.h"
 
 #include <filesystem>
+#include <fstream>
 
 #include "cartpole/core/error.h"
 #include "cartpole/io/run_model_files.h"
 #include "cartpole/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
 #include "cartpole/sim/disturbances.h"
+#include "src/run/run_directory.h"
 
 namespace cartpole {
+namespace {
+
+// The tape is read back, never re-simulated, so the controller need not be one this process can
+// build. A run of a caller's controller object (run_scenario(scenario, controller); a Python object
+// given to cartpole.run) records only its type and rate, which may name no registered type (or
+// type python without the module and class that would make one); write_run_outputs marks such a
+// scenario.yaml in its header comment, and it is loaded with the zero-force controller in its
+// place. The header is searched as text: nothing of the file is parsed before load_scenario.
+std::vector<std::string> controller_stand_in(const std::filesystem::path& scenario_file) {
+  std::ifstream in(scenario_file, std::ios::binary);
+  std::string header(512, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  header.resize(static_cast<size_t>(in.gcount()));
+  const bool object_controller = header.find(std::string("\n") + kObjectControllerNote) != std::string::npos;
+  return object_controller ? std::vector<std::string>{"controller.type=none"} : std::vector<std::string>{};
+}
+
+}  // namespace
 
 SavedRun load_saved_run(const std::string& run_directory) {
   namespace fs = std::filesystem;
@@ -26,7 +46,7 @@ SavedRun load_saved_run(const std::string& run_directory) {
     }
   }
   verify_run_model_files(run_directory);  // never use a model other than the one that ran
-  SavedRun saved{load_scenario((dir / "scenario.yaml").string()), {}, {}, {}};
+  SavedRun saved{load_scenario((dir / "scenario.yaml").string(), controller_stand_in(dir / "scenario.yaml")), {}, {}, {}};
   const Scenario& s = saved.scenario;
   saved.model = s.model;  // the run's copy of the model, with the scenario's model_overrides
   saved.tape = read_telemetry_csv((dir / "telemetry.csv").string());
