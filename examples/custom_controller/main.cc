@@ -1,7 +1,7 @@
 // Validating a controller of your own against cartpole's Bullet plant, from outside the repository:
 //   1. register it under a name, so scenario files can select it (`controller: {type: sliding_mode}`),
 //      then load and run such a scenario like any other and write its run directory;
-//   2. or hand a controller object straight to run_scenario(scenario, controller).
+//   2. or hand a controller object straight to run_scenario(scenario, &controller).
 //
 // Usage: custom_controller [SCENARIO] [--model URDF] [--out DIR] [--set key.path=value ...]
 //   SCENARIO  default: sliding_mode_balance.yaml beside this file
@@ -16,7 +16,7 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/scenario/compiled_scenario.h"
 #include "sliding_mode_controller.h"
 
 namespace {
@@ -24,7 +24,7 @@ namespace {
 struct Arguments {
   std::string scenario = CUSTOM_CONTROLLER_SCENARIO;
   std::string out = "custom_controller_run";
-  std::vector<std::string> overrides;  // for cartpole::load_scenario, as `cartpole run --set`
+  std::vector<std::string> overrides;  // for cartpole::compile_scenario, as `cartpole run --set`
 };
 
 Arguments parse_arguments(int argc, char** argv) {
@@ -37,7 +37,7 @@ Arguments parse_arguments(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--model") {
-      // load_scenario resolves a relative model path against the scenario's directory; a path
+      // compile_scenario resolves a relative model path against the scenario's directory; a path
       // given here is relative to the working directory instead.
       arguments.overrides.push_back("model=" + std::filesystem::absolute(value()).string());
     } else if (arg == "--out") {
@@ -86,11 +86,11 @@ int main(int argc, char** argv) {
     for (const std::string& name : cartpole::controller_registry().names()) names += (names.empty() ? "" : ", ") + name;
     std::printf("registered controller types: %s\n", names.c_str());
 
-    const cartpole::Scenario scenario = cartpole::load_scenario(arguments.scenario, arguments.overrides);
+    const cartpole::CompiledScenario scenario = cartpole::compile_scenario(arguments.scenario, arguments.overrides);
     const cartpole::ScenarioRun registered = cartpole::run_scenario(scenario);
     cartpole::write_run_outputs(registered, arguments.out);
-    std::printf("%s on %s, controller '%s' from the registry:\n", scenario.name.c_str(), registered.plant_label.c_str(),
-                scenario.controller_type.c_str());
+    std::printf("%s on %s, controller '%s' from the registry:\n", scenario->name.c_str(), registered.plant_label.c_str(),
+                scenario->controller_type.c_str());
     print_run(registered);
     std::printf("  outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", arguments.out.c_str());
 
@@ -102,8 +102,8 @@ int main(int argc, char** argv) {
     config.k_x = 0.0;
     config.k_x_dot = 0.0;
     example::SlidingModeController controller(config);
-    const cartpole::ScenarioRun object = cartpole::run_scenario(scenario, controller);
-    std::printf("the same scenario, run_scenario(scenario, controller) with an object without the cart term:\n");
+    const cartpole::ScenarioRun object = cartpole::run_scenario(scenario, &controller);
+    std::printf("the same scenario, run_scenario(scenario, &controller) with an object without the cart term:\n");
     print_run(object);
 
     return balanced(registered) && balanced(object) ? 0 : 3;
