@@ -26,7 +26,7 @@ std::string quoted(std::string_view text) {
 }  // namespace
 
 void throw_field_error(std::string_view field, const std::string& what) {
-  throw Error(std::string(kControllerFieldPrefix) + std::string(field) + ": " + what);
+  throw Error(SourceLocation{"", 0, 0, std::string(kControllerFieldPrefix) + std::string(field), ""}, what);
 }
 
 double parse_real_field(std::string_view field, std::string_view text) {

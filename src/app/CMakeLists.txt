@@ -14,6 +14,7 @@ add_library(cartpole_commands
   run_command.cc
   run_state_options.cc
   shard_list.cc
+  error_output.cc
   usage_errors.cc
 )
 add_library(cartpole::commands ALIAS cartpole_commands)

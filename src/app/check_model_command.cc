@@ -183,7 +183,7 @@ void add_check_model_command(CLI::App& app) {
     const bool has_integrator = std::any_of(engine.fields.begin(), engine.fields.end(),
                                             [](const FieldInfo& f) { return f.name == "integrator"; });
     if (has_integrator && !arguments->integrator.empty()) {
-      parameters.push_back({"integrator", arguments->integrator, "--integrator"});
+      parameters.push_back({"integrator", arguments->integrator, "--integrator", SourceLocation{"", 0, 0, "--integrator", ""}});
     } else if (!arguments->integrator.empty()) {
       throw Error("--integrator: engine '" + engine.name + "' has no integrator setting");
     }

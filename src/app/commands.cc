@@ -1,5 +1,6 @@
 #include "src/app/commands.h"
 
+#include "src/app/error_output.h"
 #include "src/app/campaign_command.h"
 #include "src/app/check_command.h"
 #include "src/app/check_model_command.h"
@@ -14,6 +15,7 @@ namespace cartpole {
 
 void add_all_commands(CLI::App& app) {
   app.require_subcommand(1);
+  add_error_format_option(app);  // first: the subcommands inherit its fall-through
   add_campaign_command(app);
   add_check_command(app);
   add_check_model_command(app);

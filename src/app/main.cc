@@ -1,5 +1,6 @@
 // The cartpole command-line tool. Each subcommand lives in its own *_command.cc and registers
-// itself here; bad user input (a usage error, or a cartpole::Error: "error: <message>") exits 1;
+// itself here; bad user input (a usage error, or a cartpole::Error: "error: <message>", or one
+// JSON object a line with --error-format json, src/app/error_output.h) exits 1;
 // SIGINT or SIGTERM at any phase exits 3 (src/app/interruption.h).
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "src/app/commands.h"
+#include "src/app/error_output.h"
 #include "src/app/interruption.h"
 #include "src/app/usage_errors.h"
 #include "cartpole/core/did_you_mean.h"
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   const cartpole::InterruptionGuard interruption;
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
   cartpole::add_all_commands(app);
+  const cartpole::ErrorFormat error_format = cartpole::error_format_in(argc, argv);
+  const auto report = [error_format](const cartpole::Error& e) { cartpole::print_error(std::cerr, error_format, e); };
   try {
     if (argc > 1 && argv[1][0] != '-') {
       // CLI11 would only say that a subcommand is required: name the word and the commands.
@@ -42,21 +46,21 @@ int main(int argc, char** argv) {
     return app.exit(e);  // --help: prints it, exit 0
   } catch (const CLI::ParseError& e) {
     // A usage error is bad input like any other: said in the tool's words, exit 1 (README, exit codes).
-    std::cerr << "error: " << cartpole::usage_error_message(app, e) << "\n";
+    report(cartpole::usage_error(app, e));
     return 1;
   } catch (const cartpole::Interrupted& e) {
     std::cerr << "interrupted (" << cartpole::interrupting_signal_name() << "): " << e.what() << "\n";
     return 3;
   } catch (const cartpole::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    report(e);
     return 1;
   } catch (const std::filesystem::filesystem_error& e) {
     // A path the file system refuses (too long, a component that is a file): the path and why.
-    std::cerr << "error: " << (e.path1().empty() ? std::string("''") : e.path1().string()) << ": "
-              << e.code().message() << "\n";
+    report(cartpole::Error(cartpole::SourceLocation{e.path1().empty() ? std::string("''") : e.path1().string(), 0, 0, "", ""},
+                           e.code().message()));
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory\n";
+    report(cartpole::Error("out of memory"));
     return 1;
   } catch (const std::exception& e) {
     // Not bad input but a defect of this tool: said as such, never an abort.

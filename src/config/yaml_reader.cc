@@ -44,9 +44,8 @@ std::optional<DuplicateKey> find_duplicate(const YAML::Node& node, const std::st
   }
   if (depth > kMaxDepth) {
     const int line = line_of(node);
-    throw Error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + path.substr(0, 80) +
-                (path.size() > 80 ? "..." : "") + ": nested more than " + std::to_string(kMaxDepth) +
-                " levels deep (an alias inside the node it names?)");
+    throw Error(SourceLocation{file, line, 0, path.substr(0, 80) + (path.size() > 80 ? "..." : ""), ""},
+                "nested more than " + std::to_string(kMaxDepth) + " levels deep (an alias inside the node it names?)");
   }
   if (node.IsSequence()) {
     for (size_t i = 0; i < node.size(); ++i) {
@@ -81,8 +80,8 @@ std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& node, const std
 void require_unique_keys(const YAML::Node& node, const std::string& file) {
   const std::optional<DuplicateKey> d = find_duplicate_key(node, file);
   if (!d) return;
-  throw Error(file + (d->line > 0 ? ":" + std::to_string(d->line) : std::string()) + ": " + d->path +
-              ": duplicate key '" + d->key + "' (first at line " + std::to_string(d->first_line) + ")");
+  throw Error(SourceLocation{file, d->line, 0, d->path, ""},
+              "duplicate key '" + d->key + "' (first at line " + std::to_string(d->first_line) + ")");
 }
 
 std::string describe_yaml(const YAML::Node& node) {
@@ -101,12 +100,11 @@ YamlReader::YamlReader(YAML::Node node, std::string path, std::shared_ptr<const 
       read_keys_(std::make_shared<std::set<std::string>>()),
       known_keys_(std::make_shared<std::vector<std::string>>()) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-    std::ostringstream out;
-    out << source_->file;
-    if (!node_.Mark().is_null()) out << ":" << node_.Mark().line + 1;
-    out << ": " << (path_.empty() ? "scenario" : path_) << ": expected a mapping of keys, got "
-        << describe_yaml(node_);
-    throw Error(out.str());
+    SourceLocation at;
+    at.file = source_->file;
+    if (!node_.Mark().is_null()) at.line = node_.Mark().line + 1;
+    at.key = path_.empty() ? "scenario" : path_;
+    throw Error(at, "expected a mapping of keys, got " + describe_yaml(node_));
   }
 }
 
@@ -114,27 +112,49 @@ std::string YamlReader::full_key(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-std::string YamlReader::where(const std::string& key) const {
+SourceLocation YamlReader::location(const std::string& key) const {
   const std::string full = full_key(key);
-  if (source_->command_line_keys.count(full) != 0) return source_->file + ": --set " + full;
+  SourceLocation at;
+  at.file = source_->file;
+  if (source_->command_line_keys.count(full) != 0) {
+    at.key = "--set " + full;
+    return at;
+  }
   // Inside a value given whole on the command line (--set disturbances=[...]): its line in the
   // file would be the override text's, so the --set key names it instead.
   for (size_t end = full.find_first_of(".["); end != std::string::npos; end = full.find_first_of(".[", end + 1)) {
     const std::string prefix = full.substr(0, end);
-    if (source_->command_line_keys.count(prefix) != 0) return source_->file + ": --set " + prefix + ": " + full;
+    if (source_->command_line_keys.count(prefix) != 0) {
+      at.via = "--set " + prefix;
+      at.key = full;
+      return at;
+    }
   }
-  std::ostringstream out;
-  out << source_->file;
   // Copy-construct: assigning a missing key's (invalid) node would throw.
   const YAML::Node value = node_.IsMap() ? node_[key] : YAML::Node();
   const YAML::Mark mark = value.IsDefined() ? value.Mark() : node_.Mark();
-  if (!mark.is_null() && (value.IsDefined() || node_.IsMap())) out << ":" << mark.line + 1;
-  out << ": " << full;
-  return out.str();
+  if (!mark.is_null() && (value.IsDefined() || node_.IsMap())) at.line = mark.line + 1;
+  at.key = full;
+  return at;
 }
 
-void YamlReader::fail(const std::string& key, const std::string& message) const {
-  throw Error(where(key) + ": " + message);
+SourceLocation YamlReader::key_location(const YAML::Node& key_node) const {
+  const std::string full = full_key(key_node.Scalar());
+  SourceLocation at;
+  at.file = source_->file;
+  if (source_->command_line_keys.count(full) != 0) {
+    at.key = "--set " + full;
+  } else {
+    at.line = key_node.Mark().line + 1;
+    at.key = full;
+  }
+  return at;
+}
+
+std::string YamlReader::where(const std::string& key) const { return location(key).text(); }
+
+void YamlReader::fail(const std::string& key, const std::string& message, const std::string& hint) const {
+  throw Error(location(key), message, hint);
 }
 
 bool YamlReader::has(const std::string& key) const {
@@ -278,7 +298,7 @@ std::string YamlReader::choice(const std::string& key, const std::vector<std::st
   }
   const std::string v = value.IsDefined() ? value.Scalar() : *default_value;
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
-    fail(key, "expected one of " + list + ", got '" + v + "'" + did_you_mean(v, choices));
+    fail(key, "expected one of " + list + ", got '" + v + "'", did_you_mean_hint(v, choices));
   }
   resolved_[key] = v;
   return v;
@@ -386,12 +406,8 @@ void YamlReader::require_known_keys(const std::vector<std::string>& keys) const 
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    const std::string known = join(keys, ", ");
-    const std::string full = full_key(key);
-    const std::string location = source_->command_line_keys.count(full) != 0
-                                     ? source_->file + ": --set " + full
-                                     : source_->file + ":" + std::to_string(entry.first.Mark().line + 1) + ": " + full;
-    throw Error(location + ": unknown key" + did_you_mean(key, keys) + "; known keys here: " + known);
+    throw Error(key_location(entry.first), "unknown key", did_you_mean_hint(key, keys),
+                "; known keys here: " + join(keys, ", "));
   }
 }
 
@@ -400,16 +416,8 @@ void YamlReader::finish() const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (read_keys_->count(key) != 0) continue;
-    std::ostringstream out;
-    const std::string full = full_key(key);
-    if (source_->command_line_keys.count(full) != 0) {
-      out << source_->file << ": --set " << full;
-    } else {
-      out << source_->file << ":" << entry.first.Mark().line + 1 << ": " << full;
-    }
-    const std::string known = join(*known_keys_, ", ");
-    out << ": unknown key" << did_you_mean(key, *known_keys_) << "; known keys here: " << known;
-    throw Error(out.str());
+    throw Error(key_location(entry.first), "unknown key", did_you_mean_hint(key, *known_keys_),
+                "; known keys here: " + join(*known_keys_, ", "));
   }
 }
 
@@ -473,9 +481,8 @@ YAML::Node parse_yaml_mapping(const std::string& contents, const std::string& pa
       FirstNodeOfDocument next;
       if (!parser.HandleNextDocument(next)) break;
       if (next.has_content()) {
-        throw Error(path + (next.mark().is_null() ? std::string() : ":" + std::to_string(next.mark().line + 1)) +
-                    ": a second YAML document (after '---'): a " + what +
-                    " file holds one, and the rest would be ignored");
+        throw Error(SourceLocation{path, next.mark().is_null() ? 0 : next.mark().line + 1, 0, "", ""},
+                    "a second YAML document (after '---'): a " + what + " file holds one, and the rest would be ignored");
       }
       if (empty == kMaxEmptyDocuments) {
         throw Error(path + ": malformed YAML: the parser makes no progress (more than " +
@@ -483,11 +490,10 @@ YAML::Node parse_yaml_mapping(const std::string& contents, const std::string& pa
       }
     }
   } catch (const YAML::ParserException& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": malformed YAML: " + e.msg);
+    throw Error(SourceLocation{path, e.mark.line + 1, e.mark.column + 1, "", ""}, "malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) {
-    throw Error(path + ": expected a mapping of " + what + " keys at the top, got " + describe_yaml(root));
+    throw Error(SourceLocation{path, 0, 0, "", ""}, "expected a mapping of " + what + " keys at the top, got " + describe_yaml(root));
   }
   require_unique_keys(root, path);
   return root;

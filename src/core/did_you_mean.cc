@@ -38,4 +38,9 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return match.empty() ? "" : " (did you mean '" + match + "'?)";
 }
 
+std::string did_you_mean_hint(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string match = closest_match(word, candidates);
+  return match.empty() ? "" : "did you mean '" + match + "'?";
+}
+
 }  // namespace cartpole

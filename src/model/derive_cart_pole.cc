@@ -18,11 +18,12 @@ namespace {
 // states on purpose, far above round-off of the products computed here.
 constexpr double kDegenerateRelative = 1e-9;
 
-std::string where(const ModelDescription& model, int source_line) {
-  std::string text = model.source_path;
-  if (text.empty()) text.append("model '").append(model.name).append("'");
-  if (source_line > 0) text.append(":").append(std::to_string(source_line));
-  return text.append(": ");
+// The model's file and line, and the element ("link 'cart'"); a model built in memory (no file)
+// is named instead: "model 'x'".
+SourceLocation where(const ModelDescription& model, int source_line, std::string element) {
+  SourceLocation at{model.source_path, source_line, 0, std::move(element), ""};
+  if (at.file.empty()) at.via = "model '" + model.name + "'";
+  return at;
 }
 
 std::string vector_text(const Eigen::Vector3d& v) {
@@ -75,7 +76,7 @@ double angle_about(const Eigen::Vector3d& a, const Eigen::Vector3d& from, const 
 
 PoleAngleConvention find_pole_angle_convention(const ModelDescription& model) {
   const Joint& pole_joint = model.pole_joint_description();
-  const std::string at_joint = where(model, pole_joint.source_line) + "joint '" + pole_joint.name + "': ";
+  const SourceLocation at_joint = where(model, pole_joint.source_line, "joint '" + pole_joint.name + "'");
   // The pole's frame and axis at joint angle 0 (x = 0; the cart's travel does not rotate it).
   const Eigen::Isometry3d X_W_pole0 =
       link_pose_at_joint_positions(model, model.pole_link, 0.0, 0.0);
@@ -86,14 +87,14 @@ PoleAngleConvention find_pole_angle_convention(const ModelDescription& model) {
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d up_perp = up - a * a.dot(up);
   if (up_perp.norm() < kDegenerateRelative) {
-    throw Error(at_joint + "the pole axis is vertical (" + vector_text(a) +
+    throw Error(at_joint, "the pole axis is vertical (" + vector_text(a) +
                 " in world): the pole swings in a horizontal plane, so no joint angle is upright");
   }
   const Eigen::Vector3d com = X_W_pole0.linear() * model.pole_body.com;  // from the pivot
   const Eigen::Vector3d com_perp = com - a * a.dot(com);
   const double scale = std::max(com.norm(), 1e-3);
   if (com_perp.norm() < kDegenerateRelative * scale) {
-    throw Error(at_joint + "the pole's centre of mass lies on the pole axis (" +
+    throw Error(at_joint, "the pole's centre of mass lies on the pole axis (" +
                 format_audit_number(com_perp.norm()) + " m from it): gravity has no lever on the pole, "
                 "so no joint angle is upright");
   }
@@ -103,7 +104,7 @@ PoleAngleConvention find_pole_angle_convention(const ModelDescription& model) {
   const Eigen::Vector3d com_up = Eigen::AngleAxisd(convention.upright_joint_angle, a) * com_perp;
   const double lean_toward_cart = e.dot(a.cross(com_up)) / com_up.norm();  // dx_com/dq per m of COM
   if (std::abs(lean_toward_cart) < 1e-6) {
-    throw Error(at_joint + "the pole swings across the cart's travel (cart direction " +
+    throw Error(at_joint, "the pole swings across the cart's travel (cart direction " +
                 vector_text(e) + ", pole axis " + vector_text(a) +
                 " in world): a cart force cannot move the pole, so it cannot be balanced");
   }
@@ -115,7 +116,7 @@ PoleAngleConvention find_pole_angle_convention(const ModelDescription& model) {
     const double turn = 2.0 * std::numbers::pi;
     q -= turn * std::floor((q - lower) / turn);  // the first equivalent angle at or above lower
     if (q > upper) {
-      throw Error(at_joint + "the joint's <limit> [" + format_audit_number(lower) + ", " +
+      throw Error(at_joint, "the joint's <limit> [" + format_audit_number(lower) + ", " +
                   format_audit_number(upper) + "] rad excludes upright (joint angle " +
                   format_audit_number(convention.upright_joint_angle) + " rad, the COM above the pivot)");
     }
@@ -139,8 +140,8 @@ void check_mass_matrix(const ModelDescription& model) {
     const Eigen::Vector3d r0 = g.r_W_com(0.0);
     const double theta = angle_about(g.a_W, r0 - g.a_W * g.a_W.dot(r0), g.a_W.cross(e_perp));
     const Link& cart = model.cart();
-    throw Error(where(model, cart.source_line) + "link '" + cart.name +
-                "': the mass matrix is singular at θ = " + format_audit_number(theta) + " rad (det " +
+    throw Error(where(model, cart.source_line, "link '" + cart.name + "'"),
+                "the mass matrix is singular at θ = " + format_audit_number(theta) + " rad (det " +
                 format_audit_number(smallest) + "): a cart of mass " + format_audit_number(g.cart_mass) +
                 " kg carrying a pole with no inertia about its COM axis cannot be accelerated "
                 "there; give the cart a mass or the pole an inertia");
@@ -154,13 +155,13 @@ void derive_cart_pole(ModelDescription& model) {
   model.pole_body = welded_body(model, model.pole_link);
   const Link& pole = model.pole();
   if (!(model.pole_body.mass > 0.0)) {
-    throw Error(where(model, pole.source_line) + "link '" + pole.name +
-                "': the pole (with the links welded to it) has no mass: there is nothing to balance");
+    throw Error(where(model, pole.source_line, "link '" + pole.name + "'"),
+                "the pole (with the links welded to it) has no mass: there is nothing to balance");
   }
   if (!(model.cart_body.mass >= 0.0)) {
     const Link& cart = model.cart();
-    throw Error(where(model, cart.source_line) + "link '" + cart.name +
-                "': the cart's mass must not be negative (got " + format_audit_number(model.cart_body.mass) + " kg)");
+    throw Error(where(model, cart.source_line, "link '" + cart.name + "'"),
+                "the cart's mass must not be negative (got " + format_audit_number(model.cart_body.mass) + " kg)");
   }
   model.pole_angle = find_pole_angle_convention(model);
   check_mass_matrix(model);

@@ -118,11 +118,11 @@ class ModelBuilder {
   }
 
  private:
-  std::string at_link(const std::string& name, const std::string& child_path = "") const {
-    return source_.location(source_.line_of("link", name, child_path)) + "link '" + name + "': ";
+  SourceLocation at_link(const std::string& name, const std::string& child_path = "") const {
+    return source_.at(source_.line_of("link", name, child_path), "link '" + name + "'");
   }
-  std::string at_joint(const std::string& name, const std::string& child_path = "") const {
-    return source_.location(source_.line_of("joint", name, child_path)) + "joint '" + name + "': ";
+  SourceLocation at_joint(const std::string& name, const std::string& child_path = "") const {
+    return source_.at(source_.line_of("joint", name, child_path), "joint '" + name + "'");
   }
   const Joint& joint(int index) const { return model_.joints.at(static_cast<size_t>(index)); }
   const std::string& link_name(int index) const {
@@ -131,7 +131,7 @@ class ModelBuilder {
 
   Link build_link(const std::string& name) {
     const urdf::LinkConstSharedPtr urdf_link = urdf_.getLink(name);
-    if (!urdf_link) throw Error(at_link(name) + "urdfdom did not load this link");
+    if (!urdf_link) throw Error(at_link(name), "urdfdom did not load this link");
     Link link;
     link.name = name;
     link.source_line = source_.line_of("link", name);
@@ -156,7 +156,7 @@ class ModelBuilder {
   Inertial build_inertial(const std::string& name, const urdf::Inertial& urdf_inertial) const {
     const double mass = urdf_inertial.mass;
     if (!(mass >= 0.0)) {
-      throw Error(at_link(name, "inertial/mass") + "mass must be positive (got " +
+      throw Error(at_link(name, "inertial/mass"), "mass must be positive (got " +
                   format_number(mass) + " kg)");
     }
     Eigen::Matrix3d I_inertial;
@@ -182,12 +182,12 @@ class ModelBuilder {
                               " izz=" + format_number(I(2, 2));
     const double largest = std::max(std::abs(moments(2)), 1e-300);
     if (!I.allFinite() || !(moments(0) >= -kTriangleInequalityRelativeTolerance * largest)) {
-      throw Error(at_link(name, "inertial/inertia") +
+      throw Error(at_link(name, "inertial/inertia"),
                   "inertia must be symmetric positive semi-definite (got " + found + ")");
     }
     // Ascending order: only the largest moment can exceed the sum of the other two.
     if (moments(0) + moments(1) < moments(2) * (1.0 - kTriangleInequalityRelativeTolerance)) {
-      throw Error(at_link(name, "inertial/inertia") +
+      throw Error(at_link(name, "inertial/inertia"),
                   "principal moments must satisfy the triangle inequality I1 + I2 >= I3 (got " +
                   found + ")");
     }
@@ -195,7 +195,7 @@ class ModelBuilder {
 
   Joint build_joint(const std::string& name) const {
     const urdf::JointConstSharedPtr urdf_joint = urdf_.getJoint(name);
-    if (!urdf_joint) throw Error(at_joint(name) + "urdfdom did not load this joint");
+    if (!urdf_joint) throw Error(at_joint(name), "urdfdom did not load this joint");
     Joint joint;
     joint.name = name;
     joint.source_line = source_.line_of("joint", name);
@@ -205,7 +205,7 @@ class ModelBuilder {
       case urdf::Joint::REVOLUTE: joint.type = JointType::revolute; break;
       case urdf::Joint::CONTINUOUS: joint.type = JointType::continuous; break;
       default:  // check_urdf_source refuses these with their line first
-        throw Error(at_joint(name) +
+        throw Error(at_joint(name),
                     "unsupported joint type (expected fixed, prismatic, revolute or continuous)");
     }
     joint.parent = model_.find_link(urdf_joint->parent_link_name);
@@ -215,7 +215,7 @@ class ModelBuilder {
       joint.axis_in_file = {urdf_joint->axis.x, urdf_joint->axis.y, urdf_joint->axis.z};
       const double norm = joint.axis_in_file.norm();
       if (!(norm > 0.0) || !std::isfinite(norm)) {
-        throw Error(at_joint(name, "axis") + "axis must be non-zero (got " +
+        throw Error(at_joint(name, "axis"), "axis must be non-zero (got " +
                     format_vector(joint.axis_in_file) + ")");
       }
       joint.axis = joint.axis_in_file / norm;
@@ -225,12 +225,12 @@ class ModelBuilder {
       const urdf::JointLimits& limits = *urdf_joint->limits;
       const std::string unit = joint.type == JointType::prismatic ? " m" : " rad";
       if (!(limits.lower < limits.upper)) {
-        throw Error(at_joint(name, "limit") + "<limit> lower must be below upper (got lower=" +
+        throw Error(at_joint(name, "limit"), "<limit> lower must be below upper (got lower=" +
                     format_number(limits.lower) + unit + ", upper=" + format_number(limits.upper) +
                     unit + ")");
       }
       if (!(limits.effort >= 0.0) || !(limits.velocity >= 0.0)) {
-        throw Error(at_joint(name, "limit") +
+        throw Error(at_joint(name, "limit"),
                     "<limit> effort and velocity must be non-negative (got effort=" +
                     format_number(limits.effort) + ", velocity=" + format_number(limits.velocity) +
                     ")");
@@ -245,13 +245,13 @@ class ModelBuilder {
       for (const auto& [field, value] :
            {std::pair{"damping", joint.damping}, std::pair{"friction", joint.friction}}) {
         if (!(value >= 0.0) || !std::isfinite(value)) {
-          throw Error(at_joint(name, "dynamics") + "<dynamics " + field +
+          throw Error(at_joint(name, "dynamics"), std::string("<dynamics ") + field +
                       "> must be a finite number >= 0" + unit + " (got " + format_number(value) + ")");
         }
       }
     }
     if (urdf_joint->mimic) {
-      throw Error(at_joint(name, "mimic") + "<mimic> is not supported (found mimic of joint '" +
+      throw Error(at_joint(name, "mimic"), "<mimic> is not supported (found mimic of joint '" +
                   urdf_joint->mimic->joint_name + "')");
     }
     return joint;
@@ -278,7 +278,7 @@ class ModelBuilder {
       for (size_t j = 0; j < model_.joints.size(); ++j) {
         if (model_.joints[j].name != wanted_name) continue;
         if (!is_expected(model_.joints[j].type)) {
-          throw Error(at_joint(wanted_name) + "named as the " + role + " joint but is " +
+          throw Error(at_joint(wanted_name), "named as the " + role + " joint but is " +
                       to_string(model_.joints[j].type) + " (expected " + expected + ")");
         }
         return static_cast<int>(j);
@@ -348,12 +348,12 @@ class ModelBuilder {
           static_cast<int>(j) == model_.pole_joint) {
         continue;
       }
-      throw Error(at_joint(extra.name) + "extra moving joint (" + to_string(extra.type) +
+      throw Error(at_joint(extra.name), std::string("extra moving joint (") + to_string(extra.type) +
                   ") is not supported: this version models exactly one cart joint ('" +
                   cart_joint.name + "') and one pole joint ('" + pole_joint.name + "')");
     }
     if (!in_base[static_cast<size_t>(cart_joint.parent)]) {
-      throw Error(at_joint(cart_joint.name, "parent") +
+      throw Error(at_joint(cart_joint.name, "parent"),
                   "the cart joint's parent must be the fixed base (link '" +
                   link_name(model_.base_link) + "' or a link fixed to it), found link '" +
                   link_name(cart_joint.parent) + "'");
@@ -366,7 +366,7 @@ class ModelBuilder {
       pole_parent_carrier = joint(parent_joint_of(pole_parent_carrier)).parent;
     }
     if (pole_parent_carrier != model_.cart_link) {
-      throw Error(at_joint(pole_joint.name, "parent") + "the pole joint's parent must be the cart link '" +
+      throw Error(at_joint(pole_joint.name, "parent"), "the pole joint's parent must be the cart link '" +
                   link_name(model_.cart_link) + "' (child of cart joint '" + cart_joint.name +
                   "') or a link welded to it, found link '" + link_name(pole_joint.parent) + "'");
     }
@@ -392,7 +392,7 @@ class ModelBuilder {
       }
       const Link& link = model_.links.at(static_cast<size_t>(index));
       if (!has_inertial) {
-        throw Error(at_link(link.name) + "a moving link needs an <inertial> with its mass (found no "
+        throw Error(at_link(link.name), "a moving link needs an <inertial> with its mass (found no "
                     "<inertial> on it or on a link welded to it; there is no default mass)");
       }
     }
@@ -415,7 +415,7 @@ ModelDescription load_model(const std::string& urdf_path, const ModelLoadOptions
   if (at != std::string::npos) {
     const int line = 1 + static_cast<int>(std::count(xml_text.begin(), xml_text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     const std::size_t name_end = xml_text.find_first_of(" \t\r\n/>", at + 7);
-    throw Error(source.location(line) + "this is a xacro file (element " + xml_text.substr(at, name_end - at) +
+    throw Error(source.at(line), "this is a xacro file (element " + xml_text.substr(at, name_end - at) +
                 ">), a template of a URDF: expand it first, e.g. `xacro " +
                 std::filesystem::path(urdf_path).filename().string() + " > robot.urdf` (ROS's xacro), and load the .urdf");
   }
@@ -428,7 +428,7 @@ ModelDescription load_model(const std::string& urdf_path, const ModelLoadOptions
     throw Error(e.what() + urdfdom_says);
   }
   if (!parsed.ok()) {
-    throw Error(source.location(line_from_urdfdom_messages(source, parsed.errors)) +
+    throw Error(source.at(line_from_urdfdom_messages(source, parsed.errors)),
                 "urdfdom could not load the model: " +
                 (parsed.errors.empty() ? std::string("no reason given") : join(parsed.errors, "; ")));
   }

@@ -35,9 +35,7 @@ std::string last_path_component(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-std::string describe(const SourceEntity& entity) {
-  return entity.tag + " '" + entity.name + "': ";
-}
+std::string describe(const SourceEntity& entity) { return entity.tag + " '" + entity.name + "'"; }
 
 std::string names_or_none(const std::vector<std::string>& names) { return names.empty() ? "none" : join(names); }
 
@@ -45,13 +43,13 @@ void check_names(const UrdfSourceMap& source) {
   std::map<std::string, int> first_line;  // "tag name" -> line of its first definition
   for (const SourceEntity& entity : source.entities()) {
     if (entity.name.empty()) {
-      throw Error(source.location(entity.line()) + "<" + entity.tag +
+      throw Error(source.at(entity.line()), "<" + entity.tag +
                   "> needs a non-empty name attribute (found none)");
     }
     if (entity.tag == "material") continue;  // urdfdom allows repeating a material's name
     const auto [it, inserted] = first_line.emplace(entity.tag + " " + entity.name, entity.line());
     if (!inserted) {
-      throw Error(source.location(entity.line()) + describe(entity) +
+      throw Error(source.at(entity.line(), describe(entity)),
                   "defined twice (first at line " + std::to_string(it->second) + ")");
     }
   }
@@ -68,7 +66,7 @@ void check_numbers(const UrdfSourceMap& source) {
         if (text == nullptr || parse_finite_numbers(*text, count)) continue;
         const std::string expected =
             count == 1 ? "a finite number" : std::to_string(count) + " finite numbers";
-        throw Error(source.location(element.line) + describe(entity) + "<" + element.path + " " +
+        throw Error(source.at(element.line, describe(entity)), "<" + element.path + " " +
                     attribute + "> must be " + expected + " (got '" + *text + "')");
       }
     }
@@ -83,34 +81,34 @@ void check_joints(const UrdfSourceMap& source) {
   const std::set<std::string> links(link_names.begin(), link_names.end());
   for (const SourceEntity& joint : source.entities()) {
     if (joint.tag != "joint") continue;
-    const std::string at = source.location(joint.line()) + describe(joint);
+    const SourceLocation at = source.at(joint.line(), describe(joint));
     const std::string* type = joint.element.attribute("type");
     if (type == nullptr) {
-      throw Error(at + "missing type attribute (expected fixed, prismatic, revolute or continuous)");
+      throw Error(at, "missing type attribute (expected fixed, prismatic, revolute or continuous)");
     }
     if (*type == "floating" || *type == "planar") {
-      throw Error(at + "joint type '" + *type +
+      throw Error(at, "joint type '" + *type +
                   "' is not supported (expected fixed, prismatic, revolute or continuous)");
     }
     if (*type != "fixed" && *type != "prismatic" && *type != "revolute" && *type != "continuous") {
-      throw Error(at + "unknown joint type '" + *type +
+      throw Error(at, "unknown joint type '" + *type +
                   "' (expected fixed, prismatic, revolute or continuous)");
     }
     for (const std::string role : {"parent", "child"}) {
       const SourceElement* element = joint.find_child(role);
       const std::string* link = element ? element->attribute("link") : nullptr;
       if (link == nullptr) {
-        throw Error(at + "missing <" + role + " link=\"...\"> (links: " + names_or_none(link_names) + ")");
+        throw Error(at, "missing <" + role + " link=\"...\"> (links: " + names_or_none(link_names) + ")");
       }
       if (links.count(*link) == 0) {
-        throw Error(source.location(element->line) + describe(joint) + role + " link '" + *link +
+        throw Error(source.at(element->line, describe(joint)), role + " link '" + *link +
                     "' is not defined (links: " + names_or_none(link_names) + ")");
       }
     }
     // urdfdom would report this only as "two root links" (and leaks while doing so).
     const std::string& parent = *joint.find_child("parent")->attribute("link");
     if (parent == *joint.find_child("child")->attribute("link")) {
-      throw Error(source.location(joint.find_child("child")->line) + describe(joint) + "child link '" + parent +
+      throw Error(source.at(joint.find_child("child")->line, describe(joint)), "child link '" + parent +
                   "' is also its parent (a joint connects two different links)");
     }
     if (*type == "prismatic" || *type == "revolute") {
@@ -120,12 +118,12 @@ void check_joints(const UrdfSourceMap& source) {
                                    ? "; for an unbounded rail use e.g. lower=\"-1e6\" upper=\"1e6\""
                                    : "; use a continuous joint for an unbounded angle";
       if (limit == nullptr) {
-        throw Error(at + "a " + *type + " joint needs <limit lower upper effort velocity> (" +
+        throw Error(at, "a " + *type + " joint needs <limit lower upper effort velocity> (" +
                     unit + "), found no <limit>" + hint);
       }
       for (const std::string bound : {"lower", "upper"}) {
         if (limit->attribute(bound) == nullptr) {
-          throw Error(source.location(limit->line) + describe(joint) + "<limit> needs " + bound +
+          throw Error(source.at(limit->line, describe(joint)), "<limit> needs " + bound +
                       " (" + unit + "), found none" + hint);
         }
       }

@@ -49,11 +49,11 @@ UrdfSourceMap UrdfSourceMap::scan(const std::string& path, const std::string& xm
   map.path_ = path;
   tinyxml2::XMLDocument document;
   if (document.Parse(xml_text.data(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
-    throw Error(map.location(document.ErrorLineNum()) + "malformed XML: " + document.ErrorStr());
+    throw Error(map.at(document.ErrorLineNum()), std::string("malformed XML: ") + document.ErrorStr());
   }
   const tinyxml2::XMLElement* robot = document.RootElement();
   if (robot == nullptr || std::string(robot->Name()) != "robot") {
-    throw Error(map.location(robot ? robot->GetLineNum() : 0) +
+    throw Error(map.at(robot ? robot->GetLineNum() : 0),
                 "expected the root element <robot>, found " +
                 (robot ? "<" + std::string(robot->Name()) + ">" : std::string("no element")));
   }
@@ -87,10 +87,6 @@ int UrdfSourceMap::line_of(const std::string& tag, const std::string& name,
     if (const SourceElement* child = entity->find_child(child_path)) return child->line;
   }
   return entity->line();
-}
-
-std::string UrdfSourceMap::location(int line) const {
-  return line > 0 ? path_ + ":" + std::to_string(line) + ": " : path_ + ": ";
 }
 
 }  // namespace cartpole

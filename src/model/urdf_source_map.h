@@ -4,6 +4,8 @@
 // "inertial/mass" or "visual/geometry/box") with its line and its attributes as written.
 #pragma once
 
+#include "cartpole/core/source_location.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,8 +48,9 @@ class UrdfSourceMap {
   // Line of the entity's sub-element at `child_path`; falls back to the entity's own line, then 0.
   int line_of(const std::string& tag, const std::string& name,
               const std::string& child_path = "") const;
-  // The message prefix "path:line: " ("path: " when the line is 0).
-  std::string location(int line) const;
+  // The place of an error: this file, `line` (0: unknown) and the element it is about ("joint
+  // 'hinge'"; empty: the file as a whole).
+  SourceLocation at(int line, std::string element = {}) const { return SourceLocation{path_, line, 0, std::move(element), ""}; }
 
  private:
   std::string path_;

@@ -91,13 +91,13 @@ NominalReport resolve_controller_nominal(const ModelDescription& model, double g
   std::string source = "model";
   if (request.urdf) {
     if (request.recorded_source) {
-      throw Error(request.source_where + ": a recorded source goes with the five values alone, not with a nominal urdf");
+      throw Error(request.source_where, "a recorded source goes with the five values alone, not with a nominal urdf");
     }
     ModelDescription other;
     try {
       other = request.load_urdf ? request.load_urdf(*request.urdf) : load_model(*request.urdf);
     } catch (const Error& e) {
-      throw Error(request.urdf_where + ": the nominal URDF: " + e.what());
+      throw Error(request.urdf_where, std::string("the nominal URDF: ") + e.what());
     }
     nominal = nominal_from_model(other, gravity);
     source = "urdf " + *request.urdf;
@@ -115,8 +115,9 @@ NominalReport resolve_controller_nominal(const ModelDescription& model, double g
   if (request.recorded_source) {
     const std::string& recorded = *request.recorded_source;
     if (given.size() != nominal_parameters().size()) {
-      throw Error(request.source_where + ": a recorded source (as a run's scenario.yaml writes it) needs all five " +
-                  "values beside it: cart_mass, pole_mass, pole_com_distance, pole_inertia_com, gravity; remove " +
+      throw Error(request.source_where,
+                  "a recorded source (as a run's scenario.yaml writes it) needs all five "
+                  "values beside it: cart_mass, pole_mass, pole_com_distance, pole_inertia_com, gravity; remove "
                   "source to take the missing ones from the model");
     }
     if (recorded == "model") {
@@ -126,27 +127,26 @@ NominalReport resolve_controller_nominal(const ModelDescription& model, double g
         if (nominal.*p.member == plant.*p.member) continue;
         for (const NominalRequest::Value& v : request.values) {
           if (v.name != p.name) continue;
-          throw Error(v.where + ": " + format_double(v.value) + " " + p.unit + " differs from the model's " +
+          throw Error(v.where, format_double(v.value) + " " + p.unit + " differs from the model's " +
                       format_double(plant.*p.member) + " " + p.unit + " but source says 'model': remove " +
                       "controller.nominal to follow the model, or remove source to keep these values on purpose");
         }
       }
     } else if (recorded != "controller.nominal" && recorded.rfind("urdf ", 0) != 0) {
-      throw Error(request.source_where + ": expected model, controller.nominal or urdf <path> (the sources a run " +
-                  "records), got '" + recorded + "'");
+      throw Error(request.source_where,
+                  "expected model, controller.nominal or urdf <path> (the sources a run records), got '" + recorded + "'");
     }
     source = recorded;
   }
   try {
     validate_nominal(nominal);
   } catch (const Error& e) {
-    // "controller.<field>: ...": at the value's line when the scenario gave it.
-    const std::string what = e.what();
+    // validate_nominal names the field (key "controller.<field>"): said at the value's line when
+    // the scenario gave it.
     for (const NominalRequest::Value& v : request.values) {
-      const std::string prefix = "controller." + v.name + ":";
-      if (what.rfind(prefix, 0) == 0) throw Error(v.where + ":" + what.substr(prefix.size()));
+      if (e.location() && e.location()->key == "controller." + v.name) throw e.at(v.where);
     }
-    throw Error(request.where + ": the nominal from " + source + ": " + what);
+    throw Error(request.where, "the nominal from " + source + ": " + e.what());
   }
   NominalReport report = make_nominal_report(source, nominal, plant);
   report.urdf = request.urdf.value_or("");

@@ -35,11 +35,11 @@ std::string scalar_text(const YAML::Node& node) {
 NominalReport read_controller_nominal(YamlReader& c, YAML::Node resolved_controller, const ModelDescription& model,
                                       double gravity, const std::string& scenario_path, const ScenarioSource& source) {
   NominalRequest request;
-  request.where = c.where("nominal");
+  request.where = c.location("nominal");
   std::vector<std::string> flat_keys;
   for (const NominalParameter& p : nominal_parameters()) {
     if (!c.has(p.name)) continue;
-    request.values.push_back({p.name, given_finite_number(c, p.name, Domain::any, p.unit), c.where(p.name)});
+    request.values.push_back({p.name, given_finite_number(c, p.name, Domain::any, p.unit), c.location(p.name)});
     flat_keys.push_back(p.name);
   }
   if (c.has("nominal")) {
@@ -57,22 +57,22 @@ NominalReport read_controller_nominal(YamlReader& c, YAML::Node resolved_control
       const fs::path absolute = fs::absolute(given, lookup);
       if (lookup) n.fail("urdf", "cannot resolve '" + given.string() + "': " + lookup.message());
       request.urdf = absolute.lexically_normal().string();
-      request.urdf_where = n.where("urdf");
+      request.urdf_where = n.location("urdf");
       request.load_urdf = [&source](const std::string& file) { return source.model(file, {}); };
     }
     if (n.has("source")) {
       request.recorded_source = n.text("source", std::nullopt);
-      request.source_where = n.where("source");
+      request.source_where = n.location("source");
     }
     for (const NominalParameter& p : nominal_parameters()) {
       if (!n.has(p.name)) continue;
       for (const NominalRequest::Value& v : request.values) {
         if (v.name == p.name) {
-          n.fail(p.name, "also given as " + v.where.substr(v.where.rfind(": ") + 2) + " (" +
-                             v.where.substr(0, v.where.rfind(": ")) + "): give it once, preferably here");
+          n.fail(p.name, "also given as " + v.where.key + " (" + v.where.with_key("").text() +
+                             "): give it once, preferably here");
         }
       }
-      request.values.push_back({p.name, given_finite_number(n, p.name, Domain::any, p.unit), n.where(p.name)});
+      request.values.push_back({p.name, given_finite_number(n, p.name, Domain::any, p.unit), n.location(p.name)});
     }
   }
   NominalReport report = resolve_controller_nominal(model, gravity, request);
@@ -117,7 +117,7 @@ void read_controller_section(YamlReader& root, Scenario& s, const ScenarioSource
   std::vector<ControllerParameter> parameters;
   for (const auto& [key, node] : c.take_remaining()) {
     if (node.IsMap()) c.fail(key, "expected a value, got a mapping");
-    parameters.push_back({key, scalar_text(node), c.where(key)});
+    parameters.push_back({key, scalar_text(node), c.where(key), c.location(key)});
   }
   context.control_period = 1.0 / s.control_rate_hz;
   context.plant = nominal_from_model(s.model, s.gravity);

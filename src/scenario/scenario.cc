@@ -64,7 +64,7 @@ Scenario read_scenario(const ScenarioSource& source, const std::vector<std::stri
   try {
     s.model = source.model(s.model_path, {s.cart_joint, s.pole_joint});
   } catch (const Error& e) {
-    throw Error(r.where("model") + ": " + e.what());
+    throw Error(r.location("model"), e.what());
   }
   if (r.has("model_overrides")) {
     s.model_overrides = read_model_overrides(r);
@@ -93,7 +93,7 @@ Scenario read_scenario(const ScenarioSource& source, const std::vector<std::stri
     std::vector<Parameter> parameters;
     for (const auto& [key, node] : p.take_remaining()) {
       if (!node.IsScalar()) p.fail(key, "expected a value, got " + describe_yaml(node));
-      parameters.push_back({key, node.Scalar(), p.where(key)});
+      parameters.push_back({key, node.Scalar(), p.where(key), p.location(key)});
     }
     s.plant = engine.configure(parameters);
     for (const auto& [name, value] : s.plant->resolved_fields()) p.set_resolved(name, YAML::Node(value));

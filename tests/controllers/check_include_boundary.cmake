@@ -22,7 +22,7 @@ set(standard_headers
   scoped_allocator semaphore set shared_mutex source_location span sstream stack stdexcept
   stop_token streambuf string string_view syncstream system_error thread tuple type_traits
   typeindex typeinfo unordered_map unordered_set utility valarray variant vector version)
-set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "cartpole/core/demand.h"
+set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "cartpole/core/source_location.h" "cartpole/core/demand.h"
   "cartpole/core/number_format.h"
   "cartpole/core/did_you_mean.h" "cartpole/core/parameters.h" "cartpole/core/registry.h" "cartpole/core/text.h"
   # The plugin ABI: a pure C header with no dependencies (controllers/plugin/).

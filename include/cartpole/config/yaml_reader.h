@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/core/source_location.h"
+
 namespace cartpole {
 
 // Where the YAML came from: the file, and the keys that --set replaced on the command line.
@@ -71,15 +73,21 @@ class YamlReader {
   // Throws for every key of this mapping that no read asked for.
   void finish() const;
 
-  // "file:line: path.key" for messages, or "--set path.key" when it came from the command line.
+  // Where a key's value was written: file, line (of the value, else of this mapping) and the
+  // dotted key; key "--set path.key" when it came from the command line.
+  SourceLocation location(const std::string& key) const;
+  // location(key).text(): "file:line: path.key", or "file: --set path.key".
   std::string where(const std::string& key) const;
-  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  // Throws cartpole::Error at location(key); `hint` as Error takes it (a "did you mean").
+  [[noreturn]] void fail(const std::string& key, const std::string& message, const std::string& hint = {}) const;
 
   const std::string& path() const { return path_; }
   const YamlSource& source() const { return *source_; }
 
  private:
   std::string full_key(const std::string& key) const;
+  // Where a key of this mapping is written (the key's own line): for unknown keys.
+  SourceLocation key_location(const YAML::Node& key_node) const;
   YAML::Node lookup(const std::string& key);
 
   YAML::Node node_;

@@ -105,7 +105,7 @@ ControllerType table_controller_type(std::string name, std::string description,
     std::string preset_name;
     for (const ControllerParameter& p : parameters) {
       if (p.name != "preset") continue;
-      if (presets.size() < 2) throw Error(p.where + ": controller type '" + name + "' has no presets");
+      if (presets.size() < 2) throw Error(p.location, "controller type '" + name + "' has no presets");
       std::vector<std::string> preset_names;
       const ControllerPreset<Config>* chosen = nullptr;
       for (const auto& preset : presets) {
@@ -114,7 +114,7 @@ ControllerType table_controller_type(std::string name, std::string description,
       }
       if (chosen == nullptr) {
         const std::string listed = join(preset_names, " | ");
-        throw Error(p.where + ": expected " + listed + ", got '" + p.text + "'" + did_you_mean(p.text, preset_names));
+        throw Error(p.location, "expected " + listed + ", got '" + p.text + "'", did_you_mean_hint(p.text, preset_names));
       }
       config = chosen->config;
       preset_name = p.text;
@@ -122,19 +122,20 @@ ControllerType table_controller_type(std::string name, std::string description,
     for (const ControllerParameter& p : parameters) {
       if (p.name == "preset") continue;
       if (p.name == "dt") {
-        throw Error(p.where + ": the control period is set by controller.rate_hz, not by a parameter");
+        throw Error(p.location, "the control period is set by controller.rate_hz, not by a parameter");
       }
       if (std::find(names.begin(), names.end(), p.name) == names.end()) {
         const std::string known = join(names, ", ");
         std::vector<std::string> candidates = names;
         candidates.insert(candidates.end(), {"type", "rate_hz", "preset"});
-        throw Error(p.where + ": unknown parameter of controller type '" + name + "'" + did_you_mean(p.name, candidates) +
+        throw Error(p.location, "unknown parameter of controller type '" + name + "'", did_you_mean_hint(p.name, candidates),
                     "; known: type, rate_hz, " + known);
       }
       try {
         set_config_field(fields, config, p.name, p.text);
       } catch (const Error& e) {
-        throw Error(p.where.substr(0, p.where.rfind(": ")) + ": " + e.what());
+        // The field's error ("controller.<field>: ...") at the line that set it.
+        throw e.at(p.location.with_key(e.location() ? e.location()->key : ""));
       }
     }
     if (has_period_field) set_config_field(fields, config, "dt", format_real(context.control_period));
@@ -148,12 +149,13 @@ ControllerType table_controller_type(std::string name, std::string description,
         if (context.plant) config.validate_on_plant(*context.plant);
       }
     } catch (const Error& e) {
-      // The message starts "controller.<field>: ...": point at that field's line when the
-      // scenario set it, else say the value is the default.
+      // The error names a field ("controller.<field>", throw_field_error): point at that field's
+      // line when the scenario set it, else say the value is the default.
       const std::string what = e.what();
       for (const ControllerParameter& p : parameters) {
-        const std::string prefix = std::string(kControllerFieldPrefix) + p.name + ":";
-        if (what.rfind(prefix, 0) == 0) throw Error(p.where.substr(0, p.where.rfind(": ")) + ": " + what);
+        if (e.location() && e.location()->key == std::string(kControllerFieldPrefix) + p.name) {
+          throw e.at(p.location.with_key(e.location()->key));
+        }
       }
       throw Error(context.scenario_file + ": " + what + " (a field the scenario leaves at its default, or a " +
                   "combination of fields; `cartpole list controllers` shows the defaults)");

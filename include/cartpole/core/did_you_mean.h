@@ -14,5 +14,7 @@ std::string closest_match(const std::string& word, const std::vector<std::string
 
 // " (did you mean 'x'?)" or "" when nothing is close.
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+// The same hint alone, "did you mean 'x'?" or "": for Error's hint (cartpole/core/error.h).
+std::string did_you_mean_hint(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace cartpole

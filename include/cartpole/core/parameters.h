@@ -13,11 +13,14 @@
 namespace cartpole {
 
 // One `<section>.<name>: <value>` entry of a scenario, as text. Sequences arrive in the field
-// tables' text form (rows ';', entries ','). `where` is "file:line: section.name" for messages.
+// tables' text form (rows ';', entries ','). `where` is "file:line: section.name" for messages,
+// `location` the same place as data (the scenario reader sets both): an error about a field
+// inside the value (a controller field) is restated at location.with_key(field key).
 struct Parameter {
   std::string name;
   std::string text;
   std::string where;
+  SourceLocation location;
 };
 
 // A field of a registered extension.
@@ -45,7 +48,7 @@ inline std::string choice_parameter(const std::vector<Parameter>& parameters, co
     if (c == p->text) return c;
   }
   const std::string listed = join(choices, " | ");
-  throw Error(p->where + ": expected one of " + listed + ", got '" + p->text + "'" + did_you_mean(p->text, choices));
+  throw Error(p->location, "expected one of " + listed + ", got '" + p->text + "'", did_you_mean_hint(p->text, choices));
 }
 
 }  // namespace cartpole

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cartpole/controllers/baselines/cart_pole_linear_model.h"
+#include "cartpole/core/source_location.h"
 #include "cartpole/model/model_description.h"
 
 namespace cartpole {
@@ -60,22 +61,22 @@ struct NominalReport {
 };
 
 // What the scenario's controller section asks for (the scenario reader fills it; each `where` is
-// "file:line: controller.nominal.<key>" or "file: --set ...").
+// the place of that key: file, line and "controller.nominal.<key>", or "--set ...").
 struct NominalRequest {
   struct Value {
     std::string name;  // a NominalParameter name
     double value = 0.0;
-    std::string where;
+    SourceLocation where;
   };
-  std::string where;                 // of the section, for errors about the nominal as a whole
+  SourceLocation where;              // of the section, for errors about the nominal as a whole
   std::optional<std::string> urdf;   // absolute path of a nominal URDF
-  std::string urdf_where;
+  SourceLocation urdf_where;
   // Loads the nominal URDF (a compiled scenario reads each file once); empty: load_model().
   std::function<ModelDescription(const std::string& path)> load_urdf;
   // `source` as a run's resolved scenario.yaml records it (with all five values): kept as the
   // report's source; "model" also requires the values to equal the model's.
   std::optional<std::string> recorded_source;
-  std::string source_where;
+  SourceLocation source_where;
   std::vector<Value> values;  // each name at most once
 };
 
