@@ -8,6 +8,10 @@ add_dependencies(check_model_command_test cartpole)
 
 cartpole_add_test(NAME usage_errors_test SOURCES usage_errors_test.cc LIBS cartpole::commands LABELS unit)
 
+cartpole_add_test(NAME error_output_test SOURCES error_output_test.cc LIBS cartpole::commands LABELS unit)
+target_compile_definitions(error_output_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
+add_dependencies(error_output_test cartpole)
+
 # Built without render/ or src/plot/, the commands and flags that need them exit 1 with a message.
 function(cartpole_add_refusal name message arguments)
   add_test(NAME app.${name}

@@ -360,7 +360,10 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"campaign_report_worst_negative", "campaign report --worst", "campaign report tests/data --worst -1",
        {"error: --worst: expected a whole number 0 or more, got '-1'"}},
       {"campaign_report_threads_zero", "campaign report --threads", "campaign report tests/data --threads 0",
-       {"error: --threads: expected a whole number from 1 to 256, got '0'"}}};
+       {"error: --threads: expected a whole number from 1 to 256, got '0'"}},
+      // A global option (on the root; every subcommand takes it).
+      {"error_format_unknown", "--error-format", "run " + kRun + " --out OUT --error-format xml",
+       {"error: --error-format: expected one of text, json, got 'xml'"}}};
   return catalogue;
 }
 
@@ -389,17 +392,23 @@ TEST(CommandLinePaths, ThatAreNotUtf8StillGiveACompleteRunDirectory) {
   fs::remove_all(scratch);
 }
 
-// What the parser offers: each subcommand ("campaign merge"), and each of its options and
-// positional arguments that takes a value ("run --out", "run <scenario>").
+// What the parser offers: the global options ("--error-format"), each subcommand ("campaign
+// merge"), and each of its options and positional arguments that takes a value ("run --out",
+// "run <scenario>").
+void collect_options(const CLI::App& app, const std::string& path, std::set<std::string>& out) {
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->get_items_expected_max() == 0) continue;  // a flag
+    const std::string name = option->get_lnames().empty() ? "<" + option->get_name() + ">" : "--" + option->get_lnames().front();
+    out.insert(path.empty() ? name : path + " " + name);
+  }
+}
+
 void collect(const CLI::App& app, const std::string& path, std::set<std::string>& out) {
+  if (path.empty()) collect_options(app, path, out);  // the global options ("--error-format")
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
     const std::string sub_path = (path.empty() ? "" : path + " ") + sub->get_name();
     out.insert(sub_path);
-    for (const CLI::Option* option : sub->get_options()) {
-      if (option->get_items_expected_max() == 0) continue;  // a flag
-      const std::string name = option->get_lnames().empty() ? "<" + option->get_name() + ">" : "--" + option->get_lnames().front();
-      out.insert(sub_path + " " + name);
-    }
+    collect_options(*sub, sub_path, out);
     collect(*sub, sub_path, out);
   }
 }

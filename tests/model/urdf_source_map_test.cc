@@ -48,8 +48,9 @@ TEST(UrdfSourceMap, KeepsRawAttributeText) {
 
 TEST(UrdfSourceMap, LocationOmitsAnUnknownLine) {
   const UrdfSourceMap map = UrdfSourceMap::scan("models/x.urdf", kXml);
-  EXPECT_EQ(map.location(23), "models/x.urdf:23: ");
-  EXPECT_EQ(map.location(0), "models/x.urdf: ");
+  EXPECT_EQ(map.at(23, "joint 'hinge'").text(), "models/x.urdf:23: joint 'hinge'");
+  EXPECT_EQ(map.at(0).text(), "models/x.urdf");
+  EXPECT_EQ(map.at(0, "link 'cart'").text(), "models/x.urdf: link 'cart'");
 }
 
 TEST(UrdfSourceMap, MalformedXmlNamesTheLineOfTheUnclosedElement) {

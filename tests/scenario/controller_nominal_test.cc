@@ -110,7 +110,7 @@ TEST(ResolveControllerNominal, DefaultIsTheModel) {
 TEST(ResolveControllerNominal, GivenValuesReplaceTheirParametersOnly) {
   const ModelDescription model = load_model("models/cartpole.urdf");
   NominalRequest request;
-  request.values = {{"pole_mass", 0.25, "s.yaml:9: controller.nominal.pole_mass"}};
+  request.values = {{"pole_mass", 0.25, SourceLocation{"s.yaml", 9, 0, "controller.nominal.pole_mass", ""}}};
   const NominalReport report = resolve_controller_nominal(model, 9.8, request);
   EXPECT_EQ(report.source, "controller.nominal");
   EXPECT_EQ(report.nominal.pole_mass, 0.25);
@@ -131,19 +131,25 @@ TEST(ResolveControllerNominal, FromAnotherUrdf) {
   const NominalCartPole variant = nominal_from_model(load_model("models/cartpole_variant.urdf"), 9.8);
   EXPECT_EQ(report.nominal.pole_mass, variant.pole_mass);
   EXPECT_EQ(report.nominal.pole_com_distance, variant.pole_com_distance);
-  request.values = {{"gravity", 9.81, "w"}};
+  request.values = {{"gravity", 9.81, SourceLocation{"", 0, 0, "w", ""}}};
   EXPECT_EQ(resolve_controller_nominal(model, 9.8, request).source, "urdf " + *request.urdf + " + controller.nominal");
 }
 
 TEST(ResolveControllerNominal, BadValuesAreNamedAtTheirLine) {
   const ModelDescription model = load_model("models/cartpole.urdf");
   NominalRequest request;
-  request.values = {{"pole_mass", -1.0, "s.yaml:9: controller.nominal.pole_mass"}};
+  request.values = {{"pole_mass", -1.0, SourceLocation{"s.yaml", 9, 0, "controller.nominal.pole_mass", ""}}};
   try {
     resolve_controller_nominal(model, 9.8, request);
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("s.yaml:9: controller.nominal.pole_mass: must be finite and > 0 [kg] (got -1)"));
+    // Restated at the value's place as data, not by splicing texts.
+    ASSERT_TRUE(e.location());
+    EXPECT_EQ(e.location()->file, "s.yaml");
+    EXPECT_EQ(e.location()->line, 9);
+    EXPECT_EQ(e.location()->key, "controller.nominal.pole_mass");
+    EXPECT_EQ(e.message(), "must be finite and > 0 [kg] (got -1)");
   }
 }
 
@@ -151,11 +157,12 @@ TEST(ResolveControllerNominal, RecordedSourceModelMustStillBeTrue) {
   const ModelDescription model = load_model("models/cartpole.urdf");
   NominalRequest request;
   request.recorded_source = "model";
-  request.source_where = "s.yaml:8: controller.nominal.source";
+  request.source_where = SourceLocation{"s.yaml", 8, 0, "controller.nominal.source", ""};
   const NominalCartPole table1;
-  request.values = {{"cart_mass", table1.cart_mass, "a"}, {"pole_mass", table1.pole_mass, "b"},
-                    {"pole_com_distance", table1.pole_com_distance, "c"},
-                    {"pole_inertia_com", table1.pole_inertia_com, "d"}, {"gravity", table1.gravity, "e"}};
+  const auto at = [](const char* key) { return SourceLocation{"", 0, 0, key, ""}; };
+  request.values = {{"cart_mass", table1.cart_mass, at("a")}, {"pole_mass", table1.pole_mass, at("b")},
+                    {"pole_com_distance", table1.pole_com_distance, at("c")},
+                    {"pole_inertia_com", table1.pole_inertia_com, at("d")}, {"gravity", table1.gravity, at("e")}};
   const NominalReport report = resolve_controller_nominal(model, 9.8, request);
   EXPECT_EQ(report.source, "model");
   EXPECT_TRUE(report.matches_plant());

@@ -20,7 +20,7 @@ struct Parameter {
   std::string name;
   std::string text;
   std::string where;
-  SourceLocation location;
+  SourceLocation location = {};  // defaulted: {name, text, where} still initializes a Parameter
 };
 
 // A field of a registered extension.

@@ -8,16 +8,16 @@
 namespace cartpole {
 
 struct SourceLocation {
-  std::string file;  // as the user named it; empty: not in a file (a controller field alone)
+  std::string file = {};  // as the user named it; empty: not in a file (a controller field alone)
   int line = 0;      // 1-based; 0 = unknown
   int column = 0;    // 1-based; 0 = unknown
   // The field: a dotted path ("controller.rate_hz", "disturbances[0].kind"), "--set plant.dt" for
   // a value given on the command line, a URDF element ("joint 'hinge'"), or an option ("--workers").
-  std::string key;
+  std::string key = {};
   // What the key lies inside when the file's lines do not say: the --set that gave a containing
   // value whole ("--set disturbances"; `key` is the path inside it), or a model built in memory
   // ("model 'x'"). Rendered between the position and the key.
-  std::string via;
+  std::string via = {};
 
   // "file:line:column: via: key", each part left out when unknown ("file: key", "key", "file:12").
   std::string text() const;
