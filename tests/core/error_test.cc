@@ -40,10 +40,10 @@ TEST(Error, TextIsTheLocationThenTheMessageAsBefore) {
 
 TEST(Error, TheHintSitsInParenthesesWhereTheSentencePutsIt) {
   const std::vector<std::string> keys = {"type", "rate_hz"};
-  const Error e(SourceLocation{"s.yaml", 4, 0, "controller.rate", ""}, "unknown key", did_you_mean_hint("rate", keys),
+  const Error e(SourceLocation{"s.yaml", 4, 0, "controller.rate_hs", ""}, "unknown key", did_you_mean_hint("rate_hs", keys),
                 "; known keys here: type, rate_hz");
   EXPECT_STREQ(e.what(),
-               ("s.yaml:4: controller.rate: unknown key" + did_you_mean("rate", keys) + "; known keys here: type, rate_hz").c_str());
+               ("s.yaml:4: controller.rate_hs: unknown key" + did_you_mean("rate_hs", keys) + "; known keys here: type, rate_hz").c_str());
   EXPECT_EQ(e.hint(), "did you mean 'rate_hz'?");
   EXPECT_EQ(e.message(), "unknown key");
   EXPECT_EQ(e.text_after_location(), "unknown key (did you mean 'rate_hz'?); known keys here: type, rate_hz");
