@@ -151,14 +151,14 @@ ControllerType table_controller_type(std::string name, std::string description,
     } catch (const Error& e) {
       // The error names a field ("controller.<field>", throw_field_error): point at that field's
       // line when the scenario set it, else say the value is the default.
-      const std::string what = e.what();
       for (const ControllerParameter& p : parameters) {
         if (e.location() && e.location()->key == std::string(kControllerFieldPrefix) + p.name) {
           throw e.at(p.location.with_key(e.location()->key));
         }
       }
-      throw Error(context.scenario_file + ": " + what + " (a field the scenario leaves at its default, or a " +
-                  "combination of fields; `cartpole list controllers` shows the defaults)");
+      throw Error(SourceLocation{context.scenario_file, 0, 0, e.location() ? e.location()->key : "", ""},
+                  e.text_after_location() + " (a field the scenario leaves at its default, or a " +
+                      "combination of fields; `cartpole list controllers` shows the defaults)");
     }
     return std::make_shared<TableControllerRecipe<Config, Impl>>(config, fields, preset_name);
   };
