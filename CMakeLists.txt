@@ -56,6 +56,10 @@ endif()
 # The Python module `cartpole` and controller type python (python/, docs/python.md), when Python 3
 # and pybind11 are found; src/app links the embedded interpreter then.
 option(CARTPOLE_WITH_PYTHON "Build the Python module (python/) when python3-dev and pybind11-dev are found" ON)
+# OFF builds controller type python (the embedded interpreter) without the extension module: the
+# asan preset, whose ctest cannot load an instrumented module into an uninstrumented python3
+# anyway (label python_module), saves compiling it.
+option(CARTPOLE_BUILD_PYTHON_MODULE "With CARTPOLE_WITH_PYTHON: also build the extension module" ON)
 set(CARTPOLE_PYTHON_BUILT OFF)
 if(CARTPOLE_WITH_PYTHON)
   include(cmake/CartpolePython.cmake)

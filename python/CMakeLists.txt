@@ -21,23 +21,25 @@ target_link_libraries(cartpole_python_embed PUBLIC cartpole_python_controller py
 # Hidden, as pybind11 makes its own types (objects held in members must not be more visible).
 set_target_properties(cartpole_python_embed PROPERTIES CXX_VISIBILITY_PRESET hidden)
 
-pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
-  src/module.cc
-  src/scenario_core.cc
-  src/scenario_binding.cc
-  src/run_binding.cc
-  src/tape_arrays.cc
-  src/stepwise_simulation.cc
-  src/simulation_binding.cc
-  src/frame_binding.cc
-  src/campaign_binding.cc)
-if(CARTPOLE_WITH_RENDER)
-  target_link_libraries(cartpole_python_module PRIVATE cartpole::render)
+if(CARTPOLE_BUILD_PYTHON_MODULE)
+  pybind11_add_module(cartpole_python_module MODULE NO_EXTRAS
+    src/module.cc
+    src/scenario_core.cc
+    src/scenario_binding.cc
+    src/run_binding.cc
+    src/tape_arrays.cc
+    src/stepwise_simulation.cc
+    src/simulation_binding.cc
+    src/frame_binding.cc
+    src/campaign_binding.cc)
+  if(CARTPOLE_WITH_RENDER)
+    target_link_libraries(cartpole_python_module PRIVATE cartpole::render)
+  endif()
+  target_compile_definitions(cartpole_python_module PRIVATE CARTPOLE_WITH_RENDER=$<BOOL:${CARTPOLE_WITH_RENDER}>)
+  target_link_libraries(cartpole_python_module PRIVATE cartpole_python_controller cartpole::run cartpole::campaign cartpole_warnings)
+  set_target_properties(cartpole_python_module PROPERTIES OUTPUT_NAME _cartpole
+    LIBRARY_OUTPUT_DIRECTORY ${CARTPOLE_PYTHON_PACKAGE_DIR} CXX_VISIBILITY_PRESET hidden)
 endif()
-target_compile_definitions(cartpole_python_module PRIVATE CARTPOLE_WITH_RENDER=$<BOOL:${CARTPOLE_WITH_RENDER}>)
-target_link_libraries(cartpole_python_module PRIVATE cartpole_python_controller cartpole::run cartpole::campaign cartpole_warnings)
-set_target_properties(cartpole_python_module PROPERTIES OUTPUT_NAME _cartpole
-  LIBRARY_OUTPUT_DIRECTORY ${CARTPOLE_PYTHON_PACKAGE_DIR} CXX_VISIBILITY_PRESET hidden)
 
 # The pure-Python parts and the stubs, beside the extension (configure_file re-copies on change).
 set(cartpole_python_files __init__.py campaign.py gym.py spaces.py _cartpole.pyi py.typed)
@@ -63,7 +65,9 @@ if(NOT cartpole_python_site_result EQUAL 0)
 endif()
 set(CARTPOLE_PYTHON_INSTALL_DIR ${cartpole_python_site} CACHE STRING
   "Where the Python package cartpole is installed, relative to the prefix")
-install(TARGETS cartpole_python_module LIBRARY DESTINATION ${CARTPOLE_PYTHON_INSTALL_DIR}/cartpole)
+if(CARTPOLE_BUILD_PYTHON_MODULE)
+  install(TARGETS cartpole_python_module LIBRARY DESTINATION ${CARTPOLE_PYTHON_INSTALL_DIR}/cartpole)
+endif()
 foreach(file IN LISTS cartpole_python_files)
   install(FILES cartpole/${file} DESTINATION ${CARTPOLE_PYTHON_INSTALL_DIR}/cartpole)
 endforeach()

@@ -28,7 +28,7 @@ endforeach()
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP cartpole_installed)
 set_tests_properties(package.custom_controller package.installed_cli PROPERTIES FIXTURES_REQUIRED cartpole_installed)
 # The installed Python package (python/), imported by the interpreter it was built for.
-if(CARTPOLE_PYTHON_BUILT)
+if(CARTPOLE_PYTHON_BUILT AND CARTPOLE_BUILD_PYTHON_MODULE)
   add_test(NAME package.installed_python COMMAND ${CMAKE_COMMAND} ${package_arguments} -DSTEP=installed_python
     -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_SITE=${CARTPOLE_PYTHON_INSTALL_DIR} -P ${package_script})
   set_tests_properties(package.installed_python PROPERTIES LABELS "package;python" TIMEOUT 600

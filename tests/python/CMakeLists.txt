@@ -16,6 +16,8 @@ foreach(test_file IN LISTS python_test_files)
   set(labels python python_module)
   if(name MATCHES "^test_embedded_")
     set(labels python)
+  elseif(NOT CARTPOLE_BUILD_PYTHON_MODULE)
+    continue()  # no module to import in this build
   endif()
   set_tests_properties(python.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CARTPOLE_PYTHON_PATH};CARTPOLE_EXE=$<TARGET_FILE:cartpole>;PYTHONDONTWRITEBYTECODE=1")
