@@ -1,6 +1,6 @@
-// Runs a campaign in this process: N worker threads take runs from a shared counter, each run a
-// fresh scenario (load_scenario with the run's overrides) simulated by run_scenario, no process
-// per run. Each finished run is committed to the database at once; a rerun of the same command
+// Runs a campaign in this process: N worker threads take runs from a shared counter, each run's
+// scenario derived from the base compiled once (Campaign::compile_run with the run's overrides)
+// and simulated by run_scenario, no process per run. Each finished run is committed to the database at once; a rerun of the same command
 // skips what is there. Results do not depend on the worker count, the shard split or the order.
 #pragma once
 

@@ -1,6 +1,7 @@
-// A scenario: everything a run needs, as data (docs/data-flow.md). load_scenario() reads
-// and validates a YAML file (with --set overrides) and resolves every field, defaults included;
-// `resolved` is the YAML written beside a run's outputs so the run can be reproduced exactly.
+// A scenario: everything a run needs, as typed data (docs/data-flow.md). compile_scenario()
+// (cartpole/scenario/compiled_scenario.h) reads and validates a YAML file (with --set overrides),
+// resolves every field, defaults included, and wraps the result with its RunLayout; `resolved` is
+// the YAML written beside a run's outputs so the run can be reproduced exactly.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -47,8 +48,8 @@ struct Scenario {
   std::string cart_joint;  // empty: found by structure
   std::string pole_joint;
   // The model every part of the run uses: model_path loaded (with cart_joint/pole_joint), then
-  // model_overrides applied and the cart-pole derived again. Empty in a hand-built Scenario (the
-  // run then loads model_path itself).
+  // model_overrides applied and the cart-pole derived again. Empty in a hand-built Scenario:
+  // compile_scenario(Scenario) then loads model_path.
   ModelDescription model;
   ModelOverrides model_overrides;  // as the scenario gives them (empty: none)
   // What the overrides changed, in order; model_override_audit_lines() formats them
@@ -98,9 +99,10 @@ inline constexpr long long kMaxRunSteps = 1'000'000'000;
 // Bytes one physics step takes in the tape (cartpole/core/tape.h).
 size_t tape_bytes_per_step(size_t disturbance_columns, size_t controller_channels);
 
-// Reads and validates a scenario. `overrides` are "dotted.key=value" strings from --set, applied
-// before validation (value parsed as YAML). Throws cartpole::Error naming the file, the key, what
-// was expected and what was found.
+// The Scenario part of compile_scenario(path, overrides), for code that edits one before running
+// it (compile_scenario(Scenario) compiles the edited copy). `overrides` are "dotted.key=value"
+// strings from --set, applied before validation (value parsed as YAML). Throws cartpole::Error
+// naming the file, the key, what was expected and what was found.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Every file a run of `scenario` reads, as absolute paths in a fixed order: the scenario file, its
