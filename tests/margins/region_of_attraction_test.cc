@@ -28,14 +28,20 @@ TEST(RegionOfAttraction, RaysFromTheUprightBoundTheLyapunovEstimate) {
   EXPECT_TRUE(region.cells[4].passed);
   EXPECT_FALSE(region.cells[8].passed);
   ASSERT_TRUE(region.lyapunov.has_value());
+  int bounded_rays = 0;
   for (const RegionRay& ray : region.rays) {
     SCOPED_TRACE(ray.angle);
     EXPECT_GT(ray.radius, 0.0);
     EXPECT_NEAR(ray.a, ray.radius * region.extent_a * std::cos(ray.angle), 1e-12);
-    // The Lyapunov estimate lies inside what the runs found (it is a sufficient condition).
+    // The Lyapunov estimate lies inside what the runs found (it is a sufficient condition). A ray
+    // that passes to its end (radius 1) only says the region reaches past the map, where the
+    // estimate may reach too (clang's build puts it at 1.059 on the diagonals, gcc's below 1.05).
+    if (ray.radius >= 1.0) continue;
+    ++bounded_rays;
     const double da = region.extent_a * std::cos(ray.angle), db = region.extent_b * std::sin(ray.angle);
     EXPECT_LE(lyapunov_radius(*region.lyapunov, Eigen::Vector4d::Zero(), 2, 3, da, db), ray.radius + s.tolerance);
   }
+  EXPECT_GE(bounded_rays, 2);  // the corner cell fails: the rays toward it end inside the map
   EXPECT_EQ(region.runs, runs.runs_done());
 }
 
