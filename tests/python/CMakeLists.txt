@@ -9,6 +9,11 @@
 file(GLOB python_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(test_file IN LISTS python_test_files)
   get_filename_component(name ${test_file} NAME_WE)
+  # Without the extension module (CARTPOLE_BUILD_PYTHON_MODULE=OFF, the asan preset) only the
+  # embedded-interpreter tests can run.
+  if(NOT CARTPOLE_BUILD_PYTHON_MODULE AND NOT name MATCHES "^test_embedded_")
+    continue()
+  endif()
   add_test(NAME python.${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -16,8 +21,6 @@ foreach(test_file IN LISTS python_test_files)
   set(labels python python_module)
   if(name MATCHES "^test_embedded_")
     set(labels python)
-  elseif(NOT CARTPOLE_BUILD_PYTHON_MODULE)
-    continue()  # no module to import in this build
   endif()
   set_tests_properties(python.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CARTPOLE_PYTHON_PATH};CARTPOLE_EXE=$<TARGET_FILE:cartpole>;PYTHONDONTWRITEBYTECODE=1")
