@@ -5,9 +5,15 @@ foreach(name csv_log_test experiment_log_test identification_parameters_test pla
   cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify LABELS unit)
 endforeach()
 # Record a simulated rig with the cartpole binary; the acceptance test then identifies it (a few
-# seconds each).
+# seconds each). Its whole fits carry the label fits as well, which the asan preset leaves out:
+# numeric derivatives simulate thousands of segments, 350 s under ASan on 2 cores, while the same
+# code runs instrumented in the unit tests above (shooting_problem_test, fit_statistics_test).
 foreach(name run_directory_log_test identify_acceptance_test)
-  cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify nlohmann_json::nlohmann_json LABELS integration)
+  set(labels integration)
+  if(name STREQUAL identify_acceptance_test)
+    set(labels integration fits)
+  endif()
+  cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify nlohmann_json::nlohmann_json LABELS ${labels})
   target_compile_definitions(${name} PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
   add_dependencies(${name} cartpole)
 endforeach()
