@@ -1,5 +1,6 @@
 #include "cartpole/margins/margin_runs.h"
 
+#include "src/margins/parallel_indices.h"
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -98,31 +99,7 @@ RunFacts MarginRuns::run(const std::vector<std::string>& overrides) const {
 
 std::vector<RunFacts> MarginRuns::run_all(const std::vector<std::vector<std::string>>& batch, int threads) const {
   std::vector<RunFacts> results(batch.size());
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto work = [&] {
-    for (;;) {
-      if (stop.load()) return;
-      const size_t i = next.fetch_add(1);
-      if (i >= batch.size()) return;
-      try {
-        results[i] = run(batch[i]);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop.store(true);
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const size_t count = std::min(batch.size(), static_cast<size_t>(std::max(1, threads)));
-  for (size_t w = 1; w < count; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  for_each_index_in_parallel(batch.size(), threads, [&](size_t i) { results[i] = run(batch[i]); });
   return results;
 }
 

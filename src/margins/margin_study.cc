@@ -1,4 +1,5 @@
 #include "cartpole/margins/margin_study.h"
+#include "src/margins/parallel_indices.h"
 
 #include <algorithm>
 #include <atomic>
@@ -172,70 +173,44 @@ MarginStudy run_margin_study(const MarginRuns& runs, const MarginStudySettings& 
   // The searches on up to `workers` threads, each with its share of the workers for its rounds.
   const int searches = static_cast<int>(study.rows.size());
   const int per_search = std::max(1, settings.workers / std::max(1, searches));
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto work = [&] {
-    for (;;) {
-      if (stop.load()) return;
-      const size_t i = next.fetch_add(1);
-      if (i >= study.rows.size()) return;
-      MarginRow& row = study.rows[i];
-      try {
-        BoundarySearchSettings s;
-        s.lower = row.lower;
-        s.upper = row.upper;
-        s.tolerance = row.tolerance;
-        s.quantum = row.knob.quantum;
-        s.prescan_points = settings.prescan_points;
-        s.parallel = per_search;
-        row.search = search_boundary(s, [&](const std::vector<double>& values) {
-          std::vector<std::vector<std::string>> batch;
-          for (const double v : values) batch.push_back(row.knob.overrides(v));
-          const std::vector<RunFacts> facts = runs.run_all(batch, per_search);
-          std::vector<ProbeOutcome> out;
-          for (const RunFacts& f : facts) {
-            out.push_back({f.passed, f.result, static_cast<long long>(row.runs.size())});
-            row.runs.push_back(f);
-          }
-          return out;
-        });
-        row.predicted = predicted_value(row.knob, study.predicted, runs, row.lower, row.upper, row.predicted_note);
-        if (row.search.outcome == BoundaryOutcome::found) {
-          const std::string base = (std::filesystem::path(settings.out) / "runs" / directory_name(row.knob.name)).string();
-          row.pass_command = runs.reproduce_command(row.knob.overrides(row.search.pass_value), base + "_pass");
-          row.fail_command = runs.reproduce_command(row.knob.overrides(row.search.fail_value), base + "_fail");
-          if (row.predicted) {
-            row.agrees = std::abs(row.search.boundary() - *row.predicted) <= row.tolerance;
-            if (!*row.agrees) row.violations = violations_of(row, scenario);
-          }
+  for_each_index_in_parallel(study.rows.size(), settings.workers, [&](size_t i) {
+    MarginRow& row = study.rows[i];
+    try {
+      BoundarySearchSettings s;
+      s.lower = row.lower;
+      s.upper = row.upper;
+      s.tolerance = row.tolerance;
+      s.quantum = row.knob.quantum;
+      s.prescan_points = settings.prescan_points;
+      s.parallel = per_search;
+      row.search = search_boundary(s, [&](const std::vector<double>& values) {
+        std::vector<std::vector<std::string>> batch;
+        for (const double v : values) batch.push_back(row.knob.overrides(v));
+        const std::vector<RunFacts> facts = runs.run_all(batch, per_search);
+        std::vector<ProbeOutcome> out;
+        for (const RunFacts& f : facts) {
+          out.push_back({f.passed, f.result, static_cast<long long>(row.runs.size())});
+          row.runs.push_back(f);
         }
-      } catch (const Interrupted&) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop.store(true);
-        return;
-      } catch (const Error& e) {
-        // Say which search it was (a run's scenario error names the --set line itself).
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::make_exception_ptr(Error("margin '" + row.knob.name + "': " + e.what()));
-        stop.store(true);
-        return;
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop.store(true);
-        return;
+        return out;
+      });
+      row.predicted = predicted_value(row.knob, study.predicted, runs, row.lower, row.upper, row.predicted_note);
+      if (row.search.outcome == BoundaryOutcome::found) {
+        const std::string base = (std::filesystem::path(settings.out) / "runs" / directory_name(row.knob.name)).string();
+        row.pass_command = runs.reproduce_command(row.knob.overrides(row.search.pass_value), base + "_pass");
+        row.fail_command = runs.reproduce_command(row.knob.overrides(row.search.fail_value), base + "_fail");
+        if (row.predicted) {
+          row.agrees = std::abs(row.search.boundary() - *row.predicted) <= row.tolerance;
+          if (!*row.agrees) row.violations = violations_of(row, scenario);
+        }
       }
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const Error& e) {
+      // Say which search it was (a run's scenario error names the --set line itself).
+      throw Error("margin '" + row.knob.name + "': " + e.what());
     }
-  };
-  std::vector<std::thread> pool;
-  const int threads = std::min(searches, std::max(1, settings.workers));
-  for (int w = 1; w < threads; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   study.runs = runs.runs_done();
   return study;
 }

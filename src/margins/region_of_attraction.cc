@@ -1,4 +1,5 @@
 #include "cartpole/margins/region_of_attraction.h"
+#include "src/margins/parallel_indices.h"
 
 #include <algorithm>
 #include <atomic>
@@ -129,32 +130,7 @@ RegionOfAttraction find_region_of_attraction(const MarginRuns& runs, const Regio
     ray.b = ray.radius * region.extent_b * sb;
   };
   for (int r = 0; r < settings.rays; ++r) region.rays[static_cast<size_t>(r)].angle = 2.0 * kPi * r / settings.rays;
-  {
-    std::atomic<size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex mutex;
-    std::exception_ptr failure;
-    auto work = [&] {
-      for (;;) {
-        if (stop.load()) return;
-        const size_t i = next.fetch_add(1);
-        if (i >= region.rays.size()) return;
-        try {
-          search_ray(region.rays[i]);
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          stop.store(true);
-          return;
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < std::min(settings.workers, settings.rays); ++w) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-  }
+  for_each_index_in_parallel(region.rays.size(), settings.workers, [&](size_t i) { search_ray(region.rays[i]); });
   // The LQR's Lyapunov estimate, on the plant the runs use.
   const PredictedMargins predicted = predict_margins(scenario);
   if (predicted.riccati_solution && !predicted.unavailable) {
