@@ -14,7 +14,6 @@ if(CARTPOLE_WITH_RENDER)
   add_executable(video_bench video_bench.cc)
   target_link_libraries(video_bench PRIVATE cartpole::render cartpole::run cartpole_warnings)
   target_compile_definitions(video_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_include_directories(video_bench PRIVATE ${PROJECT_SOURCE_DIR})  # render/parallel_frames.h
 endif()
 
 # The closed loop (sensors + controller + disturbances + tape) against raw Bullet stepping, and the
@@ -36,3 +35,11 @@ target_link_libraries(soak_bench PRIVATE cartpole_warnings)
 target_compile_definitions(soak_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")
 add_dependencies(soak_bench cartpole)
+# The benchmarks time the library's insides (plants, the loop, the campaign database), whose
+# headers are private: they are reached from the repository top, as the tests reach them.
+foreach(bench plant_step_bench plant_accuracy_table closed_loop_bench campaign_bench)
+  target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()
+if(TARGET video_bench)
+  target_include_directories(video_bench PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -33,12 +33,13 @@
 #include <thread>
 #include <vector>
 
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 #include "cartpole/campaign/campaign_file.h"
 #include "cartpole/campaign/campaign_runner.h"
-#include "cartpole/campaign/run_plan.h"
+#include "src/campaign/run_plan.h"
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/scenario/scenario.h"
 
 extern char** environ;
 

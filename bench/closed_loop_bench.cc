@@ -11,11 +11,12 @@
 #include <map>
 #include <string>
 
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 #include "cartpole/run/scenario_run.h"
-#include "cartpole/sim/simulator.h"
+#include "src/sim/simulator.h"
+#include "src/scenario/scenario.h"
 
 namespace {
 

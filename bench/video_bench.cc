@@ -32,14 +32,15 @@
 #include <thread>
 #include <vector>
 
-#include "cartpole/core/shell_words.h"
-#include "cartpole/render/frame_sampler.h"
-#include "cartpole/render/run_video.h"
-#include "cartpole/render/scene_renderer.h"
-#include "cartpole/render/video_encoder.h"
+#include "src/core/shell_words.h"
+#include "render/frame_sampler.h"
+#include "render/run_video.h"
+#include "render/scene_renderer.h"
+#include "render/video_encoder.h"
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
 #include "render/parallel_frames.h"
+#include "src/scenario/scenario.h"
 
 extern char** environ;
 
@@ -106,14 +107,14 @@ std::unique_ptr<SceneRenderer> make_renderer(const ScenarioRun& r, const VideoSe
   for (size_t row = 0; row < r.result.tape.rows(); ++row)
     for (size_t c = 0; c < r.disturbance_drawings.size(); ++c)
       scales.disturbance_references[c] = std::max(scales.disturbance_references[c], std::abs(r.result.tape.disturbance(row, c)));
-  return std::make_unique<SceneRenderer>(r.model, r.disturbance_drawings, scales, settings, r.scenario.name,
+  return std::make_unique<SceneRenderer>(r.model, r.disturbance_drawings, scales, settings, r.scenario->name,
                                          r.result.tape.true_state.front().x);
 }
 
 // Child mode: make a `duration` s video and print the VmHWM growth while doing it (KiB).
 int memory_child(const std::string& scenario_path, double duration, const std::string& out, int threads) {
   ScenarioRun r = run(scenario_path, duration);
-  VideoSettings settings = r.scenario.outputs.video;
+  VideoSettings settings = r.scenario->outputs.video;
   settings.width = 640;
   settings.height = 480;
   settings.fps = 30.0;
@@ -122,7 +123,7 @@ int memory_child(const std::string& scenario_path, double duration, const std::s
   { std::ofstream("/proc/self/clear_refs") << "5"; }
   const long reset = vm_hwm_kib();
   const VideoStatistics stats =
-      write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out, nullptr, threads);
+      write_run_video(r.model, r.disturbance_drawings, r.scenario->name, r.result.tape, settings, out, nullptr, threads);
   std::printf("%ld %ld %ld %ld\n", stats.frames, before, reset, vm_hwm_kib());
   return 0;
 }
@@ -132,7 +133,7 @@ int memory_child(const std::string& scenario_path, double duration, const std::s
 // screen (shared by every context of the process: one pool of rasterizer threads).
 int end_to_end_child(const std::string& scenario_path, int threads, const std::string& out) {
   ScenarioRun r = run(scenario_path, 0.0);
-  VideoSettings settings = r.scenario.outputs.video;
+  VideoSettings settings = r.scenario->outputs.video;
   settings.format = "mp4";
   settings.width = 640;
   settings.height = 480;
@@ -140,7 +141,7 @@ int end_to_end_child(const std::string& scenario_path, int threads, const std::s
   settings.crf = 23;
   settings.preset = "veryfast";
   const Timing t = timed([&] {
-    write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape, settings, out, nullptr, threads);
+    write_run_video(r.model, r.disturbance_drawings, r.scenario->name, r.result.tape, settings, out, nullptr, threads);
   });
   std::printf("%.6f %.6f\n", t.wall, t.cpu);
   return 0;
@@ -226,7 +227,7 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   const ScenarioRun r = run(scenario_path, 0.0);
   std::printf("  simulation                    %.2f s of sim in %.2f s (not part of the video timings)\n",
               r.result.t_end, seconds_since(t_sim));
-  VideoSettings settings = r.scenario.outputs.video;
+  VideoSettings settings = r.scenario->outputs.video;
   settings.format = "mp4";
   settings.width = 640;
   settings.height = 480;
@@ -249,7 +250,7 @@ int bench(const std::string& self, const std::string& scenario_path, bool quick,
   std::string gl_renderer;
   auto end_to_end = [&](int render_threads) {
     return timed([&] {
-      const VideoStatistics stats = write_run_video(r.model, r.disturbance_drawings, r.scenario.name, r.result.tape,
+      const VideoStatistics stats = write_run_video(r.model, r.disturbance_drawings, r.scenario->name, r.result.tape,
                                                     settings, out_dir + "/inprocess.mp4", nullptr, render_threads);
       gl_renderer = stats.gl_renderer;
     });

@@ -1,10 +1,10 @@
 #include "controllers/builtin_controllers.h"
 
-#include "cartpole/controllers/baselines/lqr_controller.h"
-#include "cartpole/controllers/baselines/pd_controller.h"
-#include "cartpole/controllers/baselines/zero_force_controller.h"
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
-#include "cartpole/controllers/plugin/plugin_controller.h"
+#include "controllers/baselines/lqr_controller.h"
+#include "controllers/baselines/pd_controller.h"
+#include "controllers/baselines/zero_force_controller.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "controllers/plugin/plugin_controller.h"
 
 namespace cartpole {
 

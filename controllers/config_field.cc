@@ -4,7 +4,7 @@
 #include <cmath>
 #include <system_error>
 
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/render/frame_sampler.h"
+#include "render/frame_sampler.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "cartpole/render/osmesa_context.h"
+#include "render/osmesa_context.h"
 
 #include <GL/osmesa.h>
 #include <GL/glext.h>

@@ -17,8 +17,8 @@
 #include <thread>
 #include <vector>
 
-#include "cartpole/render/frame_sampler.h"
-#include "cartpole/render/scene_renderer.h"
+#include "render/frame_sampler.h"
+#include "render/scene_renderer.h"
 
 namespace cartpole {
 

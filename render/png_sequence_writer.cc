@@ -1,4 +1,4 @@
-#include "cartpole/render/png_sequence_writer.h"
+#include "render/png_sequence_writer.h"
 
 #include <png.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "cartpole/render/run_video.h"
+#include "render/run_video.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,13 +6,13 @@
 #include <memory>
 #include <thread>
 
-#include "cartpole/render/frame_sampler.h"
-#include "cartpole/render/png_sequence_writer.h"
-#include "cartpole/render/scene_renderer.h"
-#include "cartpole/render/video_encoder.h"
+#include "render/frame_sampler.h"
+#include "render/png_sequence_writer.h"
+#include "render/scene_renderer.h"
+#include "render/video_encoder.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/text.h"
+#include "src/core/interrupted.h"
+#include "cartpole/core/name_lists.h"
 #include "render/parallel_frames.h"
 
 namespace cartpole {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cartpole/model/cart_pole_geometry.h"
-#include "cartpole/render/osmesa_context.h"
-#include "cartpole/render/scene_renderer.h"
+#include "src/model/cart_pole_geometry.h"
+#include "render/osmesa_context.h"
+#include "render/scene_renderer.h"
 #include "render/gl_program.h"
 #include "render/hud_text.h"
 #include "render/primitive_meshes.h"

@@ -1,4 +1,4 @@
-#include "cartpole/render/scene_renderer.h"
+#include "render/scene_renderer.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -12,13 +12,13 @@
 
 #include "render/gl_program.h"
 #include "render/hud_text.h"
-#include "cartpole/render/osmesa_context.h"
+#include "render/osmesa_context.h"
 #include "render/mesh_loader.h"
 #include "render/primitive_meshes.h"
 #include "render/scene_style.h"
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
-#include "cartpole/model/mesh_uri.h"
+#include "src/model/cart_pole_geometry.h"
+#include "src/model/mesh_uri.h"
 
 namespace cartpole {
 

@@ -1,4 +1,4 @@
-#include "cartpole/render/video_encoder.h"
+#include "render/video_encoder.h"
 
 #include <unistd.h>
 

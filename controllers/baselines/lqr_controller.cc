@@ -1,11 +1,11 @@
-#include "cartpole/controllers/baselines/lqr_controller.h"
+#include "controllers/baselines/lqr_controller.h"
 
 #include "cartpole/controllers/table_controller_type.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "cartpole/controllers/baselines/riccati.h"
+#include "controllers/baselines/riccati.h"
 
 namespace cartpole {
 namespace {

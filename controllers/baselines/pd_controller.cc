@@ -1,4 +1,4 @@
-#include "cartpole/controllers/baselines/pd_controller.h"
+#include "controllers/baselines/pd_controller.h"
 
 #include "cartpole/controllers/table_controller_type.h"
 

@@ -1,4 +1,4 @@
-#include "cartpole/controllers/baselines/riccati.h"
+#include "controllers/baselines/riccati.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>

@@ -1,4 +1,4 @@
-#include "cartpole/controllers/baselines/zero_force_controller.h"
+#include "controllers/baselines/zero_force_controller.h"
 
 #include <memory>
 

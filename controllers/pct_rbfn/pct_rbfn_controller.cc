@@ -1,4 +1,4 @@
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
 
 #include "cartpole/controllers/table_controller_type.h"
 

@@ -1,10 +1,10 @@
-#include "cartpole/controllers/pct_rbfn/rbf_network.h"
+#include "controllers/pct_rbfn/rbf_network.h"
 
 #include <cmath>
 #include <string>
 #include <utility>
 
-#include "cartpole/core/demand.h"
+#include "src/core/demand.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/controllers/plugin/plugin_controller.h"
+#include "controllers/plugin/plugin_controller.h"
 
 #include "cartpole/core/registry.h"
 

@@ -1,4 +1,4 @@
-#include "cartpole/controllers/plugin/plugin_library.h"
+#include "controllers/plugin/plugin_library.h"
 
 // dlopen/dlsym: a system header of the controllers library (the include boundary allows it
 // for this purpose only).
@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "cartpole/controllers/plugin/plugin_output.h"
+#include "controllers/plugin/plugin_output.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/controllers/plugin/plugin_output.h"
+#include "controllers/plugin/plugin_output.h"
 
 // dup/dup2/close: the second system header of the controllers library (the include boundary
 // allows it for this purpose only).

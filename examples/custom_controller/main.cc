@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
     const cartpole::CompiledScenario scenario = cartpole::compile_scenario(arguments.scenario, arguments.overrides);
     const cartpole::ScenarioRun registered = cartpole::run_scenario(scenario);
     cartpole::write_run_outputs(registered, arguments.out);
-    std::printf("%s on %s, controller '%s' from the registry:\n", scenario->name.c_str(), registered.plant_label.c_str(),
-                scenario->controller_type.c_str());
+    std::printf("%s on %s, controller '%s' from the registry:\n", scenario.name().c_str(), registered.plant_label.c_str(),
+                scenario.controller_type().c_str());
     print_run(registered);
     std::printf("  outputs    %s/{telemetry.csv, metrics.json, run.json, scenario.yaml}\n", arguments.out.c_str());
 

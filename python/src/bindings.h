@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cartpole/scenario/compiled_scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 

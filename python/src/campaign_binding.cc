@@ -4,12 +4,14 @@
 
 #include <filesystem>
 
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 #include "cartpole/campaign/campaign_file.h"
 #include "cartpole/campaign/campaign_runner.h"
-#include "cartpole/campaign/campaign_summary.h"
-#include "cartpole/io/run_report.h"
+#include "src/campaign/run_evaluation.h"
+#include "src/campaign/campaign_summary.h"
+#include "src/io/run_report.h"
 #include "python/src/bindings.h"
+#include "src/scenario/scenario.h"
 
 namespace py = pybind11;
 

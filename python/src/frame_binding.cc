@@ -11,8 +11,8 @@
 #include "python/src/bindings.h"
 #include "python/src/stepwise_simulation.h"
 #if CARTPOLE_WITH_RENDER
-#include "cartpole/render/run_video.h"
-#include "cartpole/render/scene_renderer.h"
+#include "render/run_video.h"
+#include "render/scene_renderer.h"
 #endif
 
 namespace py = pybind11;

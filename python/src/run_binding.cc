@@ -7,15 +7,15 @@
 #include <optional>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/directory_lock.h"
-#include "cartpole/io/run_report.h"
-#include "cartpole/io/run_video_record.h"
+#include "src/io/directory_lock.h"
+#include "src/io/run_report.h"
+#include "src/io/run_video_record.h"
 #include "python/src/bindings.h"
 #include "python/src/scenario_core.h"
 #include "python/src/python_controller.h"
 #include "python/src/tape_arrays.h"
 #if CARTPOLE_WITH_RENDER
-#include "cartpole/render/run_video.h"
+#include "render/run_video.h"
 #endif
 
 namespace py = pybind11;

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "cartpole/controllers/config_field.h"
-#include "cartpole/io/model_conventions_json.h"
-#include "cartpole/io/run_report.h"
+#include "src/io/model_conventions_json.h"
+#include "src/io/run_report.h"
 #include "python/src/bindings.h"
 #include "python/src/scenario_core.h"
 

@@ -14,7 +14,8 @@
 #include "cartpole/plant/plant.h"
 #include "cartpole/scenario/compiled_scenario.h"
 #include "cartpole/sim/run_state.h"
-#include "cartpole/sim/simulator.h"
+#include "src/sim/simulator.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 

@@ -5,10 +5,9 @@
 #include <filesystem>
 #include <optional>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/shell_words.h"
-#include "cartpole/core/text.h"
+#include "src/core/shell_words.h"
 
 namespace cartpole {
 

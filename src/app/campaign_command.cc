@@ -8,17 +8,19 @@
 #include <iostream>
 #include <memory>
 
-#include "cartpole/campaign/campaign_merge.h"
+#include "src/campaign/campaign_merge.h"
 #include "cartpole/campaign/campaign_runner.h"
-#include "cartpole/campaign/campaign_summary.h"
-#include "cartpole/campaign/slurm_submission.h"
+#include "src/campaign/run_evaluation.h"
+#include "src/campaign/campaign_summary.h"
+#include "src/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/shell_words.h"
+#include "src/core/interrupted.h"
+#include "src/core/shell_words.h"
 #include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 #include "src/app/report_command.h"
 #include "src/app/shard_list.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -4,13 +4,13 @@
 #include <iostream>
 #include <memory>
 
-#include "cartpole/check/check_record.h"
-#include "cartpole/check/golden.h"
-#include "cartpole/check/golden_check.h"
-#include "cartpole/check/golden_update.h"
-#include "cartpole/check/junit_xml.h"
+#include "src/check/check_record.h"
+#include "src/check/golden.h"
+#include "src/check/golden_check.h"
+#include "src/check/golden_update.h"
+#include "src/check/junit_xml.h"
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
+#include "src/io/atomic_file.h"
 #include "src/app/argument_checks.h"
 
 namespace cartpole {

@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "cartpole/plant/engine_registry.h"
 
 namespace cartpole {

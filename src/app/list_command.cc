@@ -5,11 +5,11 @@
 #include <sstream>
 
 #include "cartpole/controllers/controller_registry.h"
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/plant/engine_registry.h"
-#include "cartpole/sim/disturbance_registry.h"
+#include "src/sim/disturbance_registry.h"
 #include "src/app/argument_checks.h"
 
 namespace cartpole {

@@ -15,10 +15,9 @@
 #include "src/app/error_output.h"
 #include "src/app/interruption.h"
 #include "src/app/usage_errors.h"
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/text.h"
+#include "src/core/interrupted.h"
 #if CARTPOLE_WITH_PYTHON
 #include "python/src/embedded_interpreter.h"
 #endif

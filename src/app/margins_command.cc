@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/campaign/campaign_merge.h"
+#include "src/campaign/campaign_merge.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/shell_words.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/margins/margins_output.h"
+#include "src/core/number_format.h"
+#include "src/core/shell_words.h"
+#include "src/io/atomic_file.h"
+#include "src/margins/margins_output.h"
 #include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 

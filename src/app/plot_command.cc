@@ -10,9 +10,9 @@
 #include "src/app/argument_checks.h"
 #include "src/app/optional_modules.h"
 #if CARTPOLE_WITH_PLOTS
-#include "cartpole/plot/figure.h"
-#include "cartpole/plot/run_plots.h"
-#include "cartpole/run/saved_run.h"
+#include "src/plot/figure.h"
+#include "src/plot/run_plots.h"
+#include "src/run/saved_run.h"
 #endif
 
 namespace cartpole {

@@ -1,5 +1,5 @@
 // `cartpole plot RUN_DIR [--out DIR] [--size WxH] [--format png|svg]...`: the run's figures
-// (cartpole/plot/run_plots.h) from its telemetry.csv and scenario.yaml, into RUN_DIR/plots/ by default.
+// (src/plot/run_plots.h) from its telemetry.csv and scenario.yaml, into RUN_DIR/plots/ by default.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/video_settings.h"
-#include "cartpole/io/run_video_record.h"
-#include "cartpole/run/saved_run.h"
+#include "src/core/interrupted.h"
+#include "src/core/video_settings.h"
+#include "src/io/run_video_record.h"
+#include "src/run/saved_run.h"
 #include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 #include "src/app/optional_modules.h"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #if CARTPOLE_WITH_RENDER
-#include "cartpole/render/run_video.h"
+#include "render/run_video.h"
 #endif
 
 namespace cartpole {

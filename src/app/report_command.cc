@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/video_settings.h"
-#include "cartpole/report/campaign_report.h"
-#include "cartpole/report/run_report.h"
+#include "src/core/video_settings.h"
+#include "src/report/campaign_report.h"
+#include "src/report/run_report.h"
 #include "src/app/argument_checks.h"
 
 namespace cartpole {

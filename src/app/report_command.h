@@ -1,5 +1,5 @@
 // `cartpole report RUN_DIR [--golden FILE] [--out FILE]`: RUN_DIR/report.html, one self-contained
-// page about a run directory (cartpole/report/run_report.h). Also registers, on the `campaign`
+// page about a run directory (src/report/run_report.h). Also registers, on the `campaign`
 // command (add_campaign_command must run first), `cartpole campaign report DIR [--out FILE]
 // [--worst N] [--no-video]` and the `--no-report` flag of `campaign` and `campaign merge`; the
 // campaign command makes DIR/report.html through report_after_campaign().

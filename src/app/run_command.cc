@@ -14,19 +14,21 @@
 #include "src/app/interruption.h"
 #include "src/app/optional_modules.h"
 #include "src/app/run_state_options.h"
-#include "cartpole/check/golden.h"
+#include "src/check/golden.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/video_settings.h"
-#include "cartpole/io/directory_lock.h"
-#include "cartpole/io/run_video_record.h"
+#include "src/core/interrupted.h"
+#include "src/core/video_settings.h"
+#include "src/io/directory_lock.h"
+#include "src/io/run_video_record.h"
 #include "cartpole/run/scenario_run.h"
 #if CARTPOLE_WITH_PLOTS
-#include "cartpole/plot/run_plots.h"
+#include "src/plot/run_plots.h"
 #endif
 #if CARTPOLE_WITH_RENDER
-#include "cartpole/render/run_video.h"
-#include "cartpole/render/scene_renderer.h"
+#include "render/run_video.h"
+#include "render/scene_renderer.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/simulator.h"
 #endif
 
 namespace cartpole {
@@ -49,8 +51,8 @@ struct RunOptions {
 
 void print_summary(const ScenarioRun& run, const std::string& out) {
   const BalanceMetrics& m = run.metrics;
-  std::printf("scenario   %s (%s, %s)\n", run.scenario.name.c_str(), run.plant_label.c_str(),
-              run.scenario.controller_type.c_str());
+  std::printf("scenario   %s (%s, %s)\n", run.scenario->name.c_str(), run.plant_label.c_str(),
+              run.scenario->controller_type.c_str());
   std::printf("status     %s at t = %.3f s%s%s\n", to_string(run.result.status).c_str(), run.result.t_end,
               run.result.message.empty() ? "" : ": ", run.result.message.c_str());
   std::printf("theta      peak %.4g rad, undershoot %.4g rad, rms %.4g rad, iae %.4g rad*s\n",
@@ -201,16 +203,16 @@ void execute(const RunOptions& options) {
 #if CARTPOLE_WITH_PLOTS
   if (options.plots && !single_row) {
     const std::vector<std::string> plots =
-        write_run_plots(run.result.tape, run.scenario.name, (std::filesystem::path(options.out) / "plots").string());
+        write_run_plots(run.result.tape, run.scenario->name, (std::filesystem::path(options.out) / "plots").string());
     if (!options.quiet) std::printf("plots      %zu files in %s/plots\n", plots.size(), options.out.c_str());
   }
 #endif
 #if CARTPOLE_WITH_RENDER
   if (video && !single_row) {
     const std::string path =
-        options.video_path.empty() ? default_video_path(options.out, run.scenario.outputs.video) : options.video_path;
+        options.video_path.empty() ? default_video_path(options.out, run.scenario->outputs.video) : options.video_path;
     const VideoStatistics stats =
-        write_run_video(run.model, run.disturbance_drawings, run.scenario.name, run.result.tape,
+        write_run_video(run.model, run.disturbance_drawings, run.scenario->name, run.result.tape,
                         video_settings, path, &interruption_flag(),
                         options.video_threads > 0 ? options.video_threads : default_video_threads());
     record_video_in_run_json(options.out, {path, stats.frames, stats.threads, stats.gl_renderer});

@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/file_digest.h"
+#include "src/core/number_format.h"
+#include "src/io/atomic_file.h"
+#include "src/io/file_digest.h"
 #include "src/app/argument_checks.h"
 
 namespace cartpole {
@@ -102,7 +102,7 @@ void RunStatePlan::finish(ScenarioRun& run) const {
     for (const RunStateFileUse& use : *written_) saved = saved || use.file == save.file;
     if (!saved) {
       std::fprintf(stderr, "--save-state-at %s %s: not saved: the run ended at t = %s s (%s) before it\n",
-                   format_double(static_cast<double>(save.step) * run.scenario.dt).c_str(), save.file.c_str(),
+                   format_double(static_cast<double>(save.step) * run.scenario->dt).c_str(), save.file.c_str(),
                    format_double(run.result.t_end).c_str(), to_string(run.result.status).c_str());
     }
   }

@@ -1,5 +1,5 @@
 // `cartpole run --save-state-at T FILE` and `--from-state FILE`: the command line's side of run
-// states (cartpole/run/run_state_file.h). Checked before the run, so a typo costs nothing.
+// states (src/run/run_state_file.h). Checked before the run, so a typo costs nothing.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/run/run_state_file.h"
+#include "src/run/run_state_file.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 

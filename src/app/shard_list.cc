@@ -1,8 +1,8 @@
 #include "src/app/shard_list.h"
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
-#include "cartpole/core/shell_words.h"
+#include "src/core/input_file.h"
+#include "src/core/shell_words.h"
 
 namespace cartpole {
 

@@ -3,8 +3,7 @@
 #include <regex>
 #include <vector>
 
-#include "cartpole/core/did_you_mean.h"
-#include "cartpole/core/text.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -10,12 +10,12 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/text.h"
-#include "cartpole/io/file_digest.h"
+#include "src/core/number_format.h"
+#include "cartpole/core/name_lists.h"
+#include "src/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"
-#include "cartpole/campaign/run_plan.h"
-#include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/run_plan.h"
+#include "src/campaign/run_verdict.h"
 #include "src/campaign/stored_axis_value.h"
 
 namespace cartpole {

@@ -9,16 +9,15 @@
 #include <limits>
 #include <memory>
 
-#include "cartpole/config/yaml_reader.h"
-#include "cartpole/core/did_you_mean.h"
+#include "src/config/yaml_reader.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "cartpole/core/run_result.h"
-#include "cartpole/core/shell_words.h"
-#include "cartpole/core/text.h"
-#include "cartpole/io/file_digest.h"
+#include "src/core/shell_words.h"
+#include "src/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 #include "src/campaign/campaign_inputs.h"
 
 namespace cartpole {

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/io/file_digest.h"
-#include "cartpole/scenario/scenario.h"
+#include "src/core/number_format.h"
+#include "src/io/file_digest.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

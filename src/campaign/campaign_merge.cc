@@ -1,12 +1,12 @@
-#include "cartpole/campaign/campaign_merge.h"
+#include "src/campaign/campaign_merge.h"
 
 #include <filesystem>
 #include <set>
 
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/directory_lock.h"
+#include "src/io/atomic_file.h"
+#include "src/io/directory_lock.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

@@ -1,4 +1,5 @@
 #include "cartpole/campaign/campaign_runner.h"
+#include "src/campaign/run_evaluation.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,12 +11,13 @@
 #include <thread>
 #include <vector>
 
-#include "cartpole/campaign/campaign_merge.h"
-#include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/campaign_merge.h"
+#include "src/campaign/run_verdict.h"
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/directory_lock.h"
+#include "src/io/atomic_file.h"
+#include "src/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

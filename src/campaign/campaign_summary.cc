@@ -1,4 +1,4 @@
-#include "cartpole/campaign/campaign_summary.h"
+#include "src/campaign/campaign_summary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <type_traits>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/run_report.h"
+#include "src/io/atomic_file.h"
+#include "src/io/run_report.h"
 
 namespace cartpole {
 namespace {

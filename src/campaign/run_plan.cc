@@ -1,11 +1,11 @@
-#include "cartpole/campaign/run_plan.h"
+#include "src/campaign/run_plan.h"
 
 #include <charconv>
 #include <cmath>
 #include <numbers>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/run_verdict.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "cartpole/campaign/slurm_submission.h"
+#include "src/campaign/slurm_submission.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,9 +6,9 @@
 #include <regex>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/shell_words.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/child_process.h"
+#include "src/core/shell_words.h"
+#include "src/io/atomic_file.h"
+#include "src/io/child_process.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

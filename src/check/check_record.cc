@@ -1,10 +1,10 @@
-#include "cartpole/check/check_record.h"
+#include "src/check/check_record.h"
 
 #include <filesystem>
 
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/json_file.h"
-#include "cartpole/io/run_report.h"
+#include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
+#include "src/io/run_report.h"
 
 namespace cartpole {
 

@@ -1,4 +1,4 @@
-#include "cartpole/check/golden.h"
+#include "src/check/golden.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,13 +6,12 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/did_you_mean.h"
+#include "src/core/input_file.h"
+#include "src/core/number_format.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/run_result.h"
-#include "cartpole/core/text.h"
-#include "cartpole/io/json_file.h"
-#include "cartpole/io/run_report.h"
+#include "src/io/json_file.h"
+#include "src/io/run_report.h"
 
 namespace cartpole {
 namespace {

@@ -1,6 +1,6 @@
-#include "cartpole/check/golden_check.h"
+#include "src/check/golden_check.h"
 
-#include "cartpole/io/json_file.h"
+#include "src/io/json_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "cartpole/core/run_result.h"
-#include "cartpole/core/text.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 namespace {

@@ -1,15 +1,15 @@
-#include "cartpole/check/golden_update.h"
+#include "src/check/golden_update.h"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "cartpole/check/golden_check.h"
+#include "src/check/golden_check.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/json_file.h"
-#include "cartpole/io/run_report.h"
+#include "src/core/number_format.h"
+#include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
+#include "src/io/run_report.h"
 
 namespace cartpole {
 namespace {

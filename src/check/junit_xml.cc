@@ -1,4 +1,4 @@
-#include "cartpole/check/junit_xml.h"
+#include "src/check/junit_xml.h"
 
 #include <tinyxml2.h>
 

@@ -5,9 +5,9 @@
 #include <optional>
 #include <vector>
 
-#include "cartpole/config/yaml_reader.h"
+#include "src/config/yaml_reader.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/utf8.h"
+#include "src/core/utf8.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/config/yaml_reader.h"
+#include "src/config/yaml_reader.h"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
@@ -11,10 +11,9 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/did_you_mean.h"
-#include "cartpole/core/text.h"
+#include "src/core/input_file.h"
+#include "src/core/number_format.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 

@@ -1,11 +1,11 @@
-#include "cartpole/core/input_file.h"
+#include "src/core/input_file.h"
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/utf8.h"
+#include "src/core/utf8.h"
 
 namespace cartpole {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 

@@ -1,4 +1,4 @@
-#include "cartpole/core/shell_words.h"
+#include "src/core/shell_words.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "cartpole/core/utf8.h"
+#include "src/core/utf8.h"
 
 #include <cstdio>
 

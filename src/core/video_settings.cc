@@ -1,10 +1,10 @@
-#include "cartpole/core/video_settings.h"
+#include "src/core/video_settings.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/text.h"
+#include "src/core/number_format.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 namespace {

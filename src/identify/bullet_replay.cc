@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 
 namespace cartpole::identify {
 

@@ -9,10 +9,9 @@
 #include <optional>
 #include <sstream>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
-#include "cartpole/core/text.h"
+#include "src/core/input_file.h"
 
 namespace cartpole::identify {
 namespace {

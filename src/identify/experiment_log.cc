@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "src/identify/csv_log.h"
 #include "src/identify/run_directory_log.h"
 

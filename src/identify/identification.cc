@@ -7,8 +7,8 @@
 #include <set>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/interrupted.h"
+#include "src/core/number_format.h"
 #include "cartpole/model/urdf_loader.h"
 #include "src/identify/shooting_problem.h"
 

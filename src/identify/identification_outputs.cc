@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/io/atomic_file.h"
+#include "src/core/number_format.h"
+#include "src/io/atomic_file.h"
 
 namespace cartpole::identify {
 namespace {

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/text.h"
 
 namespace cartpole::identify {
 namespace {

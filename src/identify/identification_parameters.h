@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cartpole/model/model_description.h"
-#include "cartpole/model/model_overrides.h"
+#include "src/model/model_overrides.h"
 
 namespace cartpole::identify {
 

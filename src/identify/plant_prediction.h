@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cartpole/core/signals.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 #include "cartpole/plant/joint_dynamics.h"
 #include "src/identify/experiment_log.h"
 #include "src/identify/identification_parameters.h"

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "cartpole/core/error.h"
-#include "cartpole/run/saved_run.h"
+#include "src/run/saved_run.h"
 
 namespace cartpole::identify {
 

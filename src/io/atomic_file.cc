@@ -1,4 +1,4 @@
-#include "cartpole/io/atomic_file.h"
+#include "src/io/atomic_file.h"
 
 #include <signal.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "cartpole/io/directory_lock.h"
+#include "src/io/directory_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

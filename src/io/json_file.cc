@@ -1,4 +1,4 @@
-#include "cartpole/io/json_file.h"
+#include "src/io/json_file.h"
 
 #include <fstream>
 #include <set>
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
+#include "src/core/input_file.h"
 
 namespace cartpole {
 

@@ -1,6 +1,6 @@
-#include "cartpole/io/model_conventions_json.h"
+#include "src/io/model_conventions_json.h"
 
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 
 namespace cartpole {
 namespace {

@@ -1,6 +1,6 @@
-#include "cartpole/io/run_model_files.h"
+#include "src/io/run_model_files.h"
 
-#include "cartpole/io/json_file.h"
+#include "src/io/json_file.h"
 
 #include <filesystem>
 #include <fstream>
@@ -8,8 +8,8 @@
 #include <system_error>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/file_digest.h"
+#include "src/io/atomic_file.h"
+#include "src/io/file_digest.h"
 
 namespace cartpole {
 namespace {

@@ -1,11 +1,10 @@
-#include "cartpole/io/run_report.h"
+#include "src/io/run_report.h"
 
 #include <algorithm>
 #include <fstream>
 #include <string>
 
-#include "cartpole/core/did_you_mean.h"
-#include "cartpole/core/text.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/metrics/metric_registry.h"
 
 #include "src/io/build_info.h"

@@ -1,11 +1,11 @@
-#include "cartpole/io/run_video_record.h"
+#include "src/io/run_video_record.h"
 
 #include <filesystem>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/json_file.h"
-#include "cartpole/io/run_report.h"
+#include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
+#include "src/io/run_report.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

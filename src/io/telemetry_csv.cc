@@ -1,4 +1,4 @@
-#include "cartpole/io/telemetry_csv.h"
+#include "src/io/telemetry_csv.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/input_file.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 

@@ -1,10 +1,10 @@
-#include "cartpole/margins/boundary_search.h"
+#include "src/margins/boundary_search.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/margins/loop_margins.h"
+#include "src/margins/loop_margins.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -7,9 +7,9 @@
 #include <limits>
 #include <string>
 
-#include "cartpole/controllers/baselines/riccati.h"
+#include "controllers/baselines/riccati.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/margins/lyapunov_region.h"
+#include "src/margins/lyapunov_region.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>

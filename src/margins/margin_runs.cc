@@ -1,4 +1,4 @@
-#include "cartpole/margins/margin_runs.h"
+#include "src/margins/margin_runs.h"
 
 #include "src/margins/parallel_indices.h"
 #include <algorithm>
@@ -9,10 +9,11 @@
 #include <thread>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/shell_words.h"
+#include "src/core/interrupted.h"
+#include "src/core/number_format.h"
+#include "src/core/shell_words.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/margins/margin_study.h"
+#include "src/margins/margin_study.h"
 #include "src/margins/parallel_indices.h"
 
 #include <algorithm>
@@ -9,11 +9,10 @@
 #include <mutex>
 #include <thread>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/text.h"
+#include "src/core/interrupted.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "cartpole/margins/margins_output.h"
-#include "cartpole/report/charts.h"
-#include "cartpole/report/html.h"
+#include "src/margins/margins_output.h"
+#include "src/report/charts.h"
+#include "src/report/html.h"
 #include "src/report/media.h"
 
 namespace cartpole {

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "cartpole/core/number_format.h"
-#include "cartpole/margins/margins_output.h"
+#include "src/core/number_format.h"
+#include "src/margins/margins_output.h"
 
 namespace cartpole {
 namespace {

@@ -1,11 +1,11 @@
-#include "cartpole/margins/predicted_margins.h"
+#include "src/margins/predicted_margins.h"
 
 #include <cmath>
 #include <memory>
 
-#include "cartpole/controllers/baselines/lqr_controller.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/scenario/controller_nominal.h"
+#include "controllers/baselines/lqr_controller.h"
+#include "src/core/number_format.h"
+#include "src/scenario/controller_nominal.h"
 
 namespace cartpole {
 namespace {

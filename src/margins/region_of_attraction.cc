@@ -1,4 +1,4 @@
-#include "cartpole/margins/region_of_attraction.h"
+#include "src/margins/region_of_attraction.h"
 #include "src/margins/parallel_indices.h"
 
 #include <algorithm>
@@ -8,11 +8,10 @@
 #include <mutex>
 #include <thread>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/text.h"
-#include "cartpole/margins/predicted_margins.h"
+#include "src/core/number_format.h"
+#include "src/margins/predicted_margins.h"
 
 namespace cartpole {
 namespace {

@@ -1,11 +1,11 @@
-#include "cartpole/margins/standard_margins.h"
+#include "src/margins/standard_margins.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "cartpole/core/number_format.h"
-#include "cartpole/sim/disturbance_registry.h"
+#include "src/core/number_format.h"
+#include "src/sim/disturbance_registry.h"
 
 namespace cartpole {
 namespace {

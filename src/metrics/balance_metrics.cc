@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cartpole/core/demand.h"
+#include "src/core/demand.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

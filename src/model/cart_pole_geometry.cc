@@ -1,8 +1,8 @@
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 
 #include <vector>
 
-#include "cartpole/core/demand.h"
+#include "src/core/demand.h"
 
 namespace cartpole {
 namespace {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/core/number_format.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/model_description.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/model/mesh_uri.h"
+#include "src/model/mesh_uri.h"
 
 #include <cctype>
 #include <system_error>

@@ -1,12 +1,11 @@
-#include "cartpole/model/model_overrides.h"
+#include "src/model/model_overrides.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/text.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

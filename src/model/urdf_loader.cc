@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
+#include "src/core/input_file.h"
 #include "src/model/urdf_source_checks.h"
 #include "src/model/urdf_source_map.h"
 #include "src/model/urdfdom_parse.h"
-#include "cartpole/core/text.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/text.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 namespace {

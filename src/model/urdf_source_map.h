@@ -4,7 +4,7 @@
 // "inertial/mass" or "visual/geometry/box") with its line and its attributes as written.
 #pragma once
 
-#include "cartpole/core/source_location.h"
+#include "cartpole/core/error.h"
 
 #include <string>
 #include <utility>

@@ -1,7 +1,7 @@
 // The `analytic` engine: the closed-form Lagrange equations of the same model (AnalyticPlant),
 // integrated with RK4. The reference the engine plant is checked against.
-#include "cartpole/core/number_format.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/core/number_format.h"
+#include "src/plant/analytic_plant.h"
 #include "src/plant/builtin_engines.h"
 
 namespace cartpole {

@@ -3,8 +3,8 @@
 // COM frame, the joint-limit constraint of a finite rail) and every engine default it overrides.
 #include <LinearMath/btScalar.h>
 
-#include "cartpole/core/number_format.h"
-#include "cartpole/plant/bullet_plant.h"
+#include "src/core/number_format.h"
+#include "src/plant/bullet_plant.h"
 #include "src/plant/builtin_engines.h"
 #include "src/plant/featherstone_layout.h"
 

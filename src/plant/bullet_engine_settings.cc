@@ -2,7 +2,7 @@
 // Bullet's default, the value used, the value read back and why (check-model, run.json).
 #include <sstream>
 
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 #include "src/plant/bullet_conversions.h"
 #include "src/plant/bullet_plant_impl.h"
 

@@ -1,4 +1,4 @@
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 #include "cartpole/plant/engine_registry.h"
 #include "src/plant/bullet_plant_impl.h"
 
@@ -19,7 +19,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "src/plant/bullet_conversions.h"
 #include "src/plant/bullet_direct_step.h"
 #include "src/plant/featherstone_layout.h"

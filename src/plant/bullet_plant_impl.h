@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 #include "src/plant/bullet_direct_step.h"
 #include "src/plant/featherstone_layout.h"
 

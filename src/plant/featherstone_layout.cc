@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 
 namespace cartpole {
 namespace {

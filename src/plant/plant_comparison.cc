@@ -1,4 +1,4 @@
-#include "cartpole/plant/plant_comparison.h"
+#include "src/plant/plant_comparison.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "cartpole/plot/figure.h"
+#include "src/plot/figure.h"
 
 #include <plplot/plstream.h>
 #include <unistd.h>

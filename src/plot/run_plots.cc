@@ -1,4 +1,4 @@
-#include "cartpole/plot/run_plots.h"
+#include "src/plot/run_plots.h"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "cartpole/report/campaign_report.h"
+#include "src/report/campaign_report.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,19 +11,20 @@
 #include <set>
 #include <sstream>
 
-#include "cartpole/campaign/campaign_merge.h"
+#include "src/campaign/campaign_merge.h"
 #include "cartpole/campaign/campaign_runner.h"
-#include "cartpole/campaign/campaign_summary.h"
+#include "src/campaign/run_evaluation.h"
+#include "src/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/shell_words.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/json_file.h"
-#include "cartpole/report/charts.h"
-#include "cartpole/run/saved_run.h"
+#include "src/core/shell_words.h"
+#include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
+#include "src/report/charts.h"
+#include "src/run/saved_run.h"
 #include "src/report/media.h"
 #include "src/report/run_sections.h"
 #if CARTPOLE_WITH_RENDER
-#include "cartpole/render/run_video.h"
+#include "render/run_video.h"
 #endif
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/report/charts.h"
+#include "src/report/charts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/report/html.h"
+#include "src/report/html.h"
 
 namespace cartpole {
 namespace {

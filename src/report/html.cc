@@ -1,4 +1,4 @@
-#include "cartpole/report/html.h"
+#include "src/report/html.h"
 
 #include "cartpole/core/error.h"
 

@@ -10,7 +10,7 @@
 
 #include "cartpole/core/error.h"
 #if CARTPOLE_WITH_PLOTS
-#include "cartpole/plot/run_plots.h"
+#include "src/plot/run_plots.h"
 #endif
 
 namespace cartpole::report_detail {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cartpole/core/tape.h"
-#include "cartpole/report/html.h"
+#include "src/report/html.h"
 
 namespace cartpole::report_detail {
 

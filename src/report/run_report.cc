@@ -1,14 +1,14 @@
-#include "cartpole/report/run_report.h"
+#include "src/report/run_report.h"
 
 #include <chrono>
 #include <filesystem>
 
-#include "cartpole/check/check_record.h"
-#include "cartpole/check/golden.h"
+#include "src/check/check_record.h"
+#include "src/check/golden.h"
 #include "cartpole/core/error.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/json_file.h"
-#include "cartpole/run/saved_run.h"
+#include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
+#include "src/run/saved_run.h"
 #include "src/report/media.h"
 #include "src/report/run_sections.h"
 

@@ -4,14 +4,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cartpole/report/html.h"
+#include "src/report/html.h"
 
 namespace cartpole::report_detail {
 
 // metric | value for metrics.json's "metrics" and "controller" objects.
 void write_metrics_table(HtmlWriter& html, const nlohmann::ordered_json& metrics_document);
 
-// A golden_check.json document (cartpole/check/check_record.h) as a verdict and a table.
+// A golden_check.json document (src/check/check_record.h) as a verdict and a table.
 void write_golden_check(HtmlWriter& html, const nlohmann::ordered_json& check, const std::string& origin);
 
 // run.json: model conventions, joint dynamics, controller nominal, then the rest.

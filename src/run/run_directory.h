@@ -1,10 +1,10 @@
-// Copies a run's model into its run directory (cartpole/io/run_model_files.h describes what is
+// Copies a run's model into its run directory (src/io/run_model_files.h describes what is
 // carried and how it is recorded), so the directory no longer depends on where the model was.
 #pragma once
 
 #include <string>
 
-#include "cartpole/io/run_model_files.h"
+#include "src/io/run_model_files.h"
 #include "cartpole/model/model_description.h"
 
 namespace cartpole {

@@ -1,13 +1,13 @@
-#include "cartpole/run/run_state_file.h"
+#include "src/run/run_state_file.h"
 
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/input_file.h"
-#include "cartpole/io/file_digest.h"
-#include "cartpole/io/json_file.h"
+#include "src/core/input_file.h"
+#include "src/io/file_digest.h"
+#include "src/io/json_file.h"
 
 namespace cartpole {
 namespace {

@@ -1,13 +1,13 @@
-#include "cartpole/run/saved_run.h"
+#include "src/run/saved_run.h"
 
 #include <filesystem>
 #include <fstream>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/run_model_files.h"
-#include "cartpole/io/telemetry_csv.h"
+#include "src/io/run_model_files.h"
+#include "src/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/sim/disturbances.h"
+#include "src/sim/disturbances.h"
 #include "src/run/run_directory.h"
 
 namespace cartpole {

@@ -6,14 +6,16 @@
 #include <memory>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/io/atomic_file.h"
-#include "cartpole/io/model_conventions_json.h"
-#include "cartpole/io/run_report.h"
-#include "cartpole/io/telemetry_csv.h"
+#include "src/core/number_format.h"
+#include "src/io/atomic_file.h"
+#include "src/io/model_conventions_json.h"
+#include "src/io/run_report.h"
+#include "src/io/telemetry_csv.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "src/run/run_directory.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/simulator.h"
 
 namespace cartpole {
 ScenarioRun run_scenario(Scenario scenario, const std::atomic<bool>* interrupt,
@@ -90,7 +92,7 @@ ScenarioRun run_scenario(const CompiledScenario& compiled, Controller* caller_co
   if (run.result.status != RunStatus::completed) run.metrics.forget_settling_of_an_early_end();
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.controller_type = controller.type();
-  run.scenario = scenario;
+  run.scenario = compiled;
   return run;
 }
 
@@ -103,7 +105,7 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   // The directory carries its model, and its scenario.yaml names that copy, relative to itself,
   // so the directory can be moved or copied and still be rendered, plotted and re-run.
   const RunModelFiles model_files = copy_model_into_run_directory(run.model, directory);
-  YAML::Node resolved_in_directory = YAML::Clone(run.scenario.resolved);
+  YAML::Node resolved_in_directory = YAML::Clone(run.scenario->resolved);
   resolved_in_directory["model"] = model_files.model.file;
   std::string controller_note;
   if (!run.controller_from_scenario) {
@@ -111,7 +113,7 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
     // file re-runs only where that type is registered with its configuration.
     YAML::Node controller(YAML::NodeType::Map);
     controller["type"] = run.controller_type;
-    controller["rate_hz"] = run.scenario.resolved["controller"]["rate_hz"];
+    controller["rate_hz"] = run.scenario->resolved["controller"]["rate_hz"];
     resolved_in_directory["controller"] = controller;
     controller_note = kObjectControllerNote + run.controller_type +
                       "' provided by the calling program; its configuration is not recorded here.\n";
@@ -124,15 +126,15 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
                             std::string(resolved.c_str()) + "\n");
   if (!run.streamed) {
     write_file_atomically((dir / "telemetry.csv").string(),
-                          telemetry_csv(run.result.tape, run.scenario.outputs.telemetry_decimation));
+                          telemetry_csv(run.result.tape, run.scenario->outputs.telemetry_decimation));
   }
   write_file_atomically((dir / "metrics.json").string(), json_text(metrics_json(run.result, run.metrics)));
   Provenance provenance;
-  provenance.scenario_name = run.scenario.name;
-  provenance.scenario_file = run.scenario.file;
+  provenance.scenario_name = run.scenario->name;
+  provenance.scenario_file = run.scenario->file;
   provenance.plant = run.plant_label;
-  provenance.engine = run.scenario.plant->provenance();
-  provenance.seed = run.scenario.seed;
+  provenance.engine = run.scenario->plant->provenance();
+  provenance.seed = run.scenario->seed;
   provenance.sim_time = run.result.t_end;
   provenance.wall_time = run.wall_time;
   nlohmann::ordered_json run_json = provenance_json(provenance);
@@ -141,16 +143,16 @@ void write_run_outputs(const ScenarioRun& run, const std::string& directory) {
   if (run.streamed) {
     run_json["tape"] = {{"streamed", true},
                         {"chunk_rows", kStreamChunkRows},
-                        {"why", "the tape would take " + std::to_string(static_cast<long long>(run.scenario.tape_bytes)) +
-                                    " bytes in memory (outputs.streaming: " + run.scenario.outputs.streaming + ")"},
+                        {"why", "the tape would take " + std::to_string(static_cast<long long>(run.scenario->tape_bytes)) +
+                                    " bytes in memory (outputs.streaming: " + run.scenario->outputs.streaming + ")"},
                         {"telemetry", std::filesystem::exists(dir / "telemetry.csv") ? "telemetry.csv, written as the run went"
                                                                                      : "not kept: the caller streamed no telemetry"}};
   }
-  if (run.scenario.nominal.used) {
+  if (run.scenario->nominal.used) {
     // Which nominal the controller designed on, and how it differs from the plant.
-    run_json["controller_nominal"] = {{"source", run.scenario.nominal.source},
-                                      {"matches_plant", run.scenario.nominal.matches_plant()},
-                                      {"parameters", run.scenario.nominal.summary_lines()}};
+    run_json["controller_nominal"] = {{"source", run.scenario->nominal.source},
+                                      {"matches_plant", run.scenario->nominal.matches_plant()},
+                                      {"parameters", run.scenario->nominal.summary_lines()}};
   }
   if (run.continued_from || !run.saved_states.empty()) {
     auto use_json = [](const RunStateFileUse& use) {

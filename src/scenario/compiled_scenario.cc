@@ -4,6 +4,7 @@
 #include "cartpole/model/urdf_loader.h"
 #include "src/scenario/scenario_sections.h"
 #include "src/scenario/scenario_source.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 
@@ -40,6 +41,14 @@ CompiledScenario compile_scenario(Scenario scenario) {
   compiled.scenario_ = std::make_shared<const Scenario>(std::move(scenario));
   return compiled;
 }
+
+const std::string& CompiledScenario::file() const { return scenario_->file; }
+const std::string& CompiledScenario::name() const { return scenario_->name; }
+double CompiledScenario::duration() const { return scenario_->duration; }
+double CompiledScenario::dt() const { return scenario_->dt; }
+std::uint64_t CompiledScenario::seed() const { return scenario_->seed; }
+const std::string& CompiledScenario::controller_type() const { return scenario_->controller_type; }
+const ModelDescription& CompiledScenario::model() const { return scenario_->model; }
 
 std::string CompiledScenario::resolved_yaml() const {
   YAML::Emitter out;

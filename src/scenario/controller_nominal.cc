@@ -1,12 +1,12 @@
-#include "cartpole/scenario/controller_nominal.h"
+#include "src/scenario/controller_nominal.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/core/number_format.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
 
 namespace cartpole {

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "cartpole/core/number_format.h"
-#include "cartpole/core/text.h"
+#include "src/core/number_format.h"
+#include "cartpole/core/name_lists.h"
 #include "src/scenario/scenario_sections.h"
 #include "src/scenario/scenario_source.h"
 

@@ -5,9 +5,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "cartpole/core/schedule.h"
-#include "cartpole/sim/disturbance_registry.h"
+#include "src/sim/disturbance_registry.h"
 #include "src/scenario/scenario_sections.h"
 
 namespace cartpole {

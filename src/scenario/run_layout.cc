@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 

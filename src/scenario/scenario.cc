@@ -1,15 +1,15 @@
 // The scenario reader: the file's sections in order, each read by its own reader
 // (scenario_sections.h) and resolved, defaults included; then the compiled scenario around it.
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <sstream>
 
-#include "cartpole/config/yaml_reader.h"
+#include "src/config/yaml_reader.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "cartpole/scenario/compiled_scenario.h"
 #include "cartpole/scenario/run_layout.h"
 #include "src/config/yaml_override.h"

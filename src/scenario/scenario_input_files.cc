@@ -1,6 +1,6 @@
 #include <filesystem>
 
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/config/yaml_reader.h"
-#include "cartpole/scenario/scenario.h"
+#include "src/config/yaml_reader.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 

@@ -1,7 +1,7 @@
 #include "src/scenario/scenario_source.h"
 
-#include "cartpole/config/yaml_reader.h"
-#include "cartpole/core/input_file.h"
+#include "src/config/yaml_reader.h"
+#include "src/core/input_file.h"
 
 namespace cartpole {
 

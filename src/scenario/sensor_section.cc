@@ -2,7 +2,7 @@
 // and (velocities) a source; README "Scenarios" lists the ranges.
 #include <cmath>
 
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "cartpole/core/schedule.h"
 #include "src/scenario/scenario_sections.h"
 

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 #include "src/scenario/scenario_sections.h"
 
 namespace cartpole {

@@ -1,12 +1,12 @@
-#include "cartpole/sim/disturbances.h"
+#include "src/sim/disturbances.h"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/core/number_format.h"
+#include "src/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 namespace {

@@ -1,4 +1,4 @@
-#include "cartpole/sim/simulator.h"
+#include "src/sim/simulator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/number_format.h"
+#include "src/core/number_format.h"
 
 namespace cartpole {
 

@@ -1,6 +1,6 @@
 // What a campaign directory's database accepts to resume, what a failed creation leaves, and the
 // checks every open makes (one test per fault a damaged or foreign database can have).
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,12 +11,13 @@
 #include <stdexcept>
 
 #include "cartpole/campaign/campaign_file.h"
-#include "cartpole/campaign/campaign_merge.h"
-#include "cartpole/campaign/run_plan.h"
-#include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/campaign_merge.h"
+#include "src/campaign/run_plan.h"
+#include "src/campaign/run_verdict.h"
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/core/error.h"
 #include "tests/support/temp_files.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

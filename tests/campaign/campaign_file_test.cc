@@ -10,6 +10,7 @@
 #include <set>
 
 #include "cartpole/core/error.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -1,13 +1,13 @@
 // campaign merge: the merged database is written only on success, never into an input, and its
 // completeness is counted by the plan's (run index, configuration) keys.
-#include "cartpole/campaign/campaign_merge.h"
+#include "src/campaign/campaign_merge.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/core/error.h"
 #include "tests/support/temp_files.h"

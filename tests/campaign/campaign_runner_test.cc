@@ -1,6 +1,7 @@
 // One process, any worker count, any shard split merged, and an interrupted-then-resumed run all
 // give the same rows (wall time aside, which measures the machine).
 #include "cartpole/campaign/campaign_runner.h"
+#include "src/campaign/run_evaluation.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,10 +11,11 @@
 
 #include <filesystem>
 
-#include "cartpole/campaign/campaign_summary.h"
+#include "src/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
 #include "tests/support/temp_files.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

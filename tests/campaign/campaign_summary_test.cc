@@ -1,11 +1,11 @@
-#include "cartpole/campaign/campaign_summary.h"
+#include "src/campaign/campaign_summary.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "cartpole/campaign/campaign_database.h"
+#include "src/campaign/campaign_database.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

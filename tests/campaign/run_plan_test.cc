@@ -1,4 +1,4 @@
-#include "cartpole/campaign/run_plan.h"
+#include "src/campaign/run_plan.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // A run's verdict and the statuses a results row may hold.
-#include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/run_verdict.h"
 
 #include <gtest/gtest.h>
 

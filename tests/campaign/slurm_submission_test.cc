@@ -1,4 +1,4 @@
-#include "cartpole/campaign/slurm_submission.h"
+#include "src/campaign/slurm_submission.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "cartpole/check/golden_check.h"
+#include "src/check/golden_check.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

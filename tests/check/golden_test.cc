@@ -1,4 +1,4 @@
-#include "cartpole/check/golden.h"
+#include "src/check/golden.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

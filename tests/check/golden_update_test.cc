@@ -1,9 +1,9 @@
-#include "cartpole/check/golden_update.h"
+#include "src/check/golden_update.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "cartpole/check/golden_check.h"
+#include "src/check/golden_check.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

@@ -12,19 +12,10 @@ if(NOT DEFINED SCAN_DIR OR NOT IS_DIRECTORY "${SCAN_DIR}")
   message(FATAL_ERROR "check_include_boundary: SCAN_DIR must name a directory (got '${SCAN_DIR}')")
 endif()
 
-set(standard_headers
-  algorithm any array atomic barrier bit bitset cassert cctype cerrno cfenv cfloat charconv chrono
-  cinttypes climits clocale cmath codecvt compare complex concepts condition_variable coroutine
-  csetjmp csignal cstdarg cstddef cstdint cstdio cstdlib cstring ctime cuchar cwchar cwctype deque
-  exception execution expected filesystem format forward_list fstream functional future
-  initializer_list iomanip ios iosfwd iostream istream iterator latch limits list locale map memory
-  memory_resource mutex new numbers numeric optional ostream queue random ranges ratio regex
-  scoped_allocator semaphore set shared_mutex source_location span sstream stack stdexcept
-  stop_token streambuf string string_view syncstream system_error thread tuple type_traits
-  typeindex typeinfo unordered_map unordered_set utility valarray variant vector version)
-set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "cartpole/core/source_location.h" "cartpole/core/demand.h"
-  "cartpole/core/number_format.h"
-  "cartpole/core/did_you_mean.h" "cartpole/core/parameters.h" "cartpole/core/registry.h" "cartpole/core/text.h"
+include(${CMAKE_CURRENT_LIST_DIR}/../support/standard_headers.cmake)
+set(allowed_quoted "cartpole/core/signals.h" "cartpole/core/error.h" "src/core/demand.h"
+  "src/core/number_format.h"
+  "cartpole/core/name_lists.h" "cartpole/core/parameters.h" "cartpole/core/registry.h"
   # The plugin ABI: a pure C header with no dependencies (controllers/plugin/).
   "cartpole/controller_plugin.h")
 # System headers beyond the standard library. dlfcn.h: controllers/plugin/ loads controller plugins

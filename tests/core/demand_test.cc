@@ -5,7 +5,7 @@
 #define NDEBUG
 #endif
 
-#include "cartpole/core/demand.h"
+#include "src/core/demand.h"
 
 #include <gtest/gtest.h>
 

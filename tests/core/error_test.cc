@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 
 namespace cartpole {
 namespace {

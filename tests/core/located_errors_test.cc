@@ -8,6 +8,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/model/urdf_loader.h"
 #include "cartpole/scenario/compiled_scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -1,5 +1,5 @@
 // The bounds a scenario's outputs.video must meet whether or not the run makes a video.
-#include "cartpole/core/video_settings.h"
+#include "src/core/video_settings.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 // databases (tests/fuzz/corpus/campaign_database/), so mutations reach past SQLite's header.
 #include <filesystem>
 
-#include "cartpole/campaign/campaign_database.h"
-#include "cartpole/campaign/campaign_summary.h"
+#include "src/campaign/campaign_database.h"
+#include "src/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
 #include "tests/fuzz/fuzz_scratch.h"
 

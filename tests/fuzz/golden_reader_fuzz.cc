@@ -1,6 +1,6 @@
 // libFuzzer target: load_golden() on arbitrary bytes as a golden file. A cartpole::Error is a
 // clean rejection; anything else is a finding.
-#include "cartpole/check/golden.h"
+#include "src/check/golden.h"
 #include "cartpole/core/error.h"
 #include "tests/fuzz/fuzz_scratch.h"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 #include "tests/fuzz/fuzz_scratch.h"
 
 namespace {

@@ -1,7 +1,7 @@
 // libFuzzer target: read_telemetry_csv() on arbitrary bytes as a telemetry.csv. A
 // cartpole::Error is a clean rejection; anything else is a finding.
 #include "cartpole/core/error.h"
-#include "cartpole/io/telemetry_csv.h"
+#include "src/io/telemetry_csv.h"
 #include "tests/fuzz/fuzz_scratch.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
 
 namespace cartpole::identify {

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
-#include "cartpole/io/telemetry_csv.h"
+#include "src/io/telemetry_csv.h"
 #include "tests/support/cartpole_command.h"
 #include "tests/support/temp_files.h"
 

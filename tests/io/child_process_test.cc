@@ -1,4 +1,4 @@
-#include "cartpole/io/child_process.h"
+#include "src/io/child_process.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cartpole/io/directory_lock.h"
+#include "src/io/directory_lock.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "cartpole/io/file_digest.h"
+#include "src/io/file_digest.h"
 
 #include <gtest/gtest.h>
 

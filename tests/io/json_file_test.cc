@@ -1,4 +1,4 @@
-#include "cartpole/io/json_file.h"
+#include "src/io/json_file.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "cartpole/io/run_model_files.h"
+#include "src/io/run_model_files.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <string>
 
 #include "cartpole/core/error.h"
-#include "cartpole/io/file_digest.h"
-#include "cartpole/io/run_report.h"
+#include "src/io/file_digest.h"
+#include "src/io/run_report.h"
 #include "tests/support/temp_files.h"
 
 namespace cartpole {

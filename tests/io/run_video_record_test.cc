@@ -1,7 +1,7 @@
 // run.json's "video" record: added to the provenance without disturbing its other keys, replaced
 // by a later video, the path relative to the run directory when inside it; a damaged run.json is
 // an error naming it, and a run directory without one is left alone.
-#include "cartpole/io/run_video_record.h"
+#include "src/io/run_video_record.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "cartpole/margins/boundary_search.h"
+#include "src/margins/boundary_search.h"
 
 #include <gtest/gtest.h>
 

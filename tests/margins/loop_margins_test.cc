@@ -1,4 +1,4 @@
-#include "cartpole/margins/loop_margins.h"
+#include "src/margins/loop_margins.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "cartpole/controllers/baselines/cart_pole_linear_model.h"
-#include "cartpole/controllers/baselines/riccati.h"
+#include "controllers/baselines/riccati.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/margins/lyapunov_region.h"
+#include "src/margins/lyapunov_region.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
-#include "cartpole/controllers/baselines/riccati.h"
+#include "controllers/baselines/riccati.h"
 
 namespace cartpole {
 namespace {

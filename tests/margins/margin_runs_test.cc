@@ -1,4 +1,4 @@
-#include "cartpole/margins/margin_runs.h"
+#include "src/margins/margin_runs.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // prediction within the search tolerance, and so does the upper one. 30 s runs (cheap on the
 // closed-form plant): the lower gain margin is a slow real mode crossing z = 1, which a shorter run
 // cannot tell from decaying.
-#include "cartpole/margins/margin_study.h"
+#include "src/margins/margin_study.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The page of a small real study: self-contained, escaped, with the bars, the region and the commands.
 #include <gtest/gtest.h>
 
-#include "cartpole/margins/margins_output.h"
-#include "cartpole/report/html.h"
+#include "src/margins/margins_output.h"
+#include "src/report/html.h"
 
 namespace cartpole {
 namespace {

@@ -1,7 +1,7 @@
 // The table and summary.json of a study made by hand (no runs): what each row says.
 #include <gtest/gtest.h>
 
-#include "cartpole/margins/margins_output.h"
+#include "src/margins/margins_output.h"
 
 namespace cartpole {
 namespace {

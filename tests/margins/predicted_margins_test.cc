@@ -1,9 +1,9 @@
-#include "cartpole/margins/predicted_margins.h"
+#include "src/margins/predicted_margins.h"
 
 #include <gtest/gtest.h>
 
-#include "cartpole/controllers/baselines/lqr_controller.h"
-#include "cartpole/margins/loop_margins.h"
+#include "controllers/baselines/lqr_controller.h"
+#include "src/margins/loop_margins.h"
 
 namespace cartpole {
 namespace {

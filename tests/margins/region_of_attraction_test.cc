@@ -1,4 +1,4 @@
-#include "cartpole/margins/region_of_attraction.h"
+#include "src/margins/region_of_attraction.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cartpole/margins/standard_margins.h"
+#include "src/margins/standard_margins.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/model_description.h"
 #include "cartpole/model/urdf_loader.h"
 

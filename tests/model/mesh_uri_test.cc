@@ -1,6 +1,6 @@
 // Every rule of resolve_mesh_uri on the fixtures in tests/data/meshes/ (a package layout under
 // packages/), and every error naming the URDF, the reference, each path tried and what to do.
-#include "cartpole/model/mesh_uri.h"
+#include "src/model/mesh_uri.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

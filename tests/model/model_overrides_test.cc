@@ -1,6 +1,6 @@
 // model_overrides: every refusal names the override's `where` and the reason; accepted overrides
 // change the link or joint and the derived cart-pole (bodies, upright convention, geometry).
-#include "cartpole/model/model_overrides.h"
+#include "src/model/model_overrides.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
 
 namespace cartpole {

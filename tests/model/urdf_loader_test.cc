@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 
 namespace cartpole {
 namespace {

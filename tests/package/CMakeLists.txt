@@ -19,14 +19,15 @@ set(package_arguments
   -DGENERATOR=${CMAKE_GENERATOR}
   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
   -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-  -DBUILD_TYPE=$<CONFIG>)
+  -DBUILD_TYPE=$<CONFIG>
+  "-DEIGEN_INCLUDE_DIR=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
 
-foreach(step install custom_controller installed_cli)
+foreach(step install custom_controller installed_cli installed_headers)
   add_test(NAME package.${step} COMMAND ${CMAKE_COMMAND} ${package_arguments} -DSTEP=${step} -P ${package_script})
   set_tests_properties(package.${step} PROPERTIES LABELS package TIMEOUT 600)
 endforeach()
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP cartpole_installed)
-set_tests_properties(package.custom_controller package.installed_cli PROPERTIES FIXTURES_REQUIRED cartpole_installed)
+set_tests_properties(package.custom_controller package.installed_cli package.installed_headers PROPERTIES FIXTURES_REQUIRED cartpole_installed)
 # The installed Python package (python/), imported by the interpreter it was built for.
 if(CARTPOLE_PYTHON_BUILT AND CARTPOLE_BUILD_PYTHON_MODULE)
   add_test(NAME package.installed_python COMMAND ${CMAKE_COMMAND} ${package_arguments} -DSTEP=installed_python

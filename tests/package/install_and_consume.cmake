@@ -3,6 +3,7 @@
 #       [-DCXX_COMPILER_LAUNCHER=...] [-DBUILD_TYPE=...] [-DPYTHON=... -DPYTHON_SITE=...] -P install_and_consume.cmake
 # One step of the package test (tests/package/CMakeLists.txt); every step works in WORK_DIR, with the
 # installed tree in WORK_DIR/prefix.
+cmake_minimum_required(VERSION 3.25)
 set(prefix ${WORK_DIR}/prefix)
 
 function(fail)
@@ -146,6 +147,43 @@ print(r.status, len(r.tape['t']))")
   require_match(python "^completed 501" "${python_output}")
   require_file(${WORK_DIR}/installed_python_run/telemetry.csv)
 
+elseif(STEP STREQUAL "installed_headers")
+  # The installed API is a small facade: at most 30 headers, each including only the standard
+  # library, Eigen and other installed headers (no yaml-cpp, nlohmann, Bullet, OSMesa or SQLite
+  # type reaches a user), and each compiling alone with only the prefix and Eigen on the path.
+  include(${SOURCE_DIR}/tests/support/standard_headers.cmake)
+  set(root ${prefix}/${INCLUDEDIR})
+  file(GLOB_RECURSE headers RELATIVE ${root} ${root}/cartpole/*.h)
+  list(LENGTH headers count)
+  if(count EQUAL 0 OR count GREATER 30)
+    fail("expected 1 to 30 installed headers, found ${count}: ${headers}")
+  endif()
+  set(scratch ${WORK_DIR}/installed_headers)
+  file(REMOVE_RECURSE ${scratch})
+  file(MAKE_DIRECTORY ${scratch})
+  foreach(header IN LISTS headers)
+    file(STRINGS ${root}/${header} lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(line IN LISTS lines)
+      if(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
+        set(name ${CMAKE_MATCH_1})
+        # The plugin ABI is C: stddef.h and stdint.h are its standard headers.
+        if(NOT (name IN_LIST standard_headers OR name MATCHES "^Eigen/[A-Za-z]+$" OR
+                (header STREQUAL "cartpole/controller_plugin.h" AND name MATCHES "^std(def|int)\\.h$")))
+          fail("${header} includes <${name}>: an installed header may include only the standard library and Eigen")
+        endif()
+      elseif(line MATCHES "#[ \t]*include[ \t]*\"([^\"]+)\"")
+        if(NOT EXISTS ${root}/${CMAKE_MATCH_1})
+          fail("${header} includes \"${CMAKE_MATCH_1}\", which is not installed")
+        endif()
+      endif()
+    endforeach()
+    string(MAKE_C_IDENTIFIER ${header} stem)
+    file(WRITE ${scratch}/${stem}.cc "#include <${header}>\n")
+    run_command(compile_${stem} 0 ${CXX_COMPILER} -std=c++20 -fsyntax-only -Wall -Werror
+      -I${root} -I${EIGEN_INCLUDE_DIR} ${scratch}/${stem}.cc)
+  endforeach()
+  message(STATUS "${count} installed headers, each compiling alone with the standard library and Eigen")
+
 else()
-  fail("unknown STEP '${STEP}' (expected install, custom_controller, installed_cli or installed_python)")
+  fail("unknown STEP '${STEP}' (expected install, custom_controller, installed_cli, installed_headers or installed_python)")
 endif()

@@ -1,4 +1,4 @@
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 
 #include <gtest/gtest.h>
 

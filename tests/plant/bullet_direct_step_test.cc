@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 #include "tests/plant/test_models.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/plant/bullet_plant.h"
+#include "src/plant/bullet_plant.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,8 +12,8 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/analytic_plant.h"
-#include "cartpole/plant/plant_comparison.h"
+#include "src/plant/analytic_plant.h"
+#include "src/plant/plant_comparison.h"
 #include "tests/plant/test_models.h"
 
 namespace cartpole {

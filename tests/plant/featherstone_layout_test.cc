@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "tests/plant/test_models.h"
 
 namespace cartpole {

@@ -8,9 +8,9 @@
 #include <numbers>
 
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/analytic_plant.h"
-#include "cartpole/plant/bullet_plant.h"
-#include "cartpole/plant/plant_comparison.h"
+#include "src/plant/analytic_plant.h"
+#include "src/plant/bullet_plant.h"
+#include "src/plant/plant_comparison.h"
 
 namespace cartpole {
 namespace {

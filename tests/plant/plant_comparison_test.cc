@@ -1,10 +1,10 @@
-#include "cartpole/plant/plant_comparison.h"
+#include "src/plant/plant_comparison.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "cartpole/core/error.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 #include "tests/plant/test_models.h"
 
 namespace cartpole {

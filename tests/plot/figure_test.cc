@@ -1,4 +1,4 @@
-#include "cartpole/plot/figure.h"
+#include "src/plot/figure.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

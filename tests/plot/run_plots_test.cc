@@ -1,6 +1,6 @@
-#include "cartpole/plot/run_plots.h"
+#include "src/plot/run_plots.h"
 
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // A short run's video end to end (tape -> frames -> MP4 or PNGs), and bad video options.
-#include "cartpole/render/run_video.h"
+#include "render/run_video.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <iterator>
 
 #include "cartpole/core/error.h"
-#include "cartpole/core/interrupted.h"
+#include "src/core/interrupted.h"
 #include "cartpole/model/urdf_loader.h"
 #include "tests/render/mp4_probe.h"
 #include "tests/render/synthetic_tape.h"

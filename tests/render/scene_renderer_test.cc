@@ -2,7 +2,7 @@
 // the cart's centre land on pixels of their materials' colours, arrows appear where forces act,
 // the HUD panel stands out from the background. Colour tests compare hues with margins, so
 // rasterization and lighting details do not matter (no golden image).
-#include "cartpole/render/scene_renderer.h"
+#include "render/scene_renderer.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/cart_pole_geometry.h"
+#include "src/model/cart_pole_geometry.h"
 #include "cartpole/model/urdf_loader.h"
 
 namespace cartpole {

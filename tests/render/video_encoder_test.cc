@@ -1,5 +1,5 @@
 // Encodes synthetic frames and reads the file back with libavformat/libavcodec (mp4_probe.cc).
-#include "cartpole/render/video_encoder.h"
+#include "render/video_encoder.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "cartpole/core/error.h"
-#include "cartpole/report/charts.h"
-#include "cartpole/report/html.h"
+#include "src/report/charts.h"
+#include "src/report/html.h"
 
 namespace cartpole {
 namespace {

@@ -12,6 +12,7 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -10,9 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cartpole/io/file_digest.h"
+#include "src/io/file_digest.h"
 #include "cartpole/run/scenario_run.h"
 #include "tests/support/temp_files.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -1,5 +1,5 @@
 // load_saved_run() (src/run/saved_run.cc): a run directory read back for plot and render.
-#include "cartpole/run/saved_run.h"
+#include "src/run/saved_run.h"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
 #include "tests/support/temp_files.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

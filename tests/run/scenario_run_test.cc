@@ -8,8 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "cartpole/controllers/baselines/pd_controller.h"
-#include "cartpole/io/telemetry_csv.h"
+#include "controllers/baselines/pd_controller.h"
+#include "src/io/telemetry_csv.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

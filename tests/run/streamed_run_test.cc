@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cartpole/core/error.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

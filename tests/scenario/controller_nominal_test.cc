@@ -1,7 +1,7 @@
 // nominal_from_model() is the model's linearization about upright: Table 1 to the last bit for the
 // paper's model, and the finite-difference linearization of the closed-form plant for every
 // accepted model. resolve_controller_nominal() is the one place a nominal is resolved.
-#include "cartpole/scenario/controller_nominal.h"
+#include "src/scenario/controller_nominal.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,9 +10,9 @@
 #include <string>
 
 #include "cartpole/core/error.h"
-#include "cartpole/model/model_overrides.h"
+#include "src/model/model_overrides.h"
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "cartpole/controllers/baselines/lqr_controller.h"
+#include "controllers/baselines/lqr_controller.h"
 #include "cartpole/core/error.h"
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

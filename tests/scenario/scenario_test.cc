@@ -1,4 +1,4 @@
-#include "cartpole/scenario/scenario.h"
+#include "src/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 

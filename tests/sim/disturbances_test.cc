@@ -1,11 +1,11 @@
-#include "cartpole/sim/disturbances.h"
+#include "src/sim/disturbances.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

@@ -1,6 +1,6 @@
-#include "cartpole/sim/simulator.h"
+#include "src/sim/simulator.h"
 
-#include "cartpole/controllers/baselines/zero_force_controller.h"
+#include "controllers/baselines/zero_force_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "cartpole/model/urdf_loader.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

@@ -8,9 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "cartpole/campaign/campaign_database.h"
 #include "cartpole/campaign/campaign_file.h"
-#include "cartpole/campaign/run_plan.h"
 
 namespace cartpole {
 
@@ -41,14 +39,5 @@ struct CampaignRunReport {
 
 // Throws cartpole::Error for bad options or a database of another campaign.
 CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOptions& options);
-
-// One run and its verdict, pure: the same (campaign, plan, configuration) gives the same record.
-// A scenario the draw makes invalid (a negative mass drawn from a normal) is status "invalid".
-RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool compare,
-                       const std::atomic<bool>* interrupt = nullptr, const std::string& keep_directory = "",
-                       KeepTelemetry keep = KeepTelemetry::none);
-
-// `cartpole campaign show`: run `index`'s fully resolved scenario, as `cartpole run` reproduces it.
-std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare);
 
 }  // namespace cartpole

@@ -64,7 +64,7 @@ class Controller {
 
   // A controller whose law is F = -K s on the sensed s = [x, x_dot, theta, theta_dot] (static,
   // linear state feedback) gives K; the others nullopt. The predicted margins of
-  // `cartpole margins` (cartpole/margins/loop_margins.h) exist only for such a law.
+  // `cartpole margins` (src/margins/loop_margins.h) exist only for such a law.
   virtual std::optional<std::array<double, 4>> linear_state_feedback() const { return std::nullopt; }
 };
 

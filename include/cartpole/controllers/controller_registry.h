@@ -34,7 +34,7 @@ struct ControllerContext {
   std::string scenario_directory;  // relative paths in parameters resolve against it
   // The nominal plant a model-based controller (ControllerType::uses_nominal) designs on. A
   // scenario always sets it, resolved in one place (resolve_controller_nominal(),
-  // cartpole/scenario/controller_nominal.h): from the scenario's model (with its model_overrides)
+  // src/scenario/controller_nominal.h): from the scenario's model (with its model_overrides)
   // and gravity unless controller.nominal says otherwise. Controllers never see the model itself
   // (the include boundary): this is all they get of it. Unset (library use without a scenario):
   // the controller's own default (Table 1).

@@ -13,9 +13,8 @@
 
 #include "cartpole/controllers/config_field.h"
 #include "cartpole/controllers/controller_registry.h"
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/text.h"
 
 namespace cartpole {
 
@@ -51,7 +50,7 @@ class TableControllerRecipe final : public ControllerRecipe {
 };
 
 // The field a model-based controller's nominal plant is published under (ControllerType::fields):
-// a mapping the scenario resolves (cartpole/scenario/controller_nominal.h, docs/models.md).
+// a mapping the scenario resolves (src/scenario/controller_nominal.h, docs/models.md).
 inline FieldInfo nominal_field_info() {
   return {"nominal", "", "model",
           "nominal plant of the design: cart_mass [kg], pole_mass [kg], pole_com_distance [m], "

@@ -6,9 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/text.h"
 
 namespace cartpole {
 

@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/controllers/controller.h"
+#include "cartpole/core/disturbance_drawing.h"
+#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "cartpole/metrics/balance_metrics.h"
 #include "cartpole/model/model_description.h"
 #include "cartpole/scenario/compiled_scenario.h"
-#include "cartpole/scenario/scenario.h"
-#include "cartpole/sim/simulator.h"
+#include "cartpole/sim/run_state.h"
 
 namespace cartpole {
 
@@ -28,7 +31,7 @@ struct RunStateFileUse {
 };
 
 struct ScenarioRun {
-  Scenario scenario;
+  CompiledScenario scenario;  // what ran (run.scenario->field in the library's own code)
   ModelDescription model;
   std::string plant_label;  // "bullet (rk4)", "analytic (rk4)"
   RunResult result;
@@ -85,7 +88,7 @@ ScenarioRun run_scenario(Scenario scenario, Controller* controller, const RunSta
 
 // Writes DIR/telemetry.csv, metrics.json, run.json, scenario.yaml (the resolved scenario, naming
 // the model copy) and model/ (the model and its meshes, SHA-256 in run.json:
-// cartpole/io/run_model_files.h), each atomically, so DIR can be moved and still rendered, plotted
+// src/io/run_model_files.h), each atomically, so DIR can be moved and still rendered, plotted
 // and re-run. Creates DIR. Throws cartpole::Error naming the path on failure. A streamed run's
 // telemetry.csv is the caller's (StreamedTelemetry below); without it the directory has none and
 // run.json says why.

@@ -11,22 +11,39 @@
 // RunState (cartpole/sim/run_state.h) for everything that changes.)
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cartpole/model/model_description.h"
 #include "cartpole/scenario/run_layout.h"
-#include "cartpole/scenario/scenario.h"
 
 namespace cartpole {
 
 class ScenarioSource;
+// The typed settings of every section (src/scenario/scenario.h): complete in the library's own
+// code, opaque to users of the installed headers, who read a compiled scenario through the
+// accessors below (the small-API choice of Box2D v3 and MuJoCo: types users do not need to
+// spell stay private, so they can change without breaking anyone).
+struct Scenario;
 
 class CompiledScenario {
  public:
-  // The typed settings (the `resolved` tree holds every field, defaults included).
+  // Empty: holds no scenario (a ScenarioRun before its run); every accessor below needs one.
+  CompiledScenario() = default;
+
+  // The typed settings (the library's own code; the `resolved` tree holds every field).
   const Scenario& scenario() const { return *scenario_; }
   const Scenario* operator->() const { return scenario_.get(); }
+  const std::string& file() const;  // as given
+  const std::string& name() const;
+  double duration() const;  // s
+  double dt() const;        // s, the physics step
+  std::uint64_t seed() const;
+  const std::string& controller_type() const;  // a name in the controller registry
+  // The model every part of the run uses: the URDF with model_overrides applied.
+  const ModelDescription& model() const;
   const RunLayout& layout() const { return *layout_; }
   // The --set overrides this was compiled with, in order ("key.path=value").
   const std::vector<std::string>& overrides() const { return overrides_; }
@@ -40,7 +57,6 @@ class CompiledScenario {
  private:
   friend CompiledScenario compile_scenario(const std::string&, const std::vector<std::string>&);
   friend CompiledScenario compile_scenario(Scenario);
-  CompiledScenario() = default;
 
   std::shared_ptr<const Scenario> scenario_;
   std::shared_ptr<const RunLayout> layout_;

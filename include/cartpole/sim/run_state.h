@@ -6,6 +6,7 @@
 // bit-identical to the run it was taken from (Simulator::run_from).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "cartpole/controllers/controller.h"
@@ -30,6 +31,13 @@ struct RunState {
   ControllerSnapshot controller;
 
   double time() const { return static_cast<double>(step) * dt; }
+};
+
+// States to capture during a run: at the start of each of `steps` (physics step indices, t = k·dt)
+// that the run reaches, `on_state` receives the whole RunState.
+struct StateCapture {
+  std::vector<long long> steps;
+  std::function<void(const RunState&)> on_state;
 };
 
 }  // namespace cartpole

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "cartpole/core/did_you_mean.h"
+#include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
-#include "cartpole/sim/disturbance_registry.h"
+#include "src/sim/disturbance_registry.h"
 
 namespace cartpole {
 

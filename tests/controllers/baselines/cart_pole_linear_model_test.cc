@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 
 namespace cartpole {
 namespace {

@@ -1,11 +1,11 @@
-#include "cartpole/controllers/baselines/lqr_controller.h"
+#include "controllers/baselines/lqr_controller.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 #include "tests/controllers/closed_loop.h"
 
 namespace cartpole {

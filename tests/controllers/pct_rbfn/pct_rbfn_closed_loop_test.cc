@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
-#include "cartpole/plant/analytic_plant.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "src/plant/analytic_plant.h"
 #include "tests/controllers/closed_loop.h"
 
 namespace cartpole {

@@ -1,4 +1,4 @@
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_config.h"
+#include "controllers/pct_rbfn/pct_rbfn_config.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

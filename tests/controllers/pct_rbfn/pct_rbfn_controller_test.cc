@@ -1,4 +1,4 @@
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cartpole/plant/analytic_plant.h"
+#include "src/plant/analytic_plant.h"
 #include "tests/controllers/closed_loop.h"
 
 namespace cartpole {

@@ -6,7 +6,7 @@
 #include <functional>
 #include <random>
 
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
 #include "cartpole/core/error.h"
 
 namespace cartpole {

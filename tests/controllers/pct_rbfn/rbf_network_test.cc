@@ -1,4 +1,4 @@
-#include "cartpole/controllers/pct_rbfn/rbf_network.h"
+#include "controllers/pct_rbfn/rbf_network.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The `plugin` controller type through scenarios, as a user meets it: the example C plugin
 // balancing the Bullet plant, and one bad plugin per failure mode (tests/data/plugins/), each a
 // load error naming the scenario's file:line or a run that ends `diverged` with the message.
-#include "cartpole/controllers/plugin/plugin_controller.h"
+#include "controllers/plugin/plugin_controller.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cartpole/run/scenario_run.h"
+#include "src/scenario/scenario.h"
 
 namespace cartpole {
 namespace {

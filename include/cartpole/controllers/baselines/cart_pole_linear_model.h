@@ -1,6 +1,6 @@
 // The cart-pole linearized about upright, from a controller's nominal parameters: in a scenario
 // they come from the scenario's model unless controller.nominal sets others on purpose (the
-// model-mismatch experiment; cartpole/scenario/controller_nominal.h, docs/models.md).
+// model-mismatch experiment; src/scenario/controller_nominal.h, docs/models.md).
 // State s = [x, x_dot, theta, theta_dot], input F along +x, theta positive when the pole leans toward +x. From the Lagrangian of a cart and a pole
 // whose COM is l from the pivot, with inertia I about its COM:
 //   [M+m, m l; m l, I + m l^2] [x_ddot; theta_ddot] = [F; m g l theta]  (at theta = 0)

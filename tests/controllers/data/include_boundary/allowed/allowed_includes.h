@@ -3,6 +3,6 @@
 #include <vector>
 #  include <Eigen/Core>
 #include <unsupported/Eigen/MatrixFunctions>
-#include "cartpole/controllers/pct_rbfn/pct_rbfn_controller.h"
+#include "controllers/pct_rbfn/pct_rbfn_controller.h"
 #include "cartpole/core/signals.h"
 #include "cartpole/core/error.h"
