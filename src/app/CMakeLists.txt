@@ -2,6 +2,7 @@
 add_library(cartpole_commands
   argument_checks.cc
   campaign_command.cc
+  campaign_worker_command.cc
   check_command.cc
   check_model_command.cc
   commands.cc

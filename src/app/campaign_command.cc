@@ -30,6 +30,7 @@ struct CampaignOptions {
   int workers = 0;
   std::string shard = "1/1";
   std::string keep = "failures";
+  std::string isolation;  // empty: chosen by the campaign's controllers
   bool quiet = false;
   bool slurm = false;
   bool dry_run = false;
@@ -69,6 +70,7 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
   SlurmOptions slurm = o.slurm_options;
   slurm.cpus_per_task = o.workers > 0 ? o.workers : 1;
   slurm.keep_telemetry = o.keep;
+  slurm.isolation = o.isolation;
   std::error_code error;
   slurm.cartpole_binary = std::filesystem::read_symlink("/proc/self/exe", error).string();
   const SlurmScripts scripts = write_slurm_scripts(campaign, o.out, slurm);
@@ -97,6 +99,9 @@ void execute_campaign(const CampaignOptions& o) {
   parse_shard(o.shard, options.shard, options.shards);
   options.keep = keep_telemetry_from_string(o.keep);
   options.interrupt = &interruption_flag();  // the runs in flight finish, then it stops
+  if (!o.isolation.empty()) options.isolation = isolation_from_string(o.isolation);
+  // This very executable (even if its file was replaced since): workers run the same build.
+  options.worker_executable = "/proc/self/exe";
   const bool bar = !o.quiet && ::isatty(STDERR_FILENO) != 0;
   if (bar) {
     options.progress = [](const CampaignProgress& p) {
@@ -113,8 +118,12 @@ void execute_campaign(const CampaignOptions& o) {
   if (!o.quiet) {
     const nlohmann::ordered_json summary = campaign_summary(database);
     const auto& base = summary["base"];
-    std::printf("campaign   %s: %lld runs now, %lld already done (shard %s)\n", campaign.name.c_str(), report.ran,
-                report.skipped, o.shard.c_str());
+    std::printf("campaign   %s: %lld runs now, %lld already done (shard %s, %s workers)\n", campaign.name.c_str(),
+                report.ran, report.skipped, o.shard.c_str(), to_string(report.isolation).c_str());
+    if (report.crashed > 0) {
+      std::printf("crashed    %lld runs now: their worker process died (status crashed, the signal in message)\n",
+                  report.crashed);
+    }
     std::printf("pass rate  %.4g (%lld of %lld finished; 95%% Wilson %.3g..%.3g)\n", base["pass_rate"].get<double>(),
                 base["passed"].get<long long>(), base["runs"].get<long long>(),
                 base["pass_rate_95_wilson"][0].get<double>(), base["pass_rate_95_wilson"][1].get<double>());
@@ -140,8 +149,12 @@ void add_campaign_command(CLI::App& app) {
   campaign->add_option("--set", options->overrides,
                        "Override a key of the base scenario for every run, key.path=value (repeatable; part of the "
                        "campaign's identity: a resume takes the same --set)");
-  campaign->add_option("--workers,-j", options->workers, "Worker threads (default: the machine's cores)")
+  campaign->add_option("--workers,-j", options->workers, "Workers (default: the machine's cores)")
       ->check(whole_number_in(1, 4096));
+  campaign->add_option("--isolation", options->isolation,
+                       "Workers as threads or processes (a crashing controller ends its run as crashed); default: "
+                       "process when a controller is a plugin or python, else thread")
+      ->check(one_of({"thread", "process"}));
   CLI::Option* shard = campaign->add_option("--shard", options->shard, "Run only shard K of N (K/N, 1-based)");
   campaign->add_option("--keep-telemetry", options->keep, "Run directories to keep: none, failures (default), all")
       ->check(one_of({"none", "failures", "all"}));

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "src/app/campaign_worker_command.h"
 #include "src/app/commands.h"
 #include "src/app/error_output.h"
 #include "src/app/interruption.h"
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
 #if CARTPOLE_WITH_PYTHON
   cartpole::register_embedded_python_controllers();
 #endif
+  // A campaign's worker process (--isolation process), before any command-line parsing.
+  if (argc > 1 && std::string(argv[1]) == cartpole::kCampaignWorkerCommand) {
+    return cartpole::run_campaign_worker_command(argc, argv);
+  }
   CLI::App app{"cartpole: physics-engine-in-the-loop cart-pole simulator"};
   cartpole::add_all_commands(app);
   const cartpole::ErrorFormat error_format = cartpole::error_format_in(argc, argv);

@@ -1,10 +1,11 @@
 # Validation campaigns: a campaign file, the pure run plan, the SQLite results database, the
-# in-process runner and the summary (include/cartpole/campaign/).
+# runner (worker threads or worker processes) and the summary (include/cartpole/campaign/).
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 cartpole_add_library(campaign
   SOURCES campaign_file.cc campaign_inputs.cc run_plan.cc campaign_database.cc stored_axis_value.cc run_verdict.cc
-          campaign_merge.cc campaign_runner.cc campaign_summary.cc
+          campaign_merge.cc campaign_runner.cc run_executor.cc worker_process.cc worker_protocol.cc campaign_worker.cc
+          campaign_summary.cc
           slurm_submission.cc
   PUBLIC cartpole::run cartpole::config nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3 Threads::Threads)

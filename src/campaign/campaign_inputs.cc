@@ -91,6 +91,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
   int values_loaded = 0;
   const auto add_files = [&](const Scenario& scenario) {
     for (const std::string& file : scenario_input_files(scenario)) files.insert(file);
+    c.controller_types.insert(scenario.controller_type);
   };
   try {
     c.base_scenario = std::make_shared<const CompiledScenario>(compile_scenario(c.base, c.base_overrides));

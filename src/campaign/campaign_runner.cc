@@ -16,6 +16,7 @@
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/campaign/run_executor.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -119,7 +120,10 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
   progress.total = static_cast<long long>(tasks.size());
   const auto start = std::chrono::steady_clock::now();
   std::exception_ptr failure;
+  report.isolation = chosen_isolation(campaign, options.isolation);
+  std::atomic<long long> crashed{0};
   auto work = [&] {
+    std::unique_ptr<RunExecutor> executor;  // made by its thread: a worker process is its child
     for (;;) {
       if (stop.load() || (options.interrupt && options.interrupt->load())) return;
       const size_t t = next.fetch_add(1);
@@ -129,8 +133,10 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
         const PlannedRun plan = plan_run(campaign, task.index);
         const std::string keep_directory =
             (fs::path(options.out) / "runs" / (std::to_string(task.index) + (task.compare ? "_compare" : ""))).string();
-        const RunRecord record = evaluate_run(campaign, plan, task.compare, options.interrupt, keep_directory, options.keep);
+        if (!executor) executor = make_run_executor(campaign, options, report.isolation);
+        const RunRecord record = executor->execute(plan, task.compare, keep_directory);
         if (record.status == "interrupted") return;  // not finished: a rerun does it again
+        if (record.status == kCrashedRunStatus) ++crashed;
         const std::lock_guard<std::mutex> lock(mutex);
         database.insert(record);
         ++progress.done;
@@ -151,6 +157,7 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
   for (std::thread& thread : threads) thread.join();
   if (failure) std::rethrow_exception(failure);
   report.ran = progress.done;
+  report.crashed = crashed.load();
   report.interrupted = progress.done < progress.total;
   return report;
 }

@@ -13,6 +13,7 @@ const std::vector<std::string>& recorded_run_statuses() {
       if (name != to_string(RunStatus::interrupted)) list.push_back(name);
     }
     list.push_back(kInvalidRunStatus);
+    list.push_back(kCrashedRunStatus);
     return list;
   }();
   return names;

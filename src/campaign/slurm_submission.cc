@@ -151,6 +151,10 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
   shard_command.push_back("--out");
   // The array task's shard directory: the quoted prefix, then the task id bash expands.
   const std::string shard_out = shell_quoted((dir / "shards").string() + "/") + "\"$SLURM_ARRAY_TASK_ID\"";
+  std::vector<std::string> shard_options = {"--workers", std::to_string(o.cpus_per_task), "--keep-telemetry",
+                                            o.keep_telemetry};
+  if (!o.isolation.empty()) shard_options.insert(shard_options.end(), {"--isolation", o.isolation});
+  shard_options.emplace_back("--quiet");
   write_file_atomically(
       scripts.shard_script,
       header + "#SBATCH --job-name=cartpole-" + (plain_name ? campaign.name : "campaign") + "\n#SBATCH --array=1-" + n +
@@ -160,8 +164,7 @@ SlurmScripts write_slurm_scripts(const Campaign& campaign, const std::string& ou
           "set -euo pipefail\n"
           "exec " + shell_command(shard_command) + " " + shard_out +
           " --shard \"$SLURM_ARRAY_TASK_ID\"/" + n + " " +
-          shell_command({"--workers", std::to_string(o.cpus_per_task), "--keep-telemetry", o.keep_telemetry, "--quiet"}) +
-          "\n");
+          shell_command(shard_options) + "\n");
   // The merge reads the shard directories from a file: N paths as arguments would pass ARG_MAX
   // for a large array.
   std::string shard_list;

@@ -13,6 +13,7 @@
 
 #include "cartpole/campaign/campaign_merge.h"
 #include "cartpole/campaign/campaign_runner.h"
+#include "cartpole/campaign/run_verdict.h"
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/shell_words.h"
@@ -162,6 +163,12 @@ void write_worst_run_media(HtmlWriter& html, const WorstRun& worst, const std::s
   try {
     if (fs::is_regular_file(fs::path(run_directory) / "telemetry.csv")) {
       write_note(html, "From the kept run directory " + run_directory + ".");
+    } else if (worst.entry.value("status", std::string()) == kCrashedRunStatus) {
+      // Its controller took its worker process down: re-run here, it would take this one.
+      write_note(html, "Its worker process crashed (the signal is in the row's message); it is not re-run here. "
+                       "Reproduce it with the command above.");
+      html.close();
+      return;
     } else if (campaign) {
       run_directory = (fs::path(scratch.path()) / "run").string();
       const RunRecord record = evaluate_run(*campaign, plan_run(*campaign, worst.index), worst.compare, nullptr,

@@ -6,9 +6,10 @@
 namespace cartpole {
 namespace {
 
-TEST(RunVerdict, RecordedStatusesAreTheCoresButInterruptedAndInvalid) {
+TEST(RunVerdict, RecordedStatusesAreTheCoresButInterruptedWithInvalidAndCrashed) {
   EXPECT_EQ(recorded_run_statuses(),
-            (std::vector<std::string>{"completed", "fell", "diverged", "track_limit", "error", kInvalidRunStatus}));
+            (std::vector<std::string>{"completed", "fell", "diverged", "track_limit", "error", kInvalidRunStatus,
+                                      kCrashedRunStatus}));
 }
 
 TEST(RunVerdict, StatusAndEveryBoundMustHold) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,9 @@ struct Campaign {
   // libraries named anywhere), sorted by path, with the SHA-256 of its bytes.
   std::vector<InputFile> input_files;
   std::string inputs_digest;  // SHA-256 of input_files_json()
+  // The controller types of the scenarios loaded to find input_files (e.g. {"lqr", "plugin"}):
+  // what `--isolation` chooses by. Empty in a campaign read back from a database.
+  std::set<std::string> controller_types;
   std::string digest;         // SHA-256 of resolved_text and inputs_digest: identifies the campaign
 
   long long grid_points() const;  // product of the grid axes' sizes (1 with none)

@@ -14,8 +14,12 @@ namespace cartpole {
 // The status of a run whose drawn scenario does not load (a negative mass drawn from a normal).
 inline constexpr const char* kInvalidRunStatus = "invalid";
 
+// The status of a run whose worker process died (--isolation process: a plugin or Python
+// controller that crashed); the message names the signal. Never a pass status.
+inline constexpr const char* kCrashedRunStatus = "crashed";
+
 // Every status a results row can hold: the core's run statuses except `interrupted` (an
-// interrupted run is not recorded; a rerun does it again), and `invalid`.
+// interrupted run is not recorded; a rerun does it again), `invalid` and `crashed`.
 const std::vector<std::string>& recorded_run_statuses();
 
 // The run passes when its status is one of the campaign's pass statuses and every bounded metric

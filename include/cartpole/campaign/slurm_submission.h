@@ -24,6 +24,7 @@ struct SlurmOptions {
   std::string time_limit;        // per task, Slurm's format ("1:00:00"); empty: the partition's
   int cpus_per_task = 1;         // each shard runs this many workers
   std::string keep_telemetry = "failures";
+  std::string isolation;         // each shard's --isolation (thread, process); empty: its default
   std::string cartpole_binary;   // absolute path of the cartpole executable the jobs run
   bool no_report = false;        // the merge job writes no DIR/report.html (campaign --no-report)
 };

@@ -25,7 +25,8 @@ endfunction()
 cartpole_test_plugin(linear_feedback_plugin ${PROJECT_SOURCE_DIR}/examples/plugin_controller/linear_feedback_plugin.c)
 foreach(defect missing_update_symbol abi_version_mismatch create_fails reset_reports_error
                update_reports_error returns_nan_force bad_channel_name abi_version_1
-               state_entry_points_incomplete prints_to_stdout)
+               state_entry_points_incomplete prints_to_stdout
+               crashes_when_told)
   cartpole_test_plugin(${defect} ${PROJECT_SOURCE_DIR}/tests/data/plugins/${defect}.c)
 endforeach()
 

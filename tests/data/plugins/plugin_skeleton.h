@@ -20,10 +20,16 @@
 #define SKELETON_ON_DESTROY() ((void)0)
 #endif
 
+/* Fields a fixture's own entry points keep in the instance (e.g. "int crash;"). */
+#ifndef SKELETON_INSTANCE_FIELDS
+#define SKELETON_INSTANCE_FIELDS
+#endif
+
 struct cartpole_plugin_instance {
   cartpole_plugin_logger logger;
   void* host_context;
   double force; /* N, of the most recent update */
+  SKELETON_INSTANCE_FIELDS
 };
 
 #ifndef SKELETON_OWN_ABI_VERSION
