@@ -24,6 +24,7 @@ namespace {
 
 constexpr int kWorkerSocketFd = 3;  // the child's end of the socket (campaign_worker_command.cc)
 constexpr int kPollMs = 50;         // how soon an interrupt is passed on
+constexpr int kGraceSeconds = 5;    // for a worker to end after its socket's end
 
 const std::string kWorker = "campaign worker process";
 
@@ -79,8 +80,20 @@ WorkerProcessExecutor::~WorkerProcessExecutor() {
 int WorkerProcessExecutor::finish_process() {
   if (socket_ >= 0) ::close(socket_);
   socket_ = -1;
+  // A worker ends at its socket's end at once; what has not ended after the grace (not a cartpole
+  // worker, or one stuck in its controller) is killed, so that the campaign never hangs on it.
   int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kGraceSeconds);
+  for (;;) {
+    const pid_t ended = ::waitpid(pid_, &status, WNOHANG);
+    if (ended == pid_ || (ended < 0 && errno != EINTR)) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid_, SIGKILL);
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+      break;
+    }
+    ::usleep(2000);
   }
   pid_ = -1;
   return status;
@@ -136,6 +149,7 @@ void WorkerProcessExecutor::start() {
   for (const std::string& assignment : campaign_.base_overrides) overrides.push_back(assignment);
   std::optional<nlohmann::json> ready;
   try {
+    // A socket closed or cut short here: the process ended, and how it ended says why.
     write_worker_message(socket_,
                          {{"file", std::filesystem::absolute(campaign_.file).string()},
                           {"set", overrides},
@@ -144,11 +158,10 @@ void WorkerProcessExecutor::start() {
                                              : options_.keep == KeepTelemetry::failures ? "failures"
                                                                                         : "none"}},
                          who);
-    ready = await_reply();
+    // Not passed on while it loads (its handler may not be there yet): the run request waits.
+    ready = await_reply(false);
   } catch (const Error&) {
-    ::kill(pid_, SIGKILL);
-    finish_process();
-    throw;
+    ready.reset();
   }
   if (!ready) {
     const int status = finish_process();
@@ -156,20 +169,19 @@ void WorkerProcessExecutor::start() {
                 process_end_text(status) + "; is it the cartpole executable of this build?");
   }
   if (ready->contains("error")) {
-    ::kill(pid_, SIGKILL);
     finish_process();
-    throw Error(ready->value("error", std::string("(no message)")));
+    const nlohmann::json& error = (*ready)["error"];
+    throw Error(error.is_string() ? error.get<std::string>() : who + ": an error without a message");
   }
-  if (ready->value("ready", false) != true) {
-    ::kill(pid_, SIGKILL);
+  if (const auto flag = ready->find("ready"); flag == ready->end() || *flag != true) {
     finish_process();
     throw Error(who + ": its first message is not 'ready'");
   }
 }
 
-std::optional<nlohmann::json> WorkerProcessExecutor::await_reply() {
+std::optional<nlohmann::json> WorkerProcessExecutor::await_reply(bool pass_interrupt_on) {
   for (;;) {
-    if (options_.interrupt && options_.interrupt->load() && !interrupt_passed_on_) {
+    if (pass_interrupt_on && options_.interrupt && options_.interrupt->load() && !interrupt_passed_on_) {
       ::kill(pid_, SIGINT);  // the run in flight ends as interrupted, as on a thread
       interrupt_passed_on_ = true;
     }
@@ -181,20 +193,27 @@ std::optional<nlohmann::json> WorkerProcessExecutor::await_reply() {
 }
 
 RunRecord WorkerProcessExecutor::execute(const PlannedRun& plan, bool compare, const std::string& keep_directory) {
-  if (pid_ < 0) start();
+  if (pid_ < 0) {
+    if (options_.interrupt && options_.interrupt->load()) {
+      RunRecord record;  // not started: a rerun does it
+      record.index = plan.index;
+      record.status = "interrupted";
+      return record;
+    }
+    start();
+  }
   const std::string who = kWorker + " " + std::to_string(pid_);
   const auto begin = std::chrono::steady_clock::now();
   std::optional<nlohmann::json> reply;
   try {
     write_worker_message(socket_, {{"run", plan.index}, {"compare", compare}, {"keep_directory", keep_directory}}, who);
-    reply = await_reply();
+    reply = await_reply(true);
   } catch (const Error&) {
     // A socket the process left half-written or closed as it died: its death says why.
     reply.reset();
   }
   RunRecord record;
   if (!reply) {
-    ::kill(pid_, SIGKILL);  // a process that closed its socket but lives on is of no more use
     const int status = finish_process();
     record.index = plan.index;
     record.configuration = compare ? "compare" : "base";
@@ -205,7 +224,6 @@ RunRecord WorkerProcessExecutor::execute(const PlannedRun& plan, bool compare, c
       record.status = "interrupted";  // it died of the interrupt: not finished, a rerun does it
       return record;
     }
-    // A SIGKILL of ours only follows a closed socket: the status the process ended with first.
     record.status = kCrashedRunStatus;
     record.message = "controller crashed: " + process_end_text(status) + " (the " + kWorker +
                      " running this run died; the campaign went on in a new one)";

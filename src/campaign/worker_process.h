@@ -31,8 +31,9 @@ class WorkerProcessExecutor : public RunExecutor {
  private:
   void start();           // spawns the process and waits for it to have loaded the campaign
   int finish_process();   // closes the socket, waits for the process; its wait status
-  // Waits for the process's reply, passing one SIGINT on when the interrupt comes; nullopt when it died.
-  std::optional<nlohmann::json> await_reply();
+  // Waits for the process's reply, passing one SIGINT on when the interrupt comes (if
+  // `pass_interrupt_on`); nullopt when the process closed its socket (died).
+  std::optional<nlohmann::json> await_reply(bool pass_interrupt_on);
 
   const Campaign& campaign_;
   const CampaignRunOptions& options_;

@@ -7,6 +7,14 @@ cartpole_add_test(NAME run_plan_test SOURCES run_plan_test.cc LIBS cartpole::cam
 # Label `threads`: campaigns with 2 workers (the tsan preset runs these).
 cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign
   LABELS integration threads)
+cartpole_add_test(NAME worker_protocol_test SOURCES worker_protocol_test.cc LIBS cartpole::campaign LABELS unit)
+# Worker processes: the cartpole command serves them; the crashing plugin is a test fixture
+# (tests/data/plugins/crashes_when_told.c, built in tests/controllers/plugin/).
+cartpole_add_test(NAME worker_process_test SOURCES worker_process_test.cc LIBS cartpole::campaign
+  LABELS integration threads)
+target_compile_definitions(worker_process_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>"
+  CARTPOLE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/controllers/plugin/plugins")
+add_dependencies(worker_process_test cartpole cartpole_test_plugin_crashes_when_told)
 cartpole_add_test(NAME campaign_merge_test SOURCES campaign_merge_test.cc LIBS cartpole::campaign
   LABELS integration threads)
 cartpole_add_test(NAME run_verdict_test SOURCES run_verdict_test.cc LIBS cartpole::campaign LABELS unit)
