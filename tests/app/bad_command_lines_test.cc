@@ -341,6 +341,8 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"campaign_unknown_keep_telemetry", "campaign --keep-telemetry",
        "campaign " + kCampaign + " --out OUT --keep-telemetry some",
        {"error: --keep-telemetry: expected one of none, failures, all, got 'some' (did you mean 'none'?)"}},
+      {"campaign_unknown_isolation", "campaign --isolation", "campaign " + kCampaign + " --out OUT --isolation fork",
+       {"error: --isolation: expected one of thread, process, got 'fork'"}},
       {"campaign_array_zero", "campaign --array", "campaign " + kCampaign + " --out OUT --slurm --dry-run --array 0",
        {"error: --array: expected a whole number from 1 to 1000000, got '0'"}},
       {"campaign_array_without_slurm", "campaign --array", "campaign " + kCampaign + " --out OUT --array 8",

@@ -15,6 +15,11 @@ cartpole_add_test(NAME worker_process_test SOURCES worker_process_test.cc LIBS c
 target_compile_definitions(worker_process_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>"
   CARTPOLE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/controllers/plugin/plugins")
 add_dependencies(worker_process_test cartpole cartpole_test_plugin_crashes_when_told)
+add_test(NAME campaign.isolation_process
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_isolation_test.sh $<TARGET_FILE:cartpole>
+    ${PROJECT_BINARY_DIR}/tests/controllers/plugin/plugins ${CMAKE_CURRENT_BINARY_DIR}/campaign_isolation
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaign.isolation_process PROPERTIES LABELS "integration;threads" TIMEOUT 300)
 cartpole_add_test(NAME campaign_merge_test SOURCES campaign_merge_test.cc LIBS cartpole::campaign
   LABELS integration threads)
 cartpole_add_test(NAME run_verdict_test SOURCES run_verdict_test.cc LIBS cartpole::campaign LABELS unit)

@@ -10,8 +10,12 @@ campaign=tests/data/campaigns/grid_and_draws.yaml
 rm -rf "$work"
 mkdir -p "$work"
 "$cartpole" campaign "$campaign" --out "$work/local" --workers 2 --keep-telemetry none --quiet
-"$cartpole" campaign "$campaign" --out "$work/cluster" --slurm --array 3 --keep-telemetry none --dry-run > "$work/dry_run.txt"
+# The shards run process workers (--isolation reaches their command), the local run threads.
+"$cartpole" campaign "$campaign" --out "$work/cluster" --slurm --array 3 --keep-telemetry none --isolation process \
+  --dry-run > "$work/dry_run.txt"
 grep -q "submit with: jobid=\$(sbatch --parsable" "$work/dry_run.txt"
+grep -q -- "--keep-telemetry none --isolation process --quiet" "$work/cluster/slurm/shards.sbatch" ||
+  { cat "$work/cluster/slurm/shards.sbatch" >&2; echo "FAIL: the shards' command has no --isolation process" >&2; exit 1; }
 for task in 3 1 2; do
   SLURM_ARRAY_TASK_ID=$task bash "$work/cluster/slurm/shards.sbatch"
 done
@@ -21,7 +25,7 @@ if ! cmp "$work/local/summary.json" "$work/cluster/summary.json"; then
   echo "FAIL: the merged shards differ from the one-process run" >&2
   exit 1
 fi
-echo "ok: 3 shards merged = one process ($(grep -c '"run"' "$work/local/summary.json") worst-run entries compared)"
+echo "ok: 3 shards of process workers merged = one process of worker threads ($(grep -c '"run"' "$work/local/summary.json") worst-run entries compared)"
 
 # A shard left out of the merge: the merged results are partial and say so (exit 3), naming the
 # first run missing.
