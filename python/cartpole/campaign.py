@@ -8,6 +8,8 @@ A campaign directory is read through the same checks as `cartpole campaign show`
 tables, its plan and its rows are verified before anything is returned).
 """
 
+import os
+
 import numpy as np
 
 from . import _cartpole
@@ -23,6 +25,7 @@ class Campaign:
         self.file = loaded["file"]
         self.summary = loaded["summary"]
         self.runs = _columns(loaded["rows"])
+        self.isolation = None  # run() sets the workers it ran: "thread" or "process"
 
     def __len__(self):
         return len(self.runs.get("run_index", ()))
@@ -79,13 +82,26 @@ def load(directory):
     return Campaign(str(directory), _cartpole._campaign_load(str(directory)))
 
 
-def run(file, out, workers=None, keep_telemetry="failures"):
+def run(file, out, workers=None, keep_telemetry="failures", isolation=None, executable=None):
     """Runs (or resumes) the campaign `file` into the directory `out`, as `cartpole campaign FILE
-    --out OUT` does (campaign.sqlite, summary.json; no report.html), and returns load(out).
-    workers: worker threads (default: the machine's cores); Python controllers named by the
-    scenarios take turns on the GIL. keep_telemetry: "none", "failures" or "all"."""
+    --out OUT` does (campaign.sqlite, summary.json; no report.html), and returns load(out), whose
+    `isolation` says which workers ran.
+    workers: how many (default: the machine's cores). keep_telemetry: "none", "failures" or "all".
+    isolation: "thread" (Python controllers named by the scenarios take turns on the GIL),
+    "process" (each worker a `cartpole` process: parallel, and a crashing controller ends its run
+    as "crashed"), or None: process when a controller is a plugin or python and a cartpole
+    executable is known, else thread. executable: the `cartpole` command the processes run
+    (default: the environment variable CARTPOLE_EXECUTABLE); isolation="process" without one
+    raises cartpole.Error."""
     workers = 0 if workers is None else int(workers)
     if workers < 0:
         raise ValueError(f"campaign.run: workers must be a positive number, got {workers}")
-    _cartpole._campaign_run(str(file), str(out), workers, str(keep_telemetry))
-    return load(out)
+    if isolation not in (None, "thread", "process"):
+        raise ValueError(f"campaign.run: isolation must be 'thread', 'process' or None, got {isolation!r}")
+    if executable is None:
+        executable = os.environ.get("CARTPOLE_EXECUTABLE", "")
+    report = _cartpole._campaign_run(str(file), str(out), workers, str(keep_telemetry), isolation or "",
+                                     str(executable))
+    result = load(out)
+    result.isolation = report["isolation"]
+    return result

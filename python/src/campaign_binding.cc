@@ -24,17 +24,31 @@ void require_no_run_directory(const std::string& out) {
   }
 }
 
-// Runs (or resumes) the campaign; returns {ran, skipped}.
-py::dict run(const std::string& file, const std::string& out, int workers, const std::string& keep) {
+// Runs (or resumes) the campaign; returns {ran, skipped, crashed, isolation}. `isolation` "" is
+// the automatic choice, which takes threads when no cartpole executable is known to run
+// processes; `executable` "" is none.
+py::dict run(const std::string& file, const std::string& out, int workers, const std::string& keep,
+             const std::string& isolation, const std::string& executable) {
   const Campaign campaign = load_campaign(file);
   require_no_run_directory(out);
   CampaignRunOptions options;
   options.out = out;
   options.workers = workers;
   options.keep = keep_telemetry_from_string(keep);
+  options.worker_executable = executable;
+  if (isolation.empty()) {
+    options.isolation = executable.empty() ? CampaignIsolation::thread : CampaignIsolation::automatic;
+  } else {
+    options.isolation = isolation_from_string(isolation);
+    if (options.isolation == CampaignIsolation::process && executable.empty()) {
+      throw Error("campaign.run(isolation='process'): process workers are `cartpole` executables, and none is "
+                  "known: pass executable='/path/to/cartpole' or set CARTPOLE_EXECUTABLE (or isolation='thread')");
+    }
+  }
   CampaignRunReport report;
   {
-    // Scenario controllers run on the worker threads; a Python one takes the GIL per call.
+    // Scenario controllers run on the worker threads (a Python one takes the GIL per call), or in
+    // worker processes.
     const py::gil_scoped_release released;
     report = run_campaign(campaign, options);
     write_campaign_summary(CampaignDatabase::open_existing(out), out);
@@ -42,6 +56,8 @@ py::dict run(const std::string& file, const std::string& out, int workers, const
   py::dict result;
   result["ran"] = report.ran;
   result["skipped"] = report.skipped;
+  result["crashed"] = report.crashed;
+  result["isolation"] = to_string(report.isolation);
   return result;
 }
 
@@ -81,7 +97,9 @@ std::string show(const std::string& directory, long long index, bool compare) {
 
 void bind_campaign(py::module_& m) {
   m.def("_campaign_run", &run, py::arg("file"), py::arg("out"), py::arg("workers"), py::arg("keep_telemetry"),
-        "cartpole.campaign.run's core: runs or resumes the campaign FILE into OUT; returns {ran, skipped}.");
+        py::arg("isolation"), py::arg("executable"),
+        "cartpole.campaign.run's core: runs or resumes the campaign FILE into OUT; returns {ran, skipped, crashed, "
+        "isolation}.");
   m.def("_campaign_load", &load, py::arg("directory"),
         "cartpole.campaign.load's core: the verified runs table as rows, the summary, the campaign's name and file.");
   m.def("_campaign_show", &show, py::arg("directory"), py::arg("index"), py::arg("compare"),

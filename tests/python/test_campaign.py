@@ -47,3 +47,32 @@ def test_load_refuses_what_is_not_a_campaign(tmp_path):
         cartpole.campaign.load(tmp_path)
     with pytest.raises(ValueError, match="workers must be a positive number"):
         cartpole.campaign.run(CAMPAIGN, tmp_path / "x", workers=-1)
+
+
+def test_process_workers_give_the_rows_of_one_thread(tmp_path, cartpole_exe):
+    threads = cartpole.campaign.run(CAMPAIGN, tmp_path / "thread", workers=1, isolation="thread")
+    processes = cartpole.campaign.run(CAMPAIGN, tmp_path / "process", workers=2, isolation="process",
+                                      executable=cartpole_exe)
+    assert (threads.isolation, processes.isolation) == ("thread", "process")
+    assert set(threads.runs) == set(processes.runs)
+    for name, column in threads.runs.items():
+        if name == "wall_time_s":
+            continue
+        other = processes.runs[name]
+        if column.dtype == np.float64:
+            assert column.tobytes() == other.tobytes(), name  # bit for bit, nan included
+        else:
+            assert np.array_equal(column, other), name
+    # The default: processes for a Python controller once an executable is known, else threads.
+    assert cartpole.campaign.run(CAMPAIGN, tmp_path / "default", executable=cartpole_exe).isolation == "process"
+
+
+def test_isolation_refusals(tmp_path, monkeypatch):
+    monkeypatch.delenv("CARTPOLE_EXECUTABLE", raising=False)
+    with pytest.raises(cartpole.Error, match=r"isolation='process'\): process workers are `cartpole` executables, "
+                                             "and none is known: pass executable="):
+        cartpole.campaign.run(CAMPAIGN, tmp_path / "p", isolation="process")
+    with pytest.raises(ValueError, match="isolation must be 'thread', 'process' or None, got 'fork'"):
+        cartpole.campaign.run(CAMPAIGN, tmp_path / "f", isolation="fork")
+    assert not (tmp_path / "p" / "campaign.sqlite").exists() and not (tmp_path / "f").exists()
+    assert cartpole.campaign.run(CAMPAIGN, tmp_path / "t", workers=1).isolation == "thread"  # no executable known

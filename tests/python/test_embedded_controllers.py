@@ -113,3 +113,25 @@ def test_a_campaign_of_a_python_controller_on_three_threads_equals_one(cartpole_
     one = runs(1)
     assert len(one) == 6 and all("completed" in row for row in one)
     assert runs(3) == one
+
+
+def campaign_rows(directory):
+    import sqlite3
+    with sqlite3.connect(f"file:{directory / 'campaign.sqlite'}?mode=ro", uri=True) as db:
+        names = [row[1] for row in db.execute("PRAGMA table_info(runs)") if row[1] != "wall_time_s"]
+        quoted = ", ".join('"' + name + '"' for name in names)
+        return names, db.execute(f"SELECT {quoted} FROM runs ORDER BY run_index, configuration").fetchall()
+
+
+def test_a_python_controller_campaign_on_process_workers_equals_one_thread(cartpole_exe, tmp_path):
+    campaign = str(DATA / "python_pd_campaign.yaml")
+    processes = cartpole(cartpole_exe, "campaign", campaign, "--out", str(tmp_path / "p"), "--workers", "2", "--no-report")
+    assert processes.returncode == 0, processes.stderr
+    assert "(shard 1/1, process workers)" in processes.stdout  # the default for a python controller
+    thread = cartpole(cartpole_exe, "campaign", campaign, "--out", str(tmp_path / "t"), "--workers", "1",
+                      "--isolation", "thread", "--no-report")
+    assert thread.returncode == 0, thread.stderr
+    assert "(shard 1/1, thread workers)" in thread.stdout
+    names, rows = campaign_rows(tmp_path / "p")
+    assert len(rows) == 6 and any(name.startswith("metric.") for name in names)
+    assert (names, rows) == campaign_rows(tmp_path / "t")  # REALs as stored: bit for bit
