@@ -136,9 +136,9 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
         if (!executor) executor = make_run_executor(campaign, options, report.isolation);
         const RunRecord record = executor->execute(plan, task.compare, keep_directory);
         if (record.status == "interrupted") return;  // not finished: a rerun does it again
-        if (record.status == kCrashedRunStatus) ++crashed;
         const std::lock_guard<std::mutex> lock(mutex);
         database.insert(record);
+        if (record.status == kCrashedRunStatus) ++crashed;
         ++progress.done;
         if (record.passed) ++progress.passed;
         progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
