@@ -227,7 +227,7 @@ TEST(CampaignDatabaseChecks, UnknownStatus) {
   tamper(dir, "UPDATE runs SET status = 'flew' WHERE run_index = 7 AND configuration = 'compare'");
   EXPECT_EQ(reading_error(dir), row_fault(dir, "run 7 (compare)",
                                           "unknown status 'flew' (a row holds one of: completed, fell, diverged, "
-                                          "track_limit, error, invalid)"));
+                                          "track_limit, error, invalid, crashed)"));
 }
 
 TEST(CampaignDatabaseChecks, AnInterruptedRunIsNeverRecorded) {
