@@ -42,11 +42,22 @@ grep -qF "Its worker process crashed" "$work/c/report.html" || fail "the report 
 grep -q "crash: 1" "$work/run1.yaml" || fail "campaign show does not give the crashed run's scenario"
 echo "ok: a SIGSEGV in a plugin is one crashed row; the campaign, its summary and its report go on and count it"
 
-# SIGINT to the command alone (the workers are in a process group of their own: it passes it on).
-"$cartpole" campaign tests/data/campaigns/grid_and_draws.yaml --out "$work/i" --set duration=12 --workers 2 \
-  --isolation process --quiet --no-report > "$work/i.txt" 2>&1 &
-pid=$!
-trap 'kill "$pid" 2> /dev/null || true' EXIT
+start_campaign() {  # OUT: in the background, $pid its process, $workers its worker processes
+  "$cartpole" campaign tests/data/campaigns/grid_and_draws.yaml --out "$1" --set duration=12 --workers 2 \
+    --isolation process --quiet --no-report > "$1.txt" 2>&1 &
+  pid=$!
+  workers=""
+  for _ in $(seq 100); do
+    workers=$(children)
+    [ -n "$workers" ] && break
+    sleep 0.05
+  done
+  [ -n "$workers" ] || fail "no worker process appeared"
+  for worker in $workers; do
+    [ "$(tr '\0' ' ' < /proc/"$worker"/cmdline)" == "cartpole campaign-worker --parent $pid " ] ||
+      fail "child $worker of the campaign is not a worker: $(tr '\0' ' ' < /proc/"$worker"/cmdline)"
+  done
+}
 # Its worker processes: the processes whose parent it is (field 4 of /proc/PID/stat).
 children() {
   local stat line fields
@@ -57,17 +68,9 @@ children() {
   done
   return 0
 }
-workers=""
-for _ in $(seq 100); do
-  workers=$(children)
-  [ -n "$workers" ] && break
-  sleep 0.05
-done
-[ -n "$workers" ] || fail "no worker process appeared"
-for worker in $workers; do
-  [ "$(tr '\0' ' ' < /proc/"$worker"/cmdline)" == "cartpole campaign-worker --parent $pid " ] ||
-    fail "child $worker of the campaign is not a worker: $(tr '\0' ' ' < /proc/"$worker"/cmdline)"
-done
+# SIGINT to the command alone (the workers are in a process group of their own: it passes it on).
+trap 'kill "$pid" 2> /dev/null || true' EXIT
+start_campaign "$work/i"
 sleep 0.5
 kill -INT "$pid"
 set +e
@@ -86,3 +89,19 @@ grep -qE "campaign   grid_and_draws: [0-9]+ runs now, [1-9][0-9]* already done" 
   { cat "$work/resumed.txt"; fail "the rerun did not resume"; }
 grep -qF "of 24 finished" "$work/resumed.txt" || { cat "$work/resumed.txt"; fail "the rerun did not complete"; }
 echo "ok: SIGINT stops the worker processes, exits 3, and the rerun completes the campaign"
+
+# SIGKILL of the campaign: its workers die with it (PR_SET_PDEATHSIG), none is left running alone.
+start_campaign "$work/k"
+sleep 1  # the workers past their start (before it, their check of --parent ends them)
+kill -KILL "$pid"
+wait "$pid" 2> /dev/null || true
+for _ in $(seq 100); do
+  alive=""
+  for worker in $workers; do kill -0 "$worker" 2> /dev/null && alive="$alive $worker"; done
+  [ -z "$alive" ] && break
+  sleep 0.05
+done
+[ -z "$alive" ] || fail "worker processes$alive outlived a SIGKILL of their campaign"
+# What it committed is a database that reads (every row checked on opening).
+"$cartpole" campaign show "$work/k" --run 0 > /dev/null || fail "the database of a killed campaign does not read"
+echo "ok: SIGKILL of the campaign ends its worker processes too, and leaves a database that reads"
