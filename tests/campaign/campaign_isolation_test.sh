@@ -11,6 +11,11 @@ work=$3
 rm -rf "$work"
 mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# Under a sanitizer preset the workers' runtime would catch the SIGSEGV and exit 1 after its
+# report: here the signal is left to the kernel, as in a plain build.
+for variable in ASAN_OPTIONS TSAN_OPTIONS UBSAN_OPTIONS; do
+  export "$variable=${!variable:+${!variable}:}handle_segv=0"
+done
 
 cat > "$work/scenario.yaml" <<YAML
 model: $PWD/models/cartpole.urdf

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -55,6 +56,16 @@ Campaign crashing_campaign(const std::string& name, const std::string& controlle
   return load_campaign((dir / "campaign.yaml").string());
 }
 
+// Under a sanitizer preset the worker's runtime would catch the SIGSEGV and exit 1 after its
+// report: the workers this test starts leave the signal to the kernel, as a plain build does.
+void let_segfaults_end_the_workers_by_signal() {
+  for (const char* variable : {"ASAN_OPTIONS", "TSAN_OPTIONS", "UBSAN_OPTIONS"}) {
+    const char* options = std::getenv(variable);
+    const std::string value = options && *options ? std::string(options) + ":handle_segv=0" : "handle_segv=0";
+    ::setenv(variable, value.c_str(), 1);
+  }
+}
+
 CampaignRunOptions options_in(const std::string& name, CampaignIsolation isolation, int workers) {
   CampaignRunOptions options;
   options.out = fresh_directory(name).string();
@@ -91,6 +102,7 @@ TEST(WorkerProcesses, GiveTheRowsOfWorkerThreadsBitForBit) {
 }
 
 TEST(WorkerProcesses, ACrashingControllerEndsItsRunAsCrashedAndTheCampaignCompletes) {
+  let_segfaults_end_the_workers_by_signal();
   const Campaign campaign = crashing_campaign("process_workers_crash");
   EXPECT_EQ(chosen_isolation(campaign, CampaignIsolation::automatic), CampaignIsolation::process);
   CampaignRunOptions options = options_in("process_workers_crash_out", CampaignIsolation::automatic, 2);
