@@ -18,6 +18,7 @@
 #include "src/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
 #include "src/scenario/scenario.h"
+#include "src/campaign/run_executor.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -121,7 +122,10 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
   progress.total = static_cast<long long>(tasks.size());
   const auto start = std::chrono::steady_clock::now();
   std::exception_ptr failure;
+  report.isolation = chosen_isolation(campaign, options.isolation);
+  std::atomic<long long> crashed{0};
   auto work = [&] {
+    std::unique_ptr<RunExecutor> executor;  // made by its thread: a worker process is its child
     for (;;) {
       if (stop.load() || (options.interrupt && options.interrupt->load())) return;
       const size_t t = next.fetch_add(1);
@@ -131,10 +135,12 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
         const PlannedRun plan = plan_run(campaign, task.index);
         const std::string keep_directory =
             (fs::path(options.out) / "runs" / (std::to_string(task.index) + (task.compare ? "_compare" : ""))).string();
-        const RunRecord record = evaluate_run(campaign, plan, task.compare, options.interrupt, keep_directory, options.keep);
+        if (!executor) executor = make_run_executor(campaign, options, report.isolation);
+        const RunRecord record = executor->execute(plan, task.compare, keep_directory);
         if (record.status == "interrupted") return;  // not finished: a rerun does it again
         const std::lock_guard<std::mutex> lock(mutex);
         database.insert(record);
+        if (record.status == kCrashedRunStatus) ++crashed;
         ++progress.done;
         if (record.passed) ++progress.passed;
         progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -153,6 +159,7 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
   for (std::thread& thread : threads) thread.join();
   if (failure) std::rethrow_exception(failure);
   report.ran = progress.done;
+  report.crashed = crashed.load();
   report.interrupted = progress.done < progress.total;
   return report;
 }
