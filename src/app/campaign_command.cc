@@ -221,8 +221,23 @@ void add_campaign_command(CLI::App& app) {
       throw Error(*show_dir + ": " + (changed.empty() ? "a file the runs read changed" : changed) +
                   " since the campaign ran; its runs cannot be reproduced from it");
     }
+    // A search probe's value follows from its point's earlier outcomes: the row records it.
+    std::string search_value;
+    if (const CampaignAxis* search = ran.search_axis()) {
+      for (const RunRecord& record : database.records()) {
+        if (record.index != *show_run) continue;
+        for (const auto& [key, value] : record.values) {
+          if (key == search->key) search_value = value;
+        }
+      }
+      if (search_value.empty() && *show_run >= 0 && *show_run < ran.runs()) {
+        throw Error(*show_dir + ": run " + std::to_string(*show_run) + " is a probe of the search of '" + search->key +
+                    "' that has not run (a probe's value follows from the earlier probes of its point, and a search "
+                    "that concluded sooner never runs its later slots)");
+      }
+    }
     // resolved_scenario_of_run refuses --compare for a campaign without compare.
-    std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare);
+    std::cout << resolved_scenario_of_run(ran, *show_run, *show_compare, search_value);
   });
 
   campaign->callback([campaign, options, shard, slurm, array, partition, time, dry_run] {

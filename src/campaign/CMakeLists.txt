@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 cartpole_add_library(campaign
   SOURCES campaign_file.cc campaign_inputs.cc run_plan.cc campaign_database.cc stored_axis_value.cc run_verdict.cc
           campaign_merge.cc campaign_runner.cc campaign_summary.cc
+          search_axis.cc campaign_search_table.cc search_runner.cc search_summary.cc
           slurm_submission.cc
   PUBLIC cartpole::run cartpole::config nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3 Threads::Threads)

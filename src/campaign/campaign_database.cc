@@ -16,6 +16,7 @@
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/campaign/run_plan.h"
 #include "cartpole/campaign/run_verdict.h"
+#include "src/campaign/campaign_search_table.h"
 #include "src/campaign/stored_axis_value.h"
 
 namespace cartpole {
@@ -24,8 +25,9 @@ namespace {
 
 constexpr const char* kFileName = "campaign.sqlite";
 constexpr int kBusyTimeoutMs = 60'000;  // shards on a shared file system may hold the lock briefly
-// The layout of the runs table. 2: varied numbers stored as numbers (1, unrecorded: as text).
-constexpr const char* kFormat = "2";
+// The layout. 2: varied numbers stored as numbers (1, unrecorded: as text); 3: axis_kinds and
+// the searches table.
+constexpr const char* kFormat = "3";
 constexpr const char* kDamaged = " (a damaged or foreign campaign database)";
 
 std::string quoted(const std::string& identifier) {
@@ -119,6 +121,12 @@ sqlite3* open_for_reading(const std::string& path) {
 }
 
 std::vector<std::string> metric_names() { return metric_registry().names(); }
+
+std::string axis_kinds(const Campaign& campaign) {
+  std::vector<std::string> kinds;
+  for (const CampaignAxis& axis : campaign.axes) kinds.push_back(axis_kind_name(axis.kind));
+  return join(kinds, "\n");
+}
 
 // One bound a line: "metric<TAB>min<TAB>max", an empty field for a missing side.
 std::string encode_bounds(const std::vector<MetricBound>& bounds) {
@@ -235,7 +243,7 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
   columns += ", status TEXT NOT NULL, passed INTEGER NOT NULL, wall_time_s REAL NOT NULL, message TEXT NOT NULL";
   for (const std::string& name : db.metric_names_) columns += ", " + quoted("metric." + name) + " REAL";
   db.execute("BEGIN; CREATE TABLE campaign (key TEXT PRIMARY KEY, value TEXT NOT NULL); CREATE TABLE runs (" +
-             columns + ", PRIMARY KEY (run_index, configuration));");
+             columns + ", PRIMARY KEY (run_index, configuration)); " + kCreateSearchesTable);
   const std::vector<std::pair<std::string, std::string>> meta = {
       {"name", campaign.name},
       {"file", fs::absolute(campaign.file).lexically_normal().string()},
@@ -248,7 +256,8 @@ void CampaignDatabase::create_tables(const Campaign& campaign) {
       {"compare", campaign.has_compare() ? "1" : "0"},
       {"pass_statuses", join(campaign.pass_statuses, "\n")},
       {"pass_bounds", encode_bounds(campaign.pass)},
-      {"axes", join(db.axis_keys_, "\n")}, {"metrics", join(db.metric_names_, "\n")}};
+      {"axes", join(db.axis_keys_, "\n")}, {"axis_kinds", axis_kinds(campaign)},
+      {"metrics", join(db.metric_names_, "\n")}};
   for (const auto& [key, value] : meta) {
     Statement s(db.db_, "INSERT INTO campaign (key, value) VALUES (?, ?)", path);
     s.bind(1, key);
@@ -276,6 +285,7 @@ CampaignDatabase CampaignDatabase::open_file(const std::string& path, Access acc
   }
   db.check_campaign_table();
   (void)db.read_rows(false);
+  db.check_search_rows();
   return db;
 }
 
@@ -314,6 +324,7 @@ void CampaignDatabase::check_campaign_table() {
   std::vector<std::string> keys;
   for (const CampaignAxis& axis : campaign_.axes) keys.push_back(axis.key);
   require("axes", meta("axes"), join(keys, "\n"));
+  require("axis_kinds", meta("axis_kinds"), axis_kinds(campaign_));
   require("pass_statuses", meta("pass_statuses"), join(campaign_.pass_statuses, "\n"));
   require("pass_bounds", meta("pass_bounds"), encode_bounds(campaign_.pass));
   axis_keys_ = keys;
@@ -379,6 +390,8 @@ std::vector<RunRecord> CampaignDatabase::read_rows(bool keep) const {
   std::map<std::string, StoredAxisValue> stored_lists;
   std::vector<RunRecord> records;
   std::pair<long long, std::string> previous{-1, ""};
+  const CampaignAxis* search = campaign_.search_axis();
+  SearchSequence search_rows(search != nullptr ? *search : CampaignAxis{});
   while (s.step(path_)) {
     RunRecord r;
     int c = 0;
@@ -404,7 +417,12 @@ std::vector<RunRecord> CampaignDatabase::read_rows(bool keep) const {
     }
     if (previous == std::make_pair(r.index, r.configuration)) fail("appears twice");
     previous = {r.index, r.configuration};
-    const PlannedRun plan = plan_run(campaign_, r.index);
+    std::string search_value;  // what this probe's value must be, from its point's earlier probes
+    if (search != nullptr) {
+      const std::string problem = search_rows.expect(r.index, search_value);
+      if (!problem.empty()) fail(problem);
+    }
+    const PlannedRun plan = plan_run(campaign_, r.index, search_value);
     if (sqlite3_column_type(row, c) != SQLITE_INTEGER) fail("seed is not an integer");
     r.seed = static_cast<std::uint64_t>(sqlite3_column_int64(row, c++));
     if (r.seed != plan.seed) {
@@ -451,6 +469,7 @@ std::vector<RunRecord> CampaignDatabase::read_rows(bool keep) const {
       fail(std::string("passed is ") + (r.passed ? "1" : "0") + ", but the campaign's criteria give " +
            (r.passed ? "0" : "1") + " for its status and metrics");
     }
+    if (search != nullptr) search_rows.add(r.index, {search_value, r.passed, r.status});
     if (keep) records.push_back(std::move(r));
   }
   return records;
@@ -489,6 +508,7 @@ long long CampaignDatabase::merge_from(const CampaignDatabase& source) {
                     ") differs from the same run in " + path_ + ": the shards did not run the same code or inputs");
       }
     }
+    record_concluded_searches();
     execute("COMMIT");
   } catch (...) {
     execute("ROLLBACK");

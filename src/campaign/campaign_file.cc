@@ -20,6 +20,7 @@
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/scenario/scenario.h"
 #include "src/campaign/campaign_inputs.h"
+#include "src/campaign/search_axis.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -143,15 +144,16 @@ CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
   axis.where = spec.where("key");
   axis.key = spec.text("key", std::nullopt);
   if (axis.key.empty()) spec.fail("key", "expected a scenario key path, got an empty one");
-  const std::vector<std::string> kinds = {"values", "linspace", "logspace", "uniform", "normal", "lognormal", "choice"};
-  spec.require_known_keys({"key", "values", "linspace", "logspace", "uniform", "normal", "lognormal", "choice"});
+  const std::vector<std::string> kinds = {"values", "linspace", "logspace", "uniform", "normal", "lognormal", "choice",
+                                          "search"};
+  spec.require_known_keys({"key", "values", "linspace", "logspace", "uniform", "normal", "lognormal", "choice", "search"});
   std::vector<std::string> given;
   for (const std::string& kind : kinds) {
     if (spec.has(kind)) given.push_back(kind);
   }
   if (given.size() != 1) {
     spec.fail("key", "axis '" + axis.key + "' needs exactly one of values, linspace, logspace, uniform, normal, "
-                     "lognormal, choice (found " + (given.empty() ? std::string("none") : std::to_string(given.size())) + ")");
+                     "lognormal, choice, search (found " + (given.empty() ? std::string("none") : std::to_string(given.size())) + ")");
   }
   const std::string& kind = given.front();
   if (kind == "values" || kind == "choice") {
@@ -168,6 +170,8 @@ CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
   } else if (kind == "linspace" || kind == "logspace") {
     axis.values = spaced_values(spec, kind, kind == "logspace", grid_before);
     axis.kind = AxisKind::values;
+  } else if (kind == "search") {
+    read_search_axis(spec, axis);
   } else {
     YamlReader d = spec.mapping(kind);
     if (kind == "uniform") {
@@ -292,7 +296,36 @@ long long Campaign::grid_points() const {
   return points;
 }
 
-long long Campaign::runs() const { return grid_points() * std::max<long long>(samples, 1); }
+const CampaignAxis* Campaign::search_axis() const {
+  for (const CampaignAxis& axis : axes) {
+    if (axis.kind == AxisKind::search) return &axis;
+  }
+  return nullptr;
+}
+
+long long Campaign::runs_per_point() const {
+  const CampaignAxis* search = search_axis();
+  return search != nullptr ? search_probe_slots(*search) : std::max<long long>(samples, 1);
+}
+
+long long Campaign::runs() const { return grid_points() * runs_per_point(); }
+
+std::string axis_kind_name(AxisKind kind) {
+  switch (kind) {
+    case AxisKind::values: return "grid";
+    case AxisKind::uniform: return "uniform";
+    case AxisKind::normal: return "normal";
+    case AxisKind::lognormal: return "lognormal";
+    case AxisKind::choice: return "choice";
+    case AxisKind::search: return "search";
+  }
+  return "";
+}
+
+bool is_random_kind(AxisKind kind) {
+  return kind == AxisKind::uniform || kind == AxisKind::normal || kind == AxisKind::lognormal ||
+         kind == AxisKind::choice;
+}
 
 namespace {
 
@@ -356,8 +389,9 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
     require_distinct_keys(c.axes);
   }
   c.samples = r.integer("samples", 0, 0, kMaxRuns);
+  require_one_search_alone(c, r);
   for (const CampaignAxis& axis : c.axes) {
-    if (!axis.grid() && c.samples == 0) {
+    if (is_random_kind(axis.kind) && c.samples == 0) {
       throw Error(axis.where + ": axis '" + axis.key + "' draws random values: the campaign needs samples: N "
                   "(draws per grid point)");
     }
@@ -371,13 +405,18 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
     // A compare key may not overlap a varied one (check_against_base()).
     for (const auto& entry : compare) c.compare.emplace_back(entry.first.Scalar(), yaml_text(entry.second));
     resolved["compare"] = compare;
+    if (const CampaignAxis* search = c.search_axis()) {
+      r.fail("compare", "a campaign with a search axis ('" + search->key + "', " + search->where + ") cannot compare: "
+                        "each configuration's probes follow its own outcomes, so the two would not run the same "
+                        "values; search each configuration in a campaign of its own");
+    }
   }
   r.finish();
   double run_count = 1.0;
   for (const CampaignAxis& axis : c.axes) {
     if (axis.grid()) run_count *= static_cast<double>(axis.values.size());
   }
-  run_count *= static_cast<double>(std::max<long long>(c.samples, 1));
+  run_count *= static_cast<double>(c.runs_per_point());
   if (run_count > static_cast<double>(kMaxRuns)) {
     throw Error(path + ": the campaign has " + format_double(run_count) + " runs per configuration (more than " +
                 std::to_string(kMaxRuns) + ")");

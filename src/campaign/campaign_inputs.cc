@@ -10,6 +10,7 @@
 
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
+#include "cartpole/config/yaml_reader.h"
 #include "cartpole/io/file_digest.h"
 #include "cartpole/scenario/scenario.h"
 
@@ -24,6 +25,7 @@ std::string sample_value(const CampaignAxis& axis) {
     case AxisKind::uniform: return format_double(0.5 * (axis.a + axis.b));
     case AxisKind::normal: return format_double(axis.a);
     case AxisKind::lognormal: return format_double(std::exp(axis.a));
+    case AxisKind::search: return format_double(axis.a);
   }
   return "";
 }
@@ -45,6 +47,52 @@ bool names_no_file(const std::string& text) {
   double number = 0.0;
   bool flag = false;
   return YAML::convert<double>::decode(node, number) || YAML::convert<bool>::decode(node, flag);
+}
+
+// The node at a --set key path ("a.b[2].c") of a resolved scenario; an invalid node when absent.
+YAML::Node node_at(const YAML::Node& root, const std::string& key) {
+  YAML::Node node = YAML::Clone(root);
+  size_t at = 0;
+  while (at <= key.size()) {
+    const size_t end = key.find_first_of(".[", at);
+    const std::string name = key.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    if (!name.empty()) {
+      if (!node.IsMap() || !node[name]) return YAML::Node(YAML::NodeType::Undefined);
+      node = node[name];
+    }
+    if (end == std::string::npos) break;
+    if (key[end] == '[') {
+      const size_t close = key.find(']', end);
+      if (close == std::string::npos || !node.IsSequence()) return YAML::Node(YAML::NodeType::Undefined);
+      const size_t index = std::stoul(key.substr(end + 1, close - end - 1));
+      if (index >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
+      node = node[index];
+      at = close + 1;
+      if (at < key.size() && key[at] == '.') ++at;
+    } else {
+      at = end + 1;
+    }
+  }
+  return node;
+}
+
+// A search axis bisects a number: its key must hold one in the scenario (after the override of
+// its lower end, so that a key the base leaves out is there).
+void require_numeric_key(const CampaignAxis& axis, const CompiledScenario& scenario) {
+  YAML::Node node;
+  try {
+    node = node_at(YAML::Load(scenario.resolved_yaml()), axis.key);
+  } catch (const std::exception&) {
+    return;  // an index that is not a number: the override was refused before this
+  }
+  double number = 0.0;
+  if (node.IsDefined() && !(node.IsScalar() && YAML::convert<double>::decode(node, number))) {
+    YAML::Emitter text;
+    text << YAML::Flow << node;
+    throw Error(axis.where + ": search '" + axis.key + "': expected a key that holds a number, but the base scenario's "
+                "is " + (node.IsScalar() ? "'" + std::string(text.c_str()) + "'" : describe_yaml(node)) +
+                ", which a bisection cannot halve");
+  }
 }
 
 std::string overlap_kind(const std::string& a, const std::string& b) {
@@ -100,6 +148,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
                 e.what());
   }
   for (const CampaignAxis& axis : c.axes) {
+    if (axis.kind == AxisKind::search) require_numeric_key(axis, *c.base_scenario);
     const std::string value = sample_value(axis);
     const std::string override = axis.key + "=" + value;
     try {

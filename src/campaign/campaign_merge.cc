@@ -103,7 +103,17 @@ MergeOutcome merge_campaign_shards(const std::vector<std::string>& shard_directo
     // Completeness by the keys the plan expects, not by counting rows.
     const Campaign& campaign = merged.campaign();
     const std::set<std::pair<long long, std::string>> rows = merged.finished();
-    for (long long i = 0; i < campaign.runs(); ++i) {
+    // A search's point is complete when its probes concluded it: the slots it did not need are
+    // never run. Expected: the probes a concluded point took, one more than there are otherwise.
+    const std::vector<PointSearch> searches = merged.search_states();
+    for (size_t point = 0; point < searches.size(); ++point) {
+      const PointSearch& s = searches[point];
+      outcome.expected += s.concluded() ? s.runs_used : s.runs_used + 1;
+      if (!s.concluded() && outcome.missing++ == 0) {
+        outcome.first_missing = {static_cast<long long>(point) * campaign.runs_per_point() + s.runs_used, "base"};
+      }
+    }
+    for (long long i = 0; searches.empty() && i < campaign.runs(); ++i) {
       for (const char* configuration : {"base", "compare"}) {
         if (std::string(configuration) == "compare" && !campaign.has_compare()) continue;
         ++outcome.expected;

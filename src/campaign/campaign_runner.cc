@@ -16,6 +16,7 @@
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/directory_lock.h"
 #include "cartpole/run/scenario_run.h"
+#include "src/campaign/search_runner.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -66,12 +67,13 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
   return record;
 }
 
-std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare) {
+std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare,
+                                     const std::string& search_value) {
   if (compare && !campaign.has_compare()) {
     throw Error(campaign.file + ": campaign '" + campaign.name + "' has no compare configuration, so run " +
                 std::to_string(index) + " has no compare run to show (leave out --compare for its base run)");
   }
-  const CompiledScenario scenario = campaign.compile_run(plan_run(campaign, index).overrides(campaign, compare));
+  const CompiledScenario scenario = campaign.compile_run(plan_run(campaign, index, search_value).overrides(campaign, compare));
   return "# Run " + std::to_string(index) + (compare ? " (compare)" : "") + " of campaign '" + campaign.name +
          "' (" + campaign.file + "), fully resolved.\n# Reproduce it with: cartpole run THIS_FILE --out DIR\n" +
          scenario.resolved_yaml() + "\n";
@@ -93,6 +95,8 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
     if (entry.is_directory(listing_error)) remove_stale_temporaries(entry.path().string());
   }
   CampaignDatabase database = CampaignDatabase::open_for(campaign, options.out);
+  // A search axis: points in parallel, each point's probes in order (search_runner.h).
+  if (campaign.search_axis() != nullptr) return run_search_campaign(campaign, database, options);
   const auto finished = database.finished();
   struct Task {
     long long index;

@@ -10,6 +10,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/run_report.h"
+#include "src/campaign/search_summary.h"
 
 namespace cartpole {
 namespace {
@@ -180,6 +181,7 @@ nlohmann::ordered_json campaign_summary(const CampaignDatabase& database) {
   }
   j["pass_metrics"] = criteria;
   j["base"] = configuration_summary(base, bounds, metric_names);
+  if (database.campaign().search_axis() != nullptr) j["search"] = search_summary(database);
   if (database.meta("compare") == "1") {
     j["compare"] = configuration_summary(compare, bounds, metric_names);
     // Paired: the same run index (same draws) under both configurations.

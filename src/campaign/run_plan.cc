@@ -56,17 +56,27 @@ std::vector<std::string> PlannedRun::overrides(const Campaign& campaign, bool co
   return list;
 }
 
-PlannedRun plan_run(const Campaign& campaign, long long index) {
+PlannedRun plan_run(const Campaign& campaign, long long index, const std::string& search_value) {
   if (index < 0 || index >= campaign.runs()) {
     throw Error(campaign.file + ": run " + std::to_string(index) + " does not exist (the campaign has runs 0 to " +
                 std::to_string(campaign.runs() - 1) + ")");
   }
+  const CampaignAxis* search = campaign.search_axis();
+  if ((search != nullptr) == search_value.empty()) {
+    throw Error(campaign.file + ": run " + std::to_string(index) +
+                (search != nullptr ? ": its value of the search key '" + search->key +
+                                         "' follows from the earlier probes of its point; it must be given"
+                                   : ": a value for a search key, but the campaign has no search axis"));
+  }
   PlannedRun run;
   run.index = index;
-  SplitMix64 rng = stream_of(campaign.seed, index);
+  const long long per_point = campaign.runs_per_point();
+  long long point = index / per_point;
+  // A search's probes of one point share its seed (the stream of its first slot): they differ in
+  // the searched value alone.
+  SplitMix64 rng = stream_of(campaign.seed, search != nullptr ? point * per_point : index);
   // The scenario seed is the first draw (a 31-bit value: scenario seeds are read as integers).
   run.seed = rng.next() >> 33;
-  long long point = index / std::max<long long>(campaign.samples, 1);
   // Grid coordinates, the last grid axis varying fastest.
   std::vector<size_t> coordinate(campaign.axes.size(), 0);
   for (size_t a = campaign.axes.size(); a-- > 0;) {
@@ -89,6 +99,7 @@ PlannedRun plan_run(const Campaign& campaign, long long index) {
       case AxisKind::uniform: value = format_double(axis.a + (axis.b - axis.a) * rng.unit()); break;
       case AxisKind::normal: value = format_double(axis.a + axis.b * standard_normal(rng)); break;
       case AxisKind::lognormal: value = format_double(std::exp(axis.a + axis.b * standard_normal(rng))); break;
+      case AxisKind::search: value = search_value; break;
     }
     run.values.emplace_back(axis.key, value);
     // A seed axis sets the run's seed: the plan says the seed the run uses (a value that is not a

@@ -1,7 +1,5 @@
 #include "cartpole/report/campaign_report.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,24 +31,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-// Which varied keys are grid axes, from the resolved campaign text the database keeps.
-std::vector<bool> grid_flags(const std::string& resolved_text, const std::vector<std::string>& keys) {
-  std::vector<bool> grid(keys.size(), false);
-  try {
-    const YAML::Node root = YAML::Load(resolved_text);
-    for (const YAML::Node& axis : root["vary"]) {
-      const std::string key = axis["key"].as<std::string>();
-      const bool is_grid = axis["values"] || axis["linspace"] || axis["logspace"];
-      for (size_t i = 0; i < keys.size(); ++i) {
-        if (keys[i] == key) grid[i] = is_grid;
-      }
-    }
-  } catch (const YAML::Exception&) {
-    // Unreadable: every axis is cut by its values or bins (map_axes), which is still a map.
-  }
-  return grid;
-}
-
 std::string percent(double fraction) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.1f %%", 100.0 * fraction);
@@ -79,6 +59,33 @@ std::string reproduce_command(const WorstRun& run, const std::string& directory)
   if (run.compare) show.emplace_back("--compare");
   return shell_command(show) + " > run.yaml && " +
          shell_command({"cartpole", "run", "run.yaml", "--out", "run_" + std::to_string(run.index)});
+}
+
+// One row per grid point of a search axis: its grid values and what its search found.
+void write_searches(HtmlWriter& html, const Json& search) {
+  html.element("p", "Boundary of " + search.value("key", std::string()) + " searched in [" +
+                        json_scalar_text(search["lower"]) + ", " + json_scalar_text(search["upper"]) +
+                        "] to a tolerance of " + json_scalar_text(search["tolerance"]) + ": a pre-scan of " +
+                        json_scalar_text(search["prescan_points"]) + " values, then bisection (at most " +
+                        json_scalar_text(search["probe_slots"]) + " runs per point).");
+  html.open("table", {{"class", "searches"}}).open("thead").open("tr");
+  for (const char* h : {"point", "values", "outcome", "direction", "final bracket", "boundary", "runs used"}) {
+    html.element("th", h);
+  }
+  html.close().close().open("tbody");
+  for (const Json& p : search["points"]) {
+    const bool found = p.contains("boundary");
+    html.open("tr")
+        .element("td", json_scalar_text(p["point"]), {{"class", "num"}})
+        .element("td", values_text(p.value("values", Json::object())))
+        .element("td", p.value("outcome", std::string()) + (p.contains("message") ? ": " + p["message"].get<std::string>() : ""))
+        .element("td", p.value("direction", std::string()))
+        .element("td", found ? json_scalar_text(p["lower"]) + " .. " + json_scalar_text(p["upper"]) : "", {{"class", "num"}})
+        .element("td", found ? json_scalar_text(p["boundary"]) : "", {{"class", "num"}})
+        .element("td", json_scalar_text(p["runs_used"]), {{"class", "num"}})
+        .close();
+  }
+  html.close().close();
 }
 
 void write_pass_rates(HtmlWriter& html, const Json& summary, const std::vector<std::string>& configurations) {
@@ -164,8 +171,13 @@ void write_worst_run_media(HtmlWriter& html, const WorstRun& worst, const std::s
       write_note(html, "From the kept run directory " + run_directory + ".");
     } else if (campaign) {
       run_directory = (fs::path(scratch.path()) / "run").string();
-      const RunRecord record = evaluate_run(*campaign, plan_run(*campaign, worst.index), worst.compare, nullptr,
-                                            run_directory, KeepTelemetry::all);
+      // A search probe's value is the one its row records (it follows from the earlier probes).
+      std::string search_value;
+      if (const CampaignAxis* search = campaign->search_axis()) {
+        search_value = worst.entry.value("values", Json::object()).value(search->key, std::string());
+      }
+      const RunRecord record = evaluate_run(*campaign, plan_run(*campaign, worst.index, search_value), worst.compare,
+                                            nullptr, run_directory, KeepTelemetry::all);
       if (!fs::is_regular_file(fs::path(run_directory) / "telemetry.csv")) {
         write_note(html, "Re-running it gave no telemetry (status " + record.status + (record.message.empty() ? "" : ": ") +
                              record.message + ").");
@@ -237,7 +249,10 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
   const Json summary = campaign_summary(database);
   const std::vector<RunRecord> records = database.records();
   const std::vector<std::string> keys = database.meta_lines("axes");
-  const std::vector<bool> grid = grid_flags(database.meta("resolved"), keys);
+  // Each axis's kind as the database records it: grid axes are cut by their values on the maps.
+  const std::vector<std::string> kinds = database.meta_lines("axis_kinds");
+  std::vector<bool> grid;
+  for (const std::string& kind : kinds) grid.push_back(kind == "grid");
   const bool has_compare = summary.contains("compare");
   std::vector<std::string> configurations = {"base"};
   if (has_compare) configurations.push_back("compare");
@@ -272,7 +287,10 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
   html.open("tr").element("th", "runs").element("td", json_scalar_text(summary["runs_finished"]) + " finished of " +
                                                           json_scalar_text(summary["runs_planned"]) + " planned per configuration").close();
   std::string varied;
-  for (size_t i = 0; i < keys.size(); ++i) varied += (i ? ", " : "") + keys[i] + (grid[i] ? " (grid)" : " (random)");
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const bool random = kinds[i] != "grid" && kinds[i] != "search";
+    varied += (i ? ", " : "") + keys[i] + " (" + kinds[i] + (random ? ", random" : "") + ")";
+  }
   html.open("tr").element("th", "varied").element("td", varied.empty() ? "nothing" : varied).close();
   std::string criteria = "status in {";
   for (size_t i = 0; i < summary["pass_statuses"].size(); ++i) {
@@ -286,6 +304,10 @@ std::string campaign_report_html(const std::string& directory, const CampaignRep
   html.open("tr").element("th", "a run passes when").element("td", criteria).close();
   html.close();
 
+  if (summary.contains("search")) {
+    html.element("h2", "Boundary search");
+    write_searches(html, summary["search"]);
+  }
   html.element("h2", "Pass rate");
   write_pass_rates(html, summary, configurations);
   if (has_compare && summary.contains("paired")) {

@@ -5,12 +5,17 @@
 // JSON text, other values as their YAML text), status, passed, wall_time_s, message, and one REAL
 // column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the resolved
 // campaign text, its digest (which resuming and merging check) and the files its runs read with
-// their SHA-256 ("input_files", to name the one that changed).
+// their SHA-256 ("input_files", to name the one that changed), and each axis's kind ("axis_kinds":
+// grid, uniform, normal, lognormal, choice or search, one a line). With a search axis, table
+// `searches`: one row per grid point whose search has concluded (point, outcome, direction, the
+// final bracket, boundary, runs used, message), written when it concludes.
 //
 // A database is data from outside: every open checks it whole, in one pass, before anything is
 // read from it: its campaign table against the campaign text it keeps, and every row against that
 // campaign's plan and criteria (run index within the plan, configuration, status, seed and varied
-// values as the plan gives them, metrics numbers or NULL, `passed` as the criteria give it). The
+// values as the plan gives them, metrics numbers or NULL, `passed` as the criteria give it; a
+// search probe's value as its point's earlier probes give it; each `searches` row as the point's
+// probes give it). The
 // first fault is a cartpole::Error naming the database, the row and what is wrong.
 #pragma once
 
@@ -21,6 +26,7 @@
 #include <vector>
 
 #include "cartpole/campaign/campaign_file.h"
+#include "src/campaign/search_axis.h"
 
 struct sqlite3;
 
@@ -61,6 +67,14 @@ class CampaignDatabase {
 
   // Commits one row (its own transaction). A row already there with the same key is an error.
   void insert(const RunRecord& record);
+  // With a search axis: the state of every grid point's search, from its rows (index: the point).
+  std::vector<PointSearch> search_states() const;
+  // The probes of every grid point, from its rows (index: the point).
+  std::vector<std::vector<SearchProbe>> search_probes() const;
+  // Writes the `searches` row of every concluded point that has none yet; returns how many.
+  long long record_concluded_searches();
+  // The `searches` table: (point, state) of each row, checked against the rows as on opening.
+  std::vector<std::pair<long long, PointSearch>> search_rows() const;
   // (run_index, configuration) of every committed row.
   std::set<std::pair<long long, std::string>> finished() const;
   // Every row, ordered by run_index then configuration, each checked as on opening.
@@ -91,6 +105,8 @@ class CampaignDatabase {
   void check_campaign_table();
   // Reads every row, checking each; `keep` false only checks.
   std::vector<RunRecord> read_rows(bool keep) const;
+  // The searches table against the rows (campaign_search_table.cc).
+  void check_search_rows() const;
 
   sqlite3* db_ = nullptr;
   std::string path_;

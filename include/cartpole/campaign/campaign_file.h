@@ -14,16 +14,21 @@
 
 namespace cartpole {
 
-enum class AxisKind { values, uniform, normal, lognormal, choice };
+enum class AxisKind { values, uniform, normal, lognormal, choice, search };
+// The kind as the results database records it: "grid", "uniform", "normal", "lognormal", "choice", "search".
+std::string axis_kind_name(AxisKind kind);
+bool is_random_kind(AxisKind kind);  // uniform, normal, lognormal, choice
 
 // One varied scenario key. Grid axes (values, linspace, logspace) list their values; random axes
-// draw one value per run.
+// draw one value per run; a search axis finds the pass/fail boundary of its number by bisection
+// in every grid point (src/campaign/search_axis.h).
 struct CampaignAxis {
   std::string key;    // a scenario key path, as `--set` takes it ("model_overrides.links.pole.mass")
   std::string where;  // "file:line" of the axis, for messages
   AxisKind kind = AxisKind::values;
   std::vector<std::string> values;  // grid values / choices, each as YAML text (scalars or mappings)
-  double a = 0.0, b = 0.0;  // uniform: low, high; normal: mean, std; lognormal: mu, sigma (of ln x)
+  double a = 0.0, b = 0.0;  // uniform: low, high; normal: mean, std; lognormal: mu, sigma (of ln x); search: lower, upper
+  double tolerance = 0.0;   // search: the final bracket's width at most (absolute, in the key's unit)
   bool grid() const { return kind == AxisKind::values; }
 };
 
@@ -67,7 +72,11 @@ struct Campaign {
   std::string digest;         // SHA-256 of resolved_text and inputs_digest: identifies the campaign
 
   long long grid_points() const;  // product of the grid axes' sizes (1 with none)
-  long long runs() const;         // per configuration: grid_points × max(samples, 1)
+  // Runs per grid point: max(samples, 1), or a search axis's probe slots (search_probe_slots()).
+  long long runs_per_point() const;
+  long long runs() const;         // per configuration: grid_points × runs_per_point
+  // The search axis (at most one), or null.
+  const CampaignAxis* search_axis() const;
   bool has_compare() const { return !compare.empty(); }
   // input_files as JSON ([[sha256, path], ...]): what a results database records of them.
   std::string input_files_json() const;

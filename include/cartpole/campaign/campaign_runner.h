@@ -49,6 +49,8 @@ RunRecord evaluate_run(const Campaign& campaign, const PlannedRun& plan, bool co
                        KeepTelemetry keep = KeepTelemetry::none);
 
 // `cartpole campaign show`: run `index`'s fully resolved scenario, as `cartpole run` reproduces it.
-std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare);
+// `search_value`: a search probe's value of the searched key, as its row records it (plan_run).
+std::string resolved_scenario_of_run(const Campaign& campaign, long long index, bool compare,
+                                     const std::string& search_value = "");
 
 }  // namespace cartpole

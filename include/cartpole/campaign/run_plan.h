@@ -24,7 +24,10 @@ struct PlannedRun {
   std::vector<std::string> overrides(const Campaign& campaign, bool compare) const;
 };
 
-// Throws cartpole::Error for an index outside [0, campaign.runs()).
-PlannedRun plan_run(const Campaign& campaign, long long index);
+// Throws cartpole::Error for an index outside [0, campaign.runs()). In a campaign with a search
+// axis, the run index is point × probe slots + probe, every probe of a point has the point's seed,
+// and the searched key's value is `search_value` (search_point() derives it from the point's earlier
+// probes; a campaign without a search axis takes none): an error when it is not given.
+PlannedRun plan_run(const Campaign& campaign, long long index, const std::string& search_value = "");
 
 }  // namespace cartpole

@@ -1,0 +1,85 @@
+#include "src/campaign/search_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "src/campaign/search_axis.h"
+
+namespace cartpole {
+namespace fs = std::filesystem;
+
+CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase& database,
+                                      const CampaignRunOptions& options) {
+  const CampaignAxis& axis = *campaign.search_axis();
+  const long long slots = campaign.runs_per_point();
+  std::vector<std::vector<SearchProbe>> probes = database.search_probes();
+  CampaignRunReport report;
+  std::vector<long long> points;  // this shard's points with probes left
+  CampaignProgress progress;
+  for (long long p = options.shard - 1; p < campaign.grid_points(); p += options.shards) {
+    const auto& done = probes[static_cast<size_t>(p)];
+    report.skipped += static_cast<long long>(done.size());
+    if (!search_point(axis, done).concluded()) {
+      points.push_back(p);
+      progress.total += slots - static_cast<long long>(done.size());  // at most: a search may conclude sooner
+    }
+  }
+  // Concluded points whose result a killed run did not record yet.
+  database.record_concluded_searches();
+  const int workers = options.workers > 0 ? options.workers
+                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // the database and the progress callback
+  const auto start = std::chrono::steady_clock::now();
+  std::exception_ptr failure;
+  auto stopping = [&] { return stop.load() || (options.interrupt && options.interrupt->load()); };
+  auto work = [&] {
+    while (!stopping()) {
+      const size_t t = next.fetch_add(1);
+      if (t >= points.size()) return;
+      const long long point = points[t];
+      std::vector<SearchProbe>& done = probes[static_cast<size_t>(point)];  // this worker's alone
+      try {
+        for (PointSearch state = search_point(axis, done); !state.concluded(); state = search_point(axis, done)) {
+          if (stopping()) return;
+          const long long index = point * slots + static_cast<long long>(done.size());
+          const PlannedRun plan = plan_run(campaign, index, state.next_value);
+          const std::string keep_directory = (fs::path(options.out) / "runs" / std::to_string(index)).string();
+          const RunRecord record = evaluate_run(campaign, plan, false, options.interrupt, keep_directory, options.keep);
+          if (record.status == "interrupted") return;  // not finished: a rerun does it again
+          done.push_back({state.next_value, record.passed, record.status});
+          const std::lock_guard<std::mutex> lock(mutex);
+          database.insert(record);
+          ++progress.done;
+          if (record.passed) ++progress.passed;
+          progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (options.progress) options.progress(progress);
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        database.record_concluded_searches();
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        stop.store(true);
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < std::min<long long>(workers, static_cast<long long>(points.size())); ++w) threads.emplace_back(work);
+  work();
+  for (std::thread& thread : threads) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  report.ran = progress.done;
+  report.interrupted = std::any_of(points.begin(), points.end(), [&](long long p) {
+    return !search_point(axis, probes[static_cast<size_t>(p)]).concluded();
+  });
+  return report;
+}
+
+}  // namespace cartpole
