@@ -14,7 +14,9 @@
 #include "cartpole/campaign/slurm_submission.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/interrupted.h"
+#include "cartpole/core/number_format.h"
 #include "cartpole/core/shell_words.h"
+#include "cartpole/core/text.h"
 #include "src/app/argument_checks.h"
 #include "src/app/interruption.h"
 #include "src/app/report_command.h"
@@ -84,6 +86,35 @@ void submit_campaign(const Campaign& campaign, const CampaignOptions& o) {
               submission.array_job_id.c_str(), submission.merge_job_id.c_str(), o.out.c_str());
 }
 
+// A search axis's points, one line each, and the refusals (a bracket that does not bracket, a
+// pre-scan that is not monotone): the messages of the error the command then ends with.
+std::vector<std::string> print_search_results(const nlohmann::ordered_json& search, bool quiet) {
+  std::vector<std::string> refusals;
+  for (const auto& point : search["points"]) {
+    std::string values;
+    for (const auto& [key, value] : point["values"].items()) {
+      values += (values.empty() ? "" : ", ") + key + " = " + value.get<std::string>();
+    }
+    const std::string where = "point " + std::to_string(point["point"].get<long long>()) +
+                              (values.empty() ? "" : " (" + values + ")");
+    const std::string outcome = point["outcome"].get<std::string>();
+    const long long runs = point["runs_used"].get<long long>();
+    if (outcome == "found") {
+      if (!quiet) {
+        std::printf("search     %s: %s boundary %s (%s .. %s, %s), %lld runs\n", where.c_str(),
+                    search["key"].get<std::string>().c_str(), format_double(point["boundary"].get<double>()).c_str(),
+                    format_double(point["lower"].get<double>()).c_str(),
+                    format_double(point["upper"].get<double>()).c_str(),
+                    point["direction"].get<std::string>().c_str(), runs);
+      }
+    } else if (outcome != "searching") {
+      refusals.push_back(where + ": " + point["message"].get<std::string>());
+      if (!quiet) std::printf("search     %s: refused: %s\n", where.c_str(), point["message"].get<std::string>().c_str());
+    }
+  }
+  return refusals;
+}
+
 void execute_campaign(const CampaignOptions& o) {
   const Campaign campaign = load_campaign(o.file, o.overrides);
   require_not_a_run_directory("--out", o.out);  // also for --slurm, whose scripts go into DIR/slurm
@@ -120,11 +151,18 @@ void execute_campaign(const CampaignOptions& o) {
                 base["pass_rate_95_wilson"][0].get<double>(), base["pass_rate_95_wilson"][1].get<double>());
     std::printf("outputs    %s/{campaign.sqlite, summary.json}\n", o.out.c_str());
   }
+  std::vector<std::string> refusals;
+  if (const CampaignAxis* search = campaign.search_axis()) {
+    refusals = print_search_results(campaign_summary(database)["search"], o.quiet);
+    for (std::string& refusal : refusals) refusal = "search of '" + search->key + "', " + refusal;
+  }
   if (!report.interrupted && options.shards == 1) report_after_campaign(o.out, o.quiet);  // DIR/report.html
   if (report.interrupted) {
     throw Interrupted(std::to_string(report.ran) + " runs done, recorded in " + o.out +
                       "/campaign.sqlite; rerun the same command to resume");
   }
+  // Recorded (a resume does not run them again), and bad input all the same: exit 1.
+  if (!refusals.empty()) throw Error(join(refusals, "; "));
 }
 
 }  // namespace
