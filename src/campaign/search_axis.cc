@@ -47,7 +47,7 @@ void read_search_axis(YamlReader& spec, CampaignAxis& axis) {
                             " (the final bracket's width, in the key's unit), got " + format_double(axis.tolerance));
   }
   if (search_bisections(axis) > kMaxSearchBisections) {
-    d.fail("tolerance", format_double(axis.tolerance) + " takes more than " + std::to_string(kMaxSearchBisections) +
+    d.fail("tolerance", "a tolerance of " + format_double(axis.tolerance) + " takes more than " + std::to_string(kMaxSearchBisections) +
                             " halvings of the bracket, finer than a double resolves it");
   }
   d.finish();

@@ -9,6 +9,10 @@ cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS
   LABELS integration threads)
 cartpole_add_test(NAME campaign_merge_test SOURCES campaign_merge_test.cc LIBS cartpole::campaign
   LABELS integration threads)
+cartpole_add_test(NAME search_axis_test SOURCES search_axis_test.cc LIBS cartpole::campaign LABELS unit)
+# The acceptance of the search axis: the same boundaries as `cartpole margins`, resume, shards.
+cartpole_add_test(NAME search_runner_test SOURCES search_runner_test.cc LIBS cartpole::campaign cartpole::margins
+  SQLite::SQLite3 LABELS integration threads)
 cartpole_add_test(NAME run_verdict_test SOURCES run_verdict_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME campaign_summary_test SOURCES campaign_summary_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME slurm_submission_test SOURCES slurm_submission_test.cc LIBS cartpole::campaign LABELS unit)

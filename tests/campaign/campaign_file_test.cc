@@ -179,13 +179,60 @@ TEST(CampaignFile, CriteriaNoRunCanMeetAndComparesNoValueRunsWithAreRefused) {
                         "are not numbers; each is loaded with the base scenario when the campaign loads"));
 }
 
+TEST(CampaignFile, ReadsASearchAxisAndItsFixedPlan) {
+  const Campaign c = load_campaign(kDir + "search_gain_lqr.yaml", {"plant.engine=analytic"});
+  ASSERT_EQ(c.axes.size(), 2u);
+  const CampaignAxis* search = c.search_axis();
+  ASSERT_NE(search, nullptr);
+  EXPECT_EQ(search->key, "actuator.gain");
+  EXPECT_EQ(search->kind, AxisKind::search);
+  EXPECT_EQ(axis_kind_name(search->kind), "search");
+  EXPECT_EQ(axis_kind_name(c.axes[0].kind), "grid");
+  EXPECT_DOUBLE_EQ(search->a, 0.0);
+  EXPECT_DOUBLE_EQ(search->b, 1.0);
+  EXPECT_DOUBLE_EQ(search->tolerance, 0.01);
+  // 5 pre-scan values leave a quarter of the bracket; 5 halvings bring it to 1/128 < 1 %.
+  EXPECT_EQ(c.runs_per_point(), 10);
+  EXPECT_EQ(c.grid_points(), 2);
+  EXPECT_EQ(c.runs(), 20);
+}
+
+TEST(CampaignFile, SearchAxisMistakesAreErrorsAtTheirLine) {
+  EXPECT_THAT(load_error("bad_search_key_not_a_number.yaml"),
+              HasSubstr(":4: vary[0].key: search 'plant.engine': expected a key that holds a number, but the base "
+                        "scenario's is 'analytic', which a bisection cannot halve"));
+  EXPECT_THAT(load_error("bad_search_lower_not_below_upper.yaml"),
+              HasSubstr(":5: vary[0].search.upper: expected lower < upper, got lower 1, upper 1"));
+  EXPECT_THAT(load_error("bad_search_tolerance_not_positive.yaml"),
+              HasSubstr(":5: vary[0].search.tolerance: expected a tolerance > 0 and below the bracket's width 1 (the "
+                        "final bracket's width, in the key's unit), got 0"));
+  EXPECT_THAT(load_error("bad_search_tolerance_beyond_bracket.yaml"),
+              HasSubstr(":5: vary[0].search.tolerance: expected a tolerance > 0 and below the bracket's width 1"));
+  EXPECT_THAT(load_error("bad_search_tolerance_too_fine.yaml"),
+              HasSubstr(":5: vary[0].search.tolerance: a tolerance of 1e-30 takes more than 64 halvings"));
+  EXPECT_THAT(load_error("bad_two_search_axes.yaml"),
+              HasSubstr(":6: vary[1].key: axis 'initial_state.theta' is a second search axis (the first is "
+                        "'actuator.gain', " + kDir + "bad_two_search_axes.yaml:4: vary[0].key); a campaign searches "
+                        "one key"));
+  EXPECT_THAT(load_error("bad_search_with_compare.yaml"),
+              HasSubstr(":7: compare: a campaign with a search axis ('actuator.gain', " + kDir +
+                        "bad_search_with_compare.yaml:4: vary[0].key) cannot compare: each configuration's probes "
+                        "follow its own outcomes"));
+  EXPECT_THAT(load_error("bad_search_with_draws.yaml"),
+              HasSubstr(":6: vary[1].key: axis 'initial_state.theta' draws random values, beside the search axis "
+                        "'actuator.gain'"));
+  EXPECT_THAT(load_error("bad_search_with_samples.yaml"),
+              HasSubstr(":6: samples: a campaign with a search axis ('actuator.gain') runs its probes per grid point, "
+                        "not samples"));
+}
+
 // Every bad_*.yaml of the fixtures has its expectation above, so a bad campaign cannot be added
 // without the test of its message; the others are the good fixtures the other tests use.
 TEST(CampaignFile, EveryBadFixtureHasItsTest) {
   std::ifstream source("tests/campaign/campaign_file_test.cc");
   const std::string text((std::istreambuf_iterator<char>(source)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(text.empty());
-  const std::set<std::string> good = {"grid_and_draws.yaml", "short_lqr_scenario.yaml"};
+  const std::set<std::string> good = {"grid_and_draws.yaml", "short_lqr_scenario.yaml", "search_gain_lqr.yaml"};
   for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
     const std::string name = entry.path().filename().string();
     if (good.count(name) != 0) continue;

@@ -1,0 +1,5 @@
+base: short_lqr_scenario.yaml
+seed: 1
+vary:
+  - key: actuator.gain
+    search: {lower: 0, upper: 1, tolerance: 1}

@@ -1,0 +1,8 @@
+base: short_lqr_scenario.yaml
+seed: 1
+vary:
+  - key: actuator.gain
+    search: {lower: 0, upper: 1, tolerance: 0.01}
+  - key: initial_state.theta
+    uniform: {low: 0, high: 0.1}
+samples: 4
