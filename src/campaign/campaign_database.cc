@@ -17,6 +17,7 @@
 #include "cartpole/campaign/run_plan.h"
 #include "cartpole/campaign/run_verdict.h"
 #include "src/campaign/campaign_search_table.h"
+#include "src/campaign/search_axis.h"
 #include "src/campaign/stored_axis_value.h"
 
 namespace cartpole {

@@ -7,6 +7,7 @@
 #include "cartpole/core/error.h"
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/directory_lock.h"
+#include "src/campaign/search_axis.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

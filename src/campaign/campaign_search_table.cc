@@ -9,6 +9,7 @@
 #include "cartpole/campaign/campaign_database.h"
 #include "cartpole/core/error.h"
 #include "cartpole/core/number_format.h"
+#include "src/campaign/search_axis.h"
 
 namespace cartpole {
 

@@ -2,6 +2,7 @@
 
 #include "cartpole/campaign/run_plan.h"
 #include "cartpole/core/number_format.h"
+#include "src/campaign/search_axis.h"
 
 namespace cartpole {
 

@@ -17,6 +17,7 @@
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
 #include "cartpole/margins/margin_study.h"
+#include "src/campaign/search_axis.h"
 #include "tests/support/temp_files.h"
 
 namespace cartpole {

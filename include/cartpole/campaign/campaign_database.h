@@ -26,11 +26,14 @@
 #include <vector>
 
 #include "cartpole/campaign/campaign_file.h"
-#include "src/campaign/search_axis.h"
 
 struct sqlite3;
 
 namespace cartpole {
+
+// A search axis's state per grid point (src/campaign/search_axis.h, which callers include).
+struct PointSearch;
+struct SearchProbe;
 
 struct RunRecord {
   long long index = 0;
