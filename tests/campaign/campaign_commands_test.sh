@@ -112,3 +112,22 @@ expect_error 1 "(now no --set)" "$cartpole" campaign "$campaign" --out "$work/se
 grep -qF -- "--set 'name=it'\''s mine' --out" "$work/set_slurm/slurm/shards.sbatch" ||
   { echo "FAIL: the shard script does not carry --set quoted" >&2; cat "$work/set_slurm/slurm/shards.sbatch" >&2; exit 1; }
 echo "ok: campaign --set is applied to every run, identifies the campaign and reaches Slurm quoted"
+
+# A search axis (issue 22): one line per point, `campaign show` gives a probe its recorded value,
+# a bracket that does not bracket is recorded and ends the command with exit 1, naming the results.
+search=tests/data/campaigns/search_gain_lqr.yaml
+"$cartpole" campaign "$search" --out "$work/search" --set plant.engine=analytic --set duration=4 --workers 2 \
+  --no-report > "$work/search.txt"
+grep -qF "search     point 1 (initial_state.theta = 0.1): actuator.gain boundary 0.28515625 (0.28125 .. 0.2890625, passes above), 10 runs" \
+  "$work/search.txt" || { echo "FAIL: no search line for point 1" >&2; cat "$work/search.txt" >&2; exit 1; }
+"$cartpole" campaign show "$work/search" --run 5 > "$work/probe.yaml"
+grep -qE "gain: 0.375$" "$work/probe.yaml" || { echo "FAIL: campaign show --run 5 is not the probe at 0.375" >&2; exit 1; }
+expect_error 1 "search of 'actuator.gain', point 0 (initial_state.theta = 0.05): both ends pass (0: completed; 1: completed)" \
+  "$cartpole" campaign "$search" --out "$work/search_short" --set plant.engine=analytic --set duration=0.01 --quiet
+expect_error 1 "run 7 is a probe of the search of 'actuator.gain' that has not run" \
+  "$cartpole" campaign show "$work/search_short" --run 7
+"$cartpole" campaign "$search" --out "$work/search_short" --set plant.engine=analytic --set duration=0.01 --quiet \
+  2> /dev/null && { echo "FAIL: a resumed refused search exits 0" >&2; exit 1; }
+[ "$(python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from runs').fetchone()[0])" \
+  "$work/search_short/campaign.sqlite")" = 10 ] || { echo "FAIL: the refused search's pre-scans are not 10 rows" >&2; exit 1; }
+echo "ok: a search axis prints each point's boundary, shows its probes and refuses a bracket that does not bracket"
