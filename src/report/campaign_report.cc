@@ -13,6 +13,7 @@
 #include "cartpole/campaign/campaign_runner.h"
 #include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/core/error.h"
+#include "cartpole/core/number_format.h"
 #include "cartpole/core/shell_words.h"
 #include "cartpole/io/atomic_file.h"
 #include "cartpole/io/json_file.h"
@@ -73,6 +74,8 @@ void write_searches(HtmlWriter& html, const Json& search) {
     html.element("th", h);
   }
   html.close().close().open("tbody");
+  // Exact (a boundary is compared with others to its tolerance, which may be finer than 6 digits).
+  const auto exact = [](const Json& number) { return format_double(number.get<double>()); };
   for (const Json& p : search["points"]) {
     const bool found = p.contains("boundary");
     html.open("tr")
@@ -80,8 +83,8 @@ void write_searches(HtmlWriter& html, const Json& search) {
         .element("td", values_text(p.value("values", Json::object())))
         .element("td", p.value("outcome", std::string()) + (p.contains("message") ? ": " + p["message"].get<std::string>() : ""))
         .element("td", p.value("direction", std::string()))
-        .element("td", found ? json_scalar_text(p["lower"]) + " .. " + json_scalar_text(p["upper"]) : "", {{"class", "num"}})
-        .element("td", found ? json_scalar_text(p["boundary"]) : "", {{"class", "num"}})
+        .element("td", found ? exact(p["lower"]) + " .. " + exact(p["upper"]) : "", {{"class", "num"}})
+        .element("td", found ? exact(p["boundary"]) : "", {{"class", "num"}})
         .element("td", json_scalar_text(p["runs_used"]), {{"class", "num"}})
         .close();
   }

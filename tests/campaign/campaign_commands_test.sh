@@ -120,6 +120,10 @@ search=tests/data/campaigns/search_gain_lqr.yaml
   --no-report > "$work/search.txt"
 grep -qF "search     point 1 (initial_state.theta = 0.1): actuator.gain boundary 0.28515625 (0.28125 .. 0.2890625, passes above), 10 runs" \
   "$work/search.txt" || { echo "FAIL: no search line for point 1" >&2; cat "$work/search.txt" >&2; exit 1; }
+"$cartpole" campaign report "$work/search" --no-video > /dev/null
+for text in "<h2>Boundary search</h2>" "<td class=\"num\">0.28515625</td>" "actuator.gain (search)" "initial_state.theta (grid)"; do
+  grep -qF "$text" "$work/search/report.html" || { echo "FAIL: the search report has no '$text'" >&2; exit 1; }
+done
 "$cartpole" campaign show "$work/search" --run 5 > "$work/probe.yaml"
 grep -qE "gain: 0.375$" "$work/probe.yaml" || { echo "FAIL: campaign show --run 5 is not the probe at 0.375" >&2; exit 1; }
 expect_error 1 "search of 'actuator.gain', point 0 (initial_state.theta = 0.05): both ends pass (0: completed; 1: completed)" \
