@@ -16,8 +16,12 @@
 //   3. The 1,000-run Monte Carlo of paper case 1 (bench/paper_case1_mc.yaml: initial angle and
 //      sensor noise) on the Bullet plant and on the closed-form plant (paper_case1_mc_analytic.yaml),
 //      2 workers: runs per second. --quick measures shard 1/10 (100 runs) and extrapolates.
+//   4. A search axis (issue 22): the runs per point a boundary to 1 % of its bracket takes
+//      (tests/data/campaigns/search_gain_lqr.yaml: the lower boundary of LQR's force gain in [0, 1],
+//      tolerance 0.01, two initial angles, closed-form plant, 4 s runs), against the 101 runs per
+//      point of a grid of the same resolution. A count, not a time: the same on any machine.
 //
-//   build/bench/bench/campaign_bench [--quick] [--reps R] [--runs N] [--skip-mc] [--only overhead[-bullet|-analytic]]
+//   build/bench/bench/campaign_bench [--quick] [--reps R] [--runs N] [--skip-mc] [--only overhead[-bullet|-analytic]|search]
 #include <spawn.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -36,6 +40,7 @@
 #include "cartpole/campaign/campaign_database.h"
 #include "cartpole/campaign/campaign_file.h"
 #include "cartpole/campaign/campaign_runner.h"
+#include "cartpole/campaign/campaign_summary.h"
 #include "cartpole/campaign/run_plan.h"
 #include "cartpole/core/error.h"
 #include "cartpole/run/scenario_run.h"
@@ -267,7 +272,38 @@ void monte_carlo(const std::string& file, const char* label, int shards) {
   std::fflush(stdout);
 }
 
+// 4. The runs per point of a boundary search to 1 % of the bracket.
+void search_runs_per_point() {
+  const Campaign campaign =
+      load_campaign(source("tests/data/campaigns/search_gain_lqr.yaml"), {"plant.engine=analytic", "duration=4"});
+  TempDir out("search");
+  CampaignRunOptions options;
+  options.out = out.str();
+  options.workers = 2;
+  options.keep = KeepTelemetry::none;
+  run_campaign(campaign, options);
+  const auto search = campaign_summary(CampaignDatabase::open_existing(out.str()))["search"];
+  const double width = search["upper"].get<double>() - search["lower"].get<double>();
+  const double grid_runs = width / search["tolerance"].get<double>() + 1.0;
+  long long most = 0;
+  for (const auto& point : search["points"]) {
+    std::printf("  %s: boundary %.6g (%s), %lld runs\n", point["values"].dump().c_str(),
+                point.value("boundary", 0.0), point["outcome"].get<std::string>().c_str(),
+                point["runs_used"].get<long long>());
+    most = std::max(most, point["runs_used"].get<long long>());
+  }
+  std::printf("  search to 1 %% of the bracket: %lld runs per point at most (planned slots %lld; target <= 10), a grid "
+              "of the same resolution %.0f: %.1fx fewer runs\n",
+              most, search["probe_slots"].get<long long>(), grid_runs, grid_runs / static_cast<double>(most));
+  std::fflush(stdout);
+}
+
 int bench(const std::string& self, bool quick, int reps, long long runs, bool skip_mc, const std::string& only) {
+  if (only == "search") {
+    std::printf("4. boundary search (a search axis)\n");
+    search_runs_per_point();
+    return 0;
+  }
   const std::string bullet = source("bench/paper_case1_mc.yaml");
   const std::string analytic = source("bench/paper_case1_mc_analytic.yaml");
   std::printf("campaign_bench: paper case 1 Monte Carlo (20 s runs at 1 ms), keep-telemetry none, %u cores\n",
@@ -301,6 +337,8 @@ int bench(const std::string& self, bool quick, int reps, long long runs, bool sk
     monte_carlo(bullet, "Bullet", quick ? 10 : 1);
     monte_carlo(analytic, "closed", quick ? 10 : 1);
   }
+  std::printf("4. boundary search (a search axis)\n");
+  search_runs_per_point();
   return 0;
 }
 
@@ -329,7 +367,7 @@ int main(int argc, char** argv) {
     } else if (a == "--runs" && i + 1 < argc) {
         runs = std::stoll(argv[++i]);
       } else {
-        std::fprintf(stderr, "usage: campaign_bench [--quick] [--reps R] [--runs N] [--skip-mc] [--only overhead[-bullet|-analytic]]\n");
+        std::fprintf(stderr, "usage: campaign_bench [--quick] [--reps R] [--runs N] [--skip-mc] [--only overhead[-bullet|-analytic]|search]\n");
         return 1;
       }
     }

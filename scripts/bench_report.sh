@@ -6,7 +6,8 @@
 #   - real-time factor of the 20 s paper scenario without video (cartpole run, Bullet and analytic)
 #   - in-process video generation vs the render -> ffmpeg-pipe method
 #   - campaigns: per-run overhead over the simulator's own run cost, 2 workers vs 1, runs/s of the
-#     1,000-run Monte Carlo of paper case 1 (bench/campaign_bench, --quick: shard 1/10 of it)
+#     1,000-run Monte Carlo of paper case 1 (bench/campaign_bench, --quick: shard 1/10 of it), and
+#     the runs per point of a search axis to 1 % of its bracket
 #   - the issue-25 targets, one line each saying met or not, from ratios of the same run
 #   - "cartpole vs the anchors on this machine": a pure-Python cart-pole step (the classic gym
 #     CartPole equations in plain Python, timed here by python3) measured, MuJoCo quoted
@@ -327,6 +328,10 @@ campaign_ratio("campaign_runs_per_s_bullet", "paper case 1 Monte Carlo, Bullet, 
                r"Bullet +\d+ runs.* with 2 workers in [0-9.]+ s: ([0-9.]+) runs/s", None, "%.2f runs/s", "20 s runs")
 campaign_ratio("campaign_runs_per_s_closed_form", "paper case 1 Monte Carlo, closed form, 2 workers",
                r"closed +\d+ runs.* with 2 workers in [0-9.]+ s: ([0-9.]+) runs/s", None, "%.2f runs/s", "20 s runs")
+campaign_ratio("campaign_search_runs_per_point", "boundary search to 1 % of its bracket, runs per point",
+               r"search to 1 % of the bracket: (\d+) runs per point", None, "%.0f",
+               "a campaign search axis (LQR force gain, closed form), against 101 for a grid of the same resolution; "
+               "target <= 10")
 for scenario, entry in rtf.items():
     key = "real_time_factor_" + scenario
     if entry:
