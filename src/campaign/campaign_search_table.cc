@@ -131,29 +131,35 @@ void CampaignDatabase::check_search_rows() const {
   }
 }
 
+void CampaignDatabase::record_search(long long point, const PointSearch& s) {
+  if (!s.concluded()) return;
+  // OR IGNORE: a resume or a merge may record a point that is there already (the same result:
+  // both are derived from the same rows, which the open checked).
+  Query q(db_, "INSERT OR IGNORE INTO searches (point, outcome, direction, lower, upper, boundary, runs_used, message) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?)", path_);
+  sqlite3_stmt* st = q.get();
+  sqlite3_bind_int64(st, 1, point);
+  const std::string outcome = to_string(s.outcome), direction = direction_of(s);
+  sqlite3_bind_text(st, 2, outcome.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st, 3, direction.c_str(), -1, SQLITE_TRANSIENT);
+  if (s.outcome == SearchOutcome::found) {
+    sqlite3_bind_double(st, 4, s.lower);
+    sqlite3_bind_double(st, 5, s.upper);
+    sqlite3_bind_double(st, 6, s.boundary());
+  }  // else NULL
+  sqlite3_bind_int64(st, 7, s.runs_used);
+  sqlite3_bind_text(st, 8, s.message.c_str(), -1, SQLITE_TRANSIENT);
+  q.step();
+}
+
 long long CampaignDatabase::record_concluded_searches() {
   const std::vector<PointSearch> states = search_states();
   std::map<long long, bool> recorded;
   for (const auto& [point, state] : search_rows()) recorded[point] = true;
   long long added = 0;
   for (size_t point = 0; point < states.size(); ++point) {
-    const PointSearch& s = states[point];
-    if (!s.concluded() || recorded.count(static_cast<long long>(point)) != 0) continue;
-    Query q(db_, "INSERT INTO searches (point, outcome, direction, lower, upper, boundary, runs_used, message) "
-                 "VALUES (?, ?, ?, ?, ?, ?, ?, ?)", path_);
-    sqlite3_stmt* st = q.get();
-    sqlite3_bind_int64(st, 1, static_cast<long long>(point));
-    const std::string outcome = to_string(s.outcome), direction = direction_of(s);
-    sqlite3_bind_text(st, 2, outcome.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(st, 3, direction.c_str(), -1, SQLITE_TRANSIENT);
-    if (s.outcome == SearchOutcome::found) {
-      sqlite3_bind_double(st, 4, s.lower);
-      sqlite3_bind_double(st, 5, s.upper);
-      sqlite3_bind_double(st, 6, s.boundary());
-    }  // else NULL
-    sqlite3_bind_int64(st, 7, s.runs_used);
-    sqlite3_bind_text(st, 8, s.message.c_str(), -1, SQLITE_TRANSIENT);
-    q.step();
+    if (!states[point].concluded() || recorded.count(static_cast<long long>(point)) != 0) continue;
+    record_search(static_cast<long long>(point), states[point]);
     ++added;
   }
   return added;

@@ -45,7 +45,8 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
       const long long point = points[t];
       std::vector<SearchProbe>& done = probes[static_cast<size_t>(point)];  // this worker's alone
       try {
-        for (PointSearch state = search_point(axis, done); !state.concluded(); state = search_point(axis, done)) {
+        PointSearch state = search_point(axis, done);
+        for (; !state.concluded(); state = search_point(axis, done)) {
           if (stopping()) return;
           const long long index = point * slots + static_cast<long long>(done.size());
           const PlannedRun plan = plan_run(campaign, index, state.next_value);
@@ -61,7 +62,7 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
           if (options.progress) options.progress(progress);
         }
         const std::lock_guard<std::mutex> lock(mutex);
-        database.record_concluded_searches();
+        database.record_search(point, state);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();

@@ -74,6 +74,8 @@ class CampaignDatabase {
   std::vector<PointSearch> search_states() const;
   // The probes of every grid point, from its rows (index: the point).
   std::vector<std::vector<SearchProbe>> search_probes() const;
+  // Writes the `searches` row of a concluded point (nothing if it has one; its own transaction).
+  void record_search(long long point, const PointSearch& state);
   // Writes the `searches` row of every concluded point that has none yet; returns how many.
   long long record_concluded_searches();
   // The `searches` table: (point, state) of each row, checked against the rows as on opening.
