@@ -134,4 +134,17 @@ expect_error 1 "run 7 is a probe of the search of 'actuator.gain' that has not r
   2> /dev/null && { echo "FAIL: a resumed refused search exits 0" >&2; exit 1; }
 [ "$(python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from runs').fetchone()[0])" \
   "$work/search_short/campaign.sqlite")" = 10 ] || { echo "FAIL: the refused search's pre-scans are not 10 rows" >&2; exit 1; }
+# Not monotone along the pre-scan (a pass band of theta_peak_abs, which includes theta0): reported
+# with every scanned value's result, never bisected.
+cat > "$work/not_monotone.yaml" <<YAML
+base: $PWD/scenarios/lqr_balance.yaml
+seed: 1
+vary:
+  - key: initial_state.theta
+    search: {lower: -0.3, upper: 0.15, tolerance: 0.01}
+pass:
+  metrics: {theta_peak_abs: {min: 0.1, max: 0.2}}
+YAML
+expect_error 1 "search of 'initial_state.theta', point 0: not monotone: pass and fail alternate along the pre-scan (-0.3: fail (completed); -0.1875: pass (completed); " \
+  "$cartpole" campaign "$work/not_monotone.yaml" --out "$work/not_monotone" --set plant.engine=analytic --set duration=1 --quiet
 echo "ok: a search axis prints each point's boundary, shows its probes and refuses a bracket that does not bracket"
