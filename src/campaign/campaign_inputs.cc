@@ -49,24 +49,28 @@ bool names_no_file(const std::string& text) {
   return YAML::convert<double>::decode(node, number) || YAML::convert<bool>::decode(node, flag);
 }
 
-// The node at a --set key path ("a.b[2].c") of a resolved scenario; an invalid node when absent.
+// The node at a --set key path ("a.b[2].c") of a resolved scenario; an undefined node when absent.
+// (reset() rebinds a node; assigning one would overwrite what it refers to.)
 YAML::Node node_at(const YAML::Node& root, const std::string& key) {
-  YAML::Node node = YAML::Clone(root);
+  YAML::Node node;
+  node.reset(root);
   size_t at = 0;
   while (at <= key.size()) {
     const size_t end = key.find_first_of(".[", at);
     const std::string name = key.substr(at, end == std::string::npos ? std::string::npos : end - at);
     if (!name.empty()) {
-      if (!node.IsMap() || !node[name]) return YAML::Node(YAML::NodeType::Undefined);
-      node = node[name];
+      const YAML::Node& here = node;
+      if (!here.IsMap() || !here[name]) return YAML::Node(YAML::NodeType::Undefined);
+      node.reset(here[name]);
     }
     if (end == std::string::npos) break;
     if (key[end] == '[') {
       const size_t close = key.find(']', end);
-      if (close == std::string::npos || !node.IsSequence()) return YAML::Node(YAML::NodeType::Undefined);
+      const YAML::Node& here = node;
+      if (close == std::string::npos || !here.IsSequence()) return YAML::Node(YAML::NodeType::Undefined);
       const size_t index = std::stoul(key.substr(end + 1, close - end - 1));
-      if (index >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
-      node = node[index];
+      if (index >= here.size()) return YAML::Node(YAML::NodeType::Undefined);
+      node.reset(here[index]);
       at = close + 1;
       if (at < key.size() && key[at] == '.') ++at;
     } else {

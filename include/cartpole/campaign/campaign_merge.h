@@ -13,8 +13,9 @@ namespace cartpole {
 struct MergeOutcome {
   std::string path;        // DIR/campaign.sqlite
   long long added = 0;     // rows added to the first database
-  long long expected = 0;  // rows the plan has: runs × configurations
-  long long missing = 0;   // of those, not in the merged database
+  long long expected = 0;  // rows the plan has: runs × configurations (a search axis: the probes each
+                           // concluded point took, and for each other point its probes so far + 1)
+  long long missing = 0;   // of those, not in the merged database (a search: the points not concluded)
   std::pair<long long, std::string> first_missing{-1, ""};  // (run index, configuration)
 };
 
