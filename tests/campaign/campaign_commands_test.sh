@@ -112,3 +112,39 @@ expect_error 1 "(now no --set)" "$cartpole" campaign "$campaign" --out "$work/se
 grep -qF -- "--set 'name=it'\''s mine' --out" "$work/set_slurm/slurm/shards.sbatch" ||
   { echo "FAIL: the shard script does not carry --set quoted" >&2; cat "$work/set_slurm/slurm/shards.sbatch" >&2; exit 1; }
 echo "ok: campaign --set is applied to every run, identifies the campaign and reaches Slurm quoted"
+
+# A search axis (issue 22): one line per point, `campaign show` gives a probe its recorded value,
+# a bracket that does not bracket is recorded and ends the command with exit 1, naming the results.
+search=tests/data/campaigns/search_gain_lqr.yaml
+"$cartpole" campaign "$search" --out "$work/search" --set plant.engine=analytic --set duration=4 --workers 2 \
+  --no-report > "$work/search.txt"
+grep -qF "search     point 1 (initial_state.theta = 0.1): actuator.gain boundary 0.28515625 (0.28125 .. 0.2890625, passes above), 10 runs" \
+  "$work/search.txt" || { echo "FAIL: no search line for point 1" >&2; cat "$work/search.txt" >&2; exit 1; }
+"$cartpole" campaign report "$work/search" --no-video > /dev/null
+for text in "<h2>Boundary search</h2>" "<td class=\"num\">0.28515625</td>" "actuator.gain (search)" "initial_state.theta (grid)"; do
+  grep -qF "$text" "$work/search/report.html" || { echo "FAIL: the search report has no '$text'" >&2; exit 1; }
+done
+"$cartpole" campaign show "$work/search" --run 5 > "$work/probe.yaml"
+grep -qE "gain: 0.375$" "$work/probe.yaml" || { echo "FAIL: campaign show --run 5 is not the probe at 0.375" >&2; exit 1; }
+expect_error 1 "search of 'actuator.gain', point 0 (initial_state.theta = 0.05): both ends pass (0: completed; 1: completed)" \
+  "$cartpole" campaign "$search" --out "$work/search_short" --set plant.engine=analytic --set duration=0.01 --quiet
+expect_error 1 "run 7 is a probe of the search of 'actuator.gain' that has not run" \
+  "$cartpole" campaign show "$work/search_short" --run 7
+"$cartpole" campaign "$search" --out "$work/search_short" --set plant.engine=analytic --set duration=0.01 --quiet \
+  2> /dev/null && { echo "FAIL: a resumed refused search exits 0" >&2; exit 1; }
+[ "$(python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from runs').fetchone()[0])" \
+  "$work/search_short/campaign.sqlite")" = 10 ] || { echo "FAIL: the refused search's pre-scans are not 10 rows" >&2; exit 1; }
+# Not monotone along the pre-scan (a pass band of theta_peak_abs, which includes theta0): reported
+# with every scanned value's result, never bisected.
+cat > "$work/not_monotone.yaml" <<YAML
+base: $PWD/scenarios/lqr_balance.yaml
+seed: 1
+vary:
+  - key: initial_state.theta
+    search: {lower: -0.3, upper: 0.15, tolerance: 0.01}
+pass:
+  metrics: {theta_peak_abs: {min: 0.1, max: 0.2}}
+YAML
+expect_error 1 "search of 'initial_state.theta', point 0: not monotone: pass and fail alternate along the pre-scan (-0.3: fail (completed); -0.1875: pass (completed); " \
+  "$cartpole" campaign "$work/not_monotone.yaml" --out "$work/not_monotone" --set plant.engine=analytic --set duration=1 --quiet
+echo "ok: a search axis prints each point's boundary, shows its probes and refuses a bracket that does not bracket"
