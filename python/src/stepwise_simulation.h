@@ -1,9 +1,10 @@
 // A scenario stepped from outside, one control period per step(force): what cartpole.Simulation
-// and the Gymnasium-style environment drive. There is no second simulation loop: each step
-// continues the run from the RunState the last one ended at (Simulator::run_from), with a
-// controller that returns the caller's force, and stops at the next control instant once the
-// sensors have been read there. So a stepped run is the simulator's own run, bit for bit, and a
-// snapshot is that RunState (exact by the run-state guarantee).
+// and the Gymnasium-style environments drive. There is no second simulation loop: the episode is
+// one RunLoop (src/sim/run_loop.h, the simulator's own loop), kept live across steps, paused at
+// each control update once the sensors have been read there and answered with the caller's force.
+// So a stepped run is the simulator's own run, bit for bit, a step costs its physics steps (no
+// snapshot or restore), and a snapshot is the paused loop's whole state (exact: the parts restore
+// exactly and the loop resumes at the same pause).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "cartpole/scenario/compiled_scenario.h"
 #include "cartpole/sim/run_state.h"
 #include "cartpole/sim/simulator.h"
+#include "src/sim/run_loop.h"
 
 namespace cartpole {
 
@@ -47,12 +49,13 @@ class StepwiseSimulation {
   // N: what the actuator applied over the last physics step (after saturation and rate limit).
   double applied_force() const { return applied_force_; }
   // Each disturbance's magnitude over the last physics step, in its telemetry unit (0 = off).
-  const std::vector<double>& disturbance_values() const { return state_.disturbance_values; }
+  const std::vector<double>& disturbance_values() const { return disturbance_values_; }
   std::uint64_t seed() const { return seed_; }
   const Scenario& scenario() const { return scenario_.scenario(); }
 
   struct Snapshot {
-    RunState state;
+    RunState state;  // the paused loop's (RunLoop::paused_state); unused once the run ended
+    std::vector<double> disturbance_values;
     SensedState sensed;
     JointState true_state;
     double time = 0.0;
@@ -68,10 +71,8 @@ class StepwiseSimulation {
   void restore(const Snapshot& snapshot);
 
  private:
-  // A simulator of the parts that ends at `end_step` (or the scenario's end, if sooner).
-  void build_simulator(long long end_step);
-  // Continues from state_ until the controller's next update; `apply` first returns `force`.
-  void advance(std::optional<double> force);
+  // Runs the loop to its next pause (or the run's end) and takes what a caller sees there.
+  void advance();
 
   CompiledScenario scenario_;
   std::uint64_t seed_;
@@ -80,11 +81,12 @@ class StepwiseSimulation {
   std::unique_ptr<Actuator> actuator_;
   std::unique_ptr<Disturbances> disturbances_;
   std::unique_ptr<ExternalForceController> controller_;
-  std::unique_ptr<Simulator> simulator_;
-
-  RunState state_;  // at time_, before the sensors observe there
+  SimulationConfig config_;
+  StateCapture no_capture_;
+  std::unique_ptr<RunLoop> loop_;  // paused at time_'s control update while running()
   SensedState sensed_;
   JointState true_state_;
+  std::vector<double> disturbance_values_;
   double time_ = 0.0;
   double applied_force_ = 0.0;
   std::string status_ = "running";

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cartpole/core/error.h"
@@ -29,6 +30,14 @@ Json numbers(const std::vector<double>& values) {
   return out;
 }
 
+// The standard library's exact text of a generator or distribution (what operator>> reads back).
+template <typename Engine>
+std::string as_text(const Engine& engine) {
+  std::ostringstream text;
+  text << engine;
+  return text.str();
+}
+
 Json joint_state(const JointState& s) {
   return Json::array({number(s.x), number(s.x_dot), number(s.theta), number(s.theta_dot)});
 }
@@ -50,8 +59,8 @@ Json content_of(const RunState& s, const RunStateOrigin& origin) {
   Json channels = Json::array();
   for (const SensorChannelSnapshot& c : s.sensors.channels) {
     const SensorHold& h = c.hold;
-    channels.push_back({{"generator", c.generator},
-                        {"distribution", c.distribution},
+    channels.push_back({{"generator", as_text(c.generator)},
+                        {"distribution", as_text(c.distribution)},
                         {"next_sample_time", number(h.next_sample_time)},
                         {"has_sample", h.has_sample},
                         {"held", number(h.held)},
@@ -148,6 +157,15 @@ class Reader {
     if (!node_.is_string()) fail("expected a string, found " + found());
     return node_.get<std::string>();
   }
+  // A standard-library engine or distribution from its text (operator>>), all of it.
+  template <typename Engine>
+  void parse_into(Engine& engine, const char* expected) const {
+    std::istringstream in(text());
+    Engine parsed;
+    in >> parsed;
+    if (in.fail() || !(in >> std::ws).eof()) fail(std::string("expected ") + expected + ", found text that does not parse as one");
+    engine = parsed;
+  }
   std::vector<double> reals() const {
     std::vector<double> out(list());
     for (size_t i = 0; i < out.size(); ++i) out[i] = at(i).real();
@@ -196,8 +214,8 @@ SensorsSnapshot read_sensors(const Reader& r, long long step) {
     c.keys({"generator", "distribution", "next_sample_time", "has_sample", "held", "last_position_sample",
             "last_position_time", "has_position_sample", "filtered"});
     SensorChannelSnapshot& out = s.channels[i];
-    out.generator = c.at("generator").text();
-    out.distribution = c.at("distribution").text();
+    c.at("generator").parse_into(out.generator, "a std::mt19937_64 state");
+    c.at("distribution").parse_into(out.distribution, "a std::normal_distribution<double> state");
     SensorHold& h = out.hold;
     h.next_sample_time = c.at("next_sample_time").finite();
     h.has_sample = c.at("has_sample").boolean();

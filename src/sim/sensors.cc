@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include "cartpole/core/error.h"
@@ -128,11 +127,8 @@ SensorsSnapshot Sensors::snapshot() const {
   for (int i = 0; i < 4; ++i) {
     const Channel& c = channels_[i];
     SensorChannelSnapshot& out = s.channels[static_cast<size_t>(i)];
-    std::ostringstream generator, distribution;
-    generator << c.rng;
-    distribution << c.normal;
-    out.generator = generator.str();
-    out.distribution = distribution.str();
+    out.generator = c.rng;
+    out.distribution = c.normal;
     out.hold = c.hold;
   }
   s.history.assign(history_.begin(), history_.end());
@@ -143,21 +139,12 @@ SensorsSnapshot Sensors::snapshot() const {
 void Sensors::restore(const SensorsSnapshot& s) {
   // A longer saved delay line is cut to the newest states this one keeps (what it would hold);
   // whether a shorter one is enough is the caller's to check (it knows the step: Simulator).
-  static const char* const kNames[4] = {"x", "x_dot", "theta", "theta_dot"};
-  Channel restored[4];
   for (int i = 0; i < 4; ++i) {
     const SensorChannelSnapshot& in = s.channels[static_cast<size_t>(i)];
-    Channel& c = restored[i];
-    c = channels_[i];
-    std::istringstream generator(in.generator), distribution(in.distribution);
-    generator >> c.rng;
-    distribution >> c.normal;
-    if (generator.fail() || distribution.fail()) {
-      throw Error(std::string("sensor state: channel ") + kNames[i] + ": the noise generator's state does not parse");
-    }
-    c.hold = in.hold;
+    channels_[i].rng = in.generator;
+    channels_[i].normal = in.distribution;
+    channels_[i].hold = in.hold;
   }
-  for (int i = 0; i < 4; ++i) channels_[i] = restored[i];
   history_.assign(s.history.begin(), s.history.end());
   while (static_cast<int>(history_.size()) > max_delay_steps_ + 1) history_.pop_front();
   t_ = s.t;

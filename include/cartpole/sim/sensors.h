@@ -46,11 +46,12 @@ struct SensorHold {
   double filtered = 0.0;  // of a finite-difference velocity channel
 };
 
-// One channel's state: its generators as the standard library writes them (operator<<, exact,
-// the normal distribution's cached second value included) and its hold.
+// One channel's state: copies of its generators (exact, the normal distribution's cached second
+// value included; a copy, not their text, since a stepped run snapshots at every step) and its
+// hold. A state file writes the generators as the standard library's text (operator<<).
 struct SensorChannelSnapshot {
-  std::string generator;     // std::mt19937_64
-  std::string distribution;  // std::normal_distribution<double>
+  std::mt19937_64 generator;
+  std::normal_distribution<double> distribution{0.0, 1.0};
   SensorHold hold;
 };
 
@@ -83,8 +84,7 @@ class Sensors {
 
   // Exact: sensors restored from a snapshot give the same readings as the ones it was taken from.
   // restore() keeps this object's configuration (noise, rates, delays), keeps the newest states of
-  // a longer saved delay line, and throws cartpole::Error for a generator state that does not
-  // parse (nothing is changed then).
+  // a longer saved delay line.
   SensorsSnapshot snapshot() const;
   void restore(const SensorsSnapshot& snapshot);
 

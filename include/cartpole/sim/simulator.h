@@ -76,10 +76,9 @@ class Simulator {
   void capture_states(StateCapture capture);
 
  private:
+  // Drives a RunLoop (src/sim/run_loop.h) from `state` to the end with the controller.
   RunResult loop(RunState state, const std::atomic<bool>* interrupt, const std::function<void(double)>& progress,
                  const std::function<void(const Tape&)>& on_rows);
-  // `state` with every part's snapshot filled in.
-  RunState captured(const RunState& state) const;
 
   Plant& plant_;
   Sensors& sensors_;
