@@ -13,3 +13,4 @@ set_tests_properties(run.moved_run_directory PROPERTIES LABELS integration TIMEO
 cartpole_add_test(NAME model_collection_test SOURCES model_collection_test.cc LIBS cartpole::run LABELS integration)
 cartpole_add_test(NAME streamed_run_test SOURCES streamed_run_test.cc LIBS cartpole::run LABELS integration)
 cartpole_add_test(NAME run_state_test SOURCES run_state_test.cc LIBS cartpole::run LABELS integration)
+cartpole_add_test(NAME run_state_file_test SOURCES run_state_file_test.cc LIBS cartpole::run LABELS unit)
