@@ -30,6 +30,8 @@ if(CARTPOLE_BUILD_PYTHON_MODULE)
     src/tape_arrays.cc
     src/stepwise_simulation.cc
     src/simulation_binding.cc
+    src/vector_simulation.cc
+    src/vector_binding.cc
     src/frame_binding.cc
     src/campaign_binding.cc)
   if(CARTPOLE_WITH_RENDER)
@@ -42,7 +44,7 @@ if(CARTPOLE_BUILD_PYTHON_MODULE)
 endif()
 
 # The pure-Python parts and the stubs, beside the extension (configure_file re-copies on change).
-set(cartpole_python_files __init__.py campaign.py gym.py spaces.py _cartpole.pyi py.typed)
+set(cartpole_python_files __init__.py campaign.py gym.py vector_env.py spaces.py _cartpole.pyi vector_env.pyi py.typed)
 foreach(file IN LISTS cartpole_python_files)
   configure_file(cartpole/${file} ${CARTPOLE_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

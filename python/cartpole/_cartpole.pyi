@@ -1,6 +1,6 @@
 """Type stubs of the extension module cartpole._cartpole (python/src/*.cc); cartpole re-exports it."""
 
-from typing import Any, Dict, List, Mapping, Optional, Protocol
+from typing import Any, Dict, List, Mapping, Optional, Protocol, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -137,3 +137,15 @@ class FrameRenderer:
     """Frames of a Simulation, drawn as the scenario's videos are (OSMesa, offscreen)."""
     def __init__(self, scenario: Scenario) -> None: ...
     def render(self, simulation: Simulation) -> npt.NDArray[np.uint8]: ...
+
+vector_status_names: List[str]
+"""The names of VectorSimulation's status codes (code i is vector_status_names[i])."""
+
+class VectorSimulation:
+    """n Simulations of one scenario stepped by one call without the GIL (cartpole.gym.VectorEnv's core)."""
+    def __init__(self, scenario: Scenario, n: int) -> None: ...
+    @property
+    def num_envs(self) -> int: ...
+    def reset(self, seeds: List[int]) -> Tuple[npt.NDArray[np.float64], ...]: ...
+    def step(self, forces: npt.NDArray[np.float64], reset: npt.NDArray[np.bool_], seeds: npt.NDArray[np.uint64],
+             force_limit: float) -> Tuple[npt.NDArray[Any], ...]: ...

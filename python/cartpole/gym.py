@@ -26,6 +26,8 @@ metadata, np_random) and subclasses gymnasium.Env when gymnasium is importable; 
   time and a seed drawn from np_random after that (each episode's own noise).
 """
 
+import math
+
 import numpy as np
 
 from . import _cartpole
@@ -40,9 +42,7 @@ except ImportError:
 
 _TERMINAL = ("fell", "track_limit", "diverged")
 
-
-def _default_reward(observation, force, terminated, info):
-    return 1.0
+from .vector_env import VectorEnv  # noqa: E402  (cartpole.gym.VectorEnv)
 
 
 class CartPoleEnv(_EnvBase):
@@ -66,8 +66,10 @@ class CartPoleEnv(_EnvBase):
         self.render_mode = render_mode
         self.metadata = dict(self.metadata, render_fps=scenario.control_rate_hz)
         self._renderer = _cartpole.FrameRenderer(scenario) if render_mode == "rgb_array" else None
-        self.reward_function = reward if reward is not None else _default_reward
+        # None: the default, +1.0 per step (without a call per step).
+        self.reward_function = reward
         limit = scenario.force_limit
+        self._force_limit = float(limit)
         self.action_space = make_box(-limit, limit, (1,), np.float64)
         self.observation_space = make_box(-np.inf, np.inf, (4,), np.float64)
         self._np_random = np.random.default_rng(scenario.seed)
@@ -100,7 +102,7 @@ class CartPoleEnv(_EnvBase):
         else:
             self._simulation.reset(seed=sensor_seed)
         self._episode_ended = False
-        return self._simulation.observation, self._info(force_requested=0.0, force=0.0)
+        return self._simulation.observation, self._simulation._env_info(0.0, 0.0)
 
     def step(self, action):
         """One control period with the cart force `action` [N]: returns
@@ -108,21 +110,21 @@ class CartPoleEnv(_EnvBase):
         if self._simulation is None or self._episode_ended:
             raise RuntimeError("CartPoleEnv.step: call reset() first" if self._simulation is None else
                                "CartPoleEnv.step: the episode ended (terminated or truncated); call reset()")
-        requested = np.asarray(action, dtype=np.float64).reshape(-1)
-        if requested.shape != (1,):
-            raise ValueError(f"CartPoleEnv.step: the action is the cart force, shape (1,), got shape {np.shape(action)}")
-        requested = float(requested[0])
-        if not np.isfinite(requested):
+        # The common case, a float64 array of shape (1,), without numpy's per-call overhead.
+        if type(action) is np.ndarray and action.shape == (1,):
+            requested = float(action[0])
+        else:
+            requested = np.asarray(action, dtype=np.float64).reshape(-1)
+            if requested.shape != (1,):
+                raise ValueError(f"CartPoleEnv.step: the action is the cart force, shape (1,), got shape {np.shape(action)}")
+            requested = float(requested[0])
+        if not math.isfinite(requested):
             raise ValueError(f"CartPoleEnv.step: the force must be finite, got {requested}")
-        force = float(np.clip(requested, self.action_space.low[0], self.action_space.high[0]))
-        self._simulation.step(force)
-        status = self._simulation.status
+        observation, status, info, force = self._simulation._env_step(requested, self._force_limit)
         terminated = status in _TERMINAL
         truncated = status == "completed"
         self._episode_ended = terminated or truncated
-        observation = self._simulation.observation
-        info = self._info(force_requested=requested, force=force)
-        reward = float(self.reward_function(observation, force, terminated, info))
+        reward = 1.0 if self.reward_function is None else float(self.reward_function(observation, force, terminated, info))
         return observation, reward, terminated, truncated, info
 
     def render(self):
@@ -138,15 +140,3 @@ class CartPoleEnv(_EnvBase):
         self._simulation = None
         self._renderer = None
         self._episode_ended = True
-
-    def _info(self, force_requested, force):
-        sim = self._simulation
-        return {
-            "time": sim.time,
-            "status": sim.status,
-            "message": sim.message,
-            "true_state": sim.true_state,
-            "force_requested": force_requested,
-            "force_clipped": force != force_requested,
-            "force_applied": sim.applied_force,
-        }

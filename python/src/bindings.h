@@ -12,6 +12,7 @@ namespace cartpole {
 void bind_scenario(pybind11::module_& module);    // Scenario (a CompiledScenario), compile()
 void bind_run(pybind11::module_& module);         // RunResult, run()
 void bind_simulation(pybind11::module_& module);  // Simulation, SimulationSnapshot
+void bind_vector_simulation(pybind11::module_& module);  // VectorSimulation (cartpole.gym.VectorEnv)
 void bind_frames(pybind11::module_& module);      // FrameRenderer (with render/), has_rendering
 void bind_campaign(pybind11::module_& module);    // the core of cartpole.campaign
 

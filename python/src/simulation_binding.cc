@@ -2,6 +2,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+
 #include "python/src/bindings.h"
 #include "python/src/stepwise_simulation.h"
 
@@ -29,6 +31,19 @@ py::array_t<double> sensed_array(const SensedState& s) {
   return a;
 }
 
+// CartPoleEnv's info dict (python/cartpole/gym.py documents the keys).
+py::dict env_info(const StepwiseSimulation& s, double requested, double force) {
+  py::dict info;
+  info["time"] = s.time();
+  info["status"] = s.status();
+  info["message"] = s.message();
+  info["true_state"] = joint_state_dict(s.true_state());
+  info["force_requested"] = requested;
+  info["force_clipped"] = force != requested;
+  info["force_applied"] = s.applied_force();
+  return info;
+}
+
 }  // namespace
 
 void bind_simulation(py::module_& m) {
@@ -45,8 +60,8 @@ void bind_simulation(py::module_& m) {
 A compiled scenario stepped from Python: step(force) holds the force for one control period
 (the scenario's controller.rate_hz) and stops at the next control instant, where `sensed` is
 what a controller would be given. The run is the simulator's own (the same plant, sensors,
-actuator, disturbances and end conditions as cartpole.run), continued from one run state to the
-next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default: the scenario's).)")
+actuator, disturbances and end conditions as cartpole.run), its loop kept live and paused at each
+control instant, so snapshot()/restore() are exact. seed: the sensors' noise seed (default: the scenario's).)")
       .def(py::init([](const CompiledScenario& compiled, std::optional<std::uint64_t> seed) {
              return std::make_unique<StepwiseSimulation>(compiled, seed.value_or(compiled->seed));
            }),
@@ -71,6 +86,19 @@ next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default:
       .def_property_readonly("applied_force", &StepwiseSimulation::applied_force,
                              "N: what the actuator applied over the last physics step (after its limits)")
       .def_property_readonly("seed", &StepwiseSimulation::seed, "the sensors' noise seed of this episode")
+      .def(
+          "_env_step",
+          [](StepwiseSimulation& s, double requested, double limit) {
+            const double force = std::clamp(requested, -limit, limit);
+            s.step(force);
+            return py::make_tuple(sensed_array(s.sensed()), s.status(), env_info(s, requested, force), force);
+          },
+          py::arg("requested"), py::arg("limit"),
+          "CartPoleEnv.step's core in one call: step(clip(requested, -limit, limit)), then (observation, status, "
+          "info, force).")
+      .def(
+          "_env_info", [](const StepwiseSimulation& s, double requested, double force) { return env_info(s, requested, force); },
+          py::arg("requested"), py::arg("force"), "CartPoleEnv's info dict now.")
       .def("snapshot", &StepwiseSimulation::snapshot, "The whole state now, for restore().")
       .def("restore", &StepwiseSimulation::restore, py::arg("snapshot"),
            "Continues from a snapshot of this scenario's simulation: every later step is bit-identical to the "

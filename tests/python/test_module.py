@@ -28,7 +28,7 @@ def test_every_public_name_has_a_docstring():
     for function in (cartpole.campaign.run, cartpole.campaign.load, cartpole.spaces.make_box):
         if not (function.__doc__ or "").strip():
             undocumented.append(function.__qualname__)
-    for cls in (cartpole.gym.CartPoleEnv, cartpole.spaces.Box, cartpole.campaign.Campaign):
+    for cls in (cartpole.gym.CartPoleEnv, cartpole.gym.VectorEnv, cartpole.spaces.Box, cartpole.campaign.Campaign):
         for member, attribute in vars(cls).items():
             if not member.startswith("_") and callable(attribute) and not (attribute.__doc__ or "").strip():
                 undocumented.append(f"{cls.__name__}.{member}")
@@ -54,3 +54,12 @@ def test_the_stub_names_every_public_name_of_the_extension():
         members = {node.name for node in cls.body if isinstance(node, ast.FunctionDef)}
         public = {m for m in vars(value) if not m.startswith("_")}
         assert public <= members, f"{name}: {sorted(public - members)} missing from the stub"
+
+
+def test_the_vector_env_stub_names_its_public_methods():
+    stub = pathlib.Path(cartpole.__file__).with_name("vector_env.pyi")
+    tree = ast.parse(stub.read_text())
+    cls = next(node for node in tree.body if isinstance(node, ast.ClassDef) and node.name == "VectorEnv")
+    members = {node.name for node in cls.body if isinstance(node, ast.FunctionDef)}
+    public = {m for m, v in vars(cartpole.gym.VectorEnv).items() if not m.startswith("_") and callable(v)}
+    assert public <= members, sorted(public - members)
