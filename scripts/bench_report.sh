@@ -10,6 +10,8 @@
 #   - the issue-25 targets, one line each saying met or not, from ratios of the same run
 #   - "cartpole vs the anchors on this machine": a pure-Python cart-pole step (the classic gym
 #     CartPole equations in plain Python, timed here by python3) measured, MuJoCo quoted
+#   - the Python module's targets (bench/python_bench.py, issue 20): a Python controller's overhead
+#     per update, paper case 2's real-time factor with one, CartPoleEnv.step and VectorEnv steps/s
 # A benchmark that is missing, fails to build or fails to run is reported as "not measured".
 #
 # Usage: scripts/bench_report.sh [OUT_DIR]        (default bench/report)
@@ -17,7 +19,8 @@
 #              RUNS (cartpole runs per scenario for the real-time factor, median taken; default 3),
 #              REPORT_ONLY=1 (rewrite the report from OUT_DIR/raw without building or running),
 #              BENCH_TARGETS="plant_step_bench closed_loop_bench" (only these benchmarks, for a brief
-#              run on a shared machine; the others are then "not measured").
+#              run on a shared machine; the others are then "not measured"; python_bench names
+#              bench/python_bench.py, which needs the Python module built).
 set -uo pipefail
 
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -48,13 +51,17 @@ fi
 # Benchmark executables: every add_executable() in bench/CMakeLists.txt; the Google Benchmark ones
 # are those linked with benchmark::benchmark.
 mapfile -t targets < <(sed -n 's/^[[:space:]]*add_executable(\([A-Za-z0-9_]*\).*/\1/p' "$top/bench/CMakeLists.txt")
+run_python_bench=1
 if [ -n "${BENCH_TARGETS:-}" ]; then
   selected=()
+  run_python_bench=
   for target in $BENCH_TARGETS; do
-    if printf '%s\n' "${targets[@]}" | grep -qx "$target"; then
+    if [ "$target" = python_bench ]; then
+      run_python_bench=1
+    elif printf '%s\n' "${targets[@]}" | grep -qx "$target"; then
       selected+=("$target")
     else
-      echo "bench_report: BENCH_TARGETS: '$target' is not a benchmark in bench/CMakeLists.txt (expected one of: ${targets[*]})" >&2
+      echo "bench_report: BENCH_TARGETS: '$target' is not a benchmark in bench/CMakeLists.txt (expected one of: ${targets[*]} python_bench)" >&2
       exit 1
     fi
   done
@@ -160,6 +167,18 @@ json.dump({"python": sys.version.split()[0], "euler_steps_per_s": rate(euler), "
           open(sys.argv[1], "w"))
 PY
   status_lines+=("pure-Python anchor RUN FAILED (see $raw/python_anchor.log)")
+fi
+
+# The Python module's targets: bench/python_bench.py on the module of this build (its "target" lines
+# go into the report with the others).
+if [ -n "$run_python_bench" ]; then
+  if cmake --build "$build" -j2 --target cartpole_python_module >"$raw/build_python_module.log" 2>&1; then
+    log "running bench/python_bench.py"
+    (cd "$top" && PYTHONPATH="$build/python" timeout 600 /usr/bin/python3 bench/python_bench.py >"$raw/python_bench.txt" 2>&1) \
+      || status_lines+=("python_bench RUN FAILED (see $raw/python_bench.txt)")
+  else
+    status_lines+=("python_bench: the Python module did not build (see $raw/build_python_module.log)")
+  fi
 fi
 
 printf '%s\n' "${status_lines[@]}" >"$raw/status.txt"

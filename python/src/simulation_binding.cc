@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "python/src/bindings.h"
 #include "python/src/stepwise_simulation.h"
@@ -31,16 +32,27 @@ py::array_t<double> sensed_array(const SensedState& s) {
   return a;
 }
 
-// CartPoleEnv's info dict (python/cartpole/gym.py documents the keys).
+// CartPoleEnv's info dict (python/cartpole/gym.py documents the keys), built once per step: its
+// keys made once (a str from a C string per key and step cost as much as the step's physics).
 py::dict env_info(const StepwiseSimulation& s, double requested, double force) {
+  static const auto* keys = new std::vector<py::str>{"time", "status", "message", "true_state", "force_requested",
+                                                      "force_clipped", "force_applied", "x", "x_dot", "theta",
+                                                      "theta_dot"};
+  const std::vector<py::str>& k = *keys;
+  const JointState& q = s.true_state();
+  py::dict true_state;
+  true_state[k[7]] = q.x;
+  true_state[k[8]] = q.x_dot;
+  true_state[k[9]] = q.theta;
+  true_state[k[10]] = q.theta_dot;
   py::dict info;
-  info["time"] = s.time();
-  info["status"] = s.status();
-  info["message"] = s.message();
-  info["true_state"] = joint_state_dict(s.true_state());
-  info["force_requested"] = requested;
-  info["force_clipped"] = force != requested;
-  info["force_applied"] = s.applied_force();
+  info[k[0]] = s.time();
+  info[k[1]] = s.status();
+  info[k[2]] = s.message();
+  info[k[3]] = true_state;
+  info[k[4]] = requested;
+  info[k[5]] = force != requested;
+  info[k[6]] = s.applied_force();
   return info;
 }
 
