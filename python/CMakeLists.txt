@@ -33,6 +33,7 @@ if(CARTPOLE_BUILD_PYTHON_MODULE)
     src/vector_simulation.cc
     src/vector_binding.cc
     src/frame_binding.cc
+    src/video_writer_binding.cc
     src/campaign_binding.cc)
   if(CARTPOLE_WITH_RENDER)
     target_link_libraries(cartpole_python_module PRIVATE cartpole::render)

@@ -15,4 +15,11 @@ from ._cartpole import Error, RunResult, Scenario, Sensed, Simulation, Simulatio
 
 __all__ = ["Error", "RunResult", "Scenario", "Sensed", "Simulation", "SimulationSnapshot", "compile", "run"]
 
+from . import _cartpole  # noqa: E402
+
+if _cartpole.has_rendering:  # built with render/: MP4s of CartPoleEnv.render()'s frames
+    from ._cartpole import VideoWriter  # noqa: E402,F401
+
+    __all__.append("VideoWriter")
+
 from . import campaign, gym, spaces  # noqa: E402,F401  (after the extension: they use it)

@@ -14,6 +14,7 @@ void bind_run(pybind11::module_& module);         // RunResult, run()
 void bind_simulation(pybind11::module_& module);  // Simulation, SimulationSnapshot
 void bind_vector_simulation(pybind11::module_& module);  // VectorSimulation (cartpole.gym.VectorEnv)
 void bind_frames(pybind11::module_& module);      // FrameRenderer (with render/), has_rendering
+void bind_video_writer(pybind11::module_& module);  // VideoWriter (with render/)
 void bind_campaign(pybind11::module_& module);    // the core of cartpole.campaign
 
 // A Python value as the YAML text of a --set value (str, bool, int, float, list/tuple, dict).

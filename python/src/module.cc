@@ -21,6 +21,7 @@ PYBIND11_MODULE(_cartpole, m) {
   cartpole::bind_simulation(m);
   cartpole::bind_vector_simulation(m);
   cartpole::bind_frames(m);
+  cartpole::bind_video_writer(m);
   cartpole::bind_campaign(m);
   // Scenarios compiled from Python may name a Python controller class too (no interpreter to start).
   if (cartpole::controller_registry().find("python") == nullptr) {

@@ -127,3 +127,27 @@ def test_the_stand_in_box(monkeypatch):
     assert np.array_equal(first, box.sample())
     with pytest.raises(ValueError, match="low must not exceed high"):
         cartpole.spaces.Box(1.0, 0.0, shape=(1,))
+
+
+@pytest.mark.skipif(not cartpole._cartpole.has_rendering, reason="cartpole built without render/")
+def test_video_writer_of_rendered_frames(pd_scenario_path, tmp_path):
+    env = cartpole.gym.CartPoleEnv(cartpole.compile(pd_scenario_path, overrides={"outputs.video.width": 160,
+                                                                                 "outputs.video.height": 120}),
+                                   render_mode="rgb_array")
+    env.reset(seed=1)
+    with cartpole.VideoWriter(str(tmp_path / "v.mp4"), 160, 120, 25.0) as video:
+        for _ in range(3):
+            video.write(env.render())
+            env.step(np.array([8.0]))
+        with pytest.raises(ValueError, match=r"expected a frame of shape \(120, 160, 3\), uint8"):
+            video.write(np.zeros((120, 161, 3), dtype=np.uint8))
+    assert video.frames == 3 and (tmp_path / "v.mp4").read_bytes()[4:8] == b"ftyp"
+    # A block that raises publishes nothing.
+    with pytest.raises(RuntimeError):
+        with cartpole.VideoWriter(str(tmp_path / "w.mp4"), 160, 120, 25.0) as video:
+            video.write(env.render())
+            raise RuntimeError("stop")
+    del video
+    assert not (tmp_path / "w.mp4").exists()
+    with pytest.raises(cartpole.Error, match="no/such/dir"):
+        cartpole.VideoWriter(str(tmp_path / "no" / "such" / "dir" / "v.mp4"), 160, 120, 25.0)
