@@ -5,6 +5,8 @@
 #include <sstream>
 #include <utility>
 
+#include "cartpole/core/error.h"
+
 namespace cartpole {
 namespace {
 
@@ -94,7 +96,10 @@ RunState RunLoop::captured() const {
   s.plant = plant_.snapshot();
   s.sensors = sensors_.snapshot();
   s.actuator = actuator_.snapshot();
-  s.controller = *controller_.snapshot();
+  std::optional<ControllerSnapshot> controller = controller_.snapshot();
+  // Simulator::capture_states refuses such a controller up front; paused_state() says it here.
+  if (!controller) throw Error("controller '" + controller_.type() + "' cannot save its state (it keeps no snapshot)");
+  s.controller = std::move(*controller);
   return s;
 }
 
