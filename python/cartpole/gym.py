@@ -6,6 +6,7 @@
 
 It follows Gymnasium's documented Env API (reset/step/close, observation_space, action_space,
 metadata, np_random) and subclasses gymnasium.Env when gymnasium is importable; it does not need it.
+cartpole.gym.VectorEnv (vector_env.py) steps n of them inside C++ per call.
 
 - One step is one control period of the scenario (controller.rate_hz); the scenario's own
   controller is not used.
@@ -32,6 +33,7 @@ import numpy as np
 
 from . import _cartpole
 from .spaces import make_box
+from .vector_env import VectorEnv  # noqa: F401  (cartpole.gym.VectorEnv: n environments per call)
 
 try:  # pragma: no cover - depends on the machine
     import gymnasium as _gymnasium
@@ -41,8 +43,6 @@ except ImportError:
     _EnvBase = object
 
 _TERMINAL = ("fell", "track_limit", "diverged")
-
-from .vector_env import VectorEnv  # noqa: E402  (cartpole.gym.VectorEnv)
 
 
 class CartPoleEnv(_EnvBase):
