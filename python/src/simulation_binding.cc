@@ -2,6 +2,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "python/src/bindings.h"
 #include "python/src/stepwise_simulation.h"
 
@@ -29,6 +32,30 @@ py::array_t<double> sensed_array(const SensedState& s) {
   return a;
 }
 
+// CartPoleEnv's info dict (python/cartpole/gym.py documents the keys), built once per step: its
+// keys made once (a str from a C string per key and step cost as much as the step's physics).
+py::dict env_info(const StepwiseSimulation& s, double requested, double force) {
+  static const auto* keys = new std::vector<py::str>{"time", "status", "message", "true_state", "force_requested",
+                                                      "force_clipped", "force_applied", "x", "x_dot", "theta",
+                                                      "theta_dot"};
+  const std::vector<py::str>& k = *keys;
+  const JointState& q = s.true_state();
+  py::dict true_state;
+  true_state[k[7]] = q.x;
+  true_state[k[8]] = q.x_dot;
+  true_state[k[9]] = q.theta;
+  true_state[k[10]] = q.theta_dot;
+  py::dict info;
+  info[k[0]] = s.time();
+  info[k[1]] = s.status();
+  info[k[2]] = s.message();
+  info[k[3]] = true_state;
+  info[k[4]] = requested;
+  info[k[5]] = force != requested;
+  info[k[6]] = s.applied_force();
+  return info;
+}
+
 }  // namespace
 
 void bind_simulation(py::module_& m) {
@@ -45,8 +72,8 @@ void bind_simulation(py::module_& m) {
 A compiled scenario stepped from Python: step(force) holds the force for one control period
 (the scenario's controller.rate_hz) and stops at the next control instant, where `sensed` is
 what a controller would be given. The run is the simulator's own (the same plant, sensors,
-actuator, disturbances and end conditions as cartpole.run), continued from one run state to the
-next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default: the scenario's).)")
+actuator, disturbances and end conditions as cartpole.run), its loop kept live and paused at each
+control instant, so snapshot()/restore() are exact. seed: the sensors' noise seed (default: the scenario's).)")
       .def(py::init([](const CompiledScenario& compiled, std::optional<std::uint64_t> seed) {
              return std::make_unique<StepwiseSimulation>(compiled, seed.value_or(compiled->seed));
            }),
@@ -71,6 +98,19 @@ next, so snapshot()/restore() are exact. seed: the sensors' noise seed (default:
       .def_property_readonly("applied_force", &StepwiseSimulation::applied_force,
                              "N: what the actuator applied over the last physics step (after its limits)")
       .def_property_readonly("seed", &StepwiseSimulation::seed, "the sensors' noise seed of this episode")
+      .def(
+          "_env_step",
+          [](StepwiseSimulation& s, double requested, double limit) {
+            const double force = std::clamp(requested, -limit, limit);
+            s.step(force);
+            return py::make_tuple(sensed_array(s.sensed()), s.status(), env_info(s, requested, force), force);
+          },
+          py::arg("requested"), py::arg("limit"),
+          "CartPoleEnv.step's core in one call: step(clip(requested, -limit, limit)), then (observation, status, "
+          "info, force).")
+      .def(
+          "_env_info", [](const StepwiseSimulation& s, double requested, double force) { return env_info(s, requested, force); },
+          py::arg("requested"), py::arg("force"), "CartPoleEnv's info dict now.")
       .def("snapshot", &StepwiseSimulation::snapshot, "The whole state now, for restore().")
       .def("restore", &StepwiseSimulation::restore, py::arg("snapshot"),
            "Continues from a snapshot of this scenario's simulation: every later step is bit-identical to the "
