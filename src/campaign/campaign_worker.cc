@@ -9,6 +9,7 @@
 #include "cartpole/core/error.h"
 #include "src/campaign/worker_protocol.h"
 #include "src/scenario/scenario.h"
+#include "src/campaign/run_evaluation.h"
 
 namespace cartpole {
 namespace {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cartpole/campaign/campaign_runner.h"
+#include "src/campaign/run_evaluation.h"
 
 namespace cartpole {
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "src/campaign/search_axis.h"
+#include "src/campaign/run_evaluation.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;

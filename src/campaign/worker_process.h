@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "src/campaign/run_executor.h"
+#include "src/campaign/run_evaluation.h"
 
 namespace cartpole {
 

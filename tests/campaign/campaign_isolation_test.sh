@@ -47,8 +47,10 @@ grep -qF "Its worker process crashed" "$work/c/report.html" || fail "the report 
 grep -q "crash: 1" "$work/run1.yaml" || fail "campaign show does not give the crashed run's scenario"
 echo "ok: a SIGSEGV in a plugin is one crashed row; the campaign, its summary and its report go on and count it"
 
-start_campaign() {  # OUT: in the background, $pid its process, $workers its worker processes
-  "$cartpole" campaign tests/data/campaigns/grid_and_draws.yaml --out "$1" --set duration=12 --workers 2 \
+# OUT DURATION: in the background, $pid its process, $workers its worker processes. Runs long
+# enough (24 runs of DURATION s) that the signal below finds it still running on an idle machine.
+start_campaign() {
+  "$cartpole" campaign tests/data/campaigns/grid_and_draws.yaml --out "$1" --set duration="$2" --workers 2 \
     --isolation process --quiet --no-report > "$1.txt" 2>&1 &
   pid=$!
   workers=""
@@ -75,8 +77,9 @@ children() {
 }
 # SIGINT to the command alone (the workers are in a process group of their own: it passes it on).
 trap 'kill "$pid" 2> /dev/null || true' EXIT
-start_campaign "$work/i"
+start_campaign "$work/i" 40
 sleep 0.5
+kill -0 "$pid" 2> /dev/null || fail "the campaign ended before the SIGINT (make it longer)"
 kill -INT "$pid"
 set +e
 wait "$pid"
@@ -88,7 +91,7 @@ grep -qF "interrupted (SIGINT): " "$work/i.txt" || { cat "$work/i.txt"; fail "no
 for worker in $workers; do
   ! kill -0 "$worker" 2> /dev/null || fail "worker process $worker outlived its campaign"
 done
-"$cartpole" campaign tests/data/campaigns/grid_and_draws.yaml --out "$work/i" --set duration=12 --workers 2 \
+"$cartpole" campaign tests/data/campaigns/grid_and_draws.yaml --out "$work/i" --set duration=40 --workers 2 \
   --isolation process > "$work/resumed.txt" --no-report
 grep -qE "campaign   grid_and_draws: [0-9]+ runs now, [1-9][0-9]* already done" "$work/resumed.txt" ||
   { cat "$work/resumed.txt"; fail "the rerun did not resume"; }
@@ -96,8 +99,9 @@ grep -qF "of 24 finished" "$work/resumed.txt" || { cat "$work/resumed.txt"; fail
 echo "ok: SIGINT stops the worker processes, exits 3, and the rerun completes the campaign"
 
 # SIGKILL of the campaign: its workers die with it (PR_SET_PDEATHSIG), none is left running alone.
-start_campaign "$work/k"
+start_campaign "$work/k" 120
 sleep 1  # the workers past their start (before it, their check of --parent ends them)
+kill -0 "$pid" 2> /dev/null || fail "the campaign ended before the SIGKILL (make it longer)"
 kill -KILL "$pid"
 wait "$pid" 2> /dev/null || true
 for _ in $(seq 100); do

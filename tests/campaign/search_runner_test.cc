@@ -19,6 +19,7 @@
 #include "src/margins/margin_study.h"
 #include "src/campaign/search_axis.h"
 #include "tests/support/temp_files.h"
+#include "src/campaign/run_evaluation.h"
 
 namespace cartpole {
 namespace {

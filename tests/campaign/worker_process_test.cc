@@ -16,6 +16,7 @@
 #include "src/campaign/run_verdict.h"
 #include "cartpole/core/error.h"
 #include "tests/support/temp_files.h"
+#include "src/campaign/run_evaluation.h"
 
 namespace cartpole {
 namespace {
