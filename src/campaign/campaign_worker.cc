@@ -68,7 +68,8 @@ int serve_campaign_runs(int fd, const std::atomic<bool>* interrupt) {
       }
       nlohmann::json reply;
       try {
-        const PlannedRun plan = plan_run(*campaign, run->get<long long>());
+        const PlannedRun plan = plan_run(*campaign, run->get<long long>(),
+                                         request->contains("search_value") ? string_field(*request, "search_value") : "");
         reply = run_record_json(evaluate_run(*campaign, plan, compare->get<bool>(), interrupt,
                                              string_field(*request, "keep_directory"), keep));
       } catch (const std::exception& e) {

@@ -9,6 +9,8 @@
 
 #include "src/campaign/search_axis.h"
 #include "src/campaign/run_evaluation.h"
+#include "src/campaign/run_executor.h"
+#include "src/campaign/run_verdict.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -37,9 +39,12 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
   std::atomic<bool> stop{false};
   std::mutex mutex;  // the database and the progress callback
   const auto start = std::chrono::steady_clock::now();
+  report.isolation = chosen_isolation(campaign, options.isolation);
+  std::atomic<long long> crashed{0};
   std::exception_ptr failure;
   auto stopping = [&] { return stop.load() || (options.interrupt && options.interrupt->load()); };
   auto work = [&] {
+    std::unique_ptr<RunExecutor> executor;  // made by its thread: a worker process is its child
     while (!stopping()) {
       const size_t t = next.fetch_add(1);
       if (t >= points.size()) return;
@@ -52,11 +57,13 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
           const long long index = point * slots + static_cast<long long>(done.size());
           const PlannedRun plan = plan_run(campaign, index, state.next_value);
           const std::string keep_directory = (fs::path(options.out) / "runs" / std::to_string(index)).string();
-          const RunRecord record = evaluate_run(campaign, plan, false, options.interrupt, keep_directory, options.keep);
+          if (!executor) executor = make_run_executor(campaign, options, report.isolation);
+          const RunRecord record = executor->execute(plan, false, keep_directory);
           if (record.status == "interrupted") return;  // not finished: a rerun does it again
           done.push_back({state.next_value, record.passed, record.status});
           const std::lock_guard<std::mutex> lock(mutex);
           database.insert(record);
+          if (record.status == kCrashedRunStatus) ++crashed;
           ++progress.done;
           if (record.passed) ++progress.passed;
           progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -78,6 +85,7 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
   for (std::thread& thread : threads) thread.join();
   if (failure) std::rethrow_exception(failure);
   report.ran = progress.done;
+  report.crashed = crashed.load();
   report.interrupted = std::any_of(points.begin(), points.end(), [&](long long p) {
     return !search_point(axis, probes[static_cast<size_t>(p)]).concluded();
   });

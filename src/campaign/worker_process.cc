@@ -206,7 +206,14 @@ RunRecord WorkerProcessExecutor::execute(const PlannedRun& plan, bool compare, c
   const auto begin = std::chrono::steady_clock::now();
   std::optional<nlohmann::json> reply;
   try {
-    write_worker_message(socket_, {{"run", plan.index}, {"compare", compare}, {"keep_directory", keep_directory}}, who);
+    nlohmann::json request = {{"run", plan.index}, {"compare", compare}, {"keep_directory", keep_directory}};
+    // A search probe's value follows from the outcomes before it, which only this side knows.
+    if (const CampaignAxis* search = campaign_.search_axis()) {
+      for (const auto& [key, value] : plan.values) {
+        if (key == search->key) request["search_value"] = value;
+      }
+    }
+    write_worker_message(socket_, request, who);
     reply = await_reply(true);
   } catch (const Error&) {
     // A socket the process left half-written or closed as it died: its death says why.

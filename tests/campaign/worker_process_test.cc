@@ -102,6 +102,20 @@ TEST(WorkerProcesses, GiveTheRowsOfWorkerThreadsBitForBit) {
   }
 }
 
+// A search probe's value follows from the earlier outcomes of its point, so the request carries it.
+TEST(WorkerProcesses, RunASearchCampaignsProbesAsWorkerThreadsDo) {
+  const Campaign search = load_campaign("tests/data/campaigns/search_gain_lqr.yaml",
+                                        {"plant.engine=analytic", "duration=1"});
+  CampaignRunOptions threads = options_in("process_workers_search_threads", CampaignIsolation::thread, 1);
+  run_campaign(search, threads);
+  CampaignRunOptions processes = options_in("process_workers_search_processes", CampaignIsolation::process, 2);
+  const CampaignRunReport by_process = run_campaign(search, processes);
+  EXPECT_EQ(by_process.isolation, CampaignIsolation::process);
+  const std::vector<RunRecord> a = CampaignDatabase::open_existing(threads.out).records();
+  ASSERT_GE(a.size(), 10u);
+  EXPECT_EQ(a, CampaignDatabase::open_existing(processes.out).records());
+}
+
 TEST(WorkerProcesses, ACrashingControllerEndsItsRunAsCrashedAndTheCampaignCompletes) {
   let_segfaults_end_the_workers_by_signal();
   const Campaign campaign = crashing_campaign("process_workers_crash");
