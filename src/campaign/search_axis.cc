@@ -4,6 +4,7 @@
 
 #include "cartpole/core/error.h"
 #include "src/core/number_format.h"
+#include "src/core/pass_fail_scan.h"
 
 namespace cartpole {
 namespace {
@@ -108,25 +109,22 @@ PointSearch search_point(const CampaignAxis& axis, const std::vector<SearchProbe
   }
   state.runs_used = static_cast<long long>(prescan);
   const std::vector<SearchProbe> scan(probes.begin(), probes.begin() + static_cast<long>(prescan));
-  const bool low = scan.front().passed, high = scan.back().passed;
-  if (low == high) {
+  std::vector<bool> passed;
+  for (const SearchProbe& p : scan) passed.push_back(p.passed);
+  const ScanClassification classified = classify_scan(passed);
+  const bool low = scan.front().passed;
+  if (classified.verdict == ScanVerdict::both_pass || classified.verdict == ScanVerdict::both_fail) {
     state.outcome = low ? SearchOutcome::both_pass : SearchOutcome::both_fail;
     state.message = to_string(state.outcome) + " (" + scan.front().value + ": " + scan.front().result + "; " +
                     scan.back().value + ": " + scan.back().result + "): the bracket does not bracket a boundary";
     return state;
   }
-  size_t changes = 0, at = 0;
-  for (size_t i = 0; i + 1 < scan.size(); ++i) {
-    if (scan[i].passed != scan[i + 1].passed) {
-      ++changes;
-      at = i;
-    }
-  }
-  if (changes > 1) {
+  if (classified.verdict == ScanVerdict::not_monotone) {
     state.outcome = SearchOutcome::not_monotone;
     state.message = "not monotone: pass and fail alternate along the pre-scan (" + scan_text(scan) + ")";
     return state;
   }
+  const size_t at = classified.change_at;
   state.low_passes = low;
   // The values as the rows record them (format_double round-trips), so a resume derives the same.
   double a = prescan_value(axis, static_cast<int>(at)), b = prescan_value(axis, static_cast<int>(at) + 1);

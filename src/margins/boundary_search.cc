@@ -5,6 +5,7 @@
 
 #include "cartpole/core/error.h"
 #include "src/core/number_format.h"
+#include "src/core/pass_fail_scan.h"
 
 namespace cartpole {
 namespace {
@@ -64,26 +65,23 @@ BoundaryResult search_boundary(const BoundarySearchSettings& s, const ProbeBatch
     if (scan_values.empty() || v > scan_values.back()) scan_values.push_back(v);
   }
   const std::vector<Probe> scan = probe(scan_values);
-  const bool low = scan.front().outcome.passed, high = scan.back().outcome.passed;
-  if (low == high) {
+  std::vector<bool> passed;
+  for (const Probe& p : scan) passed.push_back(p.outcome.passed);
+  const ScanClassification classified = classify_scan(passed);
+  const bool low = scan.front().outcome.passed;
+  if (classified.verdict == ScanVerdict::both_pass || classified.verdict == ScanVerdict::both_fail) {
     result.outcome = low ? BoundaryOutcome::both_pass : BoundaryOutcome::both_fail;
     result.message = std::string(low ? "both ends pass" : "both ends fail") + " (" + format_double(s.lower) + ": " +
                      scan.front().outcome.result + "; " + format_double(s.upper) + ": " + scan.back().outcome.result +
                      "): the bracket does not bracket a boundary";
     return result;
   }
-  size_t changes = 0, at = 0;
-  for (size_t i = 0; i + 1 < scan.size(); ++i) {
-    if (scan[i].outcome.passed != scan[i + 1].outcome.passed) {
-      ++changes;
-      at = i;
-    }
-  }
-  if (changes > 1) {
+  if (classified.verdict == ScanVerdict::not_monotone) {
     result.outcome = BoundaryOutcome::not_monotone;
     result.message = "not monotone: pass and fail alternate along the pre-scan (" + scan_text(scan) + ")";
     return result;
   }
+  const size_t at = classified.change_at;
   result.low_passes = low;
   Probe a = scan[at], b = scan[at + 1];  // a.value < b.value, outcomes differ
   while (b.value - a.value > s.tolerance) {
