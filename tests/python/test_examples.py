@@ -1,5 +1,6 @@
 """examples/python/: each example runs and does what its docstring says."""
 
+import os
 import pathlib
 import subprocess
 import sys
@@ -49,13 +50,13 @@ def test_random_policy_video(tmp_path):
     assert not list(tmp_path.glob("*.tmp*"))
 
 
-def test_python_pd_campaign_with_two_workers(tmp_path):
+def test_python_pd_campaign_with_two_process_workers(tmp_path, cartpole_exe):
     out = tmp_path / "campaign"
     result = subprocess.run([sys.executable, str(ROOT / "examples" / "python" / "python_pd_campaign.py"), str(out)],
-                            capture_output=True, text=True)
+                            capture_output=True, text=True, env={**os.environ, "CARTPOLE_EXECUTABLE": str(cartpole_exe)})
     assert result.returncode == 0, result.stdout + result.stderr
     lines = result.stdout.splitlines()
-    assert lines[0] == "python_pd_campaign: 8 runs, pass rate 1.00"
+    assert lines[0] == "python_pd_campaign: 8 runs on process workers, pass rate 1.00"
     assert len(lines) == 9 and all(": completed, theta_rms " in line for line in lines[1:])
     assert (out / "campaign.sqlite").is_file()
     again = cartpole.campaign.load(out)
