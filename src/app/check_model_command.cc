@@ -177,7 +177,7 @@ void add_check_model_command(CLI::App& app) {
       throw Error("--dt: expected a physics step from 1e-09 to 1 s, got " + format_double(arguments->dt));
     }
     const ModelDescription model = load_model(arguments->urdf_path, arguments->options);
-    const PlantEngine& engine = engine_registry().get(arguments->engine, "--engine");
+    const PlantEngine& engine = engine_registry().get(arguments->engine, SourceLocation{.key = "--engine"});
     // --integrator goes to engines that have the setting; for the others it must stay unset.
     std::vector<Parameter> parameters;
     const bool has_integrator = std::any_of(engine.fields.begin(), engine.fields.end(),

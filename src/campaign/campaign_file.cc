@@ -255,7 +255,7 @@ void read_pass(YamlReader& r, Campaign& c) {
   }
   YamlReader metrics = pass.mapping("metrics");
   for (auto& [name, node] : metrics.take_remaining()) {
-    const MetricDefinition& metric = metric_registry().get(name, metrics.where(name) + ": pass.metrics");
+    const MetricDefinition& metric = metric_registry().get(name, metrics.location(name));
     YamlReader bound = metrics.mapping(name);
     MetricBound b;
     b.metric = name;

@@ -90,7 +90,7 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
   EXPECT_THAT(load_error("bad_draws_without_samples.yaml"),
               HasSubstr(":4: vary[0].key: axis 'initial_state.theta' draws random values: the campaign needs samples"));
   EXPECT_THAT(load_error("bad_unknown_metric.yaml"),
-              HasSubstr(":5: pass.metrics.theta_peak: pass.metrics: unknown metric 'theta_peak'"));
+              HasSubstr(":5: pass.metrics.theta_peak: unknown metric 'theta_peak'"));
   EXPECT_THAT(load_error("bad_unknown_status.yaml"),
               HasSubstr(":4: pass.status: unknown run status 'complete' (did you mean 'completed'?)"));
   EXPECT_THAT(load_error("bad_two_kinds.yaml"), HasSubstr("needs exactly one of values, linspace"));

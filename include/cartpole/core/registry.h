@@ -51,6 +51,12 @@ class Registry {
                 "; registered: " + join(names()));
   }
 
+  // The same, located: "<file:line: key>: unknown <kind> 'x' (did you mean 'y'?); registered: a, b",
+  // with the location and hint as data for `--error-format json`.
+  const Entry& get(const std::string& name, const SourceLocation& at) const {
+    if (const Entry* entry = find(name)) return *entry;
+    throw Error(at, "unknown " + kind_ + " '" + name + "'", did_you_mean_hint(name, names()), "; registered: " + join(names()));
+  }
   std::vector<std::string> names() const {
     std::vector<std::string> out;
     for (const Entry& entry : entries_) out.push_back(entry.name);
