@@ -10,12 +10,13 @@
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/plant/engine_registry.h"
 #include "src/sim/disturbance_registry.h"
+#include "src/campaign/distribution_registry.h"
 #include "src/app/argument_checks.h"
 
 namespace cartpole {
 namespace {
 
-const std::vector<std::string> kKinds = {"controllers", "engines", "disturbances", "metrics"};
+const std::vector<std::string> kKinds = {"controllers", "engines", "disturbances", "metrics", "distributions"};
 
 // A markdown table cell: a '|' in the text would end the cell.
 std::string cell(const std::string& text) {
@@ -65,6 +66,12 @@ void list_kind(std::ostream& out, const std::string& kind, bool markdown) {
       const std::string extra = " (" + d.unit + (d.scheduled ? ", scheduled" : ", at its time") + ")";
       print_entry(out, d.name, d.description, extra, d.fields, markdown);
     }
+  } else if (kind == "distributions") {
+    // A campaign axis names its distribution by its key, so the example shows how one is written.
+    for (const Distribution& d : distribution_registry().entries()) {
+      print_entry(out, d.name, d.description, markdown ? " (`" + d.example + "`)" : " (" + d.example + ")", d.fields,
+                  markdown);
+    }
   } else {
     if (markdown) out << "| metric | unit | definition |\n|---|---|---|\n";
     for (const MetricDefinition& m : metric_registry().entries()) {
@@ -99,7 +106,7 @@ std::string registry_listing(const std::string& kind, bool markdown) {
   std::vector<std::string> choices = kKinds;
   choices.push_back("all");
   throw Error("list: unknown kind '" + kind + "'" + did_you_mean(kind, choices) +
-              "; expected controllers, engines, disturbances, metrics or all");
+              "; expected controllers, engines, disturbances, metrics, distributions or all");
 }
 
 void add_list_command(CLI::App& app) {
@@ -108,8 +115,9 @@ void add_list_command(CLI::App& app) {
     std::string format = "text";
   };
   auto options = std::make_shared<Options>();
-  CLI::App* list = app.add_subcommand("list", "List the registered controllers, engines, disturbances and metrics");
-  list->add_option("kind", options->kind, "controllers | engines | disturbances | metrics | all")->capture_default_str();
+  CLI::App* list = app.add_subcommand(
+      "list", "List the registered controllers, engines, disturbances, metrics and campaign distributions");
+  list->add_option("kind", options->kind, "controllers | engines | disturbances | metrics | distributions | all")->capture_default_str();
   list->add_option("--format", options->format, "text or markdown")
       ->check(one_of({"text", "markdown"}))
       ->capture_default_str();

@@ -125,7 +125,7 @@ std::vector<std::string> metric_names() { return metric_registry().names(); }
 
 std::string axis_kinds(const Campaign& campaign) {
   std::vector<std::string> kinds;
-  for (const CampaignAxis& axis : campaign.axes) kinds.push_back(axis_kind_name(axis.kind));
+  for (const CampaignAxis& axis : campaign.axes) kinds.push_back(axis_kind_name(axis));
   return join(kinds, "\n");
 }
 

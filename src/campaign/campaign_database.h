@@ -6,9 +6,9 @@
 // column per registered metric ("metric.<name>"). Table `campaign`: key/value, with the resolved
 // campaign text, its digest (which resuming and merging check) and the files its runs read with
 // their SHA-256 ("input_files", to name the one that changed), and each axis's kind ("axis_kinds":
-// grid, uniform, normal, lognormal, choice or search, one a line). With a search axis, table
-// `searches`: one row per grid point whose search has concluded (point, outcome, direction, the
-// final bracket, boundary, runs used, message), written when it concludes.
+// grid, its distribution's name (uniform, normal, lognormal, choice, ...) or search, one a line).
+// With a search axis, table `searches`: one row per grid point whose search has concluded (point,
+// outcome, direction, the final bracket, boundary, runs used, message), written when it concludes.
 //
 // A database is data from outside: every open checks it whole, in one pass, before anything is
 // read from it: its campaign table against the campaign text it keeps, and every row against that

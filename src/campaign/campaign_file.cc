@@ -19,6 +19,7 @@
 #include "cartpole/metrics/metric_registry.h"
 #include "src/scenario/scenario.h"
 #include "src/campaign/campaign_inputs.h"
+#include "src/campaign/distribution_registry.h"
 #include "src/campaign/search_axis.h"
 
 namespace cartpole {
@@ -27,23 +28,8 @@ namespace {
 
 // A campaign of more runs than this is a typo, not a plan (1e8 runs of 10 s is years of CPU).
 constexpr long long kMaxRuns = 100'000'000;
-constexpr long long kMaxAxisValues = 1'000'000;
 // Each axis is checked by loading the base scenario with it; a campaign varies a handful of keys.
 constexpr size_t kMaxAxes = 1000;
-// |z| of a Box–Muller draw from two 53-bit uniforms never exceeds sqrt(-2 ln 2^-54) = 8.65
-// (run_plan.cc): the bound that keeps every normal and lognormal draw finite.
-constexpr double kMaxStandardNormal = 8.7;
-
-// A number that must be finite (YAML's .inf reads as a number, and Domain::positive admits it).
-double finite_number(YamlReader& r, const std::string& key, Domain domain) {
-  const double v = r.number(key, std::nullopt, domain);
-  if (!std::isfinite(v)) {
-    r.fail(key, std::string("expected a finite ") + (domain == Domain::positive ? "positive number" : "number") +
-                    ", got '" + (v > 0 ? ".inf" : "-.inf") + "'");
-  }
-  return v;
-}
-
 // A null (`~`, `null`, or a key with nothing after its colon) anywhere in a campaign is refused at
 // its line: a scenario reads a null as "not given", so an axis, choice or compare value of null
 // would silently run the key's default, and elsewhere it hides a value the user meant to write.
@@ -68,12 +54,6 @@ void refuse_nulls(const YAML::Node& node, const std::string& file, const std::st
       refuse_nulls(entry.second, file, full, key_line);
     }
   }
-}
-
-std::string yaml_text(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
 }
 
 // A grid axis of `count` values after axes making `grid_before` points: refused before its values
@@ -143,66 +123,36 @@ CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
   axis.where = spec.where("key");
   axis.key = spec.text("key", std::nullopt);
   if (axis.key.empty()) spec.fail("key", "expected a scenario key path, got an empty one");
-  const std::vector<std::string> kinds = {"values", "linspace", "logspace", "uniform", "normal", "lognormal", "choice",
-                                          "search"};
-  spec.require_known_keys({"key", "values", "linspace", "logspace", "uniform", "normal", "lognormal", "choice", "search"});
+  // The keys that name an axis's kind: the grid kinds, the registered distributions, search.
+  std::vector<std::string> kinds = axis_grid_kinds();
+  const std::vector<std::string> distributions = distribution_registry().names();
+  kinds.insert(kinds.end(), distributions.begin(), distributions.end());
+  kinds.push_back(kSearchAxisKind);
+  std::vector<std::string> known = {"key"};
+  known.insert(known.end(), kinds.begin(), kinds.end());
+  spec.require_known_keys(known);
   std::vector<std::string> given;
   for (const std::string& kind : kinds) {
     if (spec.has(kind)) given.push_back(kind);
   }
   if (given.size() != 1) {
-    spec.fail("key", "axis '" + axis.key + "' needs exactly one of values, linspace, logspace, uniform, normal, "
-                     "lognormal, choice, search (found " + (given.empty() ? std::string("none") : std::to_string(given.size())) + ")");
+    spec.fail("key", "axis '" + axis.key + "' needs exactly one of " + join(kinds) + " (found " +
+                         (given.empty() ? std::string("none") : std::to_string(given.size())) + ")");
   }
   const std::string& kind = given.front();
-  if (kind == "values" || kind == "choice") {
-    const YAML::Node list = spec.raw(kind);
-    if (!list.IsSequence() || list.size() == 0) {
-      spec.fail(kind, "expected a non-empty list of values, got " +
-                          (list.IsSequence() ? std::string("an empty list") : describe_yaml(list)));
-    }
-    if (list.size() > static_cast<size_t>(kMaxAxisValues)) spec.fail(kind, "more than 1000000 values");
-    if (kind == "values") require_grid_fits(spec, kind, static_cast<long long>(list.size()), grid_before);
-    for (const YAML::Node& value : list) axis.values.push_back(yaml_text(value));
-    axis.kind = kind == "values" ? AxisKind::values : AxisKind::choice;
+  if (kind == "values") {
+    const YAML::Node list = value_list(spec, kind);
+    require_grid_fits(spec, kind, static_cast<long long>(list.size()), grid_before);
+    for (const YAML::Node& value : list) axis.values.push_back(yaml_flow_text(value));
     spec.set_resolved(kind, list);
   } else if (kind == "linspace" || kind == "logspace") {
     axis.values = spaced_values(spec, kind, kind == "logspace", grid_before);
-    axis.kind = AxisKind::values;
-  } else if (kind == "search") {
+  } else if (kind == kSearchAxisKind) {
     read_search_axis(spec, axis);
   } else {
-    YamlReader d = spec.mapping(kind);
-    if (kind == "uniform") {
-      axis.kind = AxisKind::uniform;
-      axis.a = d.number("low", std::nullopt);
-      axis.b = d.number("high", std::nullopt);
-      if (!(axis.a < axis.b) || !std::isfinite(axis.a) || !std::isfinite(axis.b)) {
-        spec.fail(kind, "expected finite low < high, got low " + format_double(axis.a) + ", high " + format_double(axis.b));
-      }
-      if (!std::isfinite(axis.b - axis.a)) {
-        spec.fail(kind, "high - low is beyond the range of a double: the draws low + (high - low)·u would be "
-                        "infinite");
-      }
-    } else if (kind == "normal") {
-      axis.kind = AxisKind::normal;
-      axis.a = finite_number(d, "mean", Domain::any);
-      axis.b = finite_number(d, "std", Domain::positive);
-      // A draw is mean + std·z with |z| < kMaxStandardNormal.
-      if (!std::isfinite(std::abs(axis.a) + kMaxStandardNormal * axis.b)) {
-        d.fail("std", "a draw reaches mean ± " + format_double(kMaxStandardNormal) + " std, beyond the range of a "
-                      "double (got mean " + format_double(axis.a) + ", std " + format_double(axis.b) + ")");
-      }
-    } else {
-      axis.kind = AxisKind::lognormal;
-      axis.a = finite_number(d, "mu", Domain::any);
-      axis.b = finite_number(d, "sigma", Domain::positive);
-      if (!std::isfinite(std::exp(axis.a + kMaxStandardNormal * axis.b))) {
-        d.fail("sigma", "a draw reaches exp(mu + " + format_double(kMaxStandardNormal) + " sigma), beyond the range of "
-                        "a double (got mu " + format_double(axis.a) + ", sigma " + format_double(axis.b) + ")");
-      }
-    }
-    d.finish();
+    axis.kind = AxisKind::random;
+    axis.distribution_name = kind;
+    axis.distribution = distribution_registry().get(kind, axis.where).read(spec, kind);
   }
   spec.finish();
   return axis;
@@ -309,21 +259,13 @@ long long Campaign::runs_per_point() const {
 
 long long Campaign::runs() const { return grid_points() * runs_per_point(); }
 
-std::string axis_kind_name(AxisKind kind) {
-  switch (kind) {
+std::string axis_kind_name(const CampaignAxis& axis) {
+  switch (axis.kind) {
     case AxisKind::values: return "grid";
-    case AxisKind::uniform: return "uniform";
-    case AxisKind::normal: return "normal";
-    case AxisKind::lognormal: return "lognormal";
-    case AxisKind::choice: return "choice";
-    case AxisKind::search: return "search";
+    case AxisKind::random: return axis.distribution_name;
+    case AxisKind::search: return kSearchAxisKind;
   }
   return "";
-}
-
-bool is_random_kind(AxisKind kind) {
-  return kind == AxisKind::uniform || kind == AxisKind::normal || kind == AxisKind::lognormal ||
-         kind == AxisKind::choice;
 }
 
 namespace {
@@ -390,7 +332,7 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
   c.samples = r.integer("samples", 0, 0, kMaxRuns);
   require_one_search_alone(c, r);
   for (const CampaignAxis& axis : c.axes) {
-    if (is_random_kind(axis.kind) && c.samples == 0) {
+    if (axis.random() && c.samples == 0) {
       throw Error(axis.where + ": axis '" + axis.key + "' draws random values: the campaign needs samples: N "
                   "(draws per grid point)");
     }
@@ -402,7 +344,7 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
       r.fail("compare", "expected a mapping of scenario keys for the second configuration, got " + describe_yaml(compare));
     }
     // A compare key may not overlap a varied one (check_against_base()).
-    for (const auto& entry : compare) c.compare.emplace_back(entry.first.Scalar(), yaml_text(entry.second));
+    for (const auto& entry : compare) c.compare.emplace_back(entry.first.Scalar(), yaml_flow_text(entry.second));
     resolved["compare"] = compare;
     if (const CampaignAxis* search = c.search_axis()) {
       r.fail("compare", "a campaign with a search axis ('" + search->key + "', " + search->where + ") cannot compare: "

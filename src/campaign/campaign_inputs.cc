@@ -13,19 +13,18 @@
 #include "src/io/file_digest.h"
 #include "src/scenario/scenario.h"
 #include "src/config/yaml_reader.h"
+#include "src/campaign/distribution_registry.h"
 
 namespace cartpole {
 namespace {
 
-// A value the axis can take: its first listed value, else the distribution's centre.
+// A value the axis can take: its first listed value, else the distribution's centre, else the
+// search bracket's lower end.
 std::string sample_value(const CampaignAxis& axis) {
   switch (axis.kind) {
-    case AxisKind::values:
-    case AxisKind::choice: return axis.values.front();
-    case AxisKind::uniform: return format_double(0.5 * (axis.a + axis.b));
-    case AxisKind::normal: return format_double(axis.a);
-    case AxisKind::lognormal: return format_double(std::exp(axis.a));
-    case AxisKind::search: return format_double(axis.a);
+    case AxisKind::values: return axis.values.front();
+    case AxisKind::random: return axis.distribution->centre();
+    case AxisKind::search: return format_double(axis.lower);
   }
   return "";
 }
@@ -173,7 +172,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
     }
     // Every other value that may name a file: a model, a nominal URDF or a plugin read by some run.
     std::set<std::string> seen{value};
-    for (const std::string& other : axis.values) {
+    for (const std::string& other : axis.random() ? axis.distribution->listed_values() : axis.values) {
       if (!seen.insert(other).second || names_no_file(other)) continue;
       if (++values_loaded > kMaxValuesLoaded) {
         throw Error(axis.where + ": axis '" + axis.key + "': the campaign lists more than " +

@@ -1,43 +1,19 @@
 #include "src/campaign/run_plan.h"
 
 #include <charconv>
-#include <cmath>
-#include <numbers>
 
 #include "cartpole/core/error.h"
-#include "src/core/number_format.h"
+#include "src/campaign/distribution_registry.h"
+#include "src/campaign/split_mix64.h"
 
 namespace cartpole {
 namespace {
-
-// SplitMix64 (Steele, Lea and Flood 2014): a counter-based stream, cheap to key by index.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in (0, 1): 53 random bits, never 0 (so log() below is finite).
-  double unit() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
-};
 
 // The stream of one run: the campaign seed and the index mixed through one SplitMix64 step each.
 SplitMix64 stream_of(std::uint64_t campaign_seed, long long index) {
   SplitMix64 mix(campaign_seed);
   const std::uint64_t key = mix.next() ^ static_cast<std::uint64_t>(index) * 0xD1B54A32D192ED03ULL;
   return SplitMix64(SplitMix64(key).next());
-}
-
-// Box–Muller: one standard normal from two uniforms.
-double standard_normal(SplitMix64& rng) {
-  const double u1 = rng.unit(), u2 = rng.unit();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 }  // namespace
@@ -91,14 +67,7 @@ PlannedRun plan_run(const Campaign& campaign, long long index, const std::string
     std::string value;
     switch (axis.kind) {
       case AxisKind::values: value = axis.values[coordinate[a]]; break;
-      case AxisKind::choice: {
-        const auto n = static_cast<std::uint64_t>(axis.values.size());
-        value = axis.values[static_cast<size_t>(rng.next() % n)];  // bias < n / 2^64
-        break;
-      }
-      case AxisKind::uniform: value = format_double(axis.a + (axis.b - axis.a) * rng.unit()); break;
-      case AxisKind::normal: value = format_double(axis.a + axis.b * standard_normal(rng)); break;
-      case AxisKind::lognormal: value = format_double(std::exp(axis.a + axis.b * standard_normal(rng))); break;
+      case AxisKind::random: value = axis.distribution->draw(rng); break;
       case AxisKind::search: value = search_value; break;
     }
     run.values.emplace_back(axis.key, value);

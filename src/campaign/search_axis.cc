@@ -16,9 +16,9 @@ double finite(YamlReader& r, const std::string& key, Domain domain) {
 }
 
 double prescan_value(const CampaignAxis& axis, int i) {
-  if (i == 0) return axis.a;
-  if (i == kSearchPrescanPoints - 1) return axis.b;  // the ends exact, as written
-  return axis.a + (axis.b - axis.a) * i / (kSearchPrescanPoints - 1);
+  if (i == 0) return axis.lower;
+  if (i == kSearchPrescanPoints - 1) return axis.upper;  // the ends exact, as written
+  return axis.lower + (axis.upper - axis.lower) * i / (kSearchPrescanPoints - 1);
 }
 
 std::string scan_text(const std::vector<SearchProbe>& probes) {
@@ -36,15 +36,15 @@ std::string scan_text(const std::vector<SearchProbe>& probes) {
 void read_search_axis(YamlReader& spec, CampaignAxis& axis) {
   YamlReader d = spec.mapping("search");
   axis.kind = AxisKind::search;
-  axis.a = finite(d, "lower", Domain::any);
-  axis.b = finite(d, "upper", Domain::any);
+  axis.lower = finite(d, "lower", Domain::any);
+  axis.upper = finite(d, "upper", Domain::any);
   axis.tolerance = finite(d, "tolerance", Domain::any);
-  if (!(axis.a < axis.b)) {
-    d.fail("upper", "expected lower < upper, got lower " + format_double(axis.a) + ", upper " + format_double(axis.b));
+  if (!(axis.lower < axis.upper)) {
+    d.fail("upper", "expected lower < upper, got lower " + format_double(axis.lower) + ", upper " + format_double(axis.upper));
   }
-  if (!std::isfinite(axis.b - axis.a)) d.fail("upper", "upper - lower is beyond the range of a double");
-  if (!(axis.tolerance > 0.0) || !(axis.tolerance < axis.b - axis.a)) {
-    d.fail("tolerance", "expected a tolerance > 0 and below the bracket's width " + format_double(axis.b - axis.a) +
+  if (!std::isfinite(axis.upper - axis.lower)) d.fail("upper", "upper - lower is beyond the range of a double");
+  if (!(axis.tolerance > 0.0) || !(axis.tolerance < axis.upper - axis.lower)) {
+    d.fail("tolerance", "expected a tolerance > 0 and below the bracket's width " + format_double(axis.upper - axis.lower) +
                             " (the final bracket's width, in the key's unit), got " + format_double(axis.tolerance));
   }
   if (search_bisections(axis) > kMaxSearchBisections) {
@@ -68,7 +68,7 @@ void require_one_search_alone(const Campaign& c, YamlReader& r) {
   }
   if (first == nullptr) return;
   for (const CampaignAxis& axis : c.axes) {
-    if (is_random_kind(axis.kind)) {
+    if (axis.random()) {
       throw Error(axis.where + ": axis '" + axis.key + "' draws random values, beside the search axis '" + first->key +
                   "' (" + first->where + "): a search's probes must differ in the searched value alone; make it a "
                   "grid axis (values, linspace)");
@@ -81,7 +81,7 @@ void require_one_search_alone(const Campaign& c, YamlReader& r) {
 }
 
 int search_bisections(const CampaignAxis& axis) {
-  const double scan_step = (axis.b - axis.a) / (kSearchPrescanPoints - 1);
+  const double scan_step = (axis.upper - axis.lower) / (kSearchPrescanPoints - 1);
   if (!(scan_step > axis.tolerance)) return 0;
   return static_cast<int>(std::ceil(std::log2(scan_step / axis.tolerance)));
 }

@@ -11,8 +11,8 @@ nlohmann::ordered_json search_summary(const CampaignDatabase& database) {
   const CampaignAxis* search = campaign.search_axis();
   if (search == nullptr) return nullptr;
   nlohmann::ordered_json j = {{"key", search->key},
-                              {"lower", search->a},
-                              {"upper", search->b},
+                              {"lower", search->lower},
+                              {"upper", search->upper},
                               {"tolerance", search->tolerance},
                               {"prescan_points", kSearchPrescanPoints},
                               {"probe_slots", campaign.runs_per_point()}};
@@ -22,7 +22,7 @@ nlohmann::ordered_json search_summary(const CampaignDatabase& database) {
     const PointSearch& s = states[point];
     // The point's grid values: those of its first slot (the searched value is any: not shown).
     const PlannedRun first =
-        plan_run(campaign, static_cast<long long>(point) * campaign.runs_per_point(), format_double(search->a));
+        plan_run(campaign, static_cast<long long>(point) * campaign.runs_per_point(), format_double(search->lower));
     nlohmann::ordered_json values = nlohmann::ordered_json::object();
     for (const auto& [key, value] : first.values) {
       if (key != search->key) values[key] = value;

@@ -4,6 +4,8 @@ cartpole_add_test(NAME campaign_database_test SOURCES campaign_database_test.cc 
   LABELS unit)
 cartpole_add_test(NAME stored_axis_value_test SOURCES stored_axis_value_test.cc LIBS cartpole::campaign LABELS unit)
 cartpole_add_test(NAME run_plan_test SOURCES run_plan_test.cc LIBS cartpole::campaign LABELS unit)
+cartpole_add_test(NAME distribution_registry_test SOURCES distribution_registry_test.cc LIBS cartpole::campaign
+  LABELS unit)
 # Label `threads`: campaigns with 2 workers (the tsan preset runs these).
 cartpole_add_test(NAME campaign_runner_test SOURCES campaign_runner_test.cc LIBS cartpole::campaign
   LABELS integration threads)

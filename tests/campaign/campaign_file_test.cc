@@ -10,6 +10,7 @@
 #include <set>
 
 #include "cartpole/core/error.h"
+#include "src/campaign/distribution_registry.h"
 #include "src/scenario/scenario.h"
 
 namespace cartpole {
@@ -34,8 +35,11 @@ TEST(CampaignFile, ReadsGridAxesDrawsCriteriaAndCompare) {
   ASSERT_EQ(c.axes.size(), 4u);
   EXPECT_EQ(c.axes[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3"}));
   EXPECT_TRUE(c.axes[1].grid());
-  EXPECT_EQ(c.axes[2].kind, AxisKind::uniform);
-  EXPECT_EQ(c.axes[3].kind, AxisKind::choice);
+  EXPECT_TRUE(c.axes[2].random());
+  EXPECT_EQ(axis_kind_name(c.axes[2]), "uniform");
+  EXPECT_EQ(axis_kind_name(c.axes[3]), "choice");
+  ASSERT_NE(c.axes[3].distribution, nullptr);
+  EXPECT_EQ(c.axes[3].distribution->listed_values(), (std::vector<std::string>{"-0.1", "0.0", "0.1"}));
   EXPECT_EQ(c.grid_points(), 6);
   EXPECT_EQ(c.runs(), 24);
   ASSERT_EQ(c.pass.size(), 1u);
@@ -93,7 +97,9 @@ TEST(CampaignFile, MistakesAreErrorsAtTheirLine) {
               HasSubstr(":5: pass.metrics.theta_peak: pass.metrics: unknown metric 'theta_peak'"));
   EXPECT_THAT(load_error("bad_unknown_status.yaml"),
               HasSubstr(":4: pass.status: unknown run status 'complete' (did you mean 'completed'?)"));
-  EXPECT_THAT(load_error("bad_two_kinds.yaml"), HasSubstr("needs exactly one of values, linspace"));
+  EXPECT_THAT(load_error("bad_two_kinds.yaml"),
+              HasSubstr(":4: vary[0].key: axis 'initial_state.theta' needs exactly one of values, linspace, logspace, "
+                        "uniform, normal, lognormal, choice, search (found 2)"));
   EXPECT_THAT(load_error("bad_missing_base.yaml"), HasSubstr(":1: base: no scenario file at"));
   EXPECT_THAT(load_error("bad_alias_inside_itself.yaml"),
               HasSubstr(":4: vary[0].values[0].values[0]"));
@@ -187,10 +193,10 @@ TEST(CampaignFile, ReadsASearchAxisAndItsFixedPlan) {
   ASSERT_NE(search, nullptr);
   EXPECT_EQ(search->key, "actuator.gain");
   EXPECT_EQ(search->kind, AxisKind::search);
-  EXPECT_EQ(axis_kind_name(search->kind), "search");
-  EXPECT_EQ(axis_kind_name(c.axes[0].kind), "grid");
-  EXPECT_DOUBLE_EQ(search->a, 0.0);
-  EXPECT_DOUBLE_EQ(search->b, 1.0);
+  EXPECT_EQ(axis_kind_name(*search), "search");
+  EXPECT_EQ(axis_kind_name(c.axes[0]), "grid");
+  EXPECT_DOUBLE_EQ(search->lower, 0.0);
+  EXPECT_DOUBLE_EQ(search->upper, 1.0);
   EXPECT_DOUBLE_EQ(search->tolerance, 0.01);
   // 5 pre-scan values leave a quarter of the bracket; 5 halvings bring it to 1/128 < 1 %.
   EXPECT_EQ(c.runs_per_point(), 10);
@@ -233,7 +239,8 @@ TEST(CampaignFile, EveryBadFixtureHasItsTest) {
   std::ifstream source("tests/campaign/campaign_file_test.cc");
   const std::string text((std::istreambuf_iterator<char>(source)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(text.empty());
-  const std::set<std::string> good = {"grid_and_draws.yaml", "short_lqr_scenario.yaml", "search_gain_lqr.yaml"};
+  const std::set<std::string> good = {"grid_and_draws.yaml", "short_lqr_scenario.yaml", "search_gain_lqr.yaml",
+                                     "every_distribution.yaml", "test_distribution.yaml"};
   for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
     const std::string name = entry.path().filename().string();
     if (good.count(name) != 0) continue;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "cartpole/core/error.h"
+#include "src/campaign/distribution_registry.h"
 
 namespace cartpole {
 namespace {
@@ -61,15 +62,22 @@ TEST(RunPlan, OverridesCarryTheValuesTheSeedAndTheCompareConfiguration) {
   EXPECT_EQ(compare[5].rfind("controller=", 0), 0u);
 }
 
+// A distribution's recipe as a campaign axis `{<name>: <settings>}` reads it.
+std::shared_ptr<const DistributionRecipe> recipe(const std::string& name, const std::string& settings) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = "test.yaml";
+  YamlReader axis(YAML::Load("{" + name + ": " + settings + "}"), "vary[0]", source, YAML::Node(YAML::NodeType::Map));
+  return distribution_registry().get(name, "test").read(axis, name);
+}
+
 // The distributions, by their moments over many draws of a one-axis campaign built in code.
 TEST(RunPlan, DrawsFollowTheirDistributions) {
   Campaign c = campaign();
   c.axes = {c.axes[2]};
   c.samples = 20000;
-  auto moments = [&](AxisKind kind, double a, double b) {
-    c.axes[0].kind = kind;
-    c.axes[0].a = a;
-    c.axes[0].b = b;
+  auto moments = [&](const std::string& name, const std::string& settings) {
+    c.axes[0].distribution_name = name;
+    c.axes[0].distribution = recipe(name, settings);
     double sum = 0, sq = 0;
     for (long long i = 0; i < c.samples; ++i) {
       const double v = std::stod(plan_run(c, i).values[0].second);
@@ -78,13 +86,13 @@ TEST(RunPlan, DrawsFollowTheirDistributions) {
     const double n = static_cast<double>(c.samples), mean = sum / n;
     return std::pair{mean, std::sqrt(sq / n - mean * mean)};
   };
-  const auto [u_mean, u_std] = moments(AxisKind::uniform, 2.0, 4.0);
+  const auto [u_mean, u_std] = moments("uniform", "{low: 2, high: 4}");
   EXPECT_NEAR(u_mean, 3.0, 0.02);
   EXPECT_NEAR(u_std, 2.0 / std::sqrt(12.0), 0.01);
-  const auto [n_mean, n_std] = moments(AxisKind::normal, 1.0, 0.5);
+  const auto [n_mean, n_std] = moments("normal", "{mean: 1, std: 0.5}");
   EXPECT_NEAR(n_mean, 1.0, 0.02);
   EXPECT_NEAR(n_std, 0.5, 0.01);
-  const auto [l_mean, l_std] = moments(AxisKind::lognormal, 0.0, 0.25);
+  const auto [l_mean, l_std] = moments("lognormal", "{mu: 0, sigma: 0.25}");
   EXPECT_NEAR(l_mean, std::exp(0.25 * 0.25 / 2), 0.01);
   (void)l_std;
 }

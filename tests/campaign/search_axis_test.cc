@@ -17,8 +17,8 @@ CampaignAxis search_axis(double lower, double upper, double tolerance) {
   CampaignAxis axis;
   axis.key = "actuator.gain";
   axis.kind = AxisKind::search;
-  axis.a = lower;
-  axis.b = upper;
+  axis.lower = lower;
+  axis.upper = upper;
   axis.tolerance = tolerance;
   return axis;
 }

@@ -15,23 +15,32 @@
 
 namespace cartpole {
 
-enum class AxisKind { values, uniform, normal, lognormal, choice, search };
-// The kind as the results database records it: "grid", "uniform", "normal", "lognormal", "choice", "search".
-std::string axis_kind_name(AxisKind kind);
-bool is_random_kind(AxisKind kind);  // uniform, normal, lognormal, choice
+class DistributionRecipe;  // src/campaign/distribution_registry.h
 
-// One varied scenario key. Grid axes (values, linspace, logspace) list their values; random axes
-// draw one value per run; a search axis finds the pass/fail boundary of its number by bisection
-// in every grid point (src/campaign/search_axis.h).
+// Grid axes (values, linspace, logspace) list their values; random axes draw one value per run
+// from a registered distribution; a search axis bisects its number (src/campaign/search_axis.h).
+enum class AxisKind { values, random, search };
+
+// One varied scenario key. Grid axes list their values; random axes draw one value per run; a
+// search axis finds the pass/fail boundary of its number by bisection in every grid point.
 struct CampaignAxis {
   std::string key;    // a scenario key path, as `--set` takes it ("model_overrides.links.pole.mass")
   std::string where;  // "file:line" of the axis, for messages
   AxisKind kind = AxisKind::values;
-  std::vector<std::string> values;  // grid values / choices, each as YAML text (scalars or mappings)
-  double a = 0.0, b = 0.0;  // uniform: low, high; normal: mean, std; lognormal: mu, sigma (of ln x); search: lower, upper
-  double tolerance = 0.0;   // search: the final bracket's width at most (absolute, in the key's unit)
+  std::vector<std::string> values;  // grid: the values, each as YAML text (scalars or mappings)
+  // random: the distribution's registered name ("uniform", `cartpole list distributions`) and
+  // what draws from it.
+  std::string distribution_name;
+  std::shared_ptr<const DistributionRecipe> distribution;
+  double lower = 0.0, upper = 0.0;  // search: the bracket
+  double tolerance = 0.0;           // search: the final bracket's width at most (absolute, in the key's unit)
   bool grid() const { return kind == AxisKind::values; }
+  bool random() const { return kind == AxisKind::random; }
 };
+
+// The axis's kind as the results database records it (`axis_kinds`): "grid", the distribution's
+// name ("uniform", "normal", "lognormal", "choice", ...) or "search".
+std::string axis_kind_name(const CampaignAxis& axis);
 
 // A bound on a metric (by its registered name): the run passes when min <= value <= max.
 struct MetricBound {
