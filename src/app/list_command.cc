@@ -117,7 +117,8 @@ void add_list_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* list = app.add_subcommand(
       "list", "List the registered controllers, engines, disturbances, metrics and campaign distributions");
-  list->add_option("kind", options->kind, "controllers | engines | disturbances | metrics | distributions | all")->capture_default_str();
+  list->add_option("kind", options->kind, "controllers | engines | disturbances | metrics | distributions | all")
+      ->capture_default_str();
   list->add_option("--format", options->format, "text or markdown")
       ->check(one_of({"text", "markdown"}))
       ->capture_default_str();

@@ -2,8 +2,9 @@
 // can be reproduced alone, on any machine, in any shard, in any order. The grid point is the run
 // index divided by the samples per point (grid axes in file order, the last varying fastest); the
 // random draws and the run's seed come from SplitMix64 streams keyed by (campaign seed, index),
-// turned into numbers by formulas written here (no std:: distribution, whose output differs
-// between standard libraries).
+// turned into values by each axis's distribution, in axis order (src/campaign/split_mix64.h and
+// src/campaign/distributions/: no std:: distribution, whose output differs between standard
+// libraries).
 #pragma once
 
 #include <cstdint>

@@ -52,6 +52,10 @@ add_test(NAME app.registry_docs
 set_tests_properties(app.registry_docs PROPERTIES LABELS unit)
 add_test(NAME app.list_unknown_kind COMMAND $<TARGET_FILE:cartpole> list controlers)
 set_tests_properties(app.list_unknown_kind PROPERTIES LABELS unit WILL_FAIL TRUE)
+# The campaign distributions, each with the example of how an axis writes it.
+add_test(NAME app.list_distributions COMMAND $<TARGET_FILE:cartpole> list distributions)
+set_tests_properties(app.list_distributions PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "uniform \\(uniform: {low: 0.9, high: 1.1}\\): every value between low and high[^\n]*\n  low \\[as key\\] = \\(required\\)")
 
 # Mesh visuals: the run never reads meshes, its video draws them, and a package:// mesh needs a
 # package path.

@@ -175,7 +175,11 @@ const std::vector<BadCommandLine>& bad_command_lines() {
        {"--dt: expected a physics step from 1e-09 to 1 s, got 1e-300"}},
       // list
       {"list_unknown_option", "list", "list --all", {"--all"}},
-      {"list_unknown_kind", "list <kind>", "list controlers", {"controlers"}},
+      {"list_unknown_kind", "list <kind>", "list controlers",
+       {"error: list: unknown kind 'controlers' (did you mean 'controllers'?); expected controllers, engines, "
+        "disturbances, metrics, distributions or all"}},
+      {"list_distribution_kind_misspelt", "list <kind>", "list distribution",
+       {"error: list: unknown kind 'distribution' (did you mean 'distributions'?)"}},
       {"list_unknown_format", "list --format", "list --format html", {"error: --format: expected one of text, markdown, got 'html'"}},
       {"list_extra_argument", "list", "list engines metrics", {"error: 'metrics': an extra argument, which 'cartpole list' does not take"}},
       // margins

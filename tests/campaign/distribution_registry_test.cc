@@ -79,7 +79,9 @@ TEST(DistributionRegistry, BuiltInsDrawWhatTheyDrewBefore) {
     const PlannedRun run = plan_run(every, i);
     EXPECT_EQ(run.seed, pinned[i].first) << i;
     ASSERT_EQ(run.values.size(), 4u);
-    for (size_t a = 0; a < 4; ++a) EXPECT_EQ(run.values[a].second, pinned[i].second[a]) << i << " " << run.values[a].first;
+    for (size_t a = 0; a < 4; ++a) {
+      EXPECT_EQ(run.values[a].second, pinned[i].second[a]) << i << " " << run.values[a].first;
+    }
   }
   // uniform and choice beside grid axes, whose coordinates take no draw.
   const Campaign grid = load_campaign(kDir + "grid_and_draws.yaml");
@@ -183,7 +185,8 @@ TEST(DistributionRegistry, ANewDistributionIsOneDefinitionAndOneRegistration) {
   const std::filesystem::path scratch = testing::fresh_directory("triangular");
   std::string text = testing::read_file(kDir + "test_distribution.yaml");
   const std::string base = "base: short_lqr_scenario.yaml";
-  text.replace(text.find(base), base.size(), "base: " + std::filesystem::absolute(kDir + "short_lqr_scenario.yaml").string());
+  text.replace(text.find(base), base.size(),
+               "base: " + std::filesystem::absolute(kDir + "short_lqr_scenario.yaml").string());
   auto written = [&](const std::string& name, const std::string& from, const std::string& to) {
     std::string changed = text;
     changed.replace(changed.find(from), from.size(), to);

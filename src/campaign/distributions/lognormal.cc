@@ -34,7 +34,8 @@ Distribution lognormal_distribution() {
             const double sigma = finite_number(d, "sigma", Domain::positive);
             if (!std::isfinite(std::exp(mu + kMaxStandardNormal * sigma))) {
               d.fail("sigma", "a draw reaches exp(mu + " + format_double(kMaxStandardNormal) + " sigma), beyond the "
-                              "range of a double (got mu " + format_double(mu) + ", sigma " + format_double(sigma) + ")");
+                              "range of a double (got mu " + format_double(mu) + ", sigma " + format_double(sigma) +
+                              ")");
             }
             d.finish();
             return std::make_shared<LognormalRecipe>(mu, sigma);

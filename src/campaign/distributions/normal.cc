@@ -23,8 +23,8 @@ Distribution normal_distribution() {
   return {.name = "normal",
           .description = "Gaussian of the given mean and standard deviation",
           .example = "normal: {mean: 0.1, std: 0.02}",
-          .fields = {{"mean", "key's", std::nullopt, "the mean (finite)"},
-                     {"std", "key's", std::nullopt, "the standard deviation (finite, > 0)"}},
+          .fields = {{"mean", "as key", std::nullopt, "the mean (finite)"},
+                     {"std", "as key", std::nullopt, "the standard deviation (finite, > 0)"}},
           .read = [](YamlReader& axis, const std::string& name) -> std::shared_ptr<const DistributionRecipe> {
             YamlReader d = axis.mapping(name);
             const double mean = finite_number(d, "mean", Domain::any);

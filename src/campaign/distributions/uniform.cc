@@ -23,8 +23,8 @@ Distribution uniform_distribution() {
   return {.name = "uniform",
           .description = "every value between low and high equally likely",
           .example = "uniform: {low: 0.9, high: 1.1}",
-          .fields = {{"low", "key's", std::nullopt, "the least value (finite, below high)"},
-                     {"high", "key's", std::nullopt, "the greatest value (finite)"}},
+          .fields = {{"low", "as key", std::nullopt, "the least value (finite, below high)"},
+                     {"high", "as key", std::nullopt, "the greatest value (finite)"}},
           .read = [](YamlReader& axis, const std::string& name) -> std::shared_ptr<const DistributionRecipe> {
             YamlReader d = axis.mapping(name);
             const double low = d.number("low", std::nullopt);
