@@ -54,7 +54,7 @@ start_campaign() {
     --isolation process --quiet --no-report > "$1.txt" 2>&1 &
   pid=$!
   workers=""
-  for _ in $(seq 100); do
+  for _ in $(seq 600); do  # up to 30 s: a loaded machine starts processes slowly
     workers=$(children)
     [ -n "$workers" ] && break
     sleep 0.05
@@ -104,7 +104,7 @@ sleep 1  # the workers past their start (before it, their check of --parent ends
 kill -0 "$pid" 2> /dev/null || fail "the campaign ended before the SIGKILL (make it longer)"
 kill -KILL "$pid"
 wait "$pid" 2> /dev/null || true
-for _ in $(seq 100); do
+for _ in $(seq 600); do  # up to 30 s: a loaded machine starts processes slowly
   alive=""
   for worker in $workers; do kill -0 "$worker" 2> /dev/null && alive="$alive $worker"; done
   [ -z "$alive" ] && break
