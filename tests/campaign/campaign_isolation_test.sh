@@ -78,7 +78,17 @@ children() {
 # SIGINT to the command alone (the workers are in a process group of their own: it passes it on).
 trap 'kill "$pid" 2> /dev/null || true' EXIT
 start_campaign "$work/i" 40
-sleep 0.5
+# Interrupted once a run is committed (a sanitizer build takes seconds per run), so the rerun has
+# something to resume from.
+for _ in $(seq 1200); do
+  python3 -c 'import sqlite3, sys
+try:
+    n = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True, timeout=1).execute("select count(*) from runs").fetchone()[0]
+except sqlite3.Error:
+    n = 0
+sys.exit(0 if n > 0 else 1)' "$work/i/campaign.sqlite" 2> /dev/null && break
+  sleep 0.05
+done
 kill -0 "$pid" 2> /dev/null || fail "the campaign ended before the SIGINT (make it longer)"
 kill -INT "$pid"
 set +e
