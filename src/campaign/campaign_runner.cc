@@ -19,6 +19,7 @@
 #include "cartpole/run/scenario_run.h"
 #include "src/scenario/scenario.h"
 #include "src/campaign/run_executor.h"
+#include "src/core/parallel_indices.h"
 #include "src/campaign/search_runner.h"
 
 namespace cartpole {
@@ -119,49 +120,35 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
   }
   const int workers = options.workers > 0 ? options.workers
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
   std::mutex mutex;  // the database and the progress callback
   CampaignProgress progress;
   progress.total = static_cast<long long>(tasks.size());
   const auto start = std::chrono::steady_clock::now();
-  std::exception_ptr failure;
   report.isolation = chosen_isolation(campaign, options.isolation);
   std::atomic<long long> crashed{0};
-  auto work = [&] {
-    std::unique_ptr<RunExecutor> executor;  // made by its thread: a worker process is its child
-    for (;;) {
-      if (stop.load() || (options.interrupt && options.interrupt->load())) return;
-      const size_t t = next.fetch_add(1);
-      if (t >= tasks.size()) return;
+  auto make_worker = [&] {
+    // Made on its thread when it takes its first run: a worker process is that thread's child.
+    auto executor = std::make_shared<std::unique_ptr<RunExecutor>>();
+    return std::function<bool(size_t)>([&, executor](size_t t) {
       const Task task = tasks[t];
-      try {
-        const PlannedRun plan = plan_run(campaign, task.index);
-        const std::string keep_directory =
-            (fs::path(options.out) / "runs" / (std::to_string(task.index) + (task.compare ? "_compare" : ""))).string();
-        if (!executor) executor = make_run_executor(campaign, options, report.isolation);
-        const RunRecord record = executor->execute(plan, task.compare, keep_directory);
-        if (record.status == "interrupted") return;  // not finished: a rerun does it again
-        const std::lock_guard<std::mutex> lock(mutex);
-        database.insert(record);
-        if (record.status == kCrashedRunStatus) ++crashed;
-        ++progress.done;
-        if (record.passed) ++progress.passed;
-        progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (options.progress) options.progress(progress);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop.store(true);
-        return;
-      }
-    }
+      const PlannedRun plan = plan_run(campaign, task.index);
+      const std::string keep_directory =
+          (fs::path(options.out) / "runs" / (std::to_string(task.index) + (task.compare ? "_compare" : ""))).string();
+      if (!*executor) *executor = make_run_executor(campaign, options, report.isolation);
+      const RunRecord record = (*executor)->execute(plan, task.compare, keep_directory);
+      if (record.status == "interrupted") return false;  // not finished: a rerun does it again
+      const std::lock_guard<std::mutex> lock(mutex);
+      database.insert(record);
+      if (record.status == kCrashedRunStatus) ++crashed;
+      ++progress.done;
+      if (record.passed) ++progress.passed;
+      progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (options.progress) options.progress(progress);
+      return true;
+    });
   };
-  std::vector<std::thread> threads;
-  for (int w = 1; w < std::min<long long>(workers, static_cast<long long>(tasks.size())); ++w) threads.emplace_back(work);
-  work();
-  for (std::thread& thread : threads) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  for_each_index_on_workers(tasks.size(), workers, make_worker,
+                            [&] { return options.interrupt != nullptr && options.interrupt->load(); });
   report.ran = progress.done;
   report.crashed = crashed.load();
   report.interrupted = progress.done < progress.total;

@@ -11,6 +11,7 @@
 #include "src/campaign/run_evaluation.h"
 #include "src/campaign/run_executor.h"
 #include "src/campaign/run_verdict.h"
+#include "src/core/parallel_indices.h"
 
 namespace cartpole {
 namespace fs = std::filesystem;
@@ -35,31 +36,28 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
   database.record_concluded_searches();
   const int workers = options.workers > 0 ? options.workers
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
   std::mutex mutex;  // the database and the progress callback
   const auto start = std::chrono::steady_clock::now();
   report.isolation = chosen_isolation(campaign, options.isolation);
   std::atomic<long long> crashed{0};
-  std::exception_ptr failure;
-  auto stopping = [&] { return stop.load() || (options.interrupt && options.interrupt->load()); };
-  auto work = [&] {
-    std::unique_ptr<RunExecutor> executor;  // made by its thread: a worker process is its child
-    while (!stopping()) {
-      const size_t t = next.fetch_add(1);
-      if (t >= points.size()) return;
+  std::atomic<bool> failed{false};  // another point's failure ends this point's probes too
+  auto stopping = [&] { return failed.load() || (options.interrupt && options.interrupt->load()); };
+  auto make_worker = [&] {
+    // Made on its thread when it takes its first probe: a worker process is that thread's child.
+    auto executor = std::make_shared<std::unique_ptr<RunExecutor>>();
+    return std::function<bool(size_t)>([&, executor](size_t t) {
       const long long point = points[t];
       std::vector<SearchProbe>& done = probes[static_cast<size_t>(point)];  // this worker's alone
       try {
         PointSearch state = search_point(axis, done);
         for (; !state.concluded(); state = search_point(axis, done)) {
-          if (stopping()) return;
+          if (stopping()) return false;
           const long long index = point * slots + static_cast<long long>(done.size());
           const PlannedRun plan = plan_run(campaign, index, state.next_value);
           const std::string keep_directory = (fs::path(options.out) / "runs" / std::to_string(index)).string();
-          if (!executor) executor = make_run_executor(campaign, options, report.isolation);
-          const RunRecord record = executor->execute(plan, false, keep_directory);
-          if (record.status == "interrupted") return;  // not finished: a rerun does it again
+          if (!*executor) *executor = make_run_executor(campaign, options, report.isolation);
+          const RunRecord record = (*executor)->execute(plan, false, keep_directory);
+          if (record.status == "interrupted") return false;  // not finished: a rerun does it again
           done.push_back({state.next_value, record.passed, record.status});
           const std::lock_guard<std::mutex> lock(mutex);
           database.insert(record);
@@ -71,19 +69,14 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
         }
         const std::lock_guard<std::mutex> lock(mutex);
         database.record_search(point, state);
+        return true;
       } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop.store(true);
-        return;
+        failed.store(true);
+        throw;
       }
-    }
+    });
   };
-  std::vector<std::thread> threads;
-  for (int w = 1; w < std::min<long long>(workers, static_cast<long long>(points.size())); ++w) threads.emplace_back(work);
-  work();
-  for (std::thread& thread : threads) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  for_each_index_on_workers(points.size(), workers, make_worker, stopping);
   report.ran = progress.done;
   report.crashed = crashed.load();
   report.interrupted = std::any_of(points.begin(), points.end(), [&](long long p) {

@@ -1,6 +1,6 @@
 #include "src/margins/margin_runs.h"
 
-#include "src/margins/parallel_indices.h"
+#include "src/core/parallel_indices.h"
 #include <algorithm>
 #include <cmath>
 #include <exception>

@@ -1,5 +1,5 @@
 #include "src/margins/margin_study.h"
-#include "src/margins/parallel_indices.h"
+#include "src/core/parallel_indices.h"
 
 #include <algorithm>
 #include <atomic>

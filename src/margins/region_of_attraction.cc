@@ -1,5 +1,5 @@
 #include "src/margins/region_of_attraction.h"
-#include "src/margins/parallel_indices.h"
+#include "src/core/parallel_indices.h"
 
 #include <algorithm>
 #include <atomic>
