@@ -1,6 +1,6 @@
 # The data types every part reads (signals, schedules, the tape, run results, errors): no
 # dependencies at all, so metrics, I/O, plots and the renderer need no engine to read them.
-cartpole_add_library(core SOURCES core/name_lists.cc core/error.cc core/input_file.cc core/run_result.cc core/schedule.cc core/shell_words.cc core/tape.cc core/utf8.cc core/video_settings.cc)
+cartpole_add_library(core SOURCES core/name_lists.cc core/parameters.cc core/error.cc core/input_file.cc core/run_result.cc core/schedule.cc core/shell_words.cc core/tape.cc core/utf8.cc core/video_settings.cc PUBLIC Eigen3::Eigen)
 
 add_subdirectory(config)
 add_subdirectory(model)

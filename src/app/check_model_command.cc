@@ -187,7 +187,8 @@ void add_check_model_command(CLI::App& app) {
     } else if (!arguments->integrator.empty()) {
       throw Error("--integrator: engine '" + engine.name + "' has no integrator setting");
     }
-    const auto recipe = engine.configure(parameters);
+    ParameterList settings_given(parameters);
+    const auto recipe = engine.configure(settings_given);
     PlantSettings settings;
     settings.dt = arguments->dt;
     print_model_audit(model, std::cout, *recipe, settings);

@@ -9,14 +9,15 @@
 #include "cartpole/core/error.h"
 #include "cartpole/metrics/metric_registry.h"
 #include "cartpole/plant/engine_registry.h"
-#include "src/sim/disturbance_registry.h"
+#include "cartpole/sim/disturbance_registry.h"
 #include "src/campaign/distribution_registry.h"
 #include "src/app/argument_checks.h"
+#include "src/scenario/section_fields.h"
 
 namespace cartpole {
 namespace {
 
-const std::vector<std::string> kKinds = {"controllers", "engines", "disturbances", "metrics", "distributions"};
+const std::vector<std::string> kKinds = {"controllers", "engines", "disturbances", "metrics", "distributions", "sections"};
 
 // A markdown table cell: a '|' in the text would end the cell.
 std::string cell(const std::string& text) {
@@ -32,6 +33,8 @@ std::string cell(const std::string& text) {
 void print_entry(std::ostream& out, const std::string& name, const std::string& description,
                  const std::string& extra, const std::vector<FieldInfo>& fields, bool markdown) {
   auto default_text = [](const FieldInfo& f) { return f.default_text ? *f.default_text : std::string("(required)"); };
+  // The range is part of the meaning: most fields have none beyond their unit.
+  auto meaning = [](const FieldInfo& f) { return f.range.empty() ? f.description : f.description + " (" + f.range + ")"; };
   if (markdown) {
     out << "**" << name << "**" << extra << ": " << description << "\n\n";
     if (fields.empty()) {
@@ -40,8 +43,7 @@ void print_entry(std::ostream& out, const std::string& name, const std::string& 
     }
     out << "| field | unit | default | meaning |\n|---|---|---|---|\n";
     for (const FieldInfo& f : fields) {
-      out << "| `" << f.name << "` | " << f.unit << " | " << cell(default_text(f)) << " | " << cell(f.description)
-          << " |\n";
+      out << "| `" << f.name << "` | " << f.unit << " | " << cell(default_text(f)) << " | " << cell(meaning(f)) << " |\n";
     }
     out << "\n";
     return;
@@ -49,7 +51,7 @@ void print_entry(std::ostream& out, const std::string& name, const std::string& 
   out << name << extra << ": " << description << "\n";
   for (const FieldInfo& f : fields) {
     out << "  " << f.name << (f.unit.empty() ? "" : " [" + f.unit + "]") << " = " << default_text(f) << "  "
-        << f.description << "\n";
+        << meaning(f) << "\n";
   }
 }
 
@@ -71,6 +73,10 @@ void list_kind(std::ostream& out, const std::string& kind, bool markdown) {
     for (const Distribution& d : distribution_registry().entries()) {
       print_entry(out, d.name, d.description, markdown ? " (`" + d.example + "`)" : " (" + d.example + ")", d.fields,
                   markdown);
+    }
+  } else if (kind == "sections") {
+    for (const SectionFields& section : scenario_section_fields()) {
+      print_entry(out, section.key, section.description, "", section.fields, markdown);
     }
   } else {
     if (markdown) out << "| metric | unit | definition |\n|---|---|---|\n";
@@ -106,7 +112,7 @@ std::string registry_listing(const std::string& kind, bool markdown) {
   std::vector<std::string> choices = kKinds;
   choices.push_back("all");
   throw Error("list: unknown kind '" + kind + "'" + did_you_mean(kind, choices) +
-              "; expected controllers, engines, disturbances, metrics, distributions or all");
+              "; expected " + join(kKinds, ", ") + " or all");
 }
 
 void add_list_command(CLI::App& app) {
@@ -116,8 +122,8 @@ void add_list_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* list = app.add_subcommand(
-      "list", "List the registered controllers, engines, disturbances, metrics and campaign distributions");
-  list->add_option("kind", options->kind, "controllers | engines | disturbances | metrics | distributions | all")
+      "list", "List the registered controllers, engines, disturbances, metrics, campaign distributions and the scenario sections' fields");
+  list->add_option("kind", options->kind, join(kKinds, " | ") + " | all")
       ->capture_default_str();
   list->add_option("--format", options->format, "text or markdown")
       ->check(one_of({"text", "markdown"}))

@@ -13,7 +13,7 @@
 #include "cartpole/core/name_lists.h"
 #include "cartpole/core/error.h"
 #include "src/core/number_format.h"
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "src/core/shell_words.h"
 #include "src/io/file_digest.h"
 #include "cartpole/metrics/metric_registry.h"

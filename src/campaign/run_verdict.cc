@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 
 namespace cartpole {
 

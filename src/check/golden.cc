@@ -9,7 +9,7 @@
 #include "src/core/input_file.h"
 #include "src/core/number_format.h"
 #include "cartpole/core/name_lists.h"
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "src/io/json_file.h"
 #include "src/io/run_report.h"
 

@@ -11,7 +11,7 @@
 
 #include "cartpole/core/error.h"
 #include "src/core/number_format.h"
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "cartpole/core/name_lists.h"
 
 namespace cartpole {

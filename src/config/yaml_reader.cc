@@ -150,8 +150,6 @@ SourceLocation YamlReader::key_location(const YAML::Node& key_node) const {
   return at;
 }
 
-std::string YamlReader::where(const std::string& key) const { return location(key).text(); }
-
 void YamlReader::fail(const std::string& key, const std::string& message, const std::string& hint) const {
   throw Error(location(key), message, hint);
 }
@@ -167,29 +165,6 @@ YAML::Node YamlReader::lookup(const std::string& key) {
   YAML::Node value = node_[key];
   return absent(value) ? YAML::Node(YAML::NodeType::Undefined) : value;
 }
-
-namespace {
-
-std::string domain_text(Domain domain) {
-  switch (domain) {
-    case Domain::positive: return "a positive number";
-    case Domain::non_negative: return "a non-negative number";
-    case Domain::any: break;
-  }
-  return "a number";
-}
-
-bool in_domain(double v, Domain domain) {
-  if (std::isnan(v)) return false;
-  switch (domain) {
-    case Domain::positive: return v > 0.0;
-    case Domain::non_negative: return v >= 0.0;
-    case Domain::any: break;
-  }
-  return true;
-}
-
-}  // namespace
 
 double YamlReader::number(const std::string& key, std::optional<double> default_value, Domain domain,
                           const std::string& unit) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cartpole/core/error.h"
+#include "cartpole/core/parameters.h"
 
 namespace cartpole {
 
@@ -26,31 +27,29 @@ struct YamlSource {
   std::set<std::string> command_line_keys;  // full dotted paths
 };
 
-// Numeric domains a field may require.
-enum class Domain { any, positive, non_negative };
-
-class YamlReader {
+// A FieldSource: the field tables of engines, disturbance kinds and sections read through it.
+class YamlReader final : public FieldSource {
  public:
   // `node` must be a mapping or undefined/null (read as empty); `path` is its dotted key path
   // ("" for the root); `resolved` receives the values read.
   YamlReader(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source,
              YAML::Node resolved);
 
-  bool has(const std::string& key) const;
+  bool has(const std::string& key) const override;
 
   double number(const std::string& key, std::optional<double> default_value,
-                Domain domain = Domain::any, const std::string& unit = "");
+                Domain domain = Domain::any, const std::string& unit = "") override;
   // An integer in [min_value, max_value]; callers that store it in an int pass an int bound.
   long long integer(const std::string& key, std::optional<long long> default_value,
                     long long min_value = std::numeric_limits<long long>::min(),
-                    long long max_value = std::numeric_limits<long long>::max());
-  bool boolean(const std::string& key, std::optional<bool> default_value);
-  std::string text(const std::string& key, std::optional<std::string> default_value);
+                    long long max_value = std::numeric_limits<long long>::max()) override;
+  bool boolean(const std::string& key, std::optional<bool> default_value) override;
+  std::string text(const std::string& key, std::optional<std::string> default_value) override;
   // A string that must be one of `choices`.
   std::string choice(const std::string& key, const std::vector<std::string>& choices,
-                     std::optional<std::string> default_value);
+                     std::optional<std::string> default_value) override;
   Eigen::Vector3d vector3(const std::string& key, std::optional<Eigen::Vector3d> default_value,
-                          const std::string& unit = "");
+                          const std::string& unit = "") override;
   std::vector<double> numbers(const std::string& key, std::optional<std::vector<double>> default_value);
 
   // A nested mapping (absent: an empty one, so its fields take their defaults).
@@ -75,11 +74,9 @@ class YamlReader {
 
   // Where a key's value was written: file, line (of the value, else of this mapping) and the
   // dotted key; key "--set path.key" when it came from the command line.
-  SourceLocation location(const std::string& key) const;
-  // location(key).text(): "file:line: path.key", or "file: --set path.key".
-  std::string where(const std::string& key) const;
+  SourceLocation location(const std::string& key) const override;
   // Throws cartpole::Error at location(key); `hint` as Error takes it (a "did you mean").
-  [[noreturn]] void fail(const std::string& key, const std::string& message, const std::string& hint = {}) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& message, const std::string& hint = {}) const override;
 
   const std::string& path() const { return path_; }
   const YamlSource& source() const { return *source_; }

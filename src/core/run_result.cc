@@ -1,4 +1,4 @@
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 
 namespace cartpole {
 

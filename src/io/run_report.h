@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cartpole/metrics/balance_metrics.h"
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 
 namespace cartpole {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "cartpole/scenario/compiled_scenario.h"
 #include "src/scenario/scenario.h"
 

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "src/core/number_format.h"
-#include "src/sim/disturbance_registry.h"
+#include "cartpole/sim/disturbance_registry.h"
 
 namespace cartpole {
 namespace {

@@ -7,6 +7,19 @@
 namespace cartpole {
 namespace {
 
+// The closed form has one integrator; the field is there so a scenario may state it.
+enum class AnalyticIntegrator { rk4 };
+struct AnalyticSettings {
+  AnalyticIntegrator integrator = AnalyticIntegrator::rk4;
+};
+
+const FieldTable<AnalyticSettings>& analytic_settings_table() {
+  static const FieldTable<AnalyticSettings> table({choice_field<AnalyticSettings, AnalyticIntegrator>(
+      "integrator", &AnalyticSettings::integrator, {{"rk4", AnalyticIntegrator::rk4}},
+      "the closed form always integrates with RK4")});
+  return table;
+}
+
 class AnalyticRecipe final : public PlantRecipe {
  public:
   std::unique_ptr<Plant> make(const ModelDescription& model, const PlantSettings& settings) const override {
@@ -34,9 +47,9 @@ PlantEngine analytic_engine() {
   engine.name = "analytic";
   engine.enforces_joint_limits = false;
   engine.description = "closed-form Lagrange equations of the same model, RK4: the reference plant";
-  engine.fields = {{"integrator", "", "rk4", "rk4 (the only one: the closed form always integrates with RK4)"}};
-  engine.configure = [](const std::vector<Parameter>& parameters) -> std::shared_ptr<const PlantRecipe> {
-    choice_parameter(parameters, "integrator", {"rk4"}, "rk4");
+  engine.fields = analytic_settings_table().infos();
+  engine.configure = [](FieldSource& source) -> std::shared_ptr<const PlantRecipe> {
+    analytic_settings_table().read(source);
     return std::make_shared<AnalyticRecipe>();
   };
   return engine;

@@ -11,7 +11,17 @@
 namespace cartpole {
 namespace {
 
-constexpr const char* kDefaultIntegrator = "rk4";  // the field table and the reader both use it
+struct BulletSettings {
+  BulletIntegrator integrator = BulletIntegrator::rk4;
+};
+
+const FieldTable<BulletSettings>& bullet_settings_table() {
+  static const FieldTable<BulletSettings> table({choice_field<BulletSettings, BulletIntegrator>(
+      "integrator", &BulletSettings::integrator,
+      {{"semi_implicit", BulletIntegrator::semi_implicit}, {"rk4", BulletIntegrator::rk4}},
+      "semi_implicit: Bullet's default, first order; rk4: btMultiBody RK4 on the joint coordinates")});
+  return table;
+}
 
 std::string vector3(const Eigen::Vector3d& v) {
   return format_audit_number(v.x()) + " " + format_audit_number(v.y()) + " " + format_audit_number(v.z());
@@ -77,11 +87,9 @@ PlantEngine bullet_engine() {
   PlantEngine engine;
   engine.name = "bullet";
   engine.description = "Bullet btMultiBody (Featherstone), double precision: the true plant";
-  engine.fields = {{"integrator", "", kDefaultIntegrator,
-                    "semi_implicit (Bullet's default, first order) | rk4 (btMultiBody RK4 on the joint coordinates)"}};
-  engine.configure = [](const std::vector<Parameter>& parameters) -> std::shared_ptr<const PlantRecipe> {
-    const std::string integrator = choice_parameter(parameters, "integrator", {"semi_implicit", "rk4"}, kDefaultIntegrator);
-    return std::make_shared<BulletRecipe>(integrator == "rk4" ? BulletIntegrator::rk4 : BulletIntegrator::semi_implicit);
+  engine.fields = bullet_settings_table().infos();
+  engine.configure = [](FieldSource& source) -> std::shared_ptr<const PlantRecipe> {
+    return std::make_shared<BulletRecipe>(bullet_settings_table().read(source).integrator);
   };
   return engine;
 }

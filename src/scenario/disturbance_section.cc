@@ -7,7 +7,7 @@
 
 #include "src/core/number_format.h"
 #include "cartpole/core/schedule.h"
-#include "src/sim/disturbance_registry.h"
+#include "cartpole/sim/disturbance_registry.h"
 #include "src/scenario/scenario_sections.h"
 
 namespace cartpole {

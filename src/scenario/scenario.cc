@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "src/config/yaml_reader.h"
+#include "src/scenario/section_fields.h"
 #include "cartpole/core/error.h"
 #include "src/core/number_format.h"
 #include "cartpole/scenario/compiled_scenario.h"
@@ -90,13 +91,9 @@ Scenario read_scenario(const ScenarioSource& source, const std::vector<std::stri
     std::vector<std::string> known = {"engine", "dt"};
     for (const FieldInfo& field : engine.fields) known.push_back(field.name);
     p.require_known_keys(known);
-    std::vector<Parameter> parameters;
-    for (const auto& [key, node] : p.take_remaining()) {
-      if (!node.IsScalar()) p.fail(key, "expected a value, got " + describe_yaml(node));
-      parameters.push_back({key, node.Scalar(), p.where(key), p.location(key)});
-    }
-    s.plant = engine.configure(parameters);
+    s.plant = engine.configure(p);
     for (const auto& [name, value] : s.plant->resolved_fields()) p.set_resolved(name, YAML::Node(value));
+    p.finish();
   }
   s.gravity = r.number("gravity", s.gravity, Domain::non_negative, "m/s^2");
   if (!std::isfinite(s.gravity)) r.fail("gravity", "expected a finite non-negative number [m/s^2], got '.inf'");
@@ -146,9 +143,7 @@ Scenario read_scenario(const ScenarioSource& source, const std::vector<std::stri
     if (cart_joint.limits && cart_joint.limits->effort > 0.0 && std::isfinite(cart_joint.limits->effort)) {
       s.actuator.force_limit = cart_joint.limits->effort;
     }
-    s.actuator.force_limit = a.number("force_limit", s.actuator.force_limit, Domain::positive, "N");
-    s.actuator.rate_limit = a.number("rate_limit", s.actuator.rate_limit, Domain::positive, "N/s");
-    s.actuator.gain = a.number("gain", s.actuator.gain, Domain::non_negative, "1");
+    actuator_fields().read_into(a, s.actuator);
     a.finish();
   }
   s.disturbances = read_disturbances_section(r, static_cast<const YAML::Node&>(root)["disturbances"],
@@ -156,15 +151,14 @@ Scenario read_scenario(const ScenarioSource& source, const std::vector<std::stri
                                              source_keys->command_line_keys.count("duration") != 0);
   {
     YamlReader t = r.mapping("termination");
-    s.fall_angle = t.number("fall_angle", s.fall_angle, Domain::positive, "rad");
-    s.track_margin = t.number("track_margin", s.track_margin, Domain::non_negative, "m");
+    termination_fields().read_into(t, s);
     start_where.fall_angle = t.where("fall_angle");
     t.finish();
   }
   require_start_inside_limits(s, start_where, enforces_joint_limits);
   {
     YamlReader m = r.mapping("metrics");
-    s.metrics.settling_band = m.number("settling_band", s.metrics.settling_band, Domain::positive, "rad");
+    metric_settings_fields().read_into(m, s.metrics);
     m.finish();
   }
   {

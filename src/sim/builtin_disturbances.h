@@ -2,7 +2,7 @@
 // a file defining `DisturbanceKind <name>_disturbance()` and one line in builtin_disturbances.cc.
 #pragma once
 
-#include "src/sim/disturbance_registry.h"
+#include "cartpole/sim/disturbance_registry.h"
 
 namespace cartpole {
 

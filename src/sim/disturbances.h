@@ -13,7 +13,7 @@
 #include "cartpole/core/schedule.h"
 #include "cartpole/model/model_description.h"
 #include "cartpole/plant/plant.h"
-#include "src/sim/disturbance_registry.h"
+#include "cartpole/sim/disturbance_registry.h"
 
 namespace cartpole {
 

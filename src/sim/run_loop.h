@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "src/sim/simulator.h"
 
 namespace cartpole {

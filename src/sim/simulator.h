@@ -13,7 +13,7 @@
 
 #include "cartpole/controllers/controller.h"
 #include "cartpole/core/error.h"
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "cartpole/plant/plant.h"
 #include "cartpole/sim/actuator.h"
 #include "src/sim/disturbances.h"

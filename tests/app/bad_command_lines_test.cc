@@ -177,7 +177,7 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"list_unknown_option", "list", "list --all", {"--all"}},
       {"list_unknown_kind", "list <kind>", "list controlers",
        {"error: list: unknown kind 'controlers' (did you mean 'controllers'?); expected controllers, engines, "
-        "disturbances, metrics, distributions or all"}},
+        "disturbances, metrics, distributions, sections or all"}},
       {"list_distribution_kind_misspelt", "list <kind>", "list distribution",
        {"error: list: unknown kind 'distribution' (did you mean 'distributions'?)"}},
       {"list_unknown_format", "list --format", "list --format html", {"error: --format: expected one of text, markdown, got 'html'"}},

@@ -21,7 +21,8 @@ using ::testing::StartsWith;
 
 std::string audit_of(const std::string& path) {
   std::ostringstream out;
-  const auto bullet = engine_registry().get("bullet", "test").configure({{"integrator", "rk4", "test"}});
+  ParameterList settings({{"integrator", "rk4", "test"}});
+  const auto bullet = engine_registry().get("bullet", "test").configure(settings);
   print_model_audit(load_model(path), out, *bullet, PlantSettings{});
   return out.str();
 }

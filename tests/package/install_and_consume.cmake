@@ -123,6 +123,31 @@ elseif(STEP STREQUAL "custom_controller")
   require_match(unbalanced "from the registry:\n[^\n]*\n[^\n]*settling time never[^v]*verdict    did not balance"
     "${unbalanced_output}")
 
+elseif(STEP STREQUAL "custom_disturbance")
+  # A disturbance kind of the consumer's own (examples/custom_disturbance): one header and one
+  # registration line, built against the installed headers only, run in a scenario that names it.
+  set(example_build ${WORK_DIR}/custom_disturbance_build)
+  file(REMOVE_RECURSE ${example_build})
+  set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/custom_disturbance -B ${example_build} -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_COMPILE_WARNING_AS_ERROR=ON)
+  if(BUILD_TYPE)
+    list(APPEND configure -DCMAKE_BUILD_TYPE=${BUILD_TYPE})
+  endif()
+  if(CXX_COMPILER_LAUNCHER)
+    list(APPEND configure -DCMAKE_CXX_COMPILER_LAUNCHER=${CXX_COMPILER_LAUNCHER})
+  endif()
+  run_command(configure 0 ${configure})
+  run_command(build 0 ${CMAKE_COMMAND} --build ${example_build})
+  set(example ${example_build}/custom_disturbance)
+  set(model ${prefix}/${DATADIR}/cartpole/models/cartpole.urdf)
+  run_command(push 0 ${example} --model ${model})
+  require_match(push "pivot_torque_push: status completed, dist_push \\[N\\*m\\] = 0.5 while it acted" "${push_output}")
+  # The kind's field table refuses a bad value like a built-in kind's, naming the key.
+  run_command(bad_torque 1 ${example} --model ${model} --set "disturbances[0].torque=.inf")
+  require_match(bad_torque "--set disturbances\\[0\\]\\.torque: expected a finite number \\[N\\*m\\]" "${bad_torque_output}")
+  run_command(text_torque 1 ${example} --model ${model} --set "disturbances[0].torque=strong")
+  require_match(text_torque "--set disturbances\\[0\\]\\.torque: expected a number \\[N\\*m\\], got 'strong'" "${text_torque_output}")
+
 elseif(STEP STREQUAL "installed_cli")
   # The README's command line, as an installed program: scenarios and models from the prefix.
   set(out ${WORK_DIR}/installed_cli_run)

@@ -1,6 +1,7 @@
 // The tape: the time series of a run, one row per physics step, from which telemetry, metrics,
 // plots and video are made. Row k holds the state at t_k and the inputs held over [t_k, t_k+dt);
-// the final row holds the state at the end time (inputs repeated from the row before).
+// the final row holds the state at the end time (inputs repeated from the row before). A run's
+// result (RunResult: how it ended, and its tape) is here too.
 #pragma once
 
 #include <cstddef>
@@ -49,6 +50,22 @@ struct Tape {
   }
   // Index of a controller channel by name, or -1.
   int controller_channel(const std::string& name) const;
+};
+
+
+// How a run ended and what it recorded.
+// error: the controller's own code failed (a Python controller raised an exception); the message
+// names the controller, the time and the traceback.
+enum class RunStatus { completed, fell, diverged, track_limit, interrupted, error };
+std::string to_string(RunStatus status);
+// Every status's name, in the enum's order: what metrics.json, goldens and campaigns may name.
+const std::vector<std::string>& run_status_names();
+
+struct RunResult {
+  RunStatus status = RunStatus::completed;
+  double t_end = 0.0;     // s
+  std::string message;    // why the run ended early
+  Tape tape;
 };
 
 }  // namespace cartpole

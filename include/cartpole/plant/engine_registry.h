@@ -54,9 +54,10 @@ struct PlantEngine {
   // The engine stops a revolute pole at its joint limits (Bullet's joint limit constraint); one
   // that does not (the closed form) refuses a run whose pole can reach them.
   bool enforces_joint_limits = true;
-  // Each parameter's `where` is "file:line: plant.<key>" (or "--set plant.<key>"); errors name it.
-  // Keys outside `fields` never reach configure: the scenario reader refuses them first.
-  std::function<std::shared_ptr<const PlantRecipe>(const std::vector<Parameter>&)> configure;
+  // Reads the engine's own settings (its field table, stated in `fields`) from the plant section
+  // or a ParameterList; errors name the key where it was written. Keys outside `fields` never
+  // reach configure: the scenario reader refuses them first.
+  std::function<std::shared_ptr<const PlantRecipe>(FieldSource&)> configure;
 };
 
 using EngineRegistry = Registry<PlantEngine>;

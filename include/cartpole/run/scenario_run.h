@@ -12,7 +12,7 @@
 
 #include "cartpole/controllers/controller.h"
 #include "cartpole/core/disturbance_drawing.h"
-#include "cartpole/core/run_result.h"
+#include "cartpole/core/tape.h"
 #include "cartpole/core/tape.h"
 #include "cartpole/metrics/balance_metrics.h"
 #include "cartpole/model/model_description.h"

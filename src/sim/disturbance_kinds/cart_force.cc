@@ -20,6 +20,16 @@ class CartForceRecipe final : public DisturbanceRecipe {
   double force_;
 };
 
+struct CartForceSettings {
+  double force = 0.0;
+};
+
+const FieldTable<CartForceSettings>& cart_force_fields() {
+  static const FieldTable<CartForceSettings> table(
+      {number_field("force", "N", &CartForceSettings::force, "force along the cart's +x", {}, Presence::required)});
+  return table;
+}
+
 }  // namespace
 
 DisturbanceKind cart_force_disturbance() {
@@ -27,9 +37,9 @@ DisturbanceKind cart_force_disturbance() {
       .name = "cart_force",
       .description = "force along the cart axis, on the disturbance channel (not the actuator)",
       .unit = "N",
-      .fields = {{"force", "N", std::nullopt, "force along the cart's +x"}},
-      .read = [](YamlReader& r) -> std::shared_ptr<const DisturbanceRecipe> {
-        return std::make_shared<CartForceRecipe>(r.number("force", std::nullopt, Domain::any, "N"));
+      .fields = cart_force_fields().infos(),
+      .read = [](FieldSource& entry) -> std::shared_ptr<const DisturbanceRecipe> {
+        return std::make_shared<CartForceRecipe>(cart_force_fields().read(entry).force);
       }};
   return kind;
 }

@@ -5,7 +5,7 @@
 #include <optional>
 #include <utility>
 
-#include "src/sim/disturbance_registry.h"
+#include "cartpole/sim/disturbance_registry.h"
 
 namespace cartpole {
 

@@ -19,6 +19,11 @@ class ForceAtPointRecipe final : public DisturbanceRecipe {
   PointOnLink p_;
 };
 
+const FieldTable<PointOnLink>& force_fields() {
+  static const FieldTable<PointOnLink> table = PointOnLink::fields("force", "N", "the force");
+  return table;
+}
+
 }  // namespace
 
 DisturbanceKind force_at_point_disturbance() {
@@ -26,9 +31,9 @@ DisturbanceKind force_at_point_disturbance() {
       .name = "force_at_point",
       .description = "force at a point of a link (telemetry: its norm)",
       .unit = "N",
-      .fields = PointOnLink::fields("force", "N", "the force"),
-      .read = [](YamlReader& r) -> std::shared_ptr<const DisturbanceRecipe> {
-        return std::make_shared<ForceAtPointRecipe>(PointOnLink::read(r, "force", "N"));
+      .fields = force_fields().infos(),
+      .read = [](FieldSource& entry) -> std::shared_ptr<const DisturbanceRecipe> {
+        return std::make_shared<ForceAtPointRecipe>(force_fields().read(entry));
       }};
   return kind;
 }

@@ -34,6 +34,21 @@ class ImpulseRecipe final : public DisturbanceRecipe {
   double time_;
 };
 
+const FieldTable<PointOnLink>& impulse_fields() {
+  static const FieldTable<PointOnLink> table = PointOnLink::fields("impulse", "N*s", "the impulse");
+  return table;
+}
+
+struct ImpulseTime {
+  double time = 0.0;  // s
+};
+
+const FieldTable<ImpulseTime>& time_fields() {
+  static const FieldTable<ImpulseTime> table({number_field("time", "s", &ImpulseTime::time, "when it is delivered",
+                                                           {.domain = Domain::non_negative}, Presence::required)});
+  return table;
+}
+
 }  // namespace
 
 DisturbanceKind impulse_disturbance() {
@@ -41,13 +56,13 @@ DisturbanceKind impulse_disturbance() {
       .name = "impulse",
       .description = "impulse at a point of a link, delivered over the one step containing its time",
       .unit = "N",
-      .fields = PointOnLink::fields("impulse", "N*s", "the impulse"),
+      .fields = impulse_fields().infos(),
       .scheduled = false,
-      .read = [](YamlReader& r) -> std::shared_ptr<const DisturbanceRecipe> {
-        PointOnLink p = PointOnLink::read(r, "impulse", "N*s");
-        return std::make_shared<ImpulseRecipe>(std::move(p), r.number("time", std::nullopt, Domain::non_negative, "s"));
+      .read = [](FieldSource& entry) -> std::shared_ptr<const DisturbanceRecipe> {
+        PointOnLink p = impulse_fields().read(entry);
+        return std::make_shared<ImpulseRecipe>(std::move(p), time_fields().read(entry).time);
       }};
-  kind.fields.push_back({"time", "s", std::nullopt, "when it is delivered"});
+  for (const FieldInfo& field : time_fields().infos()) kind.fields.push_back(field);
   return kind;
 }
 

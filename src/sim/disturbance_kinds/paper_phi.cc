@@ -18,6 +18,16 @@ class PaperPhiRecipe final : public DisturbanceRecipe {
   double phi_;
 };
 
+struct PaperPhiSettings {
+  double phi = 0.0;
+};
+
+const FieldTable<PaperPhiSettings>& paper_phi_fields() {
+  static const FieldTable<PaperPhiSettings> table(
+      {number_field("phi", "rad/s^2", &PaperPhiSettings::phi, "angular acceleration it adds at theta = 0", {}, Presence::required)});
+  return table;
+}
+
 }  // namespace
 
 DisturbanceKind paper_phi_disturbance() {
@@ -25,9 +35,9 @@ DisturbanceKind paper_phi_disturbance() {
       .name = "paper_phi",
       .description = "the paper's phi in theta_ddot, as the equivalent pole torque at theta = 0",
       .unit = "rad/s^2",
-      .fields = {{"phi", "rad/s^2", std::nullopt, "angular acceleration it adds at theta = 0"}},
-      .read = [](YamlReader& r) -> std::shared_ptr<const DisturbanceRecipe> {
-        return std::make_shared<PaperPhiRecipe>(r.number("phi", std::nullopt, Domain::any, "rad/s^2"));
+      .fields = paper_phi_fields().infos(),
+      .read = [](FieldSource& entry) -> std::shared_ptr<const DisturbanceRecipe> {
+        return std::make_shared<PaperPhiRecipe>(paper_phi_fields().read(entry).phi);
       }};
   return kind;
 }

@@ -17,6 +17,16 @@ class PoleTorqueRecipe final : public DisturbanceRecipe {
   double torque_;
 };
 
+struct PoleTorqueSettings {
+  double torque = 0.0;
+};
+
+const FieldTable<PoleTorqueSettings>& pole_torque_fields() {
+  static const FieldTable<PoleTorqueSettings> table(
+      {number_field("torque", "N*m", &PoleTorqueSettings::torque, "torque about the pole axis", {}, Presence::required)});
+  return table;
+}
+
 }  // namespace
 
 DisturbanceKind pole_torque_disturbance() {
@@ -24,9 +34,9 @@ DisturbanceKind pole_torque_disturbance() {
       .name = "pole_torque",
       .description = "pure torque about the pole axis (+ tilts the pole toward +theta)",
       .unit = "N*m",
-      .fields = {{"torque", "N*m", std::nullopt, "torque about the pole axis"}},
-      .read = [](YamlReader& r) -> std::shared_ptr<const DisturbanceRecipe> {
-        return std::make_shared<PoleTorqueRecipe>(r.number("torque", std::nullopt, Domain::any, "N*m"));
+      .fields = pole_torque_fields().infos(),
+      .read = [](FieldSource& entry) -> std::shared_ptr<const DisturbanceRecipe> {
+        return std::make_shared<PoleTorqueRecipe>(pole_torque_fields().read(entry).torque);
       }};
   return kind;
 }

@@ -5,7 +5,9 @@
 // disturbance adds to the plant's disturbance channels over a step and how it is drawn.
 //
 // The generic keys of every entry (kind, label and the schedule: windows | pulse_train | always)
-// are read by read_disturbance() (disturbances.h); a kind reads only its own fields.
+// are read by the scenario (src/sim/disturbances.h); a kind reads only its own fields, through a
+// FieldSource (its FieldTable, core/parameters.h), so a kind needs no YAML and can be added from a
+// program of its own (docs/extending.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "src/config/yaml_reader.h"
 #include "cartpole/core/disturbance_drawing.h"
 #include "cartpole/core/parameters.h"
 #include "cartpole/core/registry.h"
@@ -59,8 +60,8 @@ struct DisturbanceKind {
   std::string unit;               // of the telemetry magnitude dist_<label>
   std::vector<FieldInfo> fields;  // its own keys, besides kind, label and the schedule
   bool scheduled = true;          // false: acts at its own time (impulse) and takes no schedule
-  // Reads the kind's own fields from the entry; the reader's finish() is called by the caller.
-  std::function<std::shared_ptr<const DisturbanceRecipe>(YamlReader& entry)> read;
+  // Reads the kind's own fields from the entry; unknown keys are refused by the caller.
+  std::function<std::shared_ptr<const DisturbanceRecipe>(FieldSource& entry)> read;
 };
 
 using DisturbanceRegistry = Registry<DisturbanceKind>;
