@@ -24,6 +24,8 @@ cartpole_add_test(NAME riccati_test SOURCES baselines/riccati_test.cc
   LIBS cartpole::controllers LABELS unit)
 cartpole_add_test(NAME lqr_controller_test SOURCES baselines/lqr_controller_test.cc
   LIBS cartpole_controllers_closed_loop LABELS unit)
+cartpole_add_test(NAME excited_lqr_controller_test SOURCES baselines/excited_lqr_controller_test.cc
+  LIBS cartpole_controllers_closed_loop LABELS unit)
 cartpole_add_test(NAME pd_controller_test SOURCES baselines/pd_controller_test.cc
   LIBS cartpole_controllers_closed_loop LABELS unit)
 # Controllers loaded from shared libraries: the example plugin and the bad plugins.
