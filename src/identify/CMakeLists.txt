@@ -3,7 +3,7 @@
 # headers stay in src/identify/), so Ceres is a dependency of the tool only.
 find_package(Ceres REQUIRED)
 add_library(cartpole_identify
-  bullet_replay.cc csv_log.cc experiment_log.cc fit_statistics.cc identification.cc identification_outputs.cc
+  bullet_replay.cc csv_log.cc experiment_design.cc experiment_log.cc fit_statistics.cc holdout_check.cc identification.cc identification_outputs.cc
   identification_parameters.cc plant_prediction.cc run_directory_log.cc shooting_problem.cc)
 add_library(cartpole::identify ALIAS cartpole_identify)
 target_link_libraries(cartpole_identify

@@ -172,6 +172,24 @@ IdentificationResult identify(const IdentifyOptions& options) {
   std::vector<ExperimentLog> logs;
   for (const std::string& path : options.logs) logs.push_back(read_experiment_log(path));
   result.physics_step = logs.front().physics_step();
+  // The held-out logs are read (and refused) before the fit, so bad input costs no solve.
+  std::vector<ExperimentLog> holdouts;
+  std::vector<std::optional<HoldoutModel>> truths;
+  std::vector<std::string> truth_descriptions;
+  for (const std::string& path : options.holdouts) {
+    if (std::find(options.logs.begin(), options.logs.end(), path) != options.logs.end()) {
+      throw Error("--holdout " + path + ": also given with --log (a held-out log must not be fitted)");
+    }
+    holdouts.push_back(read_experiment_log(path));
+    truth_descriptions.emplace_back();
+    truths.push_back(true_model_of_run(path, truth_descriptions.back()));
+  }
+  for (const ExperimentLog& log : holdouts) {
+    if (std::abs(log.physics_step() - result.physics_step) > 1e-9 * result.physics_step) {
+      throw Error("--holdout " + log.source + ": physics step " + format_double(log.physics_step()) + " s differs from " +
+                  logs.front().source + "'s " + format_double(result.physics_step) + " s (the delay is counted in physics steps)");
+    }
+  }
   for (const ExperimentLog& log : logs) {
     if (std::abs(log.physics_step() - result.physics_step) > 1e-9 * result.physics_step) {
       throw Error(log.source + ": physics step " + format_double(log.physics_step()) + " s differs from " + logs.front().source +
@@ -288,6 +306,11 @@ IdentificationResult identify(const IdentifyOptions& options) {
     e.replay_fitted = replay_on_bullet(fitted_model, log, l, best.segments, e.gravity, gain, offset, result.delay_steps, options.replay_horizon);
     e.replay_given = replay_on_bullet(result.model, log, l, best.segments, e.gravity, 1.0, 0.0, 0, options.replay_horizon);
     result.experiments.push_back(e);
+  }
+  const HoldoutModel fitted_holdout{result.model, fitted_values, result.delay_steps}, given_holdout{result.model, model_values, 0};
+  for (size_t h = 0; h < holdouts.size(); ++h) {
+    result.holdouts.push_back(check_holdout(holdouts[h], fitted_holdout, given_holdout, truths[h], truth_descriptions[h], options.gravity,
+                                            options.holdout_horizon, options.segment_seconds));
   }
   return result;
 }

@@ -15,6 +15,7 @@
 #include "src/identify/fit_statistics.h"
 #include "src/identify/identification_parameters.h"
 #include "src/identify/bullet_replay.h"
+#include "src/identify/holdout_check.h"
 
 namespace cartpole::identify {
 
@@ -27,6 +28,8 @@ struct IdentifyOptions {
   int max_delay_steps = 10;      // the delay search's range, when input.delay is fitted
   double gravity = 9.8;          // m/s², for CSV logs (a run directory has its own)
   double replay_horizon = 1.0;   // s
+  std::vector<std::string> holdouts;  // logs predicted but not fitted (holdout_check.h)
+  double holdout_horizon = 2.0;       // s
   // Asked after every solver iteration; true stops the fit with cartpole::Interrupted (SIGINT).
   std::function<bool()> should_stop;
 };
@@ -92,6 +95,7 @@ struct IdentificationResult {
   double solver_seconds = 0.0;
   std::string termination;
   std::vector<ExperimentResult> experiments;
+  std::vector<HoldoutResult> holdouts;
   std::vector<std::string> notes;  // identifiability, friction check
 
   const ParameterResult& parameter(ParameterKey key) const { return parameters[static_cast<size_t>(key)]; }

@@ -181,6 +181,7 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
                            {"bullet_replay_fitted", replay(e.replay_fitted)}, {"bullet_replay_given_model", replay(e.replay_given)}});
   }
   j["experiments"] = experiments;
+  if (!r.holdouts.empty()) j["holdout"] = holdout_json(r.holdouts);
   j["notes"] = r.notes;
   return j;
 }
@@ -212,6 +213,7 @@ void print_summary(const IdentificationResult& r, std::ostream& out) {
         << " s): RMS theta " << n(e.replay_fitted.rms_theta) << " rad, x " << n(e.replay_fitted.rms_x)
         << " m (the model as given: theta " << n(e.replay_given.rms_theta) << " rad, x " << n(e.replay_given.rms_x) << " m)\n";
   }
+  print_holdout(r.holdouts, out);
   for (const std::string& note : r.notes) out << "  note: " << note << "\n";
 }
 
