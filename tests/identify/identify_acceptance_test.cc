@@ -176,5 +176,40 @@ TEST_F(IdentifyAcceptance, MeasuresAnAngleOffsetAndFlagsAGainThatScalesEverythin
   for (const nlohmann::json& c : fit["combinations"]) EXPECT_FALSE(c["determined"].get<bool>()) << c.dump();
 }
 
+// Issue 21's held-out acceptance: fitted on one run of the excited rig (tests/data/identify/
+// excited_rig.yaml, the design's chirp on the rig's hidden truth), the model predicts another noise
+// seed of it and the LQR-from-offset rig of simulated_rig.yaml (another excitation) open loop over
+// 2 s windows within twice the error the rig's true model makes on the same noisy logs.
+TEST_F(IdentifyAcceptance, PredictsHeldOutExperimentsWithinTwiceTheTrueModelsError) {
+  const std::string fitted_on = (scratch_ / "excited_1").string(), held_out = (scratch_ / "excited_2").string();
+  for (const auto& [seed, out] : {std::pair{1, fitted_on}, std::pair{2, held_out}}) {
+    const testing::CommandResult r = testing::run_cartpole("run tests/data/identify/excited_rig.yaml --quiet --set seed=" +
+                                                           std::to_string(seed) + " --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  std::string output;
+  const nlohmann::json fit = identify(fitted_on + " --holdout " + held_out + " --holdout " + rig_,
+                                      "--fit cart.mass --fit pole.com --fit pole.inertia --fit cart.damping --fit pole.damping "
+                                      "--fit cart.friction --fix pole.mass=0.2 --fix input.delay=2",
+                                      &output);
+  ASSERT_EQ(fit["holdout"].size(), 2u) << fit.dump(1);
+  for (const nlohmann::json& h : fit["holdout"]) {
+    SCOPED_TRACE(h.dump(1));
+    ASSERT_FALSE(h["true_model"].is_null());
+    EXPECT_EQ(h["horizon"], 2.0);
+    EXPECT_GE(h["fitted"]["windows"].get<int>(), 4);
+    EXPECT_EQ(h["fitted"]["windows"], h["true_model"]["windows"]);
+    EXPECT_LE(h["ratio_fitted_to_true"]["theta"].get<double>(), 2.0);
+    EXPECT_LE(h["ratio_fitted_to_true"]["x"].get<double>(), 2.0);
+    // Not a vacuous ratio: the URDF as given is far off on the same windows.
+    EXPECT_GT(h["given_model"]["rms_theta"].get<double>(), 10.0 * h["fitted"]["rms_theta"].get<double>());
+  }
+  EXPECT_EQ(fit["holdout"][0]["source"], held_out);
+  EXPECT_NE(output.find("held out " + held_out + " (12 windows of 2 s"), std::string::npos) << output;
+  EXPECT_NE(output.find("the rig's true model on the same log"), std::string::npos) << output;
+  // Held-out logs are not fitted: the fit saw one experiment.
+  EXPECT_EQ(fit["experiments"].size(), 1u);
+}
+
 }  // namespace
 }  // namespace cartpole
