@@ -8,9 +8,9 @@ endforeach()
 # seconds each). Its whole fits carry the label fits as well, which the asan preset leaves out:
 # numeric derivatives simulate thousands of segments, 350 s under ASan on 2 cores, while the same
 # code runs instrumented in the unit tests above (shooting_problem_test, fit_statistics_test).
-foreach(name run_directory_log_test identify_acceptance_test)
+foreach(name run_directory_log_test identify_acceptance_test experiment_design_test)
   set(labels integration)
-  if(name STREQUAL identify_acceptance_test)
+  if(name MATCHES "identify_acceptance_test|experiment_design_test")
     set(labels integration fits)
   endif()
   cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify nlohmann_json::nlohmann_json LABELS ${labels})
