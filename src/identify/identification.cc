@@ -180,9 +180,15 @@ IdentificationResult identify(const IdentifyOptions& options) {
     if (std::find(options.logs.begin(), options.logs.end(), path) != options.logs.end()) {
       throw Error("--holdout " + path + ": also given with --log (a held-out log must not be fitted)");
     }
-    holdouts.push_back(read_experiment_log(path));
-    truth_descriptions.emplace_back();
-    truths.push_back(true_model_of_run(path, truth_descriptions.back()));
+    try {
+      holdouts.push_back(read_experiment_log(path));
+      truth_descriptions.emplace_back();
+      truths.push_back(true_model_of_run(path, truth_descriptions.back()));
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const Error& e) {
+      throw Error(std::string("--holdout ") + e.what());  // the file and line are in the message
+    }
   }
   for (const ExperimentLog& log : holdouts) {
     if (std::abs(log.physics_step() - result.physics_step) > 1e-9 * result.physics_step) {
