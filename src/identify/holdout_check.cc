@@ -101,17 +101,22 @@ std::optional<HoldoutModel> true_model_of_run(const std::string& path, std::stri
   return truth;
 }
 
-ReplayError holdout_prediction_error(const ExperimentLog& log, const HoldoutModel& model, double gravity, double horizon,
-                                     double estimate_seconds, int max_delay_steps) {
+void check_holdout_length(const ExperimentLog& log, double horizon, int max_delay_steps) {
   const size_t horizon_samples = static_cast<size_t>(std::llround(horizon / log.sample_interval));
-  const size_t estimate_samples =
-      std::clamp<size_t>(static_cast<size_t>(std::llround(estimate_seconds / log.sample_interval)), 3, horizon_samples + 1);
   const size_t first_sample = static_cast<size_t>((max_delay_steps + log.substeps - 1) / log.substeps);
   if (first_sample + horizon_samples >= log.samples()) {
     throw Error(log.source + ": held-out log too short for one prediction window of " + format_double(horizon) + " s (" +
                 std::to_string(log.samples()) + " samples of " + format_double(log.sample_interval) +
                 " s; give --holdout-horizon a shorter one)");
   }
+}
+
+ReplayError holdout_prediction_error(const ExperimentLog& log, const HoldoutModel& model, double gravity, double horizon,
+                                     double estimate_seconds, int max_delay_steps) {
+  check_holdout_length(log, horizon, max_delay_steps);
+  const size_t horizon_samples = static_cast<size_t>(std::llround(horizon / log.sample_interval));
+  const size_t estimate_samples =
+      std::clamp<size_t>(static_cast<size_t>(std::llround(estimate_seconds / log.sample_interval)), 3, horizon_samples + 1);
   // The windows' starting states from the measurements, as the fit's segments start.
   std::vector<ExperimentLog> one{log};
   const std::vector<Segment> starts = make_segments(one, static_cast<double>(estimate_samples) * log.sample_interval, max_delay_steps);

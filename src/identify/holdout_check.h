@@ -48,6 +48,10 @@ struct HoldoutResult {
 // actuator limit that acted, different x and θ delays) or the path is not a run directory.
 std::optional<HoldoutModel> true_model_of_run(const std::string& path, std::string& why);
 
+// Throws cartpole::Error naming the log when it is too short for one window of `horizon` after
+// the first sample `max_delay_steps` leave a known force for (checked before the fit, too).
+void check_holdout_length(const ExperimentLog& log, double horizon, int max_delay_steps);
+
 // The prediction error of one model on `log` over the windows above. Throws cartpole::Error
 // naming the log when it is too short for one window, or when the model is no cart-pole.
 ReplayError holdout_prediction_error(const ExperimentLog& log, const HoldoutModel& model, double gravity, double horizon,

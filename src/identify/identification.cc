@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 
 #include "cartpole/core/error.h"
@@ -177,7 +178,11 @@ IdentificationResult identify(const IdentifyOptions& options) {
   std::vector<std::optional<HoldoutModel>> truths;
   std::vector<std::string> truth_descriptions;
   for (const std::string& path : options.holdouts) {
-    if (std::find(options.logs.begin(), options.logs.end(), path) != options.logs.end()) {
+    const auto same_file = [&](const std::string& log) {
+      std::error_code ec;
+      return log == path || std::filesystem::equivalent(log, path, ec);
+    };
+    if (std::any_of(options.logs.begin(), options.logs.end(), same_file)) {
       throw Error("--holdout " + path + ": also given with --log (a held-out log must not be fitted)");
     }
     try {
@@ -214,6 +219,13 @@ IdentificationResult identify(const IdentifyOptions& options) {
     base.variables.push_back(at(choice.start, key) / base.setup.scale.back());
   }
   const int max_delay = choice.search_delay ? options.max_delay_steps : choice.fixed_delay.value_or(0);
+  for (const ExperimentLog& log : holdouts) {
+    try {
+      check_holdout_length(log, options.holdout_horizon, max_delay);
+    } catch (const Error& e) {
+      throw Error(std::string("--holdout ") + e.what());
+    }
+  }
   base.segments = make_segments(logs, options.segment_seconds, max_delay);
   if (base.segments.empty()) throw Error(logs.front().source + ": too short for one segment after the delay's " + std::to_string(max_delay) + " steps");
 

@@ -274,9 +274,17 @@ const std::vector<BadCommandLine>& bad_command_lines() {
       {"identify_holdout_too_short", "identify --holdout",
        "identify --model models/cartpole.urdf --log tests/data/identify/good_log.csv --out OUT --holdout GOOD",
        {"error: --holdout ", "/telemetry.csv: too short: 11 samples, the fit needs at least 50"}},
+      {"identify_holdout_shorter_than_the_horizon", "identify --holdout-horizon",
+       "identify --model models/cartpole.urdf --log tests/data/identify/good_log.csv --out OUT "
+       "--holdout tests/data/identify/held_out_log.csv --holdout-horizon 1",
+       {"error: --holdout tests/data/identify/held_out_log.csv: held-out log too short for one prediction window of 1 s (60 samples of "
+        "0.01 s; give --holdout-horizon a shorter one)"}},
       {"identify_holdout_also_fitted", "identify --holdout",
        "identify --model models/cartpole.urdf --log tests/data/identify/good_log.csv --out OUT --holdout tests/data/identify/good_log.csv",
        {"error: --holdout tests/data/identify/good_log.csv: also given with --log (a held-out log must not be fitted)"}},
+      {"identify_holdout_also_fitted_by_another_name", "identify --holdout",
+       "identify --model models/cartpole.urdf --log tests/data/identify/good_log.csv --out OUT --holdout tests/data/identify/bad_logs/../good_log.csv",
+       {"error: --holdout tests/data/identify/bad_logs/../good_log.csv: also given with --log (a held-out log must not be fitted)"}},
       {"identify_holdout_horizon_zero", "identify --holdout-horizon",
        "identify --model models/cartpole.urdf --log GOOD --out OUT --holdout GOOD --holdout-horizon 0",
        {"error: --holdout-horizon: expected a duration > 0 s"}},
