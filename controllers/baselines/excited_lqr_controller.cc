@@ -1,5 +1,6 @@
 #include "controllers/baselines/excited_lqr_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 

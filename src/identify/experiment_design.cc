@@ -123,6 +123,9 @@ DesignResult design_experiment(const DesignOptions& o) {
   const fs::path out = fs::absolute(o.out);
   if (fs::is_directory(out)) throw Error(o.out + ": is a directory (--design writes a scenario file, e.g. experiment.yaml)");
   if (!fs::is_directory(out.parent_path())) throw Error(o.out + ": no such directory: " + out.parent_path().string());
+  for (unsigned char c : o.model_path) {
+    if (c < 0x20 || c == 0x7f) throw Error("--model: the path has a control character, which a scenario file cannot name");
+  }
   load_model(o.model_path);  // a bad --model is named as such, before any scenario is made of it
   const fs::path model = fs::absolute(o.model_path);
   // Relative when the two share a directory below the root (a project moved as a whole), else
