@@ -165,6 +165,7 @@ std::vector<std::string> default_fit_keys() {
 IdentificationResult identify(const IdentifyOptions& options) {
   if (options.logs.empty()) throw Error("--log: required, not given");
   if (!(options.segment_seconds > 0.0)) throw Error("--segment: expected a duration > 0 s");
+  if (!options.holdouts.empty() && !(options.holdout_horizon > 0.0)) throw Error("--holdout-horizon: expected a duration > 0 s");
   IdentificationResult result;
   result.model_path = options.model_path;
   result.model = load_model(options.model_path);
