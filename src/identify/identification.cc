@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 
 #include "cartpole/core/error.h"
@@ -164,6 +165,7 @@ std::vector<std::string> default_fit_keys() {
 IdentificationResult identify(const IdentifyOptions& options) {
   if (options.logs.empty()) throw Error("--log: required, not given");
   if (!(options.segment_seconds > 0.0)) throw Error("--segment: expected a duration > 0 s");
+  if (!options.holdouts.empty() && !(options.holdout_horizon > 0.0)) throw Error("--holdout-horizon: expected a duration > 0 s");
   IdentificationResult result;
   result.model_path = options.model_path;
   result.model = load_model(options.model_path);
@@ -172,6 +174,34 @@ IdentificationResult identify(const IdentifyOptions& options) {
   std::vector<ExperimentLog> logs;
   for (const std::string& path : options.logs) logs.push_back(read_experiment_log(path));
   result.physics_step = logs.front().physics_step();
+  // The held-out logs are read (and refused) before the fit, so bad input costs no solve.
+  std::vector<ExperimentLog> holdouts;
+  std::vector<std::optional<HoldoutModel>> truths;
+  std::vector<std::string> truth_descriptions;
+  for (const std::string& path : options.holdouts) {
+    const auto same_file = [&](const std::string& log) {
+      std::error_code ec;
+      return log == path || std::filesystem::equivalent(log, path, ec);
+    };
+    if (std::any_of(options.logs.begin(), options.logs.end(), same_file)) {
+      throw Error("--holdout " + path + ": also given with --log (a held-out log must not be fitted)");
+    }
+    try {
+      holdouts.push_back(read_experiment_log(path));
+      truth_descriptions.emplace_back();
+      truths.push_back(true_model_of_run(path, truth_descriptions.back()));
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const Error& e) {
+      throw Error(std::string("--holdout ") + e.what());  // the file and line are in the message
+    }
+  }
+  for (const ExperimentLog& log : holdouts) {
+    if (std::abs(log.physics_step() - result.physics_step) > 1e-9 * result.physics_step) {
+      throw Error("--holdout " + log.source + ": physics step " + format_double(log.physics_step()) + " s differs from " +
+                  logs.front().source + "'s " + format_double(result.physics_step) + " s (the delay is counted in physics steps)");
+    }
+  }
   for (const ExperimentLog& log : logs) {
     if (std::abs(log.physics_step() - result.physics_step) > 1e-9 * result.physics_step) {
       throw Error(log.source + ": physics step " + format_double(log.physics_step()) + " s differs from " + logs.front().source +
@@ -190,6 +220,13 @@ IdentificationResult identify(const IdentifyOptions& options) {
     base.variables.push_back(at(choice.start, key) / base.setup.scale.back());
   }
   const int max_delay = choice.search_delay ? options.max_delay_steps : choice.fixed_delay.value_or(0);
+  for (const ExperimentLog& log : holdouts) {
+    try {
+      check_holdout_length(log, options.holdout_horizon, max_delay);
+    } catch (const Error& e) {
+      throw Error(std::string("--holdout ") + e.what());
+    }
+  }
   base.segments = make_segments(logs, options.segment_seconds, max_delay);
   if (base.segments.empty()) throw Error(logs.front().source + ": too short for one segment after the delay's " + std::to_string(max_delay) + " steps");
 
@@ -288,6 +325,11 @@ IdentificationResult identify(const IdentifyOptions& options) {
     e.replay_fitted = replay_on_bullet(fitted_model, log, l, best.segments, e.gravity, gain, offset, result.delay_steps, options.replay_horizon);
     e.replay_given = replay_on_bullet(result.model, log, l, best.segments, e.gravity, 1.0, 0.0, 0, options.replay_horizon);
     result.experiments.push_back(e);
+  }
+  const HoldoutModel fitted_holdout{result.model, fitted_values, result.delay_steps}, given_holdout{result.model, model_values, 0};
+  for (size_t h = 0; h < holdouts.size(); ++h) {
+    result.holdouts.push_back(check_holdout(holdouts[h], fitted_holdout, given_holdout, truths[h], truth_descriptions[h], options.gravity,
+                                            options.holdout_horizon, options.segment_seconds));
   }
   return result;
 }
