@@ -392,6 +392,28 @@ target("closed_loop_overhead_rk4", "closed-loop overhead, RK4 (loop / raw step c
        "BM_ClosedLoopBulletRk4", "BM_RawBulletRk4", 1.25, False, "closed_loop_bench")
 target("closed_loop_overhead_semi_implicit", "closed-loop overhead, semi-implicit (loop / raw step cost)",
        "BM_ClosedLoopBulletSemiImplicit", "BM_RawBulletSemiImplicit", 1.25, False, "closed_loop_bench")
+# What the closed-loop overhead is made of, same run: the loop with the stateless PD baseline in
+# place of PCT-RBFN (sensors, actuator, disturbance, tape, without the paper's controller), and
+# PCT-RBFN's own cost per step (the two loops' difference) against the budget the target leaves.
+report["closed_loop_parts"] = {}
+for integrator, key in (("Rk4", "rk4"), ("SemiImplicit", "semi_implicit")):
+    raw_step, loop, pd_loop = ("BM_RawBullet" + integrator, "BM_ClosedLoopBullet" + integrator,
+                               "BM_ClosedLoopBullet" + integrator + "Pd")
+    if not all(name in bench for name in (raw_step, loop, pd_loop)):
+        lines.append("- closed-loop overhead, %s, in parts: not measured (no %s)" % (
+            key, ", ".join(n for n in (raw_step, loop, pd_loop) if n not in bench)))
+        continue
+    controller = bench[loop] - bench[pd_loop]
+    budget = 0.25 * bench[raw_step]
+    parts = {"pd_loop_vs_raw": bench[pd_loop] / bench[raw_step], "pct_rbfn_ns_per_step": controller,
+             "budget_ns_per_step": budget, "loop_without_controller_ns_per_step": bench[pd_loop] - bench[raw_step]}
+    report["closed_loop_parts"][key] = parts
+    lines.append("- closed-loop overhead, %s, in parts: the loop with the PD baseline in place of PCT-RBFN %.2fx "
+                 "(%.0f ns/step over the raw step); PCT-RBFN's update %.0f ns/step = %.2fx of the raw step, "
+                 "of the %.0f ns/step (0.25x) the target leaves for the whole loop%s" % (
+                     key, parts["pd_loop_vs_raw"], parts["loop_without_controller_ns_per_step"], controller,
+                     controller / bench[raw_step], budget,
+                     ": the controller alone is over the budget" if controller > budget else ""))
 # Targets that plain benchmark programs print themselves ("target <what>: <value>: met/NOT met").
 for path in sorted(glob.glob(os.path.join(raw, "*.txt"))):
     for match in re.finditer(r"^target (.+)$", open(path).read(), re.M):

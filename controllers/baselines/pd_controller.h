@@ -34,6 +34,7 @@ class PdController final : public Controller {
   double update(const SensedState& sensed) override;
   const std::vector<std::string>& channel_names() const override;
   std::vector<double> channel_values() const override;
+  void write_channel_values(std::vector<double>& out) const override { out = last_; }
   // Stateless but for the last update's channel values, which are the snapshot.
   std::optional<ControllerSnapshot> snapshot() const override;
   void restore(const ControllerSnapshot& snapshot) override;

@@ -195,14 +195,18 @@ const std::vector<std::string>& PctRbfnController::channel_names() const {
 }
 
 std::vector<double> PctRbfnController::channel_values() const {
-  const PctRbfnSignals& s = last_;
-  std::vector<double> values = {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r,
-                                s.eta_hat, s.u, s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm};
-  if (config_.outer_loop) {
-    values.push_back(s.theta_ref);
-    values.push_back(s.theta_ref_dot);
-  }
+  std::vector<double> values;
+  write_channel_values(values);
   return values;
+}
+
+void PctRbfnController::write_channel_values(std::vector<double>& out) const {
+  const PctRbfnSignals& s = last_;
+  const double values[] = {s.zeta1, s.sigma1, s.sigma2, s.sigma3, s.f_hat, s.g_hat, s.divisor, s.u_r, s.eta_hat,
+                           s.u, s.force, s.clamp_active, s.projection_active, s.P_norm, s.T_norm,
+                           s.theta_ref, s.theta_ref_dot};
+  // The last two (the outer loop's reference) are channels only with the outer loop.
+  out.assign(std::begin(values), std::end(values) - (config_.outer_loop ? 0 : 2));
 }
 
 namespace {

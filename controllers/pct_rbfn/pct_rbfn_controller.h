@@ -54,6 +54,7 @@ class PctRbfnController final : public Controller {
   double update(const SensedState& sensed) override;
   const std::vector<std::string>& channel_names() const override;
   std::vector<double> channel_values() const override;
+  void write_channel_values(std::vector<double>& out) const override;
   // zeta1, eta_hat, the outer loop's filter, P_hat, T_hat and the last update's signals.
   std::optional<ControllerSnapshot> snapshot() const override;
   void restore(const ControllerSnapshot& snapshot) override;

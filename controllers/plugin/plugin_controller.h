@@ -40,6 +40,7 @@ class PluginController final : public Controller {
   double update(const SensedState& sensed) override;
   const std::vector<std::string>& channel_names() const override { return channel_names_; }
   std::vector<double> channel_values() const override { return channel_values_; }
+  void write_channel_values(std::vector<double>& out) const override { out = channel_values_; }
   // The plugin's own state (ABI version 2's save_state) and the last channel values; nullopt for a
   // plugin that exports no run-state entry points (a version 1 plugin). snapshot() throws
   // cartpole::Error with the plugin's logged text when a state call fails.

@@ -40,6 +40,12 @@ std::string non_finite_sensed_message(const SensedState& s) {
   return text.str();
 }
 
+// The first step >= `step` at which the controller updates (step % control_steps == 0).
+long long first_update_from(long long step, int control_steps) {
+  const long long remainder = step % control_steps;
+  return remainder == 0 ? step : step + (control_steps - remainder);
+}
+
 }  // namespace
 
 RunLoop::RunLoop(Plant& plant, Sensors& sensors, Controller& controller, Actuator& actuator,
@@ -63,6 +69,7 @@ RunLoop::RunLoop(Plant& plant, Sensors& sensors, Controller& controller, Actuato
       total_steps_(std::llround(config.duration / dt_)),
       streaming_(config.chunk_rows > 0),
       next_progress_(s_.step),
+      next_update_(first_update_from(s_.step, config.control_steps)),
       next_capture_(std::lower_bound(capture.steps.begin(), capture.steps.end(), s_.step)) {
   Tape& tape = result_.tape;
   tape.disturbance_columns = disturbances_.column_names();
@@ -88,6 +95,7 @@ RunLoop::RunLoop(Paused, Plant& plant, Sensors& sensors, Controller& controller,
   while (next_capture_ != capture_.steps.end() && *next_capture_ == s_.step) ++next_capture_;
   t_ = static_cast<double>(s_.step) * dt_;
   state_ = plant_.state();
+  next_update_ = first_update_from(s_.step + 1, config_.control_steps);
   awaiting_answer_ = true;
 }
 
@@ -133,6 +141,11 @@ bool RunLoop::end(RunStatus status, std::string message) {
 void RunLoop::answer(double command, std::vector<double> channels) {
   s_.command = command;
   s_.channels = std::move(channels);
+}
+
+void RunLoop::answer(double command) {
+  s_.command = command;
+  controller_.write_channel_values(s_.channels);
 }
 
 void RunLoop::fail(RunStatus status, std::string message) { end(status, std::move(message)); }
@@ -197,7 +210,8 @@ bool RunLoop::advance() {
     if (interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed)) {
       return end(RunStatus::interrupted, "interrupted");
     }
-    if (k % config_.control_steps == 0) {
+    if (k == next_update_) {
+      next_update_ += config_.control_steps;
       s_.sensed = sensors_.read();
       // As for a non-finite force (ControllerFault): the run ends `diverged`, saying which channel,
       // before any controller sees the value.

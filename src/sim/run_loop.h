@@ -35,6 +35,8 @@ class RunLoop {
   bool advance();
   // The pending update's answer: the command [N] and the controller's channel values after it.
   void answer(double command, std::vector<double> channels);
+  // The same with the loop's controller's channel values (Simulator's loop), written in place.
+  void answer(double command);
   // The pending update failed: the run ends here with `status` (diverged for a ControllerFault,
   // error for a ControllerError) and `message`.
   void fail(RunStatus status, std::string message);
@@ -79,6 +81,9 @@ class RunLoop {
   bool streaming_;
   PlantInput input_;
   long long next_progress_;
+  // The next step (>= the one being taken) with a control update, a multiple of control_steps:
+  // counted, since a 64-bit division per step (k % control_steps) was a visible part of the loop.
+  long long next_update_;
   std::vector<long long>::const_iterator next_capture_;
   // The step being taken: its time and the plant's state at its start.
   double t_ = 0.0;

@@ -41,21 +41,29 @@ Sensors::Sensors(const SensorsConfig& config, double physics_dt, std::uint64_t s
     c.delay_steps = static_cast<int>(steps);
     max_delay_steps_ = std::max(max_delay_steps_, c.delay_steps);
   }
+  history_capacity_ = static_cast<size_t>(max_delay_steps_) + 1;
   reset();
 }
 
 void Sensors::reset() {
-  history_.clear();
+  history_oldest_ = 0;
+  history_size_ = 0;
   t_ = 0.0;
-  // One generator per channel; seed_seq mixes the scenario seed with the channel index.
   for (int i = 0; i < 4; ++i) {
     Channel& c = channels_[i];
-    std::seed_seq seq{static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32),
-                      static_cast<std::uint32_t>(i)};
-    c.rng.seed(seq);
+    c.seeded = false;
+    if (c.config.noise_std > 0.0) seed(i);  // the only channels that draw (corrupt())
     c.normal.reset();
     c.hold = SensorHold{};
   }
+}
+
+void Sensors::seed(int channel) const {
+  // One generator per channel; seed_seq mixes the scenario seed with the channel index.
+  std::seed_seq seq{static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32),
+                    static_cast<std::uint32_t>(channel)};
+  channels_[channel].rng.seed(seq);
+  channels_[channel].seeded = true;
 }
 
 double Sensors::effective_delay(int channel) const {
@@ -64,8 +72,17 @@ double Sensors::effective_delay(int channel) const {
 
 void Sensors::observe(double t, const JointState& true_state) {
   t_ = t;
-  history_.push_back(true_state);
-  while (static_cast<int>(history_.size()) > max_delay_steps_ + 1) history_.pop_front();
+  if (history_size_ < history_capacity_) {  // filling: the oldest state is at slot 0
+    if (history_size_ < history_.size()) {
+      history_[history_size_] = true_state;
+    } else {
+      history_.push_back(true_state);
+    }
+    ++history_size_;
+  } else {  // full: the newest state takes the oldest one's slot
+    history_[history_oldest_] = true_state;
+    if (++history_oldest_ == history_capacity_) history_oldest_ = 0;
+  }
   // Channels with their own rate sample here, at physics resolution; the rest sample in read().
   for (int pos : {kX, kTheta}) {
     const int vel = pos + 1;
@@ -77,9 +94,11 @@ void Sensors::observe(double t, const JointState& true_state) {
 }
 
 double Sensors::delayed(int channel_index, int delay_steps) const {
-  const int newest = static_cast<int>(history_.size()) - 1;
+  const int newest = static_cast<int>(history_size_) - 1;
   const int index = std::max(0, newest - delay_steps);  // before enough history: the oldest state
-  return component(history_[static_cast<size_t>(index)], channel_index);
+  size_t slot = history_oldest_ + static_cast<size_t>(index);
+  if (slot >= history_capacity_) slot -= history_capacity_;
+  return component(history_[slot], channel_index);
 }
 
 double Sensors::corrupt(Channel& channel, double value) {
@@ -127,11 +146,17 @@ SensorsSnapshot Sensors::snapshot() const {
   for (int i = 0; i < 4; ++i) {
     const Channel& c = channels_[i];
     SensorChannelSnapshot& out = s.channels[static_cast<size_t>(i)];
+    if (!c.seeded) seed(i);
     out.generator = c.rng;
     out.distribution = c.normal;
     out.hold = c.hold;
   }
-  s.history.assign(history_.begin(), history_.end());
+  s.history.reserve(history_size_);
+  for (size_t i = 0; i < history_size_; ++i) {
+    size_t slot = history_oldest_ + i;
+    if (slot >= history_capacity_) slot -= history_capacity_;
+    s.history.push_back(history_[slot]);
+  }
   s.t = t_;
   return s;
 }
@@ -142,11 +167,14 @@ void Sensors::restore(const SensorsSnapshot& s) {
   for (int i = 0; i < 4; ++i) {
     const SensorChannelSnapshot& in = s.channels[static_cast<size_t>(i)];
     channels_[i].rng = in.generator;
+    channels_[i].seeded = true;
     channels_[i].normal = in.distribution;
     channels_[i].hold = in.hold;
   }
-  history_.assign(s.history.begin(), s.history.end());
-  while (static_cast<int>(history_.size()) > max_delay_steps_ + 1) history_.pop_front();
+  const size_t kept = std::min(s.history.size(), history_capacity_);
+  history_.assign(s.history.end() - static_cast<std::ptrdiff_t>(kept), s.history.end());
+  history_oldest_ = 0;
+  history_size_ = kept;
   t_ = s.t;
 }
 

@@ -99,7 +99,7 @@ RunResult Simulator::loop(RunState state, const std::atomic<bool>* interrupt,
   while (loop.advance()) {
     try {
       const double command = controller_.update(loop.sensed());
-      loop.answer(command, controller_.channel_values());
+      loop.answer(command);
     } catch (const ControllerFault& fault) {
       loop.fail(RunStatus::diverged, fault.what());
     } catch (const ControllerError& failure) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <random>
 
 namespace cartpole {
 namespace {
@@ -110,6 +112,60 @@ TEST(Sensors, FilterLagsAStepInVelocity) {
   // Discrete first-order filter, 10 steps of alpha = dt/(tau+dt): 1 - (1-alpha)^10 ~ 0.61.
   const double alpha = kDt / (0.01 + kDt);
   EXPECT_NEAR(after_one_tau, 1.0 - std::pow(1.0 - alpha, 10), 1e-9);
+}
+
+// A channel without noise seeds its generator only when snapshotted (seeding costs a few percent of
+// an ideal-sensor run): the snapshot still holds the generator an eager seeding gives, so a fork
+// that adds noise from it draws what it always did.
+TEST(Sensors, SnapshotOfANoiselessChannelHoldsItsSeededGenerator) {
+  SensorsConfig config;
+  config.x.noise_std = 0.01;
+  Sensors sensors(config, kDt, 0x123456789abcdefULL);
+  for (int k = 0; k < 5; ++k) {
+    sensors.observe(k * kDt, state_at(k * kDt));
+    sensors.read();
+  }
+  const SensorsSnapshot snapshot = sensors.snapshot();
+  for (std::uint32_t i = 1; i < 4; ++i) {
+    std::seed_seq seq{0x89abcdefU, 0x01234567U, i};
+    const std::mt19937_64 eager(seq);
+    EXPECT_EQ(snapshot.channels[i].generator, eager) << "channel " << i;
+  }
+  std::seed_seq seq{0x89abcdefU, 0x01234567U, 0U};
+  EXPECT_NE(snapshot.channels[0].generator, std::mt19937_64(seq));  // the noisy channel has drawn
+  // The same after a reset (snapshot() seeded them; reset() must not leave a drawn generator).
+  sensors.reset();
+  EXPECT_EQ(sensors.snapshot().channels[0].generator, std::mt19937_64(seq));
+}
+
+// The delay line is a ring: after it wraps, a snapshot still lists the states oldest first, and
+// sensors restored from it (with the same or a shorter delay) read what the uninterrupted ones do.
+TEST(Sensors, DelayLineSnapshotAfterWrappingRestoresExactly) {
+  SensorsConfig config;
+  config.theta.delay = 0.003;  // three steps: a ring of four states
+  config.x.delay = 0.001;
+  Sensors sensors(config, kDt, 1);
+  for (int k = 0; k < 10; ++k) sensors.observe(k * kDt, {static_cast<double>(k), 0, 10.0 + k, 0});
+  const SensorsSnapshot snapshot = sensors.snapshot();
+  ASSERT_EQ(snapshot.history.size(), 4U);
+  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(snapshot.history[i].x, 6.0 + static_cast<double>(i));
+
+  Sensors restored(config, kDt, 1);
+  restored.restore(snapshot);
+  SensorsConfig shorter = config;
+  shorter.theta.delay = 0.001;
+  Sensors cut(shorter, kDt, 1);
+  cut.restore(snapshot);  // keeps the newest two states
+  for (int k = 10; k < 20; ++k) {
+    const JointState q{static_cast<double>(k), 0, 10.0 + k, 0};
+    sensors.observe(k * kDt, q), restored.observe(k * kDt, q), cut.observe(k * kDt, q);
+    const SensedState a = sensors.read(), b = restored.read(), c = cut.read();
+    EXPECT_EQ(a.theta, 10.0 + k - 3);
+    EXPECT_EQ(b.theta, a.theta);
+    EXPECT_EQ(b.x, a.x);
+    EXPECT_EQ(c.theta, 10.0 + k - 1);
+    EXPECT_EQ(c.x, a.x);
+  }
 }
 
 }  // namespace

@@ -88,6 +88,45 @@ TEST(Simulator, ControllerRunsEveryControlPeriodWithZeroOrderHold) {
   EXPECT_EQ(r.tape.controller(5, 0), 2.0);  // channel held between updates
 }
 
+// Continued from a state between two updates (step 6 of a 4-step control period), the controller
+// updates on the run's own grid (steps 8, 12, ...), as in the uninterrupted run.
+TEST(Simulator, ContinuedBetweenUpdatesTheControllerKeepsTheRunsGrid) {
+  class Clock final : public Controller {
+   public:
+    std::string type() const override { return "clock"; }
+    void reset() override { times.clear(); }
+    double update(const SensedState& sensed) override {
+      times.push_back(sensed.t);
+      return 0.1;
+    }
+    const std::vector<std::string>& channel_names() const override { return names_; }
+    std::vector<double> channel_values() const override { return {}; }
+    std::optional<ControllerSnapshot> snapshot() const override { return ControllerSnapshot{type(), {}}; }
+    void restore(const ControllerSnapshot&) override {}
+    std::vector<double> times;
+
+   private:
+    std::vector<std::string> names_;
+  };
+  Rig rig;
+  Clock controller;
+  SimulationConfig config;
+  config.duration = 0.1;
+  config.control_steps = 4;
+  Simulator sim(rig.plant, rig.sensors, controller, rig.actuator, rig.disturbances, config);
+  std::vector<RunState> captured;
+  sim.capture_states({{6}, [&](const RunState& state) { captured.push_back(state); }});
+  const RunResult whole = sim.run({0, 0, 0.01, 0});
+  ASSERT_EQ(captured.size(), 1u);
+  const std::vector<double> uninterrupted = controller.times;
+  ASSERT_EQ(uninterrupted.size(), 25u);  // steps 0, 4, ..., 96
+  const RunResult rest = sim.run_from(captured[0]);
+  ASSERT_EQ(controller.times.size(), 23u);  // steps 8, ..., 96
+  for (size_t i = 0; i < controller.times.size(); ++i) EXPECT_EQ(controller.times[i], uninterrupted[i + 2]);
+  ASSERT_EQ(rest.tape.rows(), whole.tape.rows() - 6);
+  for (size_t i = 0; i < rest.tape.rows(); ++i) EXPECT_EQ(rest.tape.true_state[i].theta, whole.tape.true_state[i + 6].theta);
+}
+
 TEST(Simulator, FellEndsTheRunAndKeepsTheTape) {
   Rig rig;
   SimulationConfig config;

@@ -54,6 +54,9 @@ class Controller {
   // the most recent update, in the same order. Before the first update the values are zero.
   virtual const std::vector<std::string>& channel_names() const = 0;
   virtual std::vector<double> channel_values() const = 0;
+  // The same values into `out`: the simulator calls this every control period, and an override
+  // that assigns in place (out keeps its capacity between calls) allocates nothing there.
+  virtual void write_channel_values(std::vector<double>& out) const { out = channel_values(); }
 
   // Snapshots (RunState): the internal state after the most recent update, such that restore()
   // of it on a controller of the same type and configuration makes every later update and channel

@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <random>
 #include <string>
 #include <vector>
@@ -91,12 +90,17 @@ class Sensors {
  private:
   struct Channel {
     SensorChannelConfig config;
-    std::mt19937_64 rng;
+    // Seeded at reset() only for a noisy channel: seeding four 2.5 KiB generators cost about 2 %
+    // of an ideal-sensor run. The others are seeded when first snapshotted (snapshot() is const,
+    // hence mutable), so a snapshot holds what an eager seeding would have.
+    mutable std::mt19937_64 rng;
+    mutable bool seeded = false;
     std::normal_distribution<double> normal{0.0, 1.0};
     int delay_steps = 0;
     SensorHold hold;
   };
 
+  void seed(int channel) const;
   double corrupt(Channel& channel, double value);
   double delayed(int channel_index, int delay_steps) const;
   void sample_position(Channel& channel, int index, double t);
@@ -104,7 +108,13 @@ class Sensors {
   double physics_dt_;
   std::uint64_t seed_;
   Channel channels_[4];
-  std::deque<JointState> history_;  // newest at the back
+  // The delay line: a ring of up to history_capacity_ = max_delay_steps_ + 1 states (a deque
+  // allocated and freed a block every few steps), history_size_ of them filled from
+  // history_oldest_ on. It grows while it fills, so a long delay costs memory only as it is used.
+  std::vector<JointState> history_;
+  size_t history_capacity_ = 1;
+  size_t history_oldest_ = 0;
+  size_t history_size_ = 0;
   double t_ = 0.0;
   int max_delay_steps_ = 0;
 };
