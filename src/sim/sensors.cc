@@ -22,6 +22,12 @@ double component(const JointState& s, int index) {
   }
 }
 
+// A channel that read() samples (no rate of its own), without noise or quantization and measuring
+// (not differencing): its sample is the delayed value plus its bias, what sample_position gives it.
+bool plain(const SensorChannelConfig& c) {
+  return !(c.noise_std > 0.0) && !(c.resolution > 0.0) && c.rate_hz <= 0.0 && c.source == VelocitySource::measured;
+}
+
 }  // namespace
 
 Sensors::Sensors(const SensorsConfig& config, double physics_dt, std::uint64_t seed)
@@ -179,6 +185,17 @@ void Sensors::restore(const SensorsSnapshot& s) {
 }
 
 SensedState Sensors::read() {
+  if (plain(channels_[kX].config) && plain(channels_[kXDot].config) && plain(channels_[kTheta].config) &&
+      plain(channels_[kThetaDot].config)) {
+    // The ideal sensor (and bias or delay only): four copies, not four trips through the chain.
+    for (int i = 0; i < 4; ++i) {
+      Channel& c = channels_[i];
+      c.hold.held = delayed(i, c.delay_steps) + c.config.bias;
+      c.hold.has_sample = true;
+    }
+    return SensedState{t_, channels_[kX].hold.held, channels_[kXDot].hold.held, channels_[kTheta].hold.held,
+                       channels_[kThetaDot].hold.held};
+  }
   for (int pos : {kX, kTheta}) {
     if (channels_[pos].config.rate_hz <= 0.0) sample_position(channels_[pos], pos, t_);
     Channel& vel = channels_[pos + 1];
