@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <set>
 
 #include "cartpole/core/error.h"
@@ -18,6 +19,8 @@ namespace {
 constexpr int kMaxIterations = 100;
 // A delay trial starts from the best fit so far, which is close: it needs few iterations to rank.
 constexpr int kMaxTrialIterations = 15;
+// The delay search stops this many steps past the best delay so far.
+constexpr int kDelaysPastTheBest = 2;
 
 struct Choice {
   std::vector<ParameterKey> free;
@@ -102,7 +105,7 @@ struct DelayFit {
 void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations, const std::function<bool()>& should_stop) {
   f.setup.delay_steps = delay;
   for (int pass = 0; pass < passes; ++pass) {
-    ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
+    ShootingProblem problem(f.setup, f.segments, f.variables);
     f.summary = problem.solve(max_iterations, should_stop);
     if (should_stop && should_stop()) throw Interrupted("identify: stopped during the fit: nothing was written");
     if (f.summary.termination_type == ceres::FAILURE || !f.summary.IsSolutionUsable()) {
@@ -194,17 +197,22 @@ IdentificationResult identify(const IdentifyOptions& options) {
   if (base.segments.empty()) throw Error(logs.front().source + ": too short for one segment after the delay's " + std::to_string(max_delay) + " steps");
 
   const auto started = std::chrono::steady_clock::now();
+  const std::clock_t cpu_started = std::clock();
   DelayFit best = base;
   if (choice.search_delay) {
-    // Whole steps, each fitted from the best fit so far (neighbouring delays fit alike).
-    bool first = true;
+    // Whole steps upward from 0, each fitted from its neighbour's fit (neighbouring delays fit
+    // alike); the likelihood rises to the true delay and falls beyond it, so the search ends two
+    // steps after the best without a better one.
+    DelayFit previous = base;
     for (int d = 0; d <= options.max_delay_steps; ++d) {
-      DelayFit trial = first ? base : best;
-      fit_at_delay(trial, d, 1, first ? kMaxIterations : kMaxTrialIterations, options.should_stop);
+      DelayFit trial = previous;
+      fit_at_delay(trial, d, 1, d == 0 ? kMaxIterations : kMaxTrialIterations, options.should_stop);
+      trial.trial.iterations = static_cast<int>(trial.summary.iterations.size());
       result.delay_trials.push_back(trial.trial);
-      result.iterations += static_cast<int>(trial.summary.iterations.size());
-      if (first || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
-      first = false;
+      result.iterations += trial.trial.iterations;
+      if (d == 0 || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
+      if (d >= best.trial.steps + kDelaysPastTheBest) break;
+      previous = std::move(trial);
     }
   }
   // A searched delay's best trial already has the weights of its own residuals: one pass more.
@@ -212,6 +220,7 @@ IdentificationResult identify(const IdentifyOptions& options) {
                options.should_stop);
   result.iterations += static_cast<int>(best.summary.iterations.size());
   result.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.solver_cpu_seconds = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   result.termination = ceres::TerminationTypeToString(best.summary.termination_type);
   result.delay_steps = best.setup.delay_steps;
   result.delay_searched = choice.search_delay;
@@ -221,7 +230,7 @@ IdentificationResult identify(const IdentifyOptions& options) {
   result.segments = best.segments.size();
 
   // Statistics from the Jacobian at the optimum, weighted by the final noise levels.
-  ShootingProblem problem(best.setup, best.segments, best.variables, Differences::central);
+  ShootingProblem problem(best.setup, best.segments, best.variables);
   std::vector<double> residuals;
   ceres::CRSMatrix jacobian;
   problem.evaluate(residuals, &jacobian);

@@ -58,6 +58,7 @@ struct DelayTrial {
   int steps = 0;
   double sigma_x = 0.0, sigma_theta = 0.0;  // the residuals' RMS at this delay
   double log_likelihood = 0.0;              // Gaussian, per-channel variances at their ML value
+  int iterations = 0;                       // Ceres iterations of this trial's fit
 };
 
 struct ExperimentResult {
@@ -88,8 +89,9 @@ struct IdentificationResult {
   double exact_sigma_x = 0.0, exact_sigma_theta = 0.0;  // the same with exact Coulomb friction
   size_t segments = 0;
   size_t residuals = 0;
-  int iterations = 0;
-  double solver_seconds = 0.0;
+  int iterations = 0;         // Ceres iterations, every fit (delay trials and the final one)
+  double solver_seconds = 0.0;  // wall time of those fits
+  double solver_cpu_seconds = 0.0;  // the process's CPU time over them
   std::string termination;
   std::vector<ExperimentResult> experiments;
   std::vector<std::string> notes;  // identifiability, friction check

@@ -103,8 +103,8 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
   using json = nlohmann::ordered_json;
   json j;
   j["model"] = r.model_path;
-  j["method"] = "multiple shooting, Ceres Levenberg-Marquardt, central numeric differences around the closed-form plant "
-                "(RK4 + joint dynamics), Coulomb friction smoothed as tanh(v / " + format_double(kCartFrictionSmoothing) + ")";
+  j["method"] = "multiple shooting, Ceres Levenberg-Marquardt, automatic derivatives (ceres::Jet) of the closed-form plant "
+                "(RK4 with joint damping and friction), Coulomb friction smoothed as tanh(v / " + format_double(kCartFrictionSmoothing) + ")";
   json params = json::array();
   for (const ParameterResult& p : r.parameters) {
     const ParameterInfo& pi = info(p.key);
@@ -160,7 +160,8 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
   json delay{{"steps", r.delay_steps}, {"physics_step", r.physics_step}, {"seconds", r.delay_steps * r.physics_step},
              {"searched", r.delay_searched}, {"fixed", r.delay_fixed}};
   json trials = json::array();
-  for (const DelayTrial& t : r.delay_trials) trials.push_back({{"steps", t.steps}, {"rms_x", t.sigma_x}, {"rms_theta", t.sigma_theta}, {"log_likelihood", t.log_likelihood}});
+  for (const DelayTrial& t : r.delay_trials) trials.push_back({{"steps", t.steps}, {"rms_x", t.sigma_x}, {"rms_theta", t.sigma_theta}, {"log_likelihood", t.log_likelihood},
+                                                     {"iterations", t.iterations}});
   delay["trials"] = trials;
   j["delay"] = delay;
   j["residuals"] = {{"count", r.residuals},
@@ -170,7 +171,11 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
                     {"rms_theta_smoothed_friction", r.sigma_theta},
                     {"rms_x_exact_friction", r.exact_sigma_x},
                     {"rms_theta_exact_friction", r.exact_sigma_theta}};
-  j["solver"] = {{"iterations", r.iterations}, {"seconds", r.solver_seconds}, {"termination", r.termination}};
+  j["solver"] = {{"iterations", r.iterations},
+                 {"seconds", r.solver_seconds},
+                 {"cpu_seconds", r.solver_cpu_seconds},
+                 {"seconds_per_iteration", r.iterations > 0 ? r.solver_seconds / r.iterations : 0.0},
+                 {"termination", r.termination}};
   json experiments = json::array();
   for (const ExperimentResult& e : r.experiments) {
     const auto replay = [](const ReplayError& x) {
@@ -187,7 +192,8 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
 
 void print_summary(const IdentificationResult& r, std::ostream& out) {
   out << "Identified from " << r.experiments.size() << " experiment(s), " << r.segments << " segments, " << r.residuals
-      << " residuals; " << r.iterations << " Ceres iterations in " << n(r.solver_seconds) << " s (" << r.termination << ")\n";
+      << " residuals; " << r.iterations << " Ceres iterations in " << n(r.solver_seconds) << " s, "
+      << n(r.iterations > 0 ? 1e3 * r.solver_seconds / r.iterations : 0.0) << " ms each (" << r.termination << ")\n";
   for (const ParameterResult& p : r.parameters) {
     const ParameterInfo& pi = info(p.key);
     if (p.role == ParameterResult::Role::model) continue;

@@ -14,56 +14,75 @@ namespace {
 // cart-pole (derive_cart_pole() refuses it).
 constexpr double kPositiveMargin = 1e-6;
 
-// The plant for the latest variables, per log: the numeric differentiation of a segment varies its
-// state with the same parameters, and neighbouring segments share them.
-class PredictionCache {
+// Automatic derivatives: one forward-mode pass of the segment with a Jet per variable and per
+// initial state component carries the whole Jacobian, where numeric differences took p + 5
+// simulations (p + 9 central) and still only approximated it.
+constexpr int kDerivatives = static_cast<int>(kParameterCount) + 4;
+using Jet = ceres::Jet<double, kDerivatives>;
+
+template <typename T>
+std::array<T, kParameterCount> values_in(const ShootingSetup& setup, const T* variables) {
+  std::array<T, kParameterCount> v;
+  for (size_t k = 0; k < kParameterCount; ++k) v[k] = T(setup.start[k]);
+  for (size_t i = 0; i < setup.free.size(); ++i) v[static_cast<size_t>(setup.free[i])] = variables[i] * setup.scale[i];
+  return v;
+}
+
+class SegmentCost final : public ceres::CostFunction {
  public:
-  explicit PredictionCache(const ShootingSetup& setup) : setup_(setup) {}
-  PlantPrediction& get(const std::vector<double>& variables, size_t log) {
-    if (variables != variables_ || log != log_ || !prediction_) {
-      prediction_.reset();
-      const ExperimentLog& l = (*setup_.logs)[log];
-      prediction_ = std::make_unique<PlantPrediction>(*setup_.base, values_of(setup_, variables), l.physics_step(),
-                                                      setup_.gravity[log], FrictionModel::smoothed);
-      variables_ = variables;
-      log_ = log;
+  SegmentCost(const ShootingSetup& setup, const ReducedGeometry& geometry, const Segment& segment)
+      : setup_(setup), geometry_(geometry), segment_(segment) {
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(setup.free.size()));
+    mutable_parameter_block_sizes()->push_back(4);
+    set_num_residuals(static_cast<int>(2 * segment.count));
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const size_t p = setup_.free.size();
+    if (jacobians == nullptr || (jacobians[0] == nullptr && jacobians[1] == nullptr)) {
+      const double* s = parameters[1];
+      return evaluate<double>(parameters[0], {s[0], s[1], s[2], s[3]}, [&](size_t row, const double& r) { residuals[row] = r; });
     }
-    return *prediction_;
+    std::array<Jet, kParameterCount> variables;
+    for (size_t i = 0; i < p; ++i) variables[i] = Jet(parameters[0][i], static_cast<int>(i));
+    std::array<Jet, 4> state;
+    for (size_t j = 0; j < 4; ++j) state[j] = Jet(parameters[1][j], static_cast<int>(p + j));
+    return evaluate<Jet>(variables.data(), state, [&](size_t row, const Jet& r) {
+      residuals[row] = r.a;
+      if (jacobians[0] != nullptr) {
+        for (size_t i = 0; i < p; ++i) jacobians[0][row * p + i] = r.v[static_cast<Eigen::Index>(i)];
+      }
+      if (jacobians[1] != nullptr) {
+        for (size_t j = 0; j < 4; ++j) jacobians[1][row * 4 + j] = r.v[static_cast<Eigen::Index>(p + j)];
+      }
+    });
   }
 
  private:
-  const ShootingSetup& setup_;
-  std::vector<double> variables_;
-  size_t log_ = 0;
-  std::unique_ptr<PlantPrediction> prediction_;
-};
-
-struct SegmentCost {
-  const ShootingSetup* setup;
-  const Segment* segment;
-  std::shared_ptr<PredictionCache> cache;
-
-  bool operator()(double const* const* parameters, double* residuals) const {
-    const size_t p = setup->free.size();
-    const std::vector<double> variables(parameters[0], parameters[0] + p);
-    const double* s = parameters[1];
-    const ExperimentLog& log = (*setup->logs)[segment->log];
-    std::vector<double> x, theta;
-    try {
-      PlantPrediction& prediction = cache->get(variables, segment->log);
-      prediction.predict(log, segment->first, segment->count, JointState{s[0], s[2], s[1], s[3]}, setup->delay_steps, x, theta);
-    } catch (const Error&) {
-      return false;  // values that make no cart-pole: the solver steps back
-    }
-    const double offset = at(values_of(*setup, variables), ParameterKey::sensor_theta_offset);
-    for (size_t k = 0; k < segment->count; ++k) {
-      const size_t sample = segment->first + k;
-      residuals[2 * k] = (x[k] - log.x[sample]) / setup->sigma_x;
-      residuals[2 * k + 1] = (theta[k] + offset - log.theta[sample]) / setup->sigma_theta;
-      if (!std::isfinite(residuals[2 * k]) || !std::isfinite(residuals[2 * k + 1])) return false;
-    }
-    return true;
+  template <typename T, typename Out>
+  bool evaluate(const T* variables, const std::array<T, 4>& state, Out&& out) const {
+    using std::isfinite;
+    const std::array<T, kParameterCount> v = values_in(setup_, variables);
+    const ReducedCartPole<T> plant(geometry_, v);
+    if (!plant.valid()) return false;  // values that make no cart-pole: the solver steps back
+    const ExperimentLog& log = (*setup_.logs)[segment_.log];
+    const T& offset = v[static_cast<size_t>(ParameterKey::sensor_theta_offset)];
+    bool finite = true;
+    plant.predict(log, segment_.first, segment_.count, state, setup_.delay_steps, log.physics_step(),
+                  [&](size_t k, const T& x, const T& theta) {
+                    const size_t sample = segment_.first + k;
+                    const T rx = (x - log.x[sample]) / setup_.sigma_x;
+                    const T rt = (theta + offset - log.theta[sample]) / setup_.sigma_theta;
+                    finite = finite && isfinite(rx) && isfinite(rt);
+                    out(2 * k, rx);
+                    out(2 * k + 1, rt);
+                  });
+    return finite;
   }
+
+  const ShootingSetup& setup_;
+  const ReducedGeometry& geometry_;
+  const Segment& segment_;
 };
 
 double velocity_estimate(const std::vector<double>& position, const std::vector<double>& logged, size_t k, double h) {
@@ -102,24 +121,13 @@ ParameterValues values_of(const ShootingSetup& setup, const std::vector<double>&
   return v;
 }
 
-ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables,
-                                 Differences differences)
+ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables)
     : setup_(setup), segments_(segments), variables_(variables) {
   const int p = static_cast<int>(setup.free.size());
-  auto cache = std::make_shared<PredictionCache>(setup);
+  for (double g : setup.gravity) geometry_.push_back(reduced_geometry(*setup.base, g));
   for (Segment& segment : segments_) {
-    ceres::DynamicCostFunction* cost = nullptr;
-    if (differences == Differences::central) {
-      cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::CENTRAL>(new SegmentCost{&setup_, &segment, cache},
-                                                                                  ceres::TAKE_OWNERSHIP);
-    } else {
-      cost = new ceres::DynamicNumericDiffCostFunction<SegmentCost, ceres::FORWARD>(new SegmentCost{&setup_, &segment, cache},
-                                                                                  ceres::TAKE_OWNERSHIP);
-    }
-    cost->AddParameterBlock(p);
-    cost->AddParameterBlock(4);
-    cost->SetNumResiduals(static_cast<int>(2 * segment.count));
-    problem_.AddResidualBlock(cost, nullptr, variables_.data(), segment.state.data());
+    problem_.AddResidualBlock(new SegmentCost(setup_, geometry_[segment.log], segment), nullptr, variables_.data(),
+                              segment.state.data());
   }
   for (int i = 0; i < p; ++i) {
     const ParameterInfo& pi = info(setup.free[static_cast<size_t>(i)]);

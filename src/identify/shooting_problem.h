@@ -15,6 +15,7 @@
 #include "src/identify/experiment_log.h"
 #include "src/identify/identification_parameters.h"
 #include "src/identify/plant_prediction.h"
+#include "src/identify/reduced_cart_pole.h"
 
 namespace cartpole::identify {
 
@@ -46,17 +47,11 @@ std::vector<Segment> make_segments(const std::vector<ExperimentLog>& logs, doubl
 ParameterValues values_of(const ShootingSetup& setup, const std::vector<double>& variables);
 
 // One Ceres problem over the segments (whose states it updates) and `variables` (the scaled free
-// parameters, updated). Residual blocks are DynamicNumericDiffCostFunction around
-// PlantPrediction with smoothed friction; physical parameters are bounded below.
-// Forward differences (one evaluation per variable) are enough to find the optimum; the
-// statistics take central ones (error O(h²): the scaled Jacobian's small singular values must be
-// the data's, not the differencing's).
-enum class Differences { forward, central };
-
+// parameters, updated). Each segment's residual block runs ReducedCartPole (the closed-form plant
+// with smoothed friction) with automatic derivatives; physical parameters are bounded below.
 class ShootingProblem {
  public:
-  ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables,
-                  Differences differences);
+  ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables);
   // `should_stop` (may be empty) is asked after every iteration; true ends the solve early.
   ceres::Solver::Summary solve(int max_iterations, const std::function<bool()>& should_stop = {});
   // The weighted residuals and their Jacobian (columns: variables, then each segment's state) at
@@ -68,6 +63,7 @@ class ShootingProblem {
   const ShootingSetup& setup_;
   std::vector<Segment>& segments_;
   std::vector<double>& variables_;
+  std::vector<ReducedGeometry> geometry_;  // per log (its gravity); the cost functions refer to it
   ceres::Problem problem_;
 };
 

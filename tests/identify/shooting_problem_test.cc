@@ -72,7 +72,7 @@ TEST(ShootingProblem, SegmentsCoverEverySampleOnceAfterTheLongestDelay) {
 
 TEST(ShootingProblem, RecoversNoiselessValuesFromTheURDFsStart) {
   Fixture f(0.0);
-  ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
+  ShootingProblem problem(f.setup, f.segments, f.variables);
   const ceres::Solver::Summary summary = problem.solve(100);
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   const ParameterValues fitted = values_of(f.setup, f.variables);
@@ -85,9 +85,9 @@ TEST(ShootingProblem, RecoversNoiselessValuesFromTheURDFsStart) {
 // parameter block of the whole problem, segment states included.
 TEST(ShootingProblem, StatisticsAgreeWithCeresCovariance) {
   Fixture f(2e-4);
-  ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
+  ShootingProblem problem(f.setup, f.segments, f.variables);
   problem.solve(100);
-  ShootingProblem central(f.setup, f.segments, f.variables, Differences::central);
+  ShootingProblem& central = problem;
   std::vector<double> residuals;
   ceres::CRSMatrix jacobian;
   central.evaluate(residuals, &jacobian);
