@@ -43,3 +43,10 @@ endforeach()
 if(TARGET video_bench)
   target_include_directories(video_bench PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
+
+# System identification (issue 21): `cartpole identify` on a 20 s, 1 kHz simulated rig, 8
+# parameters on one core (target <= 10 s), and with --seeds N its accuracy over noise seeds.
+add_executable(identify_bench identify_bench.cc)
+target_link_libraries(identify_bench PRIVATE cartpole::identify cartpole::run cartpole_warnings)
+target_compile_definitions(identify_bench PRIVATE CARTPOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(identify_bench PRIVATE ${PROJECT_SOURCE_DIR})

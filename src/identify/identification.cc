@@ -11,6 +11,7 @@
 #include "src/core/interrupted.h"
 #include "src/core/number_format.h"
 #include "cartpole/model/urdf_loader.h"
+#include "src/identify/reduced_cart_pole.h"
 #include "src/identify/shooting_problem.h"
 
 namespace cartpole::identify {
@@ -19,6 +20,8 @@ namespace {
 constexpr int kMaxIterations = 100;
 // A delay trial starts from the best fit so far, which is close: it needs few iterations to rank.
 constexpr int kMaxTrialIterations = 15;
+// The final refinement's smoothing of Coulomb friction, as a fraction of the fit's.
+constexpr double kSharpening = 10.0;
 // The delay search stops this many steps past the best delay so far.
 constexpr int kDelaysPastTheBest = 2;
 
@@ -123,6 +126,24 @@ void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations, const 
   }
 }
 
+// The smoothed friction's velocity scale, divided by kSharpening, but no smaller than keeps the
+// stiffness f / (smoothing · effective mass) of the sticking joint well inside RK4's stable range
+// (λ·h <= 0.5). Returns whether it changed.
+bool sharpen_smoothing(ShootingSetup& setup, const ParameterValues& values, double physics_step) {
+  std::array<double, kParameterCount> v{};
+  for (size_t k = 0; k < kParameterCount; ++k) v[k] = values[k];
+  const ReducedCartPole<double> plant(reduced_geometry(*setup.base, setup.gravity.front()), v);
+  if (!plant.valid()) return false;
+  const double det = plant.total_mass * plant.pivot_inertia - (plant.P * plant.P + plant.Q * plant.Q);
+  const double cart_mass = det / plant.pivot_inertia, pole_inertia = det / plant.total_mass;
+  const double cart = std::max(setup.cart_smoothing / kSharpening, 2.0 * plant.cart_friction * physics_step / cart_mass);
+  const double pole = std::max(setup.pole_smoothing / kSharpening, 2.0 * plant.pole_friction * physics_step / pole_inertia);
+  const bool changed = cart < setup.cart_smoothing || pole < setup.pole_smoothing;
+  setup.cart_smoothing = std::min(cart, setup.cart_smoothing);
+  setup.pole_smoothing = std::min(pole, setup.pole_smoothing);
+  return changed;
+}
+
 // d/d(value) of M + m, m·l and J + m·l² for the fitted keys.
 void add_combinations(IdentificationResult& result, const FitStatistics& st, const std::vector<double>& scale) {
   const auto v = [&](ParameterKey k) { return result.parameter(k).value; };
@@ -219,6 +240,12 @@ IdentificationResult identify(const IdentifyOptions& options) {
   fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, choice.search_delay ? 1 : 2, kMaxIterations,
                options.should_stop);
   result.iterations += static_cast<int>(best.summary.iterations.size());
+  // The refinement: the same fit with the friction's smoothing sharpened toward the plants' exact
+  // stick-slip, from the smooth fit's optimum (where the sharp cost has no plateaus to stall on).
+  if (sharpen_smoothing(best.setup, values_of(best.setup, best.variables), result.physics_step)) {
+    fit_at_delay(best, best.setup.delay_steps, 1, kMaxIterations, options.should_stop);
+    result.iterations += static_cast<int>(best.summary.iterations.size());
+  }
   result.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.solver_cpu_seconds = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   result.termination = ceres::TerminationTypeToString(best.summary.termination_type);

@@ -46,8 +46,11 @@ struct ReducedCartPole {
   T total_mass, pivot_inertia, P, Q, G1, G2;
   T cart_damping, pole_damping, cart_friction, pole_friction, gain;
   double gravity_along_rail = 0.0;
+  double cart_smoothing, pole_smoothing;  // m/s, rad/s: the friction's tanh(v / smoothing)
 
-  ReducedCartPole(const ReducedGeometry& g, const std::array<T, kParameterCount>& v) {
+  ReducedCartPole(const ReducedGeometry& g, const std::array<T, kParameterCount>& v,
+                  double cart_friction_smoothing = kCartFrictionSmoothing, double pole_friction_smoothing = kPoleFrictionSmoothing)
+      : cart_smoothing(cart_friction_smoothing), pole_smoothing(pole_friction_smoothing) {
     const T& m = v[static_cast<size_t>(ParameterKey::pole_mass)];
     const T& l = v[static_cast<size_t>(ParameterKey::pole_com)];
     const T ml = m * l;
@@ -73,8 +76,8 @@ struct ReducedCartPole {
     const T c = cos(s[1]), sn = sin(s[1]);
     const T coupling = c * Q - sn * P;
     const T q_x = force + total_mass * gravity_along_rail + (c * P + sn * Q) * (s[3] * s[3]) - cart_damping * s[2] -
-                  cart_friction * tanh(s[2] / kCartFrictionSmoothing);
-    const T q_theta = c * G2 - sn * G1 - pole_damping * s[3] - pole_friction * tanh(s[3] / kPoleFrictionSmoothing);
+                  cart_friction * tanh(s[2] / cart_smoothing);
+    const T q_theta = c * G2 - sn * G1 - pole_damping * s[3] - pole_friction * tanh(s[3] / pole_smoothing);
     const T inverse_det = T(1.0) / (total_mass * pivot_inertia - coupling * coupling);
     return {s[2], s[3], (pivot_inertia * q_x - coupling * q_theta) * inverse_det,
             (total_mass * q_theta - coupling * q_x) * inverse_det};

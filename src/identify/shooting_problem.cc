@@ -63,7 +63,7 @@ class SegmentCost final : public ceres::CostFunction {
   bool evaluate(const T* variables, const std::array<T, 4>& state, Out&& out) const {
     using std::isfinite;
     const std::array<T, kParameterCount> v = values_in(setup_, variables);
-    const ReducedCartPole<T> plant(geometry_, v);
+    const ReducedCartPole<T> plant(geometry_, v, setup_.cart_smoothing, setup_.pole_smoothing);
     if (!plant.valid()) return false;  // values that make no cart-pole: the solver steps back
     const ExperimentLog& log = (*setup_.logs)[segment_.log];
     const T& offset = v[static_cast<size_t>(ParameterKey::sensor_theta_offset)];
@@ -189,10 +189,27 @@ SegmentResiduals raw_residuals(const ShootingSetup& setup, const std::vector<Seg
   SegmentResiduals r;
   std::vector<double> x, theta;
   const double offset = at(values, ParameterKey::sensor_theta_offset);
+  std::array<double, kParameterCount> v{};
+  for (size_t k = 0; k < kParameterCount; ++k) v[k] = values[k];
+  std::vector<ReducedGeometry> geometry;
+  for (double g : setup.gravity) geometry.push_back(reduced_geometry(*setup.base, g));
   for (const Segment& s : segments) {
     const ExperimentLog& log = (*setup.logs)[s.log];
-    PlantPrediction prediction(*setup.base, values, log.physics_step(), setup.gravity[s.log], friction);
-    prediction.predict(log, s.first, s.count, JointState{s.state[0], s.state[2], s.state[1], s.state[3]}, setup.delay_steps, x, theta);
+    if (friction == FrictionModel::exact) {
+      // The project's own plant and stepper, stick-slip events and all.
+      PlantPrediction prediction(*setup.base, values, log.physics_step(), setup.gravity[s.log], friction);
+      prediction.predict(log, s.first, s.count, JointState{s.state[0], s.state[2], s.state[1], s.state[3]}, setup.delay_steps, x,
+                         theta);
+    } else {
+      // The fit's own model, at the fit's smoothing.
+      x.resize(s.count);
+      theta.resize(s.count);
+      const ReducedCartPole<double> plant(geometry[s.log], v, setup.cart_smoothing, setup.pole_smoothing);
+      plant.predict(log, s.first, s.count, s.state, setup.delay_steps, log.physics_step(), [&](size_t k, double xk, double tk) {
+        x[k] = xk;
+        theta[k] = tk;
+      });
+    }
     for (size_t k = 0; k < s.count; ++k) {
       r.x.push_back(log.x[s.first + k] - x[k]);
       r.theta.push_back(log.theta[s.first + k] - offset - theta[k]);

@@ -36,6 +36,9 @@ struct ShootingSetup {
   int delay_steps = 0;
   double sigma_x = 1e-3;               // m, residual weight 1/sigma
   double sigma_theta = 1e-3;           // rad
+  // The smoothed Coulomb friction's tanh(v / smoothing) (the fit's final refinement sharpens it).
+  double cart_smoothing = kCartFrictionSmoothing;  // m/s
+  double pole_smoothing = kPoleFrictionSmoothing;  // rad/s
 };
 
 // Segments of about `segment_seconds` covering every log from the first sample the longest delay
