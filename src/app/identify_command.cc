@@ -29,7 +29,7 @@ void add_identify_command(CLI::App& app) {
   command->add_option("--log", o.logs, "A CSV log or a cartpole run directory (repeatable)")->required()->check(non_empty_path());
   command->add_option("--fit", o.fit, "A parameter to fit (repeatable; default: cart.mass pole.com pole.inertia, dampings, frictions)");
   command->add_option("--fix", o.fix, "KEY=VALUE: hold a parameter at a known value (repeatable), e.g. pole.mass=0.118");
-  command->add_option("--out", arguments->out, "Output directory (identified.yaml, fit.json)")->required()->check(non_empty_path());
+  command->add_option("--out", arguments->out, "Output directory (identified.yaml, fit.json, report.html)")->required()->check(non_empty_path());
   command->add_option("--segment", o.segment_seconds, "Multiple-shooting segment length [s] (default 0.25)");
   CLI::Option* max_delay =
       command->add_option("--max-delay-steps", o.max_delay_steps, "Largest input delay searched, physics steps (default 10)")
@@ -58,7 +58,7 @@ void add_identify_command(CLI::App& app) {
     // Written only after the fit: bad input leaves no directory behind.
     identify::write_identification(result, arguments->out);
     identify::print_summary(result, std::cout);
-    std::cout << "wrote " << arguments->out << "/identified.yaml and " << arguments->out << "/fit.json\n";
+    std::cout << "wrote " << arguments->out << "/identified.yaml, fit.json and report.html\n";
   });
 }
 

@@ -254,6 +254,8 @@ IdentificationResult identify(const IdentifyOptions& options) {
   result.delay_fixed = choice.fixed_delay.has_value();
   result.sigma_x = best.setup.sigma_x;
   result.sigma_theta = best.setup.sigma_theta;
+  result.cart_smoothing = best.setup.cart_smoothing;
+  result.pole_smoothing = best.setup.pole_smoothing;
   result.segments = best.segments.size();
 
   // Statistics from the Jacobian at the optimum, weighted by the final noise levels.
@@ -319,11 +321,31 @@ IdentificationResult identify(const IdentifyOptions& options) {
   const ModelDescription fitted_model = model_with(result.model, fitted_values);
   for (size_t l = 0; l < logs.size(); ++l) {
     const ExperimentLog& log = logs[l];
-    ExperimentResult e{log.source, log.samples(), log.sample_interval, log.substeps, best.setup.gravity[l], {}, {}};
+    ExperimentResult e;
+    e.source = log.source;
+    e.samples = log.samples();
+    e.sample_interval = log.sample_interval;
+    e.substeps = log.substeps;
+    e.gravity = best.setup.gravity[l];
     const double gain = at(fitted_values, ParameterKey::actuator_gain), offset = at(fitted_values, ParameterKey::sensor_theta_offset);
     e.replay_fitted = replay_on_bullet(fitted_model, log, l, best.segments, e.gravity, gain, offset, result.delay_steps, options.replay_horizon);
     e.replay_given = replay_on_bullet(result.model, log, l, best.segments, e.gravity, 1.0, 0.0, 0, options.replay_horizon);
     result.experiments.push_back(e);
+  }
+  // Measured − residual is the prediction as measured; segments are in log and sample order.
+  const SegmentResiduals fitted_residuals = raw_residuals(best.setup, best.segments, fitted_values, FrictionModel::smoothed);
+  size_t k = 0;
+  for (const Segment& s : best.segments) {
+    ExperimentResult& e = result.experiments[s.log];
+    const ExperimentLog& log = logs[s.log];
+    for (size_t i = 0; i < s.count; ++i, ++k) {
+      const size_t sample = s.first + i;
+      e.t.push_back(log.t[sample]);
+      e.measured_x.push_back(log.x[sample]);
+      e.measured_theta.push_back(log.theta[sample]);
+      e.predicted_x.push_back(log.x[sample] - fitted_residuals.x[k]);
+      e.predicted_theta.push_back(log.theta[sample] - fitted_residuals.theta[k]);
+    }
   }
   return result;
 }

@@ -69,6 +69,9 @@ struct ExperimentResult {
   double gravity = 0.0;
   ReplayError replay_fitted;  // Bullet, identified model
   ReplayError replay_given;   // Bullet, the --model as given
+  // The fit's prediction at the optimum (as measured: with the angle offset) beside the
+  // measurement, at every sample a segment covers (report.html plots them).
+  std::vector<double> t, measured_x, measured_theta, predicted_x, predicted_theta;
 };
 
 struct IdentificationResult {
@@ -86,6 +89,7 @@ struct IdentificationResult {
   double physics_step = 0.0;                // s, of the first log (the delay's unit)
   std::vector<DelayTrial> delay_trials;
   double sigma_x = 0.0, sigma_theta = 0.0;  // RMS residuals, smoothed friction (the fit)
+  double cart_smoothing = 0.0, pole_smoothing = 0.0;  // the final fit's friction smoothing, m/s and rad/s
   double exact_sigma_x = 0.0, exact_sigma_theta = 0.0;  // the same with exact Coulomb friction
   size_t segments = 0;
   size_t residuals = 0;

@@ -6,6 +6,7 @@
 
 #include "cartpole/core/error.h"
 #include "src/core/number_format.h"
+#include "src/identify/identification_report.h"
 #include "src/io/atomic_file.h"
 
 namespace cartpole::identify {
@@ -164,6 +165,7 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
                                                      {"iterations", t.iterations}});
   delay["trials"] = trials;
   j["delay"] = delay;
+  j["friction_smoothing"] = {{"cart", r.cart_smoothing}, {"pole", r.pole_smoothing}};
   j["residuals"] = {{"count", r.residuals},
                     {"segments", r.segments},
                     {"weighted_variance", r.residual_variance},
@@ -229,6 +231,7 @@ void write_identification(const IdentificationResult& result, const std::string&
   if (ec) throw Error(directory + ": cannot create the output directory: " + ec.message());
   write_file_atomically((fs::path(directory) / "fit.json").string(), fit_json(result).dump(2) + "\n");
   write_file_atomically((fs::path(directory) / "identified.yaml").string(), identified_yaml(result));
+  write_file_atomically((fs::path(directory) / "report.html").string(), identification_report_html(result));
 }
 
 }  // namespace cartpole::identify

@@ -1,7 +1,7 @@
 # cartpole identify: the log readers and their bad-log catalogue (tests/data/identify/bad_logs/),
 # the parameters, the fit's plant, the statistics, and end-to-end fits of simulated rigs.
 foreach(name csv_log_test experiment_log_test identification_parameters_test plant_prediction_test fit_statistics_test
-    shooting_problem_test identification_outputs_test bullet_replay_test reduced_cart_pole_test)
+    shooting_problem_test identification_outputs_test identification_report_test bullet_replay_test reduced_cart_pole_test)
   cartpole_add_test(NAME ${name} SOURCES ${name}.cc LIBS cartpole::identify LABELS unit)
 endforeach()
 # Record a simulated rig with the cartpole binary; the acceptance test then identifies it (a few
