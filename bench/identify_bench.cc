@@ -7,11 +7,12 @@
 //
 //   identify_bench              one seed: wall and CPU time of identify(), Ceres iterations, time
 //                               per iteration; target <= 10 s
-//   identify_bench --seeds N    seeds 1..N: per quantity the truth, how often it lies inside its
+//   identify_bench --seeds N    seed 1's timing as above, and over seeds 1..N: per quantity the truth, how often it lies inside its
 //                               95 % interval, mean and max relative error, the delays found;
 //                               targets of issue 21 (1 % / 5 % / 10 %, >= 19 of 20 inside)
 //   --keep DIR                  keep the rigs and the identify outputs in DIR
 //   --set KEY=VALUE             an override of the rig (diagnosis: plant.engine=analytic, ...)
+//   --prbs A,HOLD               the excitation's amplitude [N] and hold [s] (default 5,0.1)
 #include <time.h>
 #include <unistd.h>
 
@@ -82,8 +83,8 @@ class PrbsExcitedController final : public Controller {
   std::vector<std::string> names_;
 };
 
-constexpr double kPrbsAmplitude = 5.0;  // N
-constexpr double kPrbsHold = 0.1;       // s
+double g_prbs_amplitude = 5.0;  // N (--prbs A,HOLD)
+double g_prbs_hold = 0.1;       // s
 
 // The rig's truth (bench/identify_rig.yaml).
 const std::vector<std::pair<std::string, double>> kTruth = {
@@ -107,7 +108,7 @@ std::string record_rig(const fs::path& directory, unsigned seed) {
   std::vector<std::string> overrides = g_rig_overrides;
   overrides.push_back("seed=" + std::to_string(seed));
   const CompiledScenario scenario = compile_scenario(CARTPOLE_SOURCE_DIR "/bench/identify_rig.yaml", overrides);
-  PrbsExcitedController controller(scenario->controller->make(), kPrbsAmplitude, kPrbsHold, 1000u + seed);
+  PrbsExcitedController controller(scenario->controller->make(), g_prbs_amplitude, g_prbs_hold, 1000u + seed);
   const ScenarioRun run = run_scenario(scenario, &controller);
   const std::string out = (directory / ("rig" + std::to_string(seed))).string();
   fs::remove_all(out);
@@ -160,30 +161,37 @@ int run(int argc, char** argv) {
       if (seeds < 1) throw Error("--seeds: expected a whole number >= 1");
     } else if (std::strcmp(argv[i], "--keep") == 0 && i + 1 < argc) {
       keep = argv[++i];
+    } else if (std::strcmp(argv[i], "--prbs") == 0 && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%lf,%lf", &g_prbs_amplitude, &g_prbs_hold) != 2 || !(g_prbs_amplitude >= 0.0) || !(g_prbs_hold > 0.0)) {
+        throw Error(std::string("--prbs: expected AMPLITUDE,HOLD (N, s), e.g. 5,0.1, got '") + argv[i] + "'");
+      }
     } else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
       g_rig_overrides.emplace_back(argv[++i]);
     } else {
-      throw Error(std::string("unknown argument '") + argv[i] + "' (expected --seeds N, --keep DIR, --set KEY=VALUE)");
+      throw Error(std::string("unknown argument '") + argv[i] + "' (expected --seeds N, --keep DIR, --set KEY=VALUE, --prbs A,HOLD)");
     }
   }
   const fs::path work = keep.empty() ? fs::temp_directory_path() / ("identify_bench_" + std::to_string(::getpid())) : fs::path(keep);
   fs::create_directories(work);
   std::printf("identify_bench: bench/identify_rig.yaml (20 s at 1 kHz on Bullet, LQR + PRBS %.3g N every %.3g s), "
               "identified from models/cartpole.urdf: %zu parameters (the default fit and input.delay searched), one core\n",
-              kPrbsAmplitude, kPrbsHold, identify::default_fit_keys().size() + 1);
+              g_prbs_amplitude, g_prbs_hold, identify::default_fit_keys().size() + 1);
   std::fflush(stdout);
-  if (seeds == 0) {
-    const std::string rig = record_rig(work, 1);
-    const Measured m = identify_rig(rig, work / "fit1");
+  const auto print_speed = [](const Measured& m) {
     const identify::IdentificationResult& r = m.result;
     const double per_iteration = r.iterations > 0 ? r.solver_seconds / r.iterations : 0.0;
     std::printf("identify wall %.2f s, CPU %.2f s (%zu samples, %zu segments, %zu residuals)\n", m.wall, m.cpu,
                 r.experiments.front().samples, r.segments, r.residuals);
     std::printf("Ceres: %d iterations in %.2f s wall (%.2f s CPU), %.1f ms per iteration; %zu delay trials\n", r.iterations,
                 r.solver_seconds, r.solver_cpu_seconds, 1e3 * per_iteration, r.delay_trials.size());
+    // CPU time: the cost on one core, whatever else the machine runs.
     std::printf("target identify, 20 s of 1 kHz log, 8 parameters, one core <= 10 s: %.2f s CPU (%.2f s wall), %d Ceres iterations, "
                 "%.1f ms per iteration: %s\n",
                 m.cpu, m.wall, r.iterations, 1e3 * per_iteration, m.cpu <= 10.0 ? "met" : "NOT met");
+  };
+  if (seeds == 0) {
+    const std::string rig = record_rig(work, 1);
+    print_speed(identify_rig(rig, work / "fit1"));
   } else {
     std::vector<std::string> keys;
     std::map<std::string, double> truth;
@@ -196,6 +204,7 @@ int run(int argc, char** argv) {
     for (int seed = 1; seed <= seeds; ++seed) {
       const std::string rig = record_rig(work, static_cast<unsigned>(seed));
       const Measured m = identify_rig(rig, work / ("fit" + std::to_string(seed)));
+      if (seed == 1) print_speed(m);
       cpu_max = std::max(cpu_max, m.cpu);
       delays.push_back(m.result.delay_steps);
       const std::map<std::string, Estimate> e = estimates(m.result);
@@ -229,6 +238,10 @@ int run(int argc, char** argv) {
       }
       std::printf("| %s | %g | %g %% | %d/%d | %d/%d | %.2f %% | %.2f %% | %.2f |\n", k.c_str(), truth[k], 100 * bound_of(k),
                   within[k], seeds, inside[k], seeds, 100 * error_sum[k] / n, 100 * error_max[k], std::sqrt(z_sum_squares[k] / n));
+      // The individual mass properties follow from the combinations with pole.mass fixed: shown,
+      // not targets (issue 21 bounds the combinations).
+      const bool mass_property = k == "cart.mass" || k == "pole.com" || k == "pole.inertia";
+      if (mass_property) continue;
       const bool met = n == seeds && within[k] >= needed && inside[k] >= needed;
       char line[400];
       std::snprintf(line, sizeof line,

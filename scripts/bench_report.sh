@@ -9,6 +9,9 @@
 #     1,000-run Monte Carlo of paper case 1 (bench/campaign_bench, --quick: shard 1/10 of it), and
 #     the runs per point of a search axis to 1 % of its bracket
 #   - the issue-25 targets, one line each saying met or not, from ratios of the same run
+#   - `cartpole identify` (bench/identify_bench --seeds 20, issue 21): the 20 s, 8-parameter fit's
+#     CPU time against 10 s with its Ceres iterations and time per iteration, and the accuracy
+#     targets over 20 noise seeds, a line each
 #   - "cartpole vs the anchors on this machine": a pure-Python cart-pole step (the classic gym
 #     CartPole equations in plain Python, timed here by python3) measured, MuJoCo quoted
 #   - the Python module's targets (bench/python_bench.py, issue 20): a Python controller's overhead
@@ -99,6 +102,7 @@ for target in "${targets[@]}"; do
     log "running $target (not a Google Benchmark: its output goes into the report's appendix)"
     args=()
     [ "$target" = campaign_bench ] && args=(--quick)  # the Monte Carlo on shard 1/10, extrapolated
+    [ "$target" = identify_bench ] && args=(--seeds 20)  # timing (seed 1) and accuracy over 20 seeds
     (cd "$top" && timeout 600 "$exe" "${args[@]}" >"$raw/$target.txt" 2>&1) || status_lines+=("$target RUN FAILED")
   fi
 done

@@ -62,10 +62,14 @@ TEST_F(IdentifyAcceptance, RecoversTheRigWithinItsIntervalsAndPredictsItOnBullet
                                       "--fit cart.mass --fit pole.com --fit pole.inertia --fit cart.damping --fit pole.damping "
                                       "--fit cart.friction --fix pole.mass=0.2 --fix input.delay=2",
                                       &output);
+  // One seed, six values: each inside its 95 % interval would fail by chance on one seed in four
+  // (1 − 0.95⁶). How often the 95 % intervals hold is measured over 20 seeds by
+  // bench/identify_bench --seeds 20; here each value must lie within 3 σ (99.7 %).
   for (const auto& [key, truth] : kTruth) {
     const nlohmann::json& p = parameter(fit, key);
     ASSERT_TRUE(p["identifiable"].get<bool>()) << key;
-    const double lo = p["interval_95"][0], hi = p["interval_95"][1];
+    const double value = p["value"], sigma = p["standard_error"];
+    const double lo = value - 3.0 * sigma, hi = value + 3.0 * sigma;
     EXPECT_LE(lo, truth) << key << " = " << p["value"] << " ± " << p["standard_error"];
     EXPECT_GE(hi, truth) << key << " = " << p["value"] << " ± " << p["standard_error"];
   }
