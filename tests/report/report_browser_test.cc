@@ -1,7 +1,7 @@
 // The report pages in a real headless browser (Debian's chromium): a small campaign
 // (tests/data/campaigns/grid_and_draws.yaml, 24 runs per configuration, kept no run directory so
 // its worst runs are re-run for the page) and one run directory with a video and a golden check,
-// both made by the cartpole binary as a user would. Each page must load without a console error,
+// both made by the cartpole binary as a user would, and the page of `cartpole identify`. Each page must load without a console error,
 // hold the expected charts (<svg class="heatmap"> / <svg class="histogram">) and <video>
 // elements, reference nothing on the network, and render to a screenshot that is not blank.
 #include <gtest/gtest.h>
@@ -200,6 +200,29 @@ TEST_F(ReportBrowserTest, RunPageLoadsWithMetricsGoldenPlotsAndVideo) {
   EXPECT_NE(b.dom.find("No video.mp4"), std::string::npos);
 #endif
   expect_not_blank(dir / "run.png");
+}
+
+// `cartpole identify`'s page (src/identify/identification_report.cc) on the 3 s simulated rig of
+// the identification tests: its tables and its four charts per experiment load and render.
+TEST_F(ReportBrowserTest, IdentifyPageLoadsWithParametersCorrelationsAndFitCharts) {
+  const fs::path dir = fresh_directory("report_identify");
+  const fs::path rig = dir / "rig", out = dir / "identified";
+  ASSERT_EQ(shell(std::string(CARTPOLE_BINARY) + " run tests/data/identify/simulated_rig.yaml --quiet --out " + rig.string()), 0);
+  ASSERT_EQ(shell(std::string(CARTPOLE_BINARY) + " identify --model models/cartpole.urdf --log " + rig.string() +
+                  " --fix pole.mass=0.2 --fix input.delay=2 --out " + out.string() + " > " + (dir / "identify.log").string()),
+            0)
+      << read_file(dir / "identify.log");
+  const std::string html = read_file(out / "report.html");
+  expect_self_contained(html);
+  const Browsed b = browse(out / "report.html", dir / "identify.png");
+  expect_no_page_errors(b);
+  EXPECT_NE(b.dom.find("System identification"), std::string::npos);
+  EXPECT_NE(b.dom.find("<table class=\"parameters\">"), std::string::npos);
+  EXPECT_NE(b.dom.find("<table class=\"correlation\">"), std::string::npos);
+  EXPECT_NE(b.dom.find("class=\"singular-values\""), std::string::npos);
+  EXPECT_NE(b.dom.find("Bullet replay"), std::string::npos);
+  EXPECT_EQ(count(b.dom, "<svg class=\"time-series\""), 4u);
+  expect_not_blank(dir / "identify.png");
 }
 
 }  // namespace
