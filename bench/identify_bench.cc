@@ -13,6 +13,7 @@
 //   --keep DIR                  keep the rigs and the identify outputs in DIR
 //   --set KEY=VALUE             an override of the rig (diagnosis: plant.engine=analytic, ...)
 //   --prbs A,HOLD               the excitation's amplitude [N] and hold [s] (default 5,0.1)
+//   --segment S                 identify's multiple-shooting segment length (default 0.25 s)
 #include <time.h>
 #include <unistd.h>
 
@@ -85,6 +86,7 @@ class PrbsExcitedController final : public Controller {
 
 double g_prbs_amplitude = 5.0;  // N (--prbs A,HOLD)
 double g_prbs_hold = 0.1;       // s
+double g_segment = 0.25;        // s (--segment), identify's default
 
 // The rig's truth (bench/identify_rig.yaml).
 const std::vector<std::pair<std::string, double>> kTruth = {
@@ -127,6 +129,7 @@ Measured identify_rig(const std::string& rig, const fs::path& out) {
   options.logs = {rig};
   options.fit = identify::default_fit_keys();
   options.fit.push_back(identify::kDelayKey);
+  options.segment_seconds = g_segment;
   Measured m;
   const auto started = std::chrono::steady_clock::now();
   const double cpu_started = process_cpu_seconds();
@@ -165,10 +168,13 @@ int run(int argc, char** argv) {
       if (std::sscanf(argv[++i], "%lf,%lf", &g_prbs_amplitude, &g_prbs_hold) != 2 || !(g_prbs_amplitude >= 0.0) || !(g_prbs_hold > 0.0)) {
         throw Error(std::string("--prbs: expected AMPLITUDE,HOLD (N, s), e.g. 5,0.1, got '") + argv[i] + "'");
       }
+    } else if (std::strcmp(argv[i], "--segment") == 0 && i + 1 < argc) {
+      g_segment = std::atof(argv[++i]);
+      if (!(g_segment > 0.0)) throw Error("--segment: expected a duration > 0 s");
     } else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
       g_rig_overrides.emplace_back(argv[++i]);
     } else {
-      throw Error(std::string("unknown argument '") + argv[i] + "' (expected --seeds N, --keep DIR, --set KEY=VALUE, --prbs A,HOLD)");
+      throw Error(std::string("unknown argument '") + argv[i] + "' (expected --seeds N, --keep DIR, --set KEY=VALUE, --prbs A,HOLD, --segment S)");
     }
   }
   const fs::path work = keep.empty() ? fs::temp_directory_path() / ("identify_bench_" + std::to_string(::getpid())) : fs::path(keep);

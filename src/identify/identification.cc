@@ -20,6 +20,8 @@ namespace {
 constexpr int kMaxIterations = 100;
 // A delay trial starts from the best fit so far, which is close: it needs few iterations to rank.
 constexpr int kMaxTrialIterations = 15;
+// The refinement's segment length: joined from the fit's (--segment), when it is at most half.
+constexpr double kRefinedSegmentSeconds = 1.0;
 // The final refinement's smoothing of Coulomb friction, as a fraction of the fit's.
 constexpr double kSharpening = 10.0;
 // The delay search stops this many steps past the best delay so far.
@@ -124,6 +126,36 @@ void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations, const 
     f.setup.sigma_x = f.trial.sigma_x;
     f.setup.sigma_theta = f.trial.sigma_theta;
   }
+}
+
+// Groups of `group` consecutive segments of a log as one; a last group of fewer than half joins
+// the one before.
+std::vector<Segment> joined_segments(const std::vector<Segment>& segments, size_t group) {
+  std::vector<Segment> joined;
+  size_t in_group = 0;
+  for (const Segment& s : segments) {
+    const bool same_log = !joined.empty() && joined.back().log == s.log;
+    if (same_log && in_group < group) {
+      joined.back().count += s.count;
+      ++in_group;
+    } else {
+      joined.push_back(s);
+      in_group = 1;
+    }
+  }
+  // Short last groups: merge into the group before (same log).
+  std::vector<Segment> merged;
+  for (size_t i = 0; i < joined.size(); ++i) {
+    const bool last_of_log = i + 1 == joined.size() || joined[i + 1].log != joined[i].log;
+    const bool short_group = last_of_log && !merged.empty() && merged.back().log == joined[i].log &&
+                             2 * joined[i].count < merged.back().count;
+    if (short_group) {
+      merged.back().count += joined[i].count;
+    } else {
+      merged.push_back(joined[i]);
+    }
+  }
+  return merged;
 }
 
 // The smoothed friction's velocity scale, divided by kSharpening, but no smaller than keeps the
@@ -240,7 +272,18 @@ IdentificationResult identify(const IdentifyOptions& options) {
   fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, choice.search_delay ? 1 : 2, kMaxIterations,
                options.should_stop);
   result.iterations += static_cast<int>(best.summary.iterations.size());
-  // The refinement: the same fit with the friction's smoothing sharpened toward the plants' exact
+  // The refinement, first: consecutive segments joined to about kRefinedSegmentSeconds, each
+  // from the fitted state at its start. Short segments keep the fit from the model's values
+  // stable; from the optimum, longer ones waste less of the data on initial states.
+  const size_t group = static_cast<size_t>(std::llround(kRefinedSegmentSeconds / options.segment_seconds));
+  result.segment_seconds = options.segment_seconds;
+  if (group >= 2) {
+    best.segments = joined_segments(best.segments, group);
+    result.refined_segment_seconds = static_cast<double>(group) * options.segment_seconds;
+    fit_at_delay(best, best.setup.delay_steps, 1, kMaxIterations, options.should_stop);
+    result.iterations += static_cast<int>(best.summary.iterations.size());
+  }
+  // Then the same fit with the friction's smoothing sharpened toward the plants' exact
   // stick-slip, from the smooth fit's optimum (where the sharp cost has no plateaus to stall on).
   if (sharpen_smoothing(best.setup, values_of(best.setup, best.variables), result.physics_step)) {
     fit_at_delay(best, best.setup.delay_steps, 1, kMaxIterations, options.should_stop);

@@ -92,6 +92,8 @@ struct IdentificationResult {
   double cart_smoothing = 0.0, pole_smoothing = 0.0;  // the final fit's friction smoothing, m/s and rad/s
   double exact_sigma_x = 0.0, exact_sigma_theta = 0.0;  // the same with exact Coulomb friction
   size_t segments = 0;
+  double segment_seconds = 0.0;          // the fit's (--segment)
+  double refined_segment_seconds = 0.0;  // the refinement's joined segments (0: not joined)
   size_t residuals = 0;
   int iterations = 0;         // Ceres iterations, every fit (delay trials and the final one)
   double solver_seconds = 0.0;  // wall time of those fits

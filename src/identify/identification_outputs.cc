@@ -168,6 +168,8 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
   j["friction_smoothing"] = {{"cart", r.cart_smoothing}, {"pole", r.pole_smoothing}};
   j["residuals"] = {{"count", r.residuals},
                     {"segments", r.segments},
+                    {"segment_seconds", r.segment_seconds},
+                    {"refined_segment_seconds", r.refined_segment_seconds},
                     {"weighted_variance", r.residual_variance},
                     {"rms_x_smoothed_friction", r.sigma_x},
                     {"rms_theta_smoothed_friction", r.sigma_theta},

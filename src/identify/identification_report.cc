@@ -188,6 +188,9 @@ void write_fit(HtmlWriter& html, const IdentificationResult& r) {
                     r.termination);
   row("residual RMS (the fit's smoothed friction)", "x " + n(r.sigma_x) + " m, θ " + n(r.sigma_theta) + " rad");
   row("residual RMS (exact Coulomb friction)", "x " + n(r.exact_sigma_x) + " m, θ " + n(r.exact_sigma_theta) + " rad");
+  row("segments", std::to_string(r.segments) + (r.refined_segment_seconds > 0.0 ? " of about " + n(r.refined_segment_seconds) +
+                                                   " s (the fit's " + n(r.segment_seconds) + " s segments joined for the refinement)"
+                                             : " of about " + n(r.segment_seconds) + " s"));
   row("friction smoothing of the final fit", "tanh(v / " + n(r.cart_smoothing) + " m/s) cart, tanh(ω / " + n(r.pole_smoothing) + " rad/s) pole");
   html.close();
   if (!r.delay_trials.empty()) {
