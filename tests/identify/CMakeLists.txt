@@ -6,8 +6,8 @@ foreach(name csv_log_test experiment_log_test identification_parameters_test pla
 endforeach()
 # Record a simulated rig with the cartpole binary; the acceptance test then identifies it (a few
 # seconds each). Its whole fits carry the label fits as well, which the asan preset leaves out:
-# numeric derivatives simulate thousands of segments, 350 s under ASan on 2 cores, while the same
-# code runs instrumented in the unit tests above (shooting_problem_test, fit_statistics_test).
+# (with numeric derivatives they took 350 s under ASan on 2 cores), while the same code runs
+# instrumented in the unit tests above (shooting_problem_test, fit_statistics_test).
 foreach(name run_directory_log_test identify_acceptance_test)
   set(labels integration)
   if(name STREQUAL identify_acceptance_test)
