@@ -128,7 +128,7 @@ TEST_F(IdentifyAcceptance, InseparableMassesAreReportedNotIdentifiableWithTheCom
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json fit = identify(csv.string() + " --log " + second,
                                       "--fit cart.mass --fit pole.mass --fit pole.com --fit pole.inertia --fit cart.damping "
-                                      "--fit cart.friction --fix input.delay=2",
+                                      "--fit pole.damping --fit cart.friction --fix input.delay=2",
                                       &output);
   for (const char* key : {"cart.mass", "pole.mass", "pole.com", "pole.inertia"}) {
     const nlohmann::json& p = parameter(fit, key);
@@ -138,16 +138,18 @@ TEST_F(IdentifyAcceptance, InseparableMassesAreReportedNotIdentifiableWithTheCom
   EXPECT_TRUE(parameter(fit, "cart.damping")["identifiable"].get<bool>());
   EXPECT_NE(output.find("pole.mass: NOT identifiable"), std::string::npos) << output;
   EXPECT_NE(output.find("fix one with --fix"), std::string::npos) << output;
-  // With two logs the intervals shrink below the fit's systematic error (the smoothed friction,
-  // quantization): M + m comes out 0.5 % high, outside its ±0.3 % interval. So the check here is
-  // the relative error the seed study of docs/identification.md measured, not the interval.
+  // The combinations the data do determine are the rig's, within their intervals. (Left out of the
+  // fit, the rig's 0.003 N·m·s/rad of pole damping is a model error the intervals do not cover:
+  // m·l then came out 4.8 % high, ±0.6 %.)
   const std::map<std::string, std::pair<double, double>> combination_truth = {
-      {"M + m", {0.9, 0.01}}, {"m·l", {0.09, 0.05}}, {"J + m·l²", {0.012 + 0.2 * 0.45 * 0.45, 0.05}}};
+      {"M + m", {0.9, 0.01}}, {"m·l", {0.09, 0.01}}, {"J + m·l²", {0.012 + 0.2 * 0.45 * 0.45, 0.01}}};
   ASSERT_EQ(fit["combinations"].size(), 3u);
   for (const nlohmann::json& c : fit["combinations"]) {
     ASSERT_TRUE(c["determined"].get<bool>()) << c.dump();
     const auto [truth, relative] = combination_truth.at(c["name"].get<std::string>());
     EXPECT_NEAR(c["value"].get<double>(), truth, relative * truth) << c.dump();
+    EXPECT_LE(c["interval_95"][0].get<double>(), truth) << c.dump();
+    EXPECT_GE(c["interval_95"][1].get<double>(), truth) << c.dump();
   }
   ASSERT_EQ(fit["experiments"].size(), 2u);
   EXPECT_EQ(fit["experiments"][0]["source"], csv.string());

@@ -7,10 +7,11 @@ cartpole=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-"$cartpole" run tests/data/identify/simulated_rig.yaml --quiet --out "$work/rig"
+# 20 s of log: the fit takes seconds (3 s of it would end within the test's 1 s wait).
+"$cartpole" run tests/data/identify/simulated_rig.yaml --quiet --set duration=20 --out "$work/rig"
 for signal in INT TERM; do
   out=$work/fit_$signal
-  # The default parameters with the delay searched over 0..10 steps: seconds of work.
+  # The default parameters with the delay searched: seconds of work.
   "$cartpole" identify --model models/cartpole.urdf --log "$work/rig" --fit input.delay --fit cart.mass --fit pole.com \
     --fit pole.inertia --fit cart.damping --fit cart.friction --out "$out" 2> "$work/err_$signal" &
   pid=$!
