@@ -18,7 +18,8 @@ namespace cartpole::identify {
 namespace {
 
 constexpr int kMaxIterations = 100;
-// A delay trial starts from the best fit so far, which is close: it needs few iterations to rank.
+// A delay trial starts from the fit at the delay one step shorter, which is close: it needs few
+// iterations to rank.
 constexpr int kMaxTrialIterations = 15;
 // The refinement's segment length: joined from the fit's (--segment), when it is at most half.
 constexpr double kRefinedSegmentSeconds = 1.0;

@@ -1,9 +1,10 @@
-// The fit's model of one experiment: the project's closed-form plant (AnalyticPlant's mass matrix
+// One experiment on the project's own plant: the closed-form plant (AnalyticPlant's mass matrix
 // and generalized forces) stepped by the project's RK4 + joint-dynamics stepper
 // (FrictionalStepper), for a set of parameter values. Coulomb friction is either exact (the
-// stepper's stick-slip events, as the analytic engine runs it) or smoothed, −f·tanh(q̇/v), which
-// the fit needs: the exact force jumps with the sign of the velocity, and a least-squares solver
-// needs a cost that is differentiable in the parameters.
+// stepper's stick-slip events, as the analytic engine runs it: the check after the fit) or
+// smoothed, −f·tanh(q̇/v), which a least-squares solver needs (the exact force jumps with the sign
+// of the velocity). The fit itself runs ReducedCartPole (reduced_cart_pole.h), a templated copy
+// of the smoothed model that Ceres differentiates; this is its reference in the tests.
 #pragma once
 
 #include <memory>

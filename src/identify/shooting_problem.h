@@ -71,7 +71,8 @@ class ShootingProblem {
 };
 
 // The unweighted residuals (measured − predicted) of every segment: x in m, θ in rad, for the
-// noise estimate and the checks after the fit.
+// noise estimate and the checks after the fit. Smoothed: the fit's own model (ReducedCartPole at
+// the setup's smoothing); exact: the project's plant with stick-slip friction (PlantPrediction).
 struct SegmentResiduals {
   std::vector<double> x, theta;
 };
