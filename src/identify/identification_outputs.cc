@@ -105,7 +105,9 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
   json j;
   j["model"] = r.model_path;
   j["method"] = "multiple shooting, Ceres Levenberg-Marquardt, automatic derivatives (ceres::Jet) of the closed-form plant "
-                "(RK4 with joint damping and friction), Coulomb friction smoothed as tanh(v / " + format_double(kCartFrictionSmoothing) + ")";
+                "(RK4 with joint damping and friction), Coulomb friction smoothed as tanh(v / " + format_double(kCartFrictionSmoothing) +
+                "), then refined on joined segments with the smoothing sharpened (residuals.refined_segment_seconds, "
+                "friction_smoothing)";
   json params = json::array();
   for (const ParameterResult& p : r.parameters) {
     const ParameterInfo& pi = info(p.key);
