@@ -69,7 +69,7 @@ void add_identify_command(CLI::App& app) {
       command->add_option("--fit", o.fit, "A parameter to fit (repeatable; default: cart.mass pole.com pole.inertia, dampings, frictions)");
   CLI::Option* fix =
       command->add_option("--fix", o.fix, "KEY=VALUE: hold a parameter at a known value (repeatable), e.g. pole.mass=0.118");
-  command->add_option("--out", arguments->out, "Output directory (identified.yaml, fit.json); with --design the scenario file")
+  command->add_option("--out", arguments->out, "Output directory (identified.yaml, fit.json, report.html); with --design the scenario file")
       ->required()
       ->check(non_empty_path());
   CLI::Option* segment = command->add_option("--segment", o.segment_seconds, "Multiple-shooting segment length [s] (default 0.25)");
@@ -131,7 +131,7 @@ void add_identify_command(CLI::App& app) {
     // Written only after the fit: bad input leaves no directory behind.
     identify::write_identification(result, arguments->out);
     identify::print_summary(result, std::cout);
-    std::cout << "wrote " << arguments->out << "/identified.yaml and " << arguments->out << "/fit.json\n";
+    std::cout << "wrote " << arguments->out << "/identified.yaml, fit.json and report.html\n";
   });
 }
 

@@ -5,20 +5,29 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <ctime>
 #include <set>
 
 #include "cartpole/core/error.h"
 #include "src/core/interrupted.h"
 #include "src/core/number_format.h"
 #include "cartpole/model/urdf_loader.h"
+#include "src/identify/reduced_cart_pole.h"
 #include "src/identify/shooting_problem.h"
 
 namespace cartpole::identify {
 namespace {
 
 constexpr int kMaxIterations = 100;
-// A delay trial starts from the best fit so far, which is close: it needs few iterations to rank.
+// A delay trial starts from the fit at the delay one step shorter, which is close: it needs few
+// iterations to rank.
 constexpr int kMaxTrialIterations = 15;
+// The refinement's segment length: joined from the fit's (--segment), when it is at most half.
+constexpr double kRefinedSegmentSeconds = 1.0;
+// The final refinement's smoothing of Coulomb friction, as a fraction of the fit's.
+constexpr double kSharpening = 10.0;
+// The delay search stops this many steps past the best delay so far.
+constexpr int kDelaysPastTheBest = 2;
 
 struct Choice {
   std::vector<ParameterKey> free;
@@ -103,7 +112,7 @@ struct DelayFit {
 void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations, const std::function<bool()>& should_stop) {
   f.setup.delay_steps = delay;
   for (int pass = 0; pass < passes; ++pass) {
-    ShootingProblem problem(f.setup, f.segments, f.variables, Differences::forward);
+    ShootingProblem problem(f.setup, f.segments, f.variables);
     f.summary = problem.solve(max_iterations, should_stop);
     if (should_stop && should_stop()) throw Interrupted("identify: stopped during the fit: nothing was written");
     if (f.summary.termination_type == ceres::FAILURE || !f.summary.IsSolutionUsable()) {
@@ -119,6 +128,54 @@ void fit_at_delay(DelayFit& f, int delay, int passes, int max_iterations, const 
     f.setup.sigma_x = f.trial.sigma_x;
     f.setup.sigma_theta = f.trial.sigma_theta;
   }
+}
+
+// Groups of `group` consecutive segments of a log as one; a last group of fewer than half joins
+// the one before.
+std::vector<Segment> joined_segments(const std::vector<Segment>& segments, size_t group) {
+  std::vector<Segment> joined;
+  size_t in_group = 0;
+  for (const Segment& s : segments) {
+    const bool same_log = !joined.empty() && joined.back().log == s.log;
+    if (same_log && in_group < group) {
+      joined.back().count += s.count;
+      ++in_group;
+    } else {
+      joined.push_back(s);
+      in_group = 1;
+    }
+  }
+  // Short last groups: merge into the group before (same log).
+  std::vector<Segment> merged;
+  for (size_t i = 0; i < joined.size(); ++i) {
+    const bool last_of_log = i + 1 == joined.size() || joined[i + 1].log != joined[i].log;
+    const bool short_group = last_of_log && !merged.empty() && merged.back().log == joined[i].log &&
+                             2 * joined[i].count < merged.back().count;
+    if (short_group) {
+      merged.back().count += joined[i].count;
+    } else {
+      merged.push_back(joined[i]);
+    }
+  }
+  return merged;
+}
+
+// The smoothed friction's velocity scale, divided by kSharpening, but no smaller than keeps the
+// stiffness f / (smoothing · effective mass) of the sticking joint well inside RK4's stable range
+// (λ·h <= 0.5). Returns whether it changed.
+bool sharpen_smoothing(ShootingSetup& setup, const ParameterValues& values, double physics_step) {
+  std::array<double, kParameterCount> v{};
+  for (size_t k = 0; k < kParameterCount; ++k) v[k] = values[k];
+  const ReducedCartPole<double> plant(reduced_geometry(*setup.base, setup.gravity.front()), v);
+  if (!plant.valid()) return false;
+  const double det = plant.total_mass * plant.pivot_inertia - (plant.P * plant.P + plant.Q * plant.Q);
+  const double cart_mass = det / plant.pivot_inertia, pole_inertia = det / plant.total_mass;
+  const double cart = std::max(setup.cart_smoothing / kSharpening, 2.0 * plant.cart_friction * physics_step / cart_mass);
+  const double pole = std::max(setup.pole_smoothing / kSharpening, 2.0 * plant.pole_friction * physics_step / pole_inertia);
+  const bool changed = cart < setup.cart_smoothing || pole < setup.pole_smoothing;
+  setup.cart_smoothing = std::min(cart, setup.cart_smoothing);
+  setup.pole_smoothing = std::min(pole, setup.pole_smoothing);
+  return changed;
 }
 
 // d/d(value) of M + m, m·l and J + m·l² for the fitted keys.
@@ -231,34 +288,59 @@ IdentificationResult identify(const IdentifyOptions& options) {
   if (base.segments.empty()) throw Error(logs.front().source + ": too short for one segment after the delay's " + std::to_string(max_delay) + " steps");
 
   const auto started = std::chrono::steady_clock::now();
+  const std::clock_t cpu_started = std::clock();
   DelayFit best = base;
   if (choice.search_delay) {
-    // Whole steps, each fitted from the best fit so far (neighbouring delays fit alike).
-    bool first = true;
+    // Whole steps upward from 0, each fitted from its neighbour's fit (neighbouring delays fit
+    // alike); the likelihood rises to the true delay and falls beyond it, so the search ends two
+    // steps after the best without a better one.
+    DelayFit previous = base;
     for (int d = 0; d <= options.max_delay_steps; ++d) {
-      DelayFit trial = first ? base : best;
-      fit_at_delay(trial, d, 1, first ? kMaxIterations : kMaxTrialIterations, options.should_stop);
+      DelayFit trial = previous;
+      fit_at_delay(trial, d, 1, d == 0 ? kMaxIterations : kMaxTrialIterations, options.should_stop);
+      trial.trial.iterations = static_cast<int>(trial.summary.iterations.size());
       result.delay_trials.push_back(trial.trial);
-      result.iterations += static_cast<int>(trial.summary.iterations.size());
-      if (first || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
-      first = false;
+      result.iterations += trial.trial.iterations;
+      if (d == 0 || trial.trial.log_likelihood > best.trial.log_likelihood) best = trial;
+      if (d >= best.trial.steps + kDelaysPastTheBest) break;
+      previous = std::move(trial);
     }
   }
   // A searched delay's best trial already has the weights of its own residuals: one pass more.
   fit_at_delay(best, choice.search_delay ? best.trial.steps : max_delay, choice.search_delay ? 1 : 2, kMaxIterations,
                options.should_stop);
   result.iterations += static_cast<int>(best.summary.iterations.size());
+  // The refinement, first: consecutive segments joined to about kRefinedSegmentSeconds, each
+  // from the fitted state at its start. Short segments keep the fit from the model's values
+  // stable; from the optimum, longer ones waste less of the data on initial states.
+  const size_t group = static_cast<size_t>(std::llround(kRefinedSegmentSeconds / options.segment_seconds));
+  result.segment_seconds = options.segment_seconds;
+  if (group >= 2) {
+    best.segments = joined_segments(best.segments, group);
+    result.refined_segment_seconds = static_cast<double>(group) * options.segment_seconds;
+    fit_at_delay(best, best.setup.delay_steps, 1, kMaxIterations, options.should_stop);
+    result.iterations += static_cast<int>(best.summary.iterations.size());
+  }
+  // Then the same fit with the friction's smoothing sharpened toward the plants' exact
+  // stick-slip, from the smooth fit's optimum (where the sharp cost has no plateaus to stall on).
+  if (sharpen_smoothing(best.setup, values_of(best.setup, best.variables), result.physics_step)) {
+    fit_at_delay(best, best.setup.delay_steps, 1, kMaxIterations, options.should_stop);
+    result.iterations += static_cast<int>(best.summary.iterations.size());
+  }
   result.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.solver_cpu_seconds = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   result.termination = ceres::TerminationTypeToString(best.summary.termination_type);
   result.delay_steps = best.setup.delay_steps;
   result.delay_searched = choice.search_delay;
   result.delay_fixed = choice.fixed_delay.has_value();
   result.sigma_x = best.setup.sigma_x;
   result.sigma_theta = best.setup.sigma_theta;
+  result.cart_smoothing = best.setup.cart_smoothing;
+  result.pole_smoothing = best.setup.pole_smoothing;
   result.segments = best.segments.size();
 
   // Statistics from the Jacobian at the optimum, weighted by the final noise levels.
-  ShootingProblem problem(best.setup, best.segments, best.variables, Differences::central);
+  ShootingProblem problem(best.setup, best.segments, best.variables);
   std::vector<double> residuals;
   ceres::CRSMatrix jacobian;
   problem.evaluate(residuals, &jacobian);
@@ -320,11 +402,31 @@ IdentificationResult identify(const IdentifyOptions& options) {
   const ModelDescription fitted_model = model_with(result.model, fitted_values);
   for (size_t l = 0; l < logs.size(); ++l) {
     const ExperimentLog& log = logs[l];
-    ExperimentResult e{log.source, log.samples(), log.sample_interval, log.substeps, best.setup.gravity[l], {}, {}};
+    ExperimentResult e;
+    e.source = log.source;
+    e.samples = log.samples();
+    e.sample_interval = log.sample_interval;
+    e.substeps = log.substeps;
+    e.gravity = best.setup.gravity[l];
     const double gain = at(fitted_values, ParameterKey::actuator_gain), offset = at(fitted_values, ParameterKey::sensor_theta_offset);
     e.replay_fitted = replay_on_bullet(fitted_model, log, l, best.segments, e.gravity, gain, offset, result.delay_steps, options.replay_horizon);
     e.replay_given = replay_on_bullet(result.model, log, l, best.segments, e.gravity, 1.0, 0.0, 0, options.replay_horizon);
     result.experiments.push_back(e);
+  }
+  // Measured − residual is the prediction as measured; segments are in log and sample order.
+  const SegmentResiduals fitted_residuals = raw_residuals(best.setup, best.segments, fitted_values, FrictionModel::smoothed);
+  size_t k = 0;
+  for (const Segment& s : best.segments) {
+    ExperimentResult& e = result.experiments[s.log];
+    const ExperimentLog& log = logs[s.log];
+    for (size_t i = 0; i < s.count; ++i, ++k) {
+      const size_t sample = s.first + i;
+      e.t.push_back(log.t[sample]);
+      e.measured_x.push_back(log.x[sample]);
+      e.measured_theta.push_back(log.theta[sample]);
+      e.predicted_x.push_back(log.x[sample] - fitted_residuals.x[k]);
+      e.predicted_theta.push_back(log.theta[sample] - fitted_residuals.theta[k]);
+    }
   }
   const HoldoutModel fitted_holdout{result.model, fitted_values, result.delay_steps}, given_holdout{result.model, model_values, 0};
   for (size_t h = 0; h < holdouts.size(); ++h) {

@@ -61,6 +61,7 @@ struct DelayTrial {
   int steps = 0;
   double sigma_x = 0.0, sigma_theta = 0.0;  // the residuals' RMS at this delay
   double log_likelihood = 0.0;              // Gaussian, per-channel variances at their ML value
+  int iterations = 0;                       // Ceres iterations of this trial's fit
 };
 
 struct ExperimentResult {
@@ -71,6 +72,9 @@ struct ExperimentResult {
   double gravity = 0.0;
   ReplayError replay_fitted;  // Bullet, identified model
   ReplayError replay_given;   // Bullet, the --model as given
+  // The fit's prediction at the optimum (as measured: with the angle offset) beside the
+  // measurement, at every sample a segment covers (report.html plots them).
+  std::vector<double> t, measured_x, measured_theta, predicted_x, predicted_theta;
 };
 
 struct IdentificationResult {
@@ -88,11 +92,15 @@ struct IdentificationResult {
   double physics_step = 0.0;                // s, of the first log (the delay's unit)
   std::vector<DelayTrial> delay_trials;
   double sigma_x = 0.0, sigma_theta = 0.0;  // RMS residuals, smoothed friction (the fit)
+  double cart_smoothing = 0.0, pole_smoothing = 0.0;  // the final fit's friction smoothing, m/s and rad/s
   double exact_sigma_x = 0.0, exact_sigma_theta = 0.0;  // the same with exact Coulomb friction
   size_t segments = 0;
+  double segment_seconds = 0.0;          // the fit's (--segment)
+  double refined_segment_seconds = 0.0;  // the refinement's joined segments (0: not joined)
   size_t residuals = 0;
-  int iterations = 0;
-  double solver_seconds = 0.0;
+  int iterations = 0;         // Ceres iterations, every fit (delay trials and the final one)
+  double solver_seconds = 0.0;  // wall time of those fits
+  double solver_cpu_seconds = 0.0;  // the process's CPU time over them
   std::string termination;
   std::vector<ExperimentResult> experiments;
   std::vector<HoldoutResult> holdouts;

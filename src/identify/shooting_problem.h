@@ -15,6 +15,7 @@
 #include "src/identify/experiment_log.h"
 #include "src/identify/identification_parameters.h"
 #include "src/identify/plant_prediction.h"
+#include "src/identify/reduced_cart_pole.h"
 
 namespace cartpole::identify {
 
@@ -35,6 +36,9 @@ struct ShootingSetup {
   int delay_steps = 0;
   double sigma_x = 1e-3;               // m, residual weight 1/sigma
   double sigma_theta = 1e-3;           // rad
+  // The smoothed Coulomb friction's tanh(v / smoothing) (the fit's final refinement sharpens it).
+  double cart_smoothing = kCartFrictionSmoothing;  // m/s
+  double pole_smoothing = kPoleFrictionSmoothing;  // rad/s
 };
 
 // Segments of about `segment_seconds` covering every log from the first sample the longest delay
@@ -46,17 +50,11 @@ std::vector<Segment> make_segments(const std::vector<ExperimentLog>& logs, doubl
 ParameterValues values_of(const ShootingSetup& setup, const std::vector<double>& variables);
 
 // One Ceres problem over the segments (whose states it updates) and `variables` (the scaled free
-// parameters, updated). Residual blocks are DynamicNumericDiffCostFunction around
-// PlantPrediction with smoothed friction; physical parameters are bounded below.
-// Forward differences (one evaluation per variable) are enough to find the optimum; the
-// statistics take central ones (error O(h²): the scaled Jacobian's small singular values must be
-// the data's, not the differencing's).
-enum class Differences { forward, central };
-
+// parameters, updated). Each segment's residual block runs ReducedCartPole (the closed-form plant
+// with smoothed friction) with automatic derivatives; physical parameters are bounded below.
 class ShootingProblem {
  public:
-  ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables,
-                  Differences differences);
+  ShootingProblem(const ShootingSetup& setup, std::vector<Segment>& segments, std::vector<double>& variables);
   // `should_stop` (may be empty) is asked after every iteration; true ends the solve early.
   ceres::Solver::Summary solve(int max_iterations, const std::function<bool()>& should_stop = {});
   // The weighted residuals and their Jacobian (columns: variables, then each segment's state) at
@@ -68,11 +66,13 @@ class ShootingProblem {
   const ShootingSetup& setup_;
   std::vector<Segment>& segments_;
   std::vector<double>& variables_;
+  std::vector<ReducedGeometry> geometry_;  // per log (its gravity); the cost functions refer to it
   ceres::Problem problem_;
 };
 
 // The unweighted residuals (measured − predicted) of every segment: x in m, θ in rad, for the
-// noise estimate and the checks after the fit.
+// noise estimate and the checks after the fit. Smoothed: the fit's own model (ReducedCartPole at
+// the setup's smoothing); exact: the project's plant with stick-slip friction (PlantPrediction).
 struct SegmentResiduals {
   std::vector<double> x, theta;
 };
