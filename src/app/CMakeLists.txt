@@ -10,6 +10,7 @@ add_library(cartpole_commands
   interruption.cc
   list_command.cc
   margins_command.cc
+  override_files.cc
   plot_command.cc
   render_command.cc
   report_command.cc

@@ -1,3 +1,4 @@
+#include "src/app/override_files.h"
 #include "src/app/campaign_command.h"
 
 #include <unistd.h>
@@ -297,6 +298,7 @@ void add_campaign_command(CLI::App& app) {
     if (!campaign->get_subcommands().empty()) return;  // merge or show ran
     if (options->file.empty()) throw CLI::RequiredError("campaign FILE");
     if (options->out.empty()) throw CLI::RequiredError("--out");
+    options->overrides = expand_override_files(options->overrides);
     const std::string slurm_only = "only --slurm submits jobs";
     require_given_with(array, slurm, "it sets the size of the Slurm job array; " + slurm_only);
     require_given_with(partition, slurm, "the Slurm partition of the jobs; " + slurm_only);

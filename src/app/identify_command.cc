@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "cartpole/core/error.h"
@@ -73,6 +74,13 @@ void add_identify_command(CLI::App& app) {
       ->required()
       ->check(non_empty_path());
   CLI::Option* segment = command->add_option("--segment", o.segment_seconds, "Multiple-shooting segment length [s] (default 0.25)");
+  CLI::Option* loss = command->add_option("--loss", o.loss, "Robust loss per segment: none | huber | cauchy (default none)")
+                          ->transform(CLI::CheckedTransformer(
+                              std::map<std::string, identify::SegmentLoss>{{"none", identify::SegmentLoss::none},
+                                                                           {"huber", identify::SegmentLoss::huber},
+                                                                           {"cauchy", identify::SegmentLoss::cauchy}}));
+  CLI::Option* loss_scale = command->add_option(
+      "--loss-scale", o.loss_scale, "A segment's weighted RMS residual, in noise units, where --loss bends (default 3)");
   CLI::Option* max_delay =
       command->add_option("--max-delay-steps", o.max_delay_steps, "Largest input delay searched, physics steps (default 10)")
           ->check(whole_number_in(0, 1000));
@@ -91,10 +99,10 @@ void add_identify_command(CLI::App& app) {
   CLI::Option* duration = command->add_option("--duration", d.duration, "--design: experiment duration [s] (default 20)");
   CLI::Option* seed = command->add_option("--seed", d.seed, "--design: the scenario's seed (and the PRBS start) (default 1)")
                           ->check(whole_number_in(0, 1000000000));
-  command->callback([arguments, log, holdout, fit, fix, segment, max_delay, gravity, horizon, holdout_horizon, excitation, amplitude,
+  command->callback([arguments, log, holdout, fit, fix, segment, loss, loss_scale, max_delay, gravity, horizon, holdout_horizon, excitation, amplitude,
                      theta_bound, duration, seed] {
     if (arguments->design_mode) {
-      refuse_in_mode({log, holdout, fit, fix, segment, max_delay, gravity, horizon, holdout_horizon},
+      refuse_in_mode({log, holdout, fit, fix, segment, loss, loss_scale, max_delay, gravity, horizon, holdout_horizon},
                      "not with --design (the design writes a scenario; identify its run afterwards with --log)");
       identify::DesignOptions& design = arguments->design;
       design.model_path = arguments->options.model_path;
@@ -111,6 +119,12 @@ void add_identify_command(CLI::App& app) {
     }
     if (!(std::isfinite(options.segment_seconds) && options.segment_seconds > 0.0)) {
       throw Error("--segment: expected a duration > 0 s, got " + std::to_string(options.segment_seconds));
+    }
+    if (!(std::isfinite(options.loss_scale) && options.loss_scale > 0.0)) {
+      throw Error("--loss-scale: expected a number > 0 (noise units), got " + format_double(options.loss_scale));
+    }
+    if (loss_scale->count() > 0 && options.loss == identify::SegmentLoss::none) {
+      throw Error("--loss-scale: only with --loss huber or cauchy");
     }
     if (!(std::isfinite(options.gravity) && options.gravity > 0.0)) {
       throw Error("--gravity: expected a number > 0 m/s², got " + std::to_string(options.gravity));

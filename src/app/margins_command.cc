@@ -1,3 +1,4 @@
+#include "src/app/override_files.h"
 #include "src/app/margins_command.h"
 
 #include <filesystem>
@@ -180,7 +181,10 @@ void add_margins_command(CLI::App& app) {
       ->check(whole_number_in(0, 200))
       ->capture_default_str();
   command->add_option("--region-extent", o->region_extent, "Half-widths of the region plane: EA,EB (default per key)");
-  command->callback([o] { run_margins(*o); });
+  command->callback([o] {
+    o->overrides = expand_override_files(o->overrides);
+    run_margins(*o);
+  });
 }
 
 }  // namespace cartpole

@@ -1,3 +1,4 @@
+#include "src/app/override_files.h"
 #include "src/app/run_command.h"
 
 #include <unistd.h>
@@ -239,7 +240,7 @@ void add_run_command(CLI::App& app) {
   run->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
   run->add_option("--out,-o", options->out, "Output directory (created if missing)")->required()
       ->check(non_empty_path());
-  run->add_option("--set", options->overrides, "Override a scenario value: key.path=value (repeatable)");
+  run->add_option("--set", options->overrides, "Override a scenario value: key.path=value, or key.path=@FILE for a YAML file's value (repeatable)");
   run->add_option("--package-path", options->package_paths,
                   "Directory holding packages for the video's package://NAME/... meshes, or a package root "
                   "(repeatable)")
@@ -260,6 +261,7 @@ void add_run_command(CLI::App& app) {
       ->check(whole_number_in(1, kMaxVideoThreads));
   run->callback([options, video] {
     options->video = video->count() > 0;
+    options->overrides = expand_override_files(options->overrides);
     execute(*options);
   });
 }

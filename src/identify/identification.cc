@@ -272,6 +272,8 @@ IdentificationResult identify(const IdentifyOptions& options) {
   for (const ExperimentLog& log : logs) base.setup.gravity.push_back(log.gravity.value_or(options.gravity));
   base.setup.free = choice.free;
   base.setup.start = choice.start;
+  base.setup.loss = options.loss;
+  base.setup.loss_scale = options.loss_scale;
   for (ParameterKey key : choice.free) {
     base.setup.scale.push_back(scale_of(key, at(choice.start, key)));
     base.variables.push_back(at(choice.start, key) / base.setup.scale.back());
@@ -315,6 +317,10 @@ IdentificationResult identify(const IdentifyOptions& options) {
   // stable; from the optimum, longer ones waste less of the data on initial states.
   const size_t group = static_cast<size_t>(std::llround(kRefinedSegmentSeconds / options.segment_seconds));
   result.segment_seconds = options.segment_seconds;
+  if (options.loss != SegmentLoss::none) {
+    result.loss = std::string(options.loss == SegmentLoss::huber ? "huber" : "cauchy") + " per segment, bending at a weighted RMS of " +
+                  format_double(options.loss_scale);
+  }
   if (group >= 2) {
     best.segments = joined_segments(best.segments, group);
     result.refined_segment_seconds = static_cast<double>(group) * options.segment_seconds;

@@ -15,6 +15,7 @@
 #include "src/identify/fit_statistics.h"
 #include "src/identify/identification_parameters.h"
 #include "src/identify/bullet_replay.h"
+#include "src/identify/shooting_problem.h"
 #include "src/identify/holdout_check.h"
 
 namespace cartpole::identify {
@@ -25,6 +26,8 @@ struct IdentifyOptions {
   std::vector<std::string> fit;  // keys; empty: the defaults (default_fit_keys())
   std::vector<std::string> fix;  // "KEY=VALUE"
   double segment_seconds = 0.25;
+  SegmentLoss loss = SegmentLoss::none;  // --loss: a robust loss per segment (shooting_problem.h)
+  double loss_scale = 3.0;               // --loss-scale
   int max_delay_steps = 10;      // the delay search's range, when input.delay is fitted
   double gravity = 9.8;          // m/s², for CSV logs (a run directory has its own)
   double replay_horizon = 1.0;   // s
@@ -97,6 +100,7 @@ struct IdentificationResult {
   size_t segments = 0;
   double segment_seconds = 0.0;          // the fit's (--segment)
   double refined_segment_seconds = 0.0;  // the refinement's joined segments (0: not joined)
+  std::string loss = "none";             // "huber at 3 sigma" with --loss
   size_t residuals = 0;
   int iterations = 0;         // Ceres iterations, every fit (delay trials and the final one)
   double solver_seconds = 0.0;  // wall time of those fits

@@ -172,6 +172,7 @@ nlohmann::ordered_json fit_json(const IdentificationResult& r) {
                     {"segments", r.segments},
                     {"segment_seconds", r.segment_seconds},
                     {"refined_segment_seconds", r.refined_segment_seconds},
+                    {"robust_loss", r.loss},
                     {"weighted_variance", r.residual_variance},
                     {"rms_x_smoothed_friction", r.sigma_x},
                     {"rms_theta_smoothed_friction", r.sigma_theta},

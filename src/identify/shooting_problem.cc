@@ -126,7 +126,13 @@ ShootingProblem::ShootingProblem(const ShootingSetup& setup, std::vector<Segment
   const int p = static_cast<int>(setup.free.size());
   for (double g : setup.gravity) geometry_.push_back(reduced_geometry(*setup.base, g));
   for (Segment& segment : segments_) {
-    problem_.AddResidualBlock(new SegmentCost(setup_, geometry_[segment.log], segment), nullptr, variables_.data(),
+    // The squared norm of a segment's weighted residuals is about its residual count when the
+    // residuals are noise; the loss bends where the RMS reaches loss_scale.
+    const double bend = setup.loss_scale * std::sqrt(2.0 * static_cast<double>(segment.count));
+    ceres::LossFunction* loss = nullptr;
+    if (setup.loss == SegmentLoss::huber) loss = new ceres::HuberLoss(bend);
+    if (setup.loss == SegmentLoss::cauchy) loss = new ceres::CauchyLoss(bend);
+    problem_.AddResidualBlock(new SegmentCost(setup_, geometry_[segment.log], segment), loss, variables_.data(),
                               segment.state.data());
   }
   for (int i = 0; i < p; ++i) {

@@ -26,6 +26,12 @@ struct Segment {
   std::array<double, 4> state{};  // x, θ, ẋ, θ̇ at `first` (the unknowns)
 };
 
+// A robust loss on each segment's residuals (`identify --loss`): a segment whose weighted RMS
+// residual is above loss_scale (in units of the noise) counts less, so one segment spoilt by an
+// event the model lacks (a knock, a cable snag, a dropped sample) does not pull the fit. Applied
+// per segment, the unit of a multiple-shooting residual block.
+enum class SegmentLoss { none, huber, cauchy };
+
 struct ShootingSetup {
   const ModelDescription* base = nullptr;
   const std::vector<ExperimentLog>* logs = nullptr;
@@ -39,6 +45,8 @@ struct ShootingSetup {
   // The smoothed Coulomb friction's tanh(v / smoothing) (the fit's final refinement sharpens it).
   double cart_smoothing = kCartFrictionSmoothing;  // m/s
   double pole_smoothing = kPoleFrictionSmoothing;  // rad/s
+  SegmentLoss loss = SegmentLoss::none;
+  double loss_scale = 3.0;  // weighted RMS residual of a segment at which the loss bends
 };
 
 // Segments of about `segment_seconds` covering every log from the first sample the longest delay

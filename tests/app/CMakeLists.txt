@@ -7,6 +7,7 @@ target_compile_definitions(check_model_command_test PRIVATE
 add_dependencies(check_model_command_test cartpole)
 
 cartpole_add_test(NAME usage_errors_test SOURCES usage_errors_test.cc LIBS cartpole::commands LABELS unit)
+cartpole_add_test(NAME override_files_test SOURCES override_files_test.cc LIBS cartpole::commands LABELS unit)
 
 cartpole_add_test(NAME error_output_test SOURCES error_output_test.cc LIBS cartpole::commands LABELS unit)
 target_compile_definitions(error_output_test PRIVATE CARTPOLE_BINARY="$<TARGET_FILE:cartpole>")

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "cartpole/model/urdf_loader.h"
@@ -113,6 +114,28 @@ TEST(ShootingProblem, StatisticsAgreeWithCeresCovariance) {
     }
   }
   EXPECT_NEAR(st.residual_variance, 1.0, 0.1);  // weights equal to the noise
+}
+
+
+// A glitch in one segment (a 2 cm jump in x for 0.1 s that no model explains) pulls the plain
+// least-squares fit; the robust loss per segment (--loss) lets the clean segment decide.
+TEST(ShootingProblem, ARobustLossKeepsAGlitchedSegmentFromPullingTheFit) {
+  auto fitted_cart_mass = [](SegmentLoss loss) {
+    Fixture f(1e-4);
+    for (size_t k = 400; k < 500; ++k) f.logs[0].x[k] += 0.02;
+    f.segments = make_segments(f.logs, 0.25, 0);
+    f.setup.loss = loss;
+    ShootingProblem problem(f.setup, f.segments, f.variables);
+    const ceres::Solver::Summary summary = problem.solve(100);
+    EXPECT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
+    return at(values_of(f.setup, f.variables), ParameterKey::cart_mass);
+  };
+  const double plain = std::abs(fitted_cart_mass(SegmentLoss::none) - 0.65);
+  const double cauchy = std::abs(fitted_cart_mass(SegmentLoss::cauchy) - 0.65);
+  const double huber = std::abs(fitted_cart_mass(SegmentLoss::huber) - 0.65);
+  std::printf("cart mass error: plain %.3g, huber %.3g, cauchy %.3g kg\n", plain, huber, cauchy);
+  EXPECT_LT(cauchy, 0.5 * plain);
+  EXPECT_LT(huber, plain);
 }
 
 }  // namespace
