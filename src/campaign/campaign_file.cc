@@ -106,12 +106,12 @@ void require_distinct_keys(const std::vector<CampaignAxis>& axes) {
   for (size_t i = 0; i + 1 < axes.size(); ++i) {
     const CampaignAxis& other = axes[i];
     if (keys_overlap(other.key, last.key)) {
-      throw Error(last.where + ": axis '" + last.key + "' " +
+      throw Error(last.location, "axis '" + last.key + "' " +
                   (other.key == last.key ? std::string("is varied twice") : "overlaps axis '" + other.key + "'") +
                   " (first at " + other.where + "); one of the two would silently override the other");
     }
     if (same_ignoring_case(other.key, last.key)) {
-      throw Error(last.where + ": axis '" + last.key + "' differs from axis '" + other.key + "' (" + other.where +
+      throw Error(last.location, "axis '" + last.key + "' differs from axis '" + other.key + "' (" + other.where +
                   ") only in letter case, which the results database's columns do not tell apart");
     }
   }
@@ -121,6 +121,7 @@ void require_distinct_keys(const std::vector<CampaignAxis>& axes) {
 CampaignAxis read_axis(YamlReader& spec, long long grid_before) {
   CampaignAxis axis;
   axis.where = spec.where("key");
+  axis.location = spec.location("key");
   axis.key = spec.text("key", std::nullopt);
   if (axis.key.empty()) spec.fail("key", "expected a scenario key path, got an empty one");
   // The keys that name an axis's kind: the grid kinds, the registered distributions, search.
@@ -333,7 +334,7 @@ Campaign read_campaign(const YAML::Node& root, const std::string& path, bool aga
   require_one_search_alone(c, r);
   for (const CampaignAxis& axis : c.axes) {
     if (axis.random() && c.samples == 0) {
-      throw Error(axis.where + ": axis '" + axis.key + "' draws random values: the campaign needs samples: N "
+      throw Error(axis.location, "axis '" + axis.key + "' draws random values: the campaign needs samples: N "
                   "(draws per grid point)");
     }
   }

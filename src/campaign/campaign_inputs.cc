@@ -91,7 +91,7 @@ void require_numeric_key(const CampaignAxis& axis, const CompiledScenario& scena
   if (node.IsDefined() && !(node.IsScalar() && YAML::convert<double>::decode(node, number))) {
     YAML::Emitter text;
     text << YAML::Flow << node;
-    throw Error(axis.where + ": search '" + axis.key + "': expected a key that holds a number, but the base scenario's "
+    throw Error(axis.location, "search '" + axis.key + "': expected a key that holds a number, but the base scenario's "
                 "is " + (node.IsScalar() ? "'" + std::string(text.c_str()) + "'" : describe_yaml(node)) +
                 ", which a bisection cannot halve");
   }
@@ -157,7 +157,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
     try {
       add_files(c.compile_run({override}).scenario());
     } catch (const Error& e) {
-      throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " on the base scenario: " + e.what());
+      throw Error(axis.location, "vary '" + axis.key + "' = " + value + " on the base scenario: " + e.what());
     }
     if (c.has_compare()) {
       std::vector<std::string> overrides{override};
@@ -165,7 +165,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
       try {
         c.compile_run(overrides);
       } catch (const Error& e) {
-        throw Error(axis.where + ": vary '" + axis.key + "' = " + value + " with the compare configuration (" +
+        throw Error(axis.location, "vary '" + axis.key + "' = " + value + " with the compare configuration (" +
                     compare_where + "): " + e.what());
       }
     }
@@ -174,7 +174,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
     for (const std::string& other : axis.random() ? axis.distribution->listed_values() : axis.values) {
       if (!seen.insert(other).second || names_no_file(other)) continue;
       if (++values_loaded > kMaxValuesLoaded) {
-        throw Error(axis.where + ": axis '" + axis.key + "': the campaign lists more than " +
+        throw Error(axis.location, "axis '" + axis.key + "': the campaign lists more than " +
                     std::to_string(kMaxValuesLoaded) + " distinct values that are not numbers; each is loaded with "
                     "the base scenario when the campaign loads (it may name a model, a nominal URDF or a plugin its "
                     "runs read)");
@@ -182,7 +182,7 @@ std::vector<InputFile> check_against_base(Campaign& c, const std::string& base_w
       try {
         add_files(c.compile_run({axis.key + "=" + other}).scenario());
       } catch (const Error& e) {
-        throw Error(axis.where + ": vary '" + axis.key + "' = " + other + " on the base scenario: " + e.what());
+        throw Error(axis.location, "vary '" + axis.key + "' = " + other + " on the base scenario: " + e.what());
       }
     }
   }

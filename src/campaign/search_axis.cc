@@ -61,7 +61,7 @@ void require_one_search_alone(const Campaign& c, YamlReader& r) {
   for (const CampaignAxis& axis : c.axes) {
     if (axis.kind != AxisKind::search) continue;
     if (first != nullptr) {
-      throw Error(axis.where + ": axis '" + axis.key + "' is a second search axis (the first is '" + first->key +
+      throw Error(axis.location, "axis '" + axis.key + "' is a second search axis (the first is '" + first->key +
                   "', " + first->where + "); a campaign searches one key, in every point of its other axes");
     }
     first = &axis;
@@ -69,7 +69,7 @@ void require_one_search_alone(const Campaign& c, YamlReader& r) {
   if (first == nullptr) return;
   for (const CampaignAxis& axis : c.axes) {
     if (axis.random()) {
-      throw Error(axis.where + ": axis '" + axis.key + "' draws random values, beside the search axis '" + first->key +
+      throw Error(axis.location, "axis '" + axis.key + "' draws random values, beside the search axis '" + first->key +
                   "' (" + first->where + "): a search's probes must differ in the searched value alone; make it a "
                   "grid axis (values, linspace)");
     }

@@ -40,7 +40,7 @@ struct Choice {
 double parse_number(const std::string& text, const std::string& where) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(where + ": expected a finite number, got '" + text + "'");
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(SourceLocation{.key = where}, "expected a finite number, got '" + text + "'");
   return v;
 }
 
@@ -51,13 +51,13 @@ Choice choose(const IdentifyOptions& options, const ParameterValues& model_value
   for (const std::string& entry : options.fix) {
     const size_t eq = entry.find('=');
     const std::string where = "--fix " + entry;
-    if (eq == std::string::npos) throw Error(where + ": expected KEY=VALUE, e.g. pole.mass=0.118");
+    if (eq == std::string::npos) throw Error(SourceLocation{.key = where}, "expected KEY=VALUE, e.g. pole.mass=0.118");
     const std::string name = entry.substr(0, eq), text = entry.substr(eq + 1);
-    if (!fixed_names.insert(name).second) throw Error(where + ": " + name + " is fixed twice");
+    if (!fixed_names.insert(name).second) throw Error(SourceLocation{.key = where}, name + " is fixed twice");
     if (name == kDelayKey) {
       const double steps = parse_number(text, where);
       if (steps < 0 || steps != std::floor(steps) || steps > 1e6) {
-        throw Error(where + ": expected a whole number of physics steps >= 0, got '" + text + "'");
+        throw Error(SourceLocation{.key = where}, "expected a whole number of physics steps >= 0, got '" + text + "'");
       }
       c.fixed_delay = static_cast<int>(steps);
       continue;
@@ -67,7 +67,7 @@ Choice choose(const IdentifyOptions& options, const ParameterValues& model_value
     const ParameterInfo& pi = info(key);
     const bool positive = is_mass_property(key) || key == ParameterKey::actuator_gain;
     if (positive ? !(value > 0.0) : value < pi.lower_bound) {
-      throw Error(where + ": " + pi.name + " must be " + (positive ? "> 0" : ">= " + format_double(pi.lower_bound)) + " [" +
+      throw Error(SourceLocation{.key = where}, std::string(pi.name) + " must be " + (positive ? "> 0" : ">= " + format_double(pi.lower_bound)) + " [" +
                   pi.unit + "], got " + text);
     }
     at(c.start, key) = value;
@@ -77,8 +77,8 @@ Choice choose(const IdentifyOptions& options, const ParameterValues& model_value
   std::set<std::string> seen;
   for (const std::string& name : names) {
     const std::string where = "--fit " + name;
-    if (!seen.insert(name).second) throw Error(where + ": given twice");
-    if (fixed_names.count(name)) throw Error(where + ": also fixed with --fix " + name + "=...: fit it or fix it");
+    if (!seen.insert(name).second) throw Error(SourceLocation{.key = where}, "given twice");
+    if (fixed_names.count(name)) throw Error(SourceLocation{.key = where}, "also fixed with --fix " + name + "=...: fit it or fix it");
     if (name == kDelayKey) {
       c.search_delay = true;
       continue;

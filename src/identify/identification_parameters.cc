@@ -55,8 +55,8 @@ ParameterKey parameter_key(const std::string& name, const std::string& where) {
     names.push_back(p.name);
   }
   names.emplace_back(kDelayKey);
-  throw Error(where + ": unknown parameter '" + name + "'" + did_you_mean(name, names) + "; the parameters are " +
-              join(names, ", "));
+  throw Error(SourceLocation{.key = where}, "unknown parameter '" + name + "'", did_you_mean_hint(name, names),
+              "; the parameters are " + join(names, ", "));
 }
 
 bool is_mass_property(ParameterKey key) {

@@ -83,6 +83,13 @@ TEST(ErrorFormatJson, ABadScenarioNamesItsFileLineAndKey) {
             "[N^-1 rad/s^2] (got -1)");
 }
 
+TEST(ErrorFormatJson, ABadCampaignAxisNamesItsFileLineAndKey) {
+  const json j = json_error_of("campaign tests/data/campaigns/bad_draws_without_samples.yaml --out /nonexistent/campaign");
+  EXPECT_EQ(j.value("file", ""), "tests/data/campaigns/bad_draws_without_samples.yaml");
+  EXPECT_EQ(j.value("line", 0), 4);
+  EXPECT_EQ(j.value("key", ""), "vary[0].key");
+}
+
 TEST(ErrorFormatJson, ABadUrdfNamesItsElement) {
   const json j = json_error_of("check-model tests/data/urdf/zero_axis.urdf");
   EXPECT_EQ(j.value("file", ""), "tests/data/urdf/zero_axis.urdf");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/core/error.h"
 #include "cartpole/scenario/compiled_scenario.h"
 
 namespace cartpole {
@@ -25,7 +26,8 @@ enum class AxisKind { values, random, search };
 // search axis finds the pass/fail boundary of its number by bisection in every grid point.
 struct CampaignAxis {
   std::string key;    // a scenario key path, as `--set` takes it ("model_overrides.links.pole.mass")
-  std::string where;  // "file:line" of the axis, for messages
+  std::string where;  // "file:line: vary[i].key" of the axis, for messages naming it in passing
+  SourceLocation location;  // the same place as data: the axis's own errors are located at it
   AxisKind kind = AxisKind::values;
   std::vector<std::string> values;  // grid: the values, each as YAML text (scalars or mappings)
   // random: the distribution's registered name ("uniform", `cartpole list distributions`) and
