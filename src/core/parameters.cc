@@ -119,7 +119,16 @@ double ParameterList::number(const std::string& key, std::optional<double> defau
 
 long long ParameterList::integer(const std::string& key, std::optional<long long> default_value, long long min_value,
                                  long long max_value) {
-  const std::string expected = "an integer from " + std::to_string(min_value) + " to " + std::to_string(max_value);
+  std::string expected = "an integer";
+  const bool has_min = min_value != std::numeric_limits<long long>::min();
+  const bool has_max = max_value != std::numeric_limits<long long>::max();
+  if (has_min && has_max) {
+    expected += " from " + std::to_string(min_value) + " to " + std::to_string(max_value);
+  } else if (has_min) {
+    expected += " >= " + std::to_string(min_value);
+  } else if (has_max) {
+    expected += " <= " + std::to_string(max_value);
+  }
   const Parameter* p = take(key);
   if (p == nullptr) {
     if (!default_value) fail(key, "required: expected " + expected + ", got nothing");

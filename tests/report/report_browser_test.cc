@@ -207,9 +207,14 @@ TEST_F(ReportBrowserTest, RunPageLoadsWithMetricsGoldenPlotsAndVideo) {
 TEST_F(ReportBrowserTest, IdentifyPageLoadsWithParametersCorrelationsAndFitCharts) {
   const fs::path dir = fresh_directory("report_identify");
   const fs::path rig = dir / "rig", out = dir / "identified";
-  ASSERT_EQ(shell(std::string(CARTPOLE_BINARY) + " run tests/data/identify/simulated_rig.yaml --quiet --out " + rig.string()), 0);
+  // A short log and three parameters: the page is what is tested here (the fit's accuracy is
+  // tests/identify's), and a whole fit takes minutes under ASan.
+  ASSERT_EQ(shell(std::string(CARTPOLE_BINARY) + " run tests/data/identify/simulated_rig.yaml --set duration=1.5 --quiet --out " +
+                  rig.string()),
+            0);
   ASSERT_EQ(shell(std::string(CARTPOLE_BINARY) + " identify --model models/cartpole.urdf --log " + rig.string() +
-                  " --fix pole.mass=0.2 --fix input.delay=2 --out " + out.string() + " > " + (dir / "identify.log").string()),
+                  " --fit cart.mass --fit pole.com --fit cart.damping --fix pole.mass=0.2 --fix input.delay=2 --out " +
+                  out.string() + " > " + (dir / "identify.log").string()),
             0)
       << read_file(dir / "identify.log");
   const std::string html = read_file(out / "report.html");

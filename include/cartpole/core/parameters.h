@@ -132,7 +132,7 @@ struct FieldSpec {
 template <class Target>
 class FieldTable {
  public:
-  FieldTable(std::vector<FieldSpec<Target>> fields) : fields_(std::move(fields)) {}  // NOLINT: a table is its fields
+  explicit FieldTable(std::vector<FieldSpec<Target>> fields) : fields_(std::move(fields)) {}
   const std::vector<FieldSpec<Target>>& fields() const { return fields_; }
   std::vector<FieldInfo> infos() const {
     std::vector<FieldInfo> out;
