@@ -236,6 +236,35 @@ void write_experiment(HtmlWriter& html, const ExperimentResult& e) {
       .close();
 }
 
+// The held-out logs (--holdout): each model's open-loop prediction error on a log the fit never saw.
+void write_holdouts(HtmlWriter& html, const IdentificationResult& r) {
+  if (r.holdouts.empty()) return;
+  html.element("h2", "Held-out experiments");
+  write_note(html, "Open-loop Bullet replay of each held-out log's recorded force over windows, each model starting from the "
+                   "state it estimates from the window's first part; fitted / true is the acceptance ratio (within 2×).");
+  for (const HoldoutResult& h : r.holdouts) {
+    html.element("h3", h.source);
+    html.open("table", {{"class", "holdout"}}).open("thead").open("tr");
+    for (const char* head : {"model", "windows", "horizon [s]", "RMS θ [rad]", "RMS x [m]"}) html.element("th", head);
+    html.close().close().open("tbody");
+    auto row = [&](const std::string& label, const ReplayError& e) {
+      html.open("tr").element("td", label).element("td", std::to_string(e.windows), {{"class", "num"}})
+          .element("td", n(e.horizon), {{"class", "num"}}).element("td", n(e.rms_theta), {{"class", "num"}})
+          .element("td", n(e.rms_x), {{"class", "num"}}).close();
+    };
+    row("identified model", h.fitted);
+    row("--model as given", h.given);
+    if (h.truth) row("true model", *h.truth);
+    html.close().close();
+    if (h.ratio_theta && h.ratio_x) {
+      html.element("p", "fitted / true: θ " + n(*h.ratio_theta) + ", x " + n(*h.ratio_x) + ". The true model: " +
+                            h.truth_description + ".");
+    } else {
+      html.element("p", "No true model: " + h.truth_description + ".");
+    }
+  }
+}
+
 }  // namespace
 
 std::string identification_report_html(const IdentificationResult& r) {
@@ -251,6 +280,7 @@ std::string identification_report_html(const IdentificationResult& r) {
   write_fit(html, r);
   html.element("h2", "Experiments");
   for (const ExperimentResult& e : r.experiments) write_experiment(html, e);
+  write_holdouts(html, r);
   return html.finish();
 }
 

@@ -99,6 +99,31 @@ TEST(IdentificationReport, NeverShowsAValueForAParameterTheDataCannotDetermine) 
 }
 
 // Plots a 20 s log at 1 kHz with a bounded number of points per curve (the page stays small).
+TEST(IdentificationReport, ShowsEachHeldOutLogsPredictionErrorsAndTheRatioToTheTrueModel) {
+  IdentificationResult r = hand_made_result();
+  EXPECT_EQ(identification_report_html(r).find("Held-out experiments"), std::string::npos);  // none given
+  HoldoutResult h;
+  h.source = "out/rig_seed2";
+  h.horizon = 2.0;
+  h.fitted = {0.0033, 0.0385, 12, 2.0};
+  h.given = {0.104, 1.90, 12, 2.0};
+  h.truth = ReplayError{0.0032, 0.0378, 12, 2.0};
+  h.truth_description = "the run's own model with its model_overrides";
+  h.ratio_theta = 1.02, h.ratio_x = 1.03;
+  r.holdouts.push_back(h);
+  HoldoutResult csv = h;
+  csv.source = "rig.csv";
+  csv.truth.reset(), csv.ratio_theta.reset(), csv.ratio_x.reset();
+  csv.truth_description = "a CSV log says nothing of its rig";
+  r.holdouts.push_back(csv);
+  const std::string page = identification_report_html(r);
+  EXPECT_NE(page.find("Held-out experiments"), std::string::npos);
+  EXPECT_EQ(count(page, "<table class=\"holdout\">"), 2u);
+  EXPECT_NE(page.find("out/rig_seed2"), std::string::npos);
+  EXPECT_NE(page.find("fitted / true: θ 1.02, x 1.03"), std::string::npos);
+  EXPECT_NE(page.find("No true model: a CSV log says nothing of its rig."), std::string::npos);
+}
+
 TEST(IdentificationReport, ThinsLongLogs) {
   IdentificationResult r = hand_made_result();
   ExperimentResult& e = r.experiments.front();
