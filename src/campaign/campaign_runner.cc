@@ -138,12 +138,7 @@ CampaignRunReport run_campaign(const Campaign& campaign, const CampaignRunOption
       const RunRecord record = (*executor)->execute(plan, task.compare, keep_directory);
       if (record.status == "interrupted") return false;  // not finished: a rerun does it again
       const std::lock_guard<std::mutex> lock(mutex);
-      database.insert(record);
-      if (record.status == kCrashedRunStatus) ++crashed;
-      ++progress.done;
-      if (record.passed) ++progress.passed;
-      progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (options.progress) options.progress(progress);
+      commit_run(database, record, progress, crashed, start, options);
       return true;
     });
   };

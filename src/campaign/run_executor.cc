@@ -1,6 +1,8 @@
 #include "src/campaign/run_executor.h"
 
 #include "cartpole/core/error.h"
+#include "src/campaign/campaign_database.h"
+#include "src/campaign/run_verdict.h"
 #include "src/campaign/worker_process.h"
 
 namespace cartpole {
@@ -49,6 +51,17 @@ std::unique_ptr<RunExecutor> make_run_executor(const Campaign& campaign, const C
                                                CampaignIsolation isolation) {
   if (isolation == CampaignIsolation::process) return std::make_unique<WorkerProcessExecutor>(campaign, options);
   return std::make_unique<InThreadExecutor>(campaign, options);
+}
+
+void commit_run(CampaignDatabase& database, const RunRecord& record, CampaignProgress& progress,
+                std::atomic<long long>& crashed, std::chrono::steady_clock::time_point start,
+                const CampaignRunOptions& options) {
+  database.insert(record);
+  if (record.status == kCrashedRunStatus) ++crashed;
+  ++progress.done;
+  if (record.passed) ++progress.passed;
+  progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.progress) options.progress(progress);
 }
 
 }  // namespace cartpole

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -24,5 +25,11 @@ class RunExecutor {
 // One per worker thread; `isolation` is thread or process (chosen_isolation's result).
 std::unique_ptr<RunExecutor> make_run_executor(const Campaign& campaign, const CampaignRunOptions& options,
                                                CampaignIsolation isolation);
+
+// A finished run committed: its row into `database`, then the progress counted (crashed runs too)
+// and reported. The campaign and the search runner call it under the lock that serializes both.
+void commit_run(CampaignDatabase& database, const RunRecord& record, CampaignProgress& progress,
+                std::atomic<long long>& crashed, std::chrono::steady_clock::time_point start,
+                const CampaignRunOptions& options);
 
 }  // namespace cartpole

@@ -60,12 +60,7 @@ CampaignRunReport run_search_campaign(const Campaign& campaign, CampaignDatabase
           if (record.status == "interrupted") return false;  // not finished: a rerun does it again
           done.push_back({state.next_value, record.passed, record.status});
           const std::lock_guard<std::mutex> lock(mutex);
-          database.insert(record);
-          if (record.status == kCrashedRunStatus) ++crashed;
-          ++progress.done;
-          if (record.passed) ++progress.passed;
-          progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          if (options.progress) options.progress(progress);
+          commit_run(database, record, progress, crashed, start, options);
         }
         const std::lock_guard<std::mutex> lock(mutex);
         database.record_search(point, state);

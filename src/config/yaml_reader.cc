@@ -190,16 +190,7 @@ double YamlReader::number(const std::string& key, std::optional<double> default_
 long long YamlReader::integer(const std::string& key, std::optional<long long> default_value,
                               long long min_value, long long max_value) {
   const YAML::Node value = lookup(key);
-  const bool has_min = min_value != std::numeric_limits<long long>::min();
-  const bool has_max = max_value != std::numeric_limits<long long>::max();
-  std::string expected = "an integer";
-  if (has_min && has_max) {
-    expected += " from " + std::to_string(min_value) + " to " + std::to_string(max_value);
-  } else if (has_min) {
-    expected += " >= " + std::to_string(min_value);
-  } else if (has_max) {
-    expected += " <= " + std::to_string(max_value);
-  }
+  const std::string expected = integer_text(min_value, max_value);
   long long v = 0;
   if (!value.IsDefined()) {
     if (!default_value) fail(key, "required: expected " + expected + ", got nothing");

@@ -50,6 +50,15 @@ bool in_domain(double v, Domain domain) {
   return true;
 }
 
+std::string integer_text(long long min_value, long long max_value) {
+  const bool has_min = min_value != std::numeric_limits<long long>::min();
+  const bool has_max = max_value != std::numeric_limits<long long>::max();
+  if (has_min && has_max) return "an integer from " + std::to_string(min_value) + " to " + std::to_string(max_value);
+  if (has_min) return "an integer >= " + std::to_string(min_value);
+  if (has_max) return "an integer <= " + std::to_string(max_value);
+  return "an integer";
+}
+
 std::string format_field_number(double value) { return format_double(value); }
 
 std::string FieldRange::text() const {
@@ -119,16 +128,7 @@ double ParameterList::number(const std::string& key, std::optional<double> defau
 
 long long ParameterList::integer(const std::string& key, std::optional<long long> default_value, long long min_value,
                                  long long max_value) {
-  std::string expected = "an integer";
-  const bool has_min = min_value != std::numeric_limits<long long>::min();
-  const bool has_max = max_value != std::numeric_limits<long long>::max();
-  if (has_min && has_max) {
-    expected += " from " + std::to_string(min_value) + " to " + std::to_string(max_value);
-  } else if (has_min) {
-    expected += " >= " + std::to_string(min_value);
-  } else if (has_max) {
-    expected += " <= " + std::to_string(max_value);
-  }
+  const std::string expected = integer_text(min_value, max_value);
   const Parameter* p = take(key);
   if (p == nullptr) {
     if (!default_value) fail(key, "required: expected " + expected + ", got nothing");

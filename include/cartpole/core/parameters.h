@@ -55,6 +55,9 @@ enum class Domain { any, positive, non_negative };
 // "a positive number", ...: what a message says is expected.
 std::string domain_text(Domain domain);
 bool in_domain(double v, Domain domain);  // NaN is in none
+// "an integer from 1 to 10", "an integer >= 0": what a message says is expected (the type's
+// limits stand for no bound).
+std::string integer_text(long long min_value, long long max_value);
 
 // Where a table's fields are read from. Each read names its key, so a bad value is refused at the
 // place it was written: fail() throws cartpole::Error at location(key).
